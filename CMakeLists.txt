@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(Penumbra VERSION 0.1.0 LANGUAGES CXX)
+
+# Dependencies come from Debian packages only, through their CMake config or find modules.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin") # every program in one place
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(PENUMBRA_WERROR "Treat compiler warnings as errors" OFF)
+option(PENUMBRA_BUILD_TESTS "Build the test suite" ON)
+option(PENUMBRA_BUILD_RENDERER "Build render/ and the programs that need OpenGL (off: scene library, penumbra-info)" ON)
+option(PENUMBRA_BUILD_GL_TESTS "Build tests that need an OpenGL context (Mesa's EGL in CI)" ON)
+set(PENUMBRA_SAMPLE_ASSETS "$ENV{PENUMBRA_SAMPLE_ASSETS}" CACHE PATH
+    "Folder laid out like Khronos glTF-Sample-Assets (Models/<Model>/<variant>/...); empty: skip")
+
+add_compile_options(-Wall -Wextra)
+if(PENUMBRA_WERROR)
+    add_compile_options(-Werror)
+endif()
+
+include(cmake/Dependencies.cmake)
+
+# Where the programs find their data when run from the build tree; installed copies look next
+# to the executable first (see render/ShaderLibrary and apps/).
+set(PENUMBRA_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+set(PENUMBRA_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+set(PENUMBRA_DEFAULT_SCENE "${PENUMBRA_ASSET_DIR}/demo/demo.gltf")
+
+if(PENUMBRA_BUILD_TESTS)
+    enable_testing() # before the subfolders, so tests defined next to their code register
+endif()
+
+add_subdirectory(scenegraph)
+if(PENUMBRA_BUILD_RENDERER AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt")
+    add_subdirectory(render)
+endif()
+add_subdirectory(apps)
+add_subdirectory(tools)
+
+if(PENUMBRA_BUILD_TESTS)
+    add_subdirectory(tests)
+endif()

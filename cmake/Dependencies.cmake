@@ -1,0 +1,27 @@
+# Every third-party library, found once for the whole tree. All of them are Debian packages
+# (see scripts/setup.sh for the package names).
+
+find_package(glm REQUIRED)            # libglm-dev
+find_package(TinyGLTF REQUIRED)       # libtinygltf-dev (Debian builds it as a shared library)
+# libopenimageio-dev: its CMake config (2.4.7 on Debian 12) lists /usr/include/opencv4, which
+# only exists when OpenCV's headers are installed, so use its pkg-config file instead and keep
+# the usual target name.
+find_package(PkgConfig REQUIRED)      # pkgconf
+pkg_check_modules(PENUMBRA_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+if(NOT TARGET OpenImageIO::OpenImageIO)
+    add_library(OpenImageIO::OpenImageIO INTERFACE IMPORTED)
+    target_link_libraries(OpenImageIO::OpenImageIO INTERFACE PkgConfig::PENUMBRA_OIIO)
+endif()
+find_package(CLI11 REQUIRED)          # libcli11-dev
+find_package(nlohmann_json REQUIRED)  # nlohmann-json3-dev
+find_package(Threads REQUIRED)
+
+if(PENUMBRA_BUILD_TESTS)
+    find_package(doctest REQUIRED)    # doctest-dev
+endif()
+
+# GL side, used by render/ and apps/ only (scenegraph/ must never link these).
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)  # libegl-dev, libgl-dev (GLVND)
+find_package(GLEW REQUIRED)           # libglew-dev
+find_package(glfw3 REQUIRED)          # libglfw3-dev

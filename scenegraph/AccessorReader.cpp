@@ -1,0 +1,219 @@
+#include "AccessorReader.h"
+
+#include "LoadError.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace penumbra {
+namespace {
+
+constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123,
+              kUnsignedInt = 5125, kFloat = 5126;
+
+size_t componentSize(int type) {
+    switch (type) {
+    case kByte:
+    case kUnsignedByte:
+        return 1;
+    case kShort:
+    case kUnsignedShort:
+        return 2;
+    case kUnsignedInt:
+    case kFloat:
+        return 4;
+    default:
+        return 0;
+    }
+}
+
+template <typename T>
+T readUnaligned(const uint8_t* p) {
+    T v;
+    std::memcpy(&v, p, sizeof(T));
+    return v;
+}
+
+float readComponent(const uint8_t* p, int type, bool normalized) {
+    switch (type) {
+    case kByte: {
+        const float v = float(readUnaligned<int8_t>(p));
+        return normalized ? std::max(v / 127.0f, -1.0f) : v;
+    }
+    case kUnsignedByte: {
+        const float v = float(readUnaligned<uint8_t>(p));
+        return normalized ? v / 255.0f : v;
+    }
+    case kShort: {
+        const float v = float(readUnaligned<int16_t>(p));
+        return normalized ? std::max(v / 32767.0f, -1.0f) : v;
+    }
+    case kUnsignedShort: {
+        const float v = float(readUnaligned<uint16_t>(p));
+        return normalized ? v / 65535.0f : v;
+    }
+    case kUnsignedInt:
+        return float(readUnaligned<uint32_t>(p));
+    default:
+        return readUnaligned<float>(p);
+    }
+}
+
+uint32_t readIndex(const uint8_t* p, int type) {
+    switch (type) {
+    case kUnsignedByte:
+        return readUnaligned<uint8_t>(p);
+    case kUnsignedShort:
+        return readUnaligned<uint16_t>(p);
+    default:
+        return readUnaligned<uint32_t>(p);
+    }
+}
+
+std::string accessorName(int index) {
+    return "accessor " + std::to_string(index);
+}
+
+} // namespace
+
+const tinygltf::Accessor& AccessorReader::accessor(int index, const std::string& where) const {
+    if (index < 0 || size_t(index) >= mModel.accessors.size())
+        throw LoadError(where + ": accessor " + std::to_string(index) + " does not exist (" +
+                        std::to_string(mModel.accessors.size()) + " accessors)");
+    const auto& a = mModel.accessors[size_t(index)];
+    if (componentSize(a.componentType) == 0)
+        throw LoadError(accessorName(index) + ": componentType " + std::to_string(a.componentType) +
+                        " is not a glTF 2.0 type");
+    if (tinygltf::GetNumComponentsInType(uint32_t(a.type)) <= 0)
+        throw LoadError(accessorName(index) + ": unknown type " + std::to_string(a.type));
+    if (a.count > mLimits.maxAccessorElements)
+        throw LoadError(accessorName(index) + ": count " + std::to_string(a.count) +
+                        " exceeds the limit of " + std::to_string(mLimits.maxAccessorElements));
+    return a;
+}
+
+int AccessorReader::components(int index, const std::string& where) const {
+    return tinygltf::GetNumComponentsInType(uint32_t(accessor(index, where).type));
+}
+
+size_t AccessorReader::count(int index, const std::string& where) const {
+    return accessor(index, where).count;
+}
+
+const uint8_t* AccessorReader::viewData(int viewIndex, size_t byteOffset, size_t count,
+                                        size_t elementSize, size_t* stride,
+                                        const std::string& what) const {
+    if (viewIndex < 0 || size_t(viewIndex) >= mModel.bufferViews.size())
+        throw LoadError(what + ": bufferView " + std::to_string(viewIndex) + " does not exist (" +
+                        std::to_string(mModel.bufferViews.size()) + " bufferViews)");
+    const auto& view = mModel.bufferViews[size_t(viewIndex)];
+    const std::string viewName = "bufferView " + std::to_string(viewIndex);
+    if (view.buffer < 0 || size_t(view.buffer) >= mModel.buffers.size())
+        throw LoadError(viewName + ": buffer " + std::to_string(view.buffer) + " does not exist");
+    const auto& data = mModel.buffers[size_t(view.buffer)].data;
+    if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
+        throw LoadError(viewName + ": byteOffset+byteLength (" +
+                        std::to_string(view.byteOffset + view.byteLength) + ") exceeds buffer " +
+                        std::to_string(view.buffer) + " (" + std::to_string(data.size()) +
+                        " bytes)");
+    if (stride) {
+        if (view.byteStride != 0 && view.byteStride < elementSize)
+            throw LoadError(what + ": byteStride " + std::to_string(view.byteStride) + " of " +
+                            viewName + " is smaller than the element (" +
+                            std::to_string(elementSize) + " bytes)");
+        *stride = view.byteStride != 0 ? view.byteStride : elementSize;
+    }
+    const size_t step = stride ? *stride : elementSize;
+    if (count > 0) {
+        // count <= 2^28 and step <= 2^8 keep this far from overflow.
+        const size_t end = byteOffset + (count - 1) * step + elementSize;
+        if (byteOffset > view.byteLength || end > view.byteLength)
+            throw LoadError(what + ": byteOffset+count*stride (" + std::to_string(end) +
+                            ") exceeds " + viewName + " (" + std::to_string(view.byteLength) +
+                            " bytes)");
+    }
+    return data.data() + view.byteOffset + byteOffset;
+}
+
+std::vector<float> AccessorReader::readFloats(int index, int expectedComponents,
+                                              const std::string& where) const {
+    const auto& a = accessor(index, where);
+    const std::string name = where + ": " + accessorName(index);
+    const int comps = tinygltf::GetNumComponentsInType(uint32_t(a.type));
+    if (comps != expectedComponents)
+        throw LoadError(name + ": has " + std::to_string(comps) + " components, expected " +
+                        std::to_string(expectedComponents));
+    const size_t csize = componentSize(a.componentType);
+    const size_t elementSize = csize * size_t(comps);
+    std::vector<float> out(a.count * size_t(comps), 0.0f);
+
+    if (a.bufferView >= 0) {
+        size_t stride = 0;
+        const uint8_t* base =
+            viewData(a.bufferView, a.byteOffset, a.count, elementSize, &stride, name);
+        for (size_t e = 0; e < a.count; ++e)
+            for (int c = 0; c < comps; ++c)
+                out[e * size_t(comps) + size_t(c)] = readComponent(
+                    base + e * stride + size_t(c) * csize, a.componentType, a.normalized);
+    }
+
+    if (a.sparse.isSparse) {
+        const auto& sp = a.sparse;
+        if (sp.count < 0 || size_t(sp.count) > a.count)
+            throw LoadError(name + ": sparse count " + std::to_string(sp.count) +
+                            " is outside 0.." + std::to_string(a.count));
+        const size_t n = size_t(sp.count);
+        const int itype = sp.indices.componentType;
+        if (itype != kUnsignedByte && itype != kUnsignedShort && itype != kUnsignedInt)
+            throw LoadError(name + ": sparse indices componentType " + std::to_string(itype) +
+                            " is not unsigned byte, short or int");
+        if (sp.indices.byteOffset < 0 || sp.values.byteOffset < 0)
+            throw LoadError(name + ": negative sparse byteOffset");
+        const uint8_t* indices = viewData(sp.indices.bufferView, size_t(sp.indices.byteOffset), n,
+                                          componentSize(itype), nullptr, name + " sparse indices");
+        const uint8_t* values = viewData(sp.values.bufferView, size_t(sp.values.byteOffset), n,
+                                         elementSize, nullptr, name + " sparse values");
+        int64_t previous = -1;
+        for (size_t s = 0; s < n; ++s) {
+            const uint32_t target = readIndex(indices + s * componentSize(itype), itype);
+            if (target >= a.count)
+                throw LoadError(name + ": sparse index " + std::to_string(target) + " (entry " +
+                                std::to_string(s) + ") >= count " + std::to_string(a.count));
+            if (int64_t(target) <= previous)
+                throw LoadError(name + ": sparse indices are not strictly increasing (entry " +
+                                std::to_string(s) + ")");
+            previous = target;
+            for (int c = 0; c < comps; ++c)
+                out[size_t(target) * size_t(comps) + size_t(c)] = readComponent(
+                    values + s * elementSize + size_t(c) * csize, a.componentType, a.normalized);
+        }
+    }
+    return out;
+}
+
+std::vector<uint32_t> AccessorReader::readIndices(int index, const std::string& where) const {
+    const auto& a = accessor(index, where);
+    const std::string name = where + ": indices " + accessorName(index);
+    if (a.componentType != kUnsignedByte && a.componentType != kUnsignedShort &&
+        a.componentType != kUnsignedInt)
+        throw LoadError(name + ": componentType " + std::to_string(a.componentType) +
+                        " is not unsigned byte, short or int");
+    if (tinygltf::GetNumComponentsInType(uint32_t(a.type)) != 1)
+        throw LoadError(name + ": indices must be SCALAR");
+    if (a.sparse.isSparse) {
+        // Rare but legal: read through the float path (exact below 2^24) and convert back.
+        const auto values = readFloats(index, 1, where);
+        return {values.begin(), values.end()};
+    }
+    if (a.bufferView < 0)
+        return std::vector<uint32_t>(a.count, 0u);
+    const size_t csize = componentSize(a.componentType);
+    size_t stride = 0;
+    const uint8_t* base = viewData(a.bufferView, a.byteOffset, a.count, csize, &stride, name);
+    std::vector<uint32_t> out(a.count);
+    for (size_t e = 0; e < a.count; ++e)
+        out[e] = readIndex(base + e * stride, a.componentType);
+    return out;
+}
+
+} // namespace penumbra

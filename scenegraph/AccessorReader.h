@@ -1,0 +1,42 @@
+#pragma once
+// Internal to the loader: reads glTF accessors into plain arrays, checking every offset,
+// stride, count and sparse index against the buffers before touching a byte.
+
+#include "GltfLoader.h"
+
+#include <tiny_gltf.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+class AccessorReader {
+public:
+    AccessorReader(const tinygltf::Model& model, const LoadLimits& limits)
+        : mModel(model), mLimits(limits) {}
+
+    // Components per element of accessor `index` (1 for SCALAR ... 16 for MAT4).
+    int components(int index, const std::string& where) const;
+    size_t count(int index, const std::string& where) const;
+
+    // Every element as `expectedComponents` floats; integer data is converted as glTF says
+    // (normalized: c / max, clamped at -1 for signed types; otherwise the plain value).
+    std::vector<float> readFloats(int index, int expectedComponents,
+                                  const std::string& where) const;
+    // An index accessor (unsigned byte, short or int scalars).
+    std::vector<uint32_t> readIndices(int index, const std::string& where) const;
+
+private:
+    const tinygltf::Accessor& accessor(int index, const std::string& where) const;
+    // Where the bytes of a bufferView-based block start, after checking that
+    // offset + (count - 1) * stride + elementSize fits in the view.
+    const uint8_t* viewData(int viewIndex, size_t byteOffset, size_t count, size_t elementSize,
+                            size_t* stride, const std::string& what) const;
+
+    const tinygltf::Model& mModel;
+    const LoadLimits& mLimits;
+};
+
+} // namespace penumbra

@@ -1,0 +1,20 @@
+#pragma once
+// The rule for which files an asset may make the loader read: only relative paths that stay
+// inside the asset's own folder, or data: URIs. Everything else is refused with the reason.
+
+#include <filesystem>
+#include <string>
+
+namespace penumbra {
+
+// Decodes %XX escapes as URIs in glTF are percent-encoded (e.g. "Box%20With%20Spaces.bin").
+std::string percentDecode(const std::string& uri);
+
+// Empty when `uri` may be read (a data: URI, or a relative path that does not climb above the
+// folder it is resolved in); otherwise what is wrong with it.
+std::string uriRefusal(const std::string& uri);
+
+// True when `path`, with symbolic links resolved, lies inside `folder`.
+bool isInsideFolder(const std::filesystem::path& path, const std::filesystem::path& folder);
+
+} // namespace penumbra

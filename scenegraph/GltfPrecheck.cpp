@@ -1,0 +1,215 @@
+#include "GltfPrecheck.h"
+
+#include "AssetPath.h"
+#include "LoadError.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstring>
+
+namespace penumbra {
+namespace {
+
+uint32_t readU32(const std::vector<uint8_t>& bytes, size_t offset) {
+    uint32_t v;
+    std::memcpy(&v, bytes.data() + offset, 4); // GLB is little-endian, as is every target
+    return v;
+}
+
+constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr uint32_t kChunkJson = 0x4E4F534A; // "JSON"
+constexpr uint32_t kChunkBin = 0x004E4942;  // "BIN\0"
+
+bool isSupported(const std::string& name) {
+    const auto& list = supportedExtensions();
+    return std::find(list.begin(), list.end(), name) != list.end();
+}
+
+// A non-negative integer member, or `fallback` when absent; throws for other types.
+uint64_t unsignedMember(const nlohmann::json& object, const char* key, uint64_t fallback,
+                        const std::string& where) {
+    const auto it = object.find(key);
+    if (it == object.end())
+        return fallback;
+    if (!it->is_number_integer() && !it->is_number_unsigned())
+        throw LoadError(where + ": " + key + " is not an integer");
+    if (it->is_number_integer() && it->get<int64_t>() < 0)
+        throw LoadError(where + ": " + key + " is negative (" + std::to_string(it->get<int64_t>()) +
+                        ")");
+    return it->get<uint64_t>();
+}
+
+} // namespace
+
+GlbChunks splitGlb(const std::vector<uint8_t>& bytes) {
+    if (bytes.size() < 12)
+        throw LoadError("GLB header is truncated (" + std::to_string(bytes.size()) +
+                        " bytes, needs 12)");
+    if (readU32(bytes, 0) != kGlbMagic)
+        throw LoadError("not a GLB file (wrong magic)");
+    const uint32_t version = readU32(bytes, 4);
+    if (version != 2)
+        throw LoadError("GLB version " + std::to_string(version) + " is not supported (only 2)");
+    const uint32_t length = readU32(bytes, 8);
+    if (length != bytes.size())
+        throw LoadError("GLB header says " + std::to_string(length) + " bytes but the file has " +
+                        std::to_string(bytes.size()) +
+                        (length > bytes.size() ? " (truncated)" : ""));
+    if (bytes.size() < 20)
+        throw LoadError("GLB JSON chunk header is truncated");
+    const uint32_t jsonLength = readU32(bytes, 12);
+    if (readU32(bytes, 16) != kChunkJson)
+        throw LoadError("GLB first chunk is not JSON");
+    if (jsonLength > bytes.size() - 20)
+        throw LoadError("GLB JSON chunk length " + std::to_string(jsonLength) +
+                        " runs past the end of the file");
+    GlbChunks chunks;
+    chunks.json = std::string_view(reinterpret_cast<const char*>(bytes.data() + 20), jsonLength);
+    size_t offset = 20 + size_t(jsonLength);
+    if (offset < bytes.size()) {
+        if (bytes.size() - offset < 8)
+            throw LoadError("GLB BIN chunk header is truncated");
+        const uint32_t binLength = readU32(bytes, offset);
+        if (readU32(bytes, offset + 4) != kChunkBin)
+            throw LoadError("GLB second chunk is not BIN");
+        if (binLength > bytes.size() - offset - 8)
+            throw LoadError("GLB BIN chunk length " + std::to_string(binLength) +
+                            " runs past the end of the file");
+        chunks.hasBin = true;
+        chunks.binSize = binLength;
+    }
+    return chunks;
+}
+
+void precheckJson(std::string_view text, const GlbChunks* glb, const LoadLimits& limits,
+                  std::vector<std::string>& warnings) {
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(text.begin(), text.end());
+    } catch (const nlohmann::json::parse_error& e) {
+        // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 7: …"
+        std::string what = e.what();
+        const auto cut = what.find("] ");
+        throw LoadError("JSON syntax error: " +
+                        (cut == std::string::npos ? what : what.substr(cut + 2)));
+    }
+    if (!doc.is_object())
+        throw LoadError("the JSON top level is not an object");
+
+    const auto asset = doc.find("asset");
+    if (asset == doc.end() || !asset->is_object() || !asset->contains("version") ||
+        !(*asset)["version"].is_string())
+        throw LoadError("asset.version is missing");
+    const std::string version = (*asset)["version"];
+    if (version.rfind("2.", 0) != 0)
+        throw LoadError("asset.version is '" + version + "': only glTF 2.0 is supported");
+
+    if (auto req = doc.find("extensionsRequired"); req != doc.end() && req->is_array())
+        for (const auto& e : *req)
+            if (e.is_string() && !isSupported(e.get<std::string>()))
+                throw LoadError("requires extension " + e.get<std::string>() +
+                                ", which Penumbra does not support");
+    if (auto used = doc.find("extensionsUsed"); used != doc.end() && used->is_array())
+        for (const auto& e : *used)
+            if (e.is_string() && !isSupported(e.get<std::string>()))
+                warnings.push_back("extension " + e.get<std::string>() +
+                                   " is not supported and is ignored");
+
+    auto array = [&](const char* key) -> const nlohmann::json& {
+        static const nlohmann::json empty = nlohmann::json::array();
+        const auto it = doc.find(key);
+        if (it == doc.end())
+            return empty;
+        if (!it->is_array())
+            throw LoadError(std::string(key) + " is not an array");
+        return *it;
+    };
+
+    const auto& nodes = array("nodes");
+    if (nodes.size() > limits.maxNodes)
+        throw LoadError(std::to_string(nodes.size()) + " nodes exceed the limit of " +
+                        std::to_string(limits.maxNodes));
+
+    const auto& buffers = array("buffers");
+    std::vector<uint64_t> bufferLengths;
+    for (size_t i = 0; i < buffers.size(); ++i) {
+        const std::string where = "buffer " + std::to_string(i);
+        const auto& b = buffers[i];
+        if (!b.is_object())
+            throw LoadError(where + " is not an object");
+        const uint64_t length = unsignedMember(b, "byteLength", 0, where);
+        if (length > limits.maxFileBytes)
+            throw LoadError(where + ": byteLength " + std::to_string(length) +
+                            " exceeds the limit of " + std::to_string(limits.maxFileBytes));
+        if (auto uri = b.find("uri"); uri != b.end()) {
+            if (!uri->is_string())
+                throw LoadError(where + ": uri is not a string");
+            if (const std::string why = uriRefusal(*uri); !why.empty())
+                throw LoadError(where + ": refusing uri '" + uri->get<std::string>() + "': " + why);
+        } else if (i == 0 && glb) {
+            if (!glb->hasBin)
+                throw LoadError(where + " refers to the GLB BIN chunk, but the file has none");
+            if (length > glb->binSize)
+                throw LoadError(where + ": byteLength " + std::to_string(length) +
+                                " exceeds the GLB BIN chunk (" + std::to_string(glb->binSize) +
+                                " bytes)");
+        } else {
+            throw LoadError(where + " has no uri");
+        }
+        bufferLengths.push_back(length);
+    }
+
+    const auto& views = array("bufferViews");
+    for (size_t i = 0; i < views.size(); ++i) {
+        const std::string where = "bufferView " + std::to_string(i);
+        const auto& v = views[i];
+        if (!v.is_object())
+            throw LoadError(where + " is not an object");
+        const uint64_t buffer = unsignedMember(v, "buffer", UINT64_MAX, where);
+        if (buffer >= bufferLengths.size())
+            throw LoadError(where + ": buffer " +
+                            (buffer == UINT64_MAX ? std::string("is missing")
+                                                  : std::to_string(buffer) + " does not exist"));
+        const uint64_t offset = unsignedMember(v, "byteOffset", 0, where);
+        const uint64_t length = unsignedMember(v, "byteLength", 0, where);
+        if (offset > bufferLengths[buffer] || length > bufferLengths[buffer] - offset)
+            throw LoadError(where + ": byteOffset+byteLength (" + std::to_string(offset + length) +
+                            ") exceeds buffer " + std::to_string(buffer) + " (" +
+                            std::to_string(bufferLengths[buffer]) + " bytes)");
+        const uint64_t stride = unsignedMember(v, "byteStride", 0, where);
+        if (stride != 0 && (stride < 4 || stride > 252))
+            throw LoadError(where + ": byteStride " + std::to_string(stride) +
+                            " is outside 4..252");
+    }
+
+    const auto& accessors = array("accessors");
+    for (size_t i = 0; i < accessors.size(); ++i) {
+        const std::string where = "accessor " + std::to_string(i);
+        if (!accessors[i].is_object())
+            throw LoadError(where + " is not an object");
+        const uint64_t count = unsignedMember(accessors[i], "count", 0, where);
+        if (count > limits.maxAccessorElements)
+            throw LoadError(where + ": count " + std::to_string(count) + " exceeds the limit of " +
+                            std::to_string(limits.maxAccessorElements));
+    }
+
+    const auto& images = array("images");
+    for (size_t i = 0; i < images.size(); ++i) {
+        const std::string where = "image " + std::to_string(i);
+        const auto& img = images[i];
+        if (!img.is_object())
+            throw LoadError(where + " is not an object");
+        if (auto uri = img.find("uri"); uri != img.end()) {
+            if (!uri->is_string())
+                throw LoadError(where + ": uri is not a string");
+            if (const std::string why = uriRefusal(*uri); !why.empty())
+                throw LoadError(where + ": refusing uri '" + uri->get<std::string>() + "': " + why);
+        }
+        const uint64_t view = unsignedMember(img, "bufferView", UINT64_MAX, where);
+        if (view != UINT64_MAX && view >= views.size())
+            throw LoadError(where + ": bufferView " + std::to_string(view) + " does not exist");
+    }
+}
+
+} // namespace penumbra

@@ -1,0 +1,29 @@
+#pragma once
+// Internal to the loader: checks made on the raw bytes and JSON before tinygltf sees them,
+// so that a hostile file is refused with a precise message instead of being half-parsed:
+// the GLB container, JSON syntax, the asset version, required extensions, URIs that would
+// read outside the asset's folder, bufferView ranges and declared sizes against the limits.
+
+#include "GltfLoader.h"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace penumbra {
+
+struct GlbChunks {
+    std::string_view json;
+    size_t binSize = 0;
+    bool hasBin = false;
+};
+
+// Throws LoadError when the GLB header or chunk table is inconsistent with the file size.
+GlbChunks splitGlb(const std::vector<uint8_t>& bytes);
+
+// Throws LoadError for fatal problems; appends warnings (unsupported optional extensions).
+void precheckJson(std::string_view json, const GlbChunks* glb, const LoadLimits& limits,
+                  std::vector<std::string>& warnings);
+
+} // namespace penumbra

@@ -1,0 +1,24 @@
+#pragma once
+// Decodes PNG and JPEG bytes (files, GLB buffer views, data URIs) with OpenImageIO into RGBA8.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+struct DecodedImage {
+    int width = 0;
+    int height = 0;
+    std::vector<uint8_t> rgba; // empty when only the header was read
+    std::string error;         // empty on success
+};
+
+// Reads the header, refuses images of more than maxPixels before allocating, then decodes
+// (unless headerOnly) to 8-bit RGBA with straight (unassociated) alpha: gray becomes RGB, a
+// missing alpha becomes opaque. Colour values are kept as stored; gamma and ICC chunks are
+// ignored, as glTF requires.
+DecodedImage decodeImage(const uint8_t* bytes, size_t size, size_t maxPixels, bool headerOnly);
+
+} // namespace penumbra

@@ -1,0 +1,55 @@
+#pragma once
+// glTF 2.0 metallic-roughness material, as written in the file. PhongMapping.h turns it into
+// the classic ambient/diffuse/specular/emission/shininess state the renderer shades with.
+
+#include "Ids.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+
+namespace penumbra {
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * uv.
+struct TextureTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f; // radians, counter-clockwise in UV space
+    glm::vec2 scale{1.0f};
+
+    bool isIdentity() const {
+        return offset == glm::vec2(0.0f) && rotation == 0.0f && scale == glm::vec2(1.0f);
+    }
+    // The 3x3 matrix the extension defines (column-major, for [u v 1]).
+    glm::mat3 matrix() const;
+};
+
+struct TextureRef {
+    TextureId texture;     // invalid: no texture in this slot
+    uint32_t texCoord = 0; // which TEXCOORD_n set (0 or 1); the transform's texCoord overrides it
+    TextureTransform transform;
+    float scale = 1.0f; // normalTexture.scale or occlusionTexture.strength; 1 elsewhere
+
+    bool valid() const { return texture.valid(); }
+};
+
+struct Material {
+    std::string name;
+    glm::vec4 baseColorFactor{1.0f};
+    TextureRef baseColorTexture;
+    float metallicFactor = 1.0f;
+    float roughnessFactor = 1.0f;
+    TextureRef metallicRoughnessTexture;
+    TextureRef normalTexture;
+    TextureRef occlusionTexture;
+    glm::vec3 emissiveFactor{0.0f};
+    float emissiveStrength = 1.0f; // KHR_materials_emissive_strength
+    TextureRef emissiveTexture;
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
+    bool unlit = false; // KHR_materials_unlit
+};
+
+} // namespace penumbra

@@ -1,0 +1,59 @@
+#pragma once
+// CPU-side geometry: attribute arrays as glTF defines them, already decoded to float and with
+// strips and fans expanded to triangle lists, so every consumer sees one layout.
+
+#include "Bounds.h"
+#include "Ids.h"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+enum class PrimitiveMode { Points, Lines, LineLoop, LineStrip, Triangles };
+
+struct MorphTarget {
+    std::vector<glm::vec3> positions; // displacements, empty when the target has none
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec3> tangents;
+};
+
+struct Primitive {
+    PrimitiveMode mode = PrimitiveMode::Triangles;
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec4> tangents; // xyz tangent, w = bitangent sign
+    std::array<std::vector<glm::vec2>, 2> texcoords;
+    std::vector<glm::vec4> colors; // COLOR_0, RGB files get alpha 1
+    std::vector<uint32_t> indices; // empty: draw vertices in order
+    std::vector<MorphTarget> targets;
+    MaterialId material;           // invalid: the glTF default material
+    Aabb bounds;                   // from the POSITION accessor
+    bool normalsGenerated = false; // flat normals made on load because the file had none
+
+    size_t vertexCount() const { return positions.size(); }
+    size_t elementCount() const { return indices.empty() ? positions.size() : indices.size(); }
+    size_t triangleCount() const {
+        return mode == PrimitiveMode::Triangles ? elementCount() / 3 : 0;
+    }
+};
+
+struct Mesh {
+    std::string name;
+    std::vector<Primitive> primitives;
+    std::vector<float> weights; // default morph weights
+    Aabb bounds;
+
+    size_t triangleCount() const {
+        size_t n = 0;
+        for (const auto& p : primitives)
+            n += p.triangleCount();
+        return n;
+    }
+};
+
+} // namespace penumbra

@@ -1,0 +1,81 @@
+#pragma once
+// The bridge from glTF's physically based data to the classic OpenGL material and light state
+// that the thesis' Phong shader (digest equations 2.0-2.4) consumes:
+//
+//     i_p = m_e + m_a * a_scene + sum_lights att * spot * (m_a * l_a + m_d * l_d * max(N.L, 0)
+//                                                        + m_s * l_s * max(R.V, 0)^s)
+//
+// Pure functions of the scene data; the renderer packs the results into uniform blocks.
+
+#include "Light.h"
+#include "Material.h"
+
+#include <glm/glm.hpp>
+
+namespace penumbra {
+
+struct PhongMaterial {
+    glm::vec4 ambient{0.0f};  // m_a
+    glm::vec4 diffuse{0.0f};  // m_d, alpha = base colour alpha
+    glm::vec4 specular{0.0f}; // m_s
+    glm::vec4 emission{0.0f}; // m_e
+    float shininess = 1.0f;   // s
+};
+
+enum class SpotFalloff {
+    // KHR_lights_punctual's recommendation: t = clamp((cos a - cos outer) / (cos inner - cos
+    // outer), 0, 1), intensity t^2 (smooth at both cone edges).
+    Smooth,
+    // The source's DirectX-style spot: the same t without the square (a linear ramp).
+    Linear,
+};
+
+struct PhongLight {
+    LightType type = LightType::Point;
+    glm::vec4 ambient{0.0f};  // l_a: glTF lights have none
+    glm::vec4 diffuse{0.0f};  // l_d
+    glm::vec4 specular{0.0f}; // l_s
+    // w = 0: xyz is the unit direction towards the light; w = 1: xyz is the position.
+    glm::dvec4 position{0.0, 0.0, 1.0, 0.0};
+    glm::dvec3 spotDirection{0.0, 0.0, -1.0}; // unit, the way the light shines
+    float cosInnerCone = 1.0f;
+    float cosOuterCone = 0.0f;
+    // Attenuation 1 / (constant + linear d + quadratic d^2), times glTF's range window
+    // clamp(1 - (d / range)^4, 0, 1) when range > 0
+    // (KHR_lights_punctual's recommended window).
+    float constantAttenuation = 1.0f;
+    float linearAttenuation = 0.0f;
+    float quadraticAttenuation = 0.0f;
+    float range = 0.0f; // 0: unlimited
+};
+
+// Roughness r becomes a Phong exponent through the Blinn-Phong / Beckmann correspondence
+// s_blinn = 2 / alpha^2 - 2 with alpha = r^2, divided by 4 because the thesis' lobe uses R.V
+// (whose angle is about twice N.H's); clamped to [1, 8192] so r = 0 stays finite and r = 1
+// still has a lobe.
+float shininessFromRoughness(float roughness);
+
+// Metallic m splits the base colour c into a diffuse part c (1 - m) and a specular colour
+// F0 = mix(0.04, c, m) (the glTF BRDF's dielectric reflectance 4%). The specular colour is
+// scaled by the Phong lobe's normalisation (s + 2) / 2, so a highlight's energy stays about
+// the same as roughness changes (a sharp lobe is brighter). Ambient = the base colour (the
+// thesis sets GL_AMBIENT_AND_DIFFUSE together). Emission = emissive factor * strength.
+// Unlit materials (KHR_materials_unlit) put the base colour in emission and nothing else.
+// Texture values are not included: the shader multiplies them in per fragment.
+PhongMaterial toPhongMaterial(const Material& material);
+
+// Light colours from photometric intensity: l_d = l_s = colour * intensity / pi. A Lambert
+// surface of albedo c under E lux reflects radiance c E / pi, and the classic diffuse term
+// m_d l_d (N.L) has no 1/pi, so the pi moves into the light (the Khronos sample viewer uses
+// the same units, so scenes look alike). Point and spot lights fall off with the inverse
+// square of distance (quadratic attenuation 1) inside glTF's range window; directional lights
+// do not fall off. `world` is the light node's world matrix.
+PhongLight toPhongLight(const Light& light, const glm::dmat4& world);
+
+// The spot factor for a direction whose cosine to the spot axis is cosAngle.
+float spotFactor(const PhongLight& light, float cosAngle, SpotFalloff falloff);
+
+// glTF's distance attenuation (with range window) at distance d.
+float distanceAttenuation(const PhongLight& light, float d);
+
+} // namespace penumbra

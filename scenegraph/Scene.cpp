@@ -1,0 +1,233 @@
+#include "Scene.h"
+
+#include <algorithm>
+#include <string>
+
+namespace penumbra {
+
+NodeId Scene::addNode(Node node) {
+    const NodeId id{mNodes.size()};
+    node.parent = NodeId::invalid();
+    node.children.clear();
+    mNodes.push_back(std::move(node));
+    mWorld.emplace_back(1.0);
+    mPreviousWorld.emplace_back(1.0);
+    mLocalDirty.push_back(1);
+    mChanged.push_back(0);
+    return id;
+}
+
+void Scene::setParent(NodeId child, NodeId parent) {
+    mNodes[child.index()].parent = parent;
+    mNodes[parent.index()].children.push_back(child);
+    mLocalDirty[child.index()] = 1;
+}
+
+void Scene::setTransform(NodeId id, const Transform& trs) {
+    Node& n = mNodes[id.index()];
+    n.matrix.reset();
+    n.trs = trs;
+    mLocalDirty[id.index()] = 1;
+}
+
+void Scene::setMatrix(NodeId id, const glm::dmat4& matrix) {
+    mNodes[id.index()].matrix = matrix;
+    mLocalDirty[id.index()] = 1;
+}
+
+void Scene::setWeights(NodeId id, std::span<const float> weights) {
+    mNodes[id.index()].weights.assign(weights.begin(), weights.end());
+}
+
+std::string Scene::finalize() {
+    const size_t n = mNodes.size();
+    auto inRange = [](auto id, size_t size) { return !id.valid() || id.index() < size; };
+    for (size_t i = 0; i < n; ++i) {
+        const Node& node = mNodes[i];
+        if (!inRange(node.mesh, meshes.size()))
+            return "node " + std::to_string(i) + ": mesh " + std::to_string(node.mesh.value) +
+                   " does not exist (" + std::to_string(meshes.size()) + " meshes)";
+        if (!inRange(node.camera, cameras.size()))
+            return "node " + std::to_string(i) + ": camera " + std::to_string(node.camera.value) +
+                   " does not exist";
+        if (!inRange(node.light, lights.size()))
+            return "node " + std::to_string(i) + ": light " + std::to_string(node.light.value) +
+                   " does not exist";
+    }
+
+    // Every node must be reachable from a parentless node; one that is not sits on a cycle.
+    // Walk iteratively (hierarchies can be 100 000 deep).
+    std::vector<uint8_t> reached(n, 0);
+    std::vector<NodeId> stack;
+    for (size_t i = 0; i < n; ++i)
+        if (!mNodes[i].parent.valid())
+            stack.push_back(NodeId{i});
+    while (!stack.empty()) {
+        const NodeId id = stack.back();
+        stack.pop_back();
+        if (reached[id.index()])
+            return "node " + std::to_string(id.value) + " is reached twice in the hierarchy";
+        reached[id.index()] = 1;
+        for (NodeId c : mNodes[id.index()].children)
+            stack.push_back(c);
+    }
+    for (size_t i = 0; i < n; ++i)
+        if (!reached[i])
+            return "node " + std::to_string(i) + " is part of a parent/child cycle";
+
+    if (sceneRoots.empty()) {
+        // No "scenes" in the file: show every root node, as most viewers do.
+        SceneRoots all{"(all root nodes)", {}};
+        for (size_t i = 0; i < n; ++i)
+            if (!mNodes[i].parent.valid())
+                all.roots.push_back(NodeId{i});
+        sceneRoots.push_back(std::move(all));
+    }
+    for (size_t s = 0; s < sceneRoots.size(); ++s) {
+        for (NodeId root : sceneRoots[s].roots) {
+            if (!root.valid() || root.index() >= n)
+                return "scene " + std::to_string(s) + ": root node " + std::to_string(root.value) +
+                       " does not exist";
+            if (mNodes[root.index()].parent.valid())
+                return "scene " + std::to_string(s) + ": root node " + std::to_string(root.value) +
+                       " has a parent (node " + std::to_string(mNodes[root.index()].parent.value) +
+                       ")";
+        }
+    }
+    return setActiveScene(std::min(mActiveScene, sceneRoots.size() - 1));
+}
+
+std::string Scene::setActiveScene(size_t index) {
+    if (index >= sceneRoots.size())
+        return "scene " + std::to_string(index) + " does not exist (" +
+               std::to_string(sceneRoots.size()) + " scenes)";
+    mActiveScene = index;
+    // Breadth-first from the roots gives a parent-before-child order for the update loop.
+    mActiveOrder.clear();
+    for (NodeId root : sceneRoots[index].roots)
+        mActiveOrder.push_back(root);
+    for (size_t head = 0; head < mActiveOrder.size(); ++head) {
+        const Node& node = mNodes[mActiveOrder[head].index()];
+        mActiveOrder.insert(mActiveOrder.end(), node.children.begin(), node.children.end());
+    }
+    std::fill(mLocalDirty.begin(), mLocalDirty.end(), 1);
+    mHistoryValid = false;
+    updateWorldTransforms();
+    return {};
+}
+
+void Scene::setPlayingAnimations(std::vector<AnimationId> ids) {
+    mPlaying = std::move(ids);
+    mPlayingAll = false;
+}
+
+void Scene::applyAnimation(const Animation& animation, double time) {
+    for (const AnimationChannel& channel : animation.channels) {
+        const AnimationSampler& sampler = animation.samplers[channel.sampler];
+        const size_t i = channel.node.index();
+        Node& node = mNodes[i];
+        Transform trs = node.trs;
+        switch (channel.path) {
+        case AnimationPath::Translation:
+            trs.translation = sampler.sampleVec3(time);
+            break;
+        case AnimationPath::Rotation:
+            trs.rotation = sampler.sampleRotation(time);
+            break;
+        case AnimationPath::Scale:
+            trs.scale = sampler.sampleVec3(time);
+            break;
+        case AnimationPath::Weights:
+            node.weights.resize(sampler.components);
+            sampler.sample(time, node.weights);
+            continue;
+        }
+        // Only a real change dirties the subtree: clamped or constant keys cost nothing.
+        if (trs.translation != node.trs.translation || trs.rotation != node.trs.rotation ||
+            trs.scale != node.trs.scale || node.matrix) {
+            node.trs = trs;
+            node.matrix.reset();
+            mLocalDirty[i] = 1;
+        }
+    }
+}
+
+void Scene::update(double time) {
+    if (mPlayingAll) {
+        for (const Animation& a : animations)
+            applyAnimation(a, time);
+    } else {
+        for (AnimationId id : mPlaying)
+            if (id.index() < animations.size())
+                applyAnimation(animations[id.index()], time);
+    }
+    const bool newHistory = !mHistoryValid;
+    if (!newHistory)
+        mPreviousWorld = mWorld;
+    updateWorldTransforms();
+    if (newHistory) {
+        mPreviousWorld = mWorld;
+        mHistoryValid = true;
+    }
+}
+
+void Scene::updateWorldTransforms() {
+    for (NodeId id : mActiveOrder) {
+        const size_t i = id.index();
+        const NodeId parent = mNodes[i].parent;
+        const bool changed = mLocalDirty[i] || (parent.valid() && mChanged[parent.index()]);
+        mChanged[i] = changed;
+        if (!changed)
+            continue;
+        const glm::dmat4 local = mNodes[i].localMatrix();
+        mWorld[i] = parent.valid() ? mWorld[parent.index()] * local : local;
+        mLocalDirty[i] = 0;
+    }
+}
+
+namespace {
+std::vector<NodeId> filterNodes(const std::vector<NodeId>& order, const std::vector<Node>& nodes,
+                                auto hasIt) {
+    std::vector<NodeId> out;
+    for (NodeId id : order)
+        if (hasIt(nodes[id.index()]))
+            out.push_back(id);
+    return out;
+}
+} // namespace
+
+std::vector<NodeId> Scene::cameraNodes() const {
+    return filterNodes(mActiveOrder, mNodes, [](const Node& n) { return n.camera.valid(); });
+}
+
+std::vector<NodeId> Scene::lightNodes() const {
+    return filterNodes(mActiveOrder, mNodes, [](const Node& n) { return n.light.valid(); });
+}
+
+std::vector<NodeId> Scene::meshNodes() const {
+    return filterNodes(mActiveOrder, mNodes, [](const Node& n) { return n.mesh.valid(); });
+}
+
+Aabb Scene::nodeBounds(NodeId id) const {
+    const Node& n = mNodes[id.index()];
+    if (!n.mesh.valid())
+        return {};
+    return meshes[n.mesh.index()].bounds.transformed(mWorld[id.index()]);
+}
+
+Aabb Scene::worldBounds() const {
+    Aabb box;
+    for (NodeId id : mActiveOrder)
+        box.extend(nodeBounds(id));
+    return box;
+}
+
+size_t Scene::triangleCount() const {
+    size_t count = 0;
+    for (NodeId id : mActiveOrder)
+        if (mNodes[id.index()].mesh.valid())
+            count += meshes[mNodes[id.index()].mesh.index()].triangleCount();
+    return count;
+}
+
+} // namespace penumbra

@@ -1,0 +1,118 @@
+#pragma once
+// The scene: flat arrays of everything a glTF file holds, addressed by typed ids, plus the node
+// hierarchy with cached world matrices and last frame's world matrices (for motion blur).
+//
+//     Scene scene = loadGltf("model.gltf").value();   // or build one in code
+//     scene.update(0.0);                              // first update: previous == current
+//     for (double t = 0; ...; t += dt) {
+//         scene.update(t);                            // animations, world matrices, history
+//         renderer.render(scene, ...);                // reads worldMatrix / previousWorldMatrix
+//     }
+//
+// World matrices are double precision so scenes far from the origin keep their accuracy; the
+// renderer subtracts the camera position before it converts to float.
+
+#include "Animation.h"
+#include "Bounds.h"
+#include "Camera.h"
+#include "Ids.h"
+#include "Light.h"
+#include "Material.h"
+#include "Mesh.h"
+#include "Node.h"
+#include "Texture.h"
+
+#include <glm/glm.hpp>
+
+#include <span>
+
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+// One glTF "scene": a named set of root nodes.
+struct SceneRoots {
+    std::string name;
+    std::vector<NodeId> roots;
+};
+
+class Scene {
+public:
+    // Plain data, filled by the loader or by code that builds a scene.
+    std::vector<Mesh> meshes;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+    std::vector<Image> images;
+    std::vector<Camera> cameras;
+    std::vector<Light> lights;
+    std::vector<Animation> animations;
+    std::vector<SceneRoots> sceneRoots;
+
+    // --- Node hierarchy -------------------------------------------------------------------
+    NodeId addNode(Node node); // parent/children are linked with setParent()
+    void setParent(NodeId child, NodeId parent);
+    size_t nodeCount() const { return mNodes.size(); }
+    const Node& node(NodeId id) const { return mNodes[id.index()]; }
+    const std::vector<Node>& nodes() const { return mNodes; }
+
+    // Changing a local transform marks the node so the next update recomputes its subtree.
+    void setTransform(NodeId id, const Transform& trs);
+    void setMatrix(NodeId id, const glm::dmat4& matrix);
+    void setWeights(NodeId id, std::span<const float> weights);
+
+    // --- Frame update ---------------------------------------------------------------------
+    // Applies the playing animations at `time` (seconds), recomputes the world matrices of
+    // changed subtrees and keeps the previous frame's. The first update after construction or
+    // resetHistory() sets previous = current, so velocities are zero there.
+    void update(double time);
+    // Recomputes world matrices without touching history or animations.
+    void updateWorldTransforms();
+    // A camera cut or teleport: the next update() starts a new history.
+    void resetHistory() { mHistoryValid = false; }
+
+    // Which animations update() applies; by default all of them.
+    void setPlayingAnimations(std::vector<AnimationId> ids);
+    const std::vector<AnimationId>& playingAnimations() const { return mPlaying; }
+    void applyAnimation(const Animation& animation, double time);
+
+    const glm::dmat4& worldMatrix(NodeId id) const { return mWorld[id.index()]; }
+    const glm::dmat4& previousWorldMatrix(NodeId id) const { return mPreviousWorld[id.index()]; }
+
+    // Which glTF scene is shown (the file's "scene", else 0). Switching rebuilds the update
+    // order and starts a new history.
+    size_t activeScene() const { return mActiveScene; }
+    std::string setActiveScene(size_t index);
+
+    // Nodes of the active scene, every parent before its children (the update order).
+    const std::vector<NodeId>& activeNodes() const { return mActiveOrder; }
+    // Nodes of the active scene that carry a camera, light or mesh.
+    std::vector<NodeId> cameraNodes() const;
+    std::vector<NodeId> lightNodes() const;
+    std::vector<NodeId> meshNodes() const;
+
+    // World-space bounds of a node's own mesh, and of the whole active scene.
+    Aabb nodeBounds(NodeId id) const;
+    Aabb worldBounds() const;
+
+    // Checks the hierarchy (no cycles, one parent per node, ids in range) and builds the update
+    // order for the active scene; returns an empty string or what is wrong. The loader calls
+    // it; code that builds scenes by hand calls it once after adding nodes.
+    std::string finalize();
+
+    size_t triangleCount() const; // triangles drawn by the active scene (instanced meshes count)
+
+private:
+    std::vector<Node> mNodes;
+    std::vector<glm::dmat4> mWorld;
+    std::vector<glm::dmat4> mPreviousWorld;
+    std::vector<uint8_t> mLocalDirty; // 1: local transform changed since the last update
+    std::vector<uint8_t> mChanged;    // scratch: world matrix recomputed in this update
+    std::vector<NodeId> mActiveOrder;
+    std::vector<AnimationId> mPlaying;
+    bool mPlayingAll = true;
+    bool mHistoryValid = false;
+    size_t mActiveScene = 0;
+};
+
+} // namespace penumbra

@@ -1,0 +1,98 @@
+#include "SceneSummary.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace penumbra {
+
+SceneSummary summarize(const Scene& scene) {
+    SceneSummary s;
+    s.nodes = scene.nodeCount();
+    s.activeNodes = scene.activeNodes().size();
+    s.meshes = scene.meshes.size();
+    for (const Mesh& m : scene.meshes) {
+        s.primitives += m.primitives.size();
+        for (const Primitive& p : m.primitives)
+            s.vertices += p.vertexCount();
+    }
+    s.triangles = scene.triangleCount();
+    s.materials = scene.materials.size();
+    s.textures = scene.textures.size();
+    s.images = scene.images.size();
+    s.lights = scene.lightNodes().size();
+    s.cameras = scene.cameraNodes().size();
+    s.animations = scene.animations.size();
+    for (const Animation& a : scene.animations) {
+        s.animationChannels += a.channels.size();
+        s.animationDuration = std::max(s.animationDuration, a.endTime());
+    }
+    s.bounds = scene.worldBounds();
+    return s;
+}
+
+namespace {
+std::string vec(const glm::dvec3& v) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%.4g, %.4g, %.4g)", v.x, v.y, v.z);
+    return buf;
+}
+const char* lightTypeName(LightType t) {
+    switch (t) {
+    case LightType::Directional:
+        return "directional";
+    case LightType::Point:
+        return "point";
+    default:
+        return "spot";
+    }
+}
+std::string orUnnamed(const std::string& name) {
+    return name.empty() ? "(unnamed)" : name;
+}
+} // namespace
+
+std::string describe(const Scene& scene) {
+    const SceneSummary s = summarize(scene);
+    std::ostringstream out;
+    out << "scene:       " << scene.activeScene() + 1 << " of " << scene.sceneRoots.size() << " ("
+        << orUnnamed(scene.sceneRoots.empty() ? "" : scene.sceneRoots[scene.activeScene()].name)
+        << ")\n";
+    out << "nodes:       " << s.nodes << " (" << s.activeNodes << " in the active scene)\n";
+    out << "meshes:      " << s.meshes << " (" << s.primitives << " primitives, " << s.vertices
+        << " vertices)\n";
+    out << "triangles:   " << s.triangles << "\n";
+    out << "materials:   " << s.materials << "\n";
+    out << "textures:    " << s.textures << " (" << s.images << " images)\n";
+    out << "lights:      " << s.lights << "\n";
+    for (NodeId id : scene.lightNodes()) {
+        const Light& l = scene.lights[scene.node(id).light.index()];
+        out << "  - " << orUnnamed(l.name) << ": " << lightTypeName(l.type) << ", intensity "
+            << l.intensity << (l.type == LightType::Directional ? " lux" : " cd");
+        if (l.type == LightType::Spot)
+            out << ", cone " << l.innerConeAngle << ".." << l.outerConeAngle << " rad";
+        out << ", at " << vec(glm::dvec3(scene.worldMatrix(id)[3])) << "\n";
+    }
+    out << "cameras:     " << s.cameras << "\n";
+    for (NodeId id : scene.cameraNodes()) {
+        const Camera& c = scene.cameras[scene.node(id).camera.index()];
+        out << "  - " << orUnnamed(c.name) << ": ";
+        if (c.type == Camera::Type::Perspective)
+            out << "perspective, yfov " << c.yfov << " rad";
+        else
+            out << "orthographic, xmag " << c.xmag << " ymag " << c.ymag;
+        out << ", znear " << c.znear << ", zfar "
+            << (c.infiniteFar() ? "infinite" : std::to_string(c.zfar)) << ", at "
+            << vec(glm::dvec3(scene.worldMatrix(id)[3])) << "\n";
+    }
+    out << "animations:  " << s.animations << " (" << s.animationChannels << " channels)\n";
+    for (const Animation& a : scene.animations)
+        out << "  - " << orUnnamed(a.name) << ": " << a.channels.size() << " channels, "
+            << a.startTime() << " .. " << a.endTime() << " s\n";
+    if (s.bounds.empty())
+        out << "bounds:      empty\n";
+    else
+        out << "bounds:      min " << vec(s.bounds.min) << " max " << vec(s.bounds.max) << "\n";
+    return out.str();
+}
+
+} // namespace penumbra
