@@ -1,0 +1,199 @@
+// penumbra-render: renders one frame of a glTF scene headlessly (EGL) to an image file.
+//
+//     penumbra-render scene.gltf -o out.png --width 1280 --height 720 --time 1.5 --stats
+//
+// Motion blur needs the previous frame: the scene is updated at t - 1/fps, then at t, and the
+// frame at t is rendered with the velocities between the two.
+
+#include "render/ImageIo.h"
+#include "render/Renderer.h"
+#include "render/core/CameraView.h"
+#include "render/core/RenderSettings.h"
+#include "render/gl/Program.h"
+#include "render/platform/EglContext.h"
+#include "render/platform/GlLoader.h"
+
+#include "scenegraph/GltfLoader.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+using namespace penumbra;
+
+int main(int argc, char** argv) {
+    CLI::App app{"Render one frame of a glTF 2.0 scene headlessly: shadow maps, Phong shading "
+                 "and motion blur"};
+    std::string scenePath = PENUMBRA_DEFAULT_SCENE;
+    std::string output = "penumbra.png";
+    int cameraIndex = -1;
+    double time = 0.0, fps = 30.0;
+    bool stats = false, noShadows = false, noBlur = false;
+    int device = 0;
+    std::string shaderDir;
+    RenderSettings settings;
+    std::vector<float> ambient;
+
+    app.add_option("scene", scenePath, "glTF (.gltf/.glb) file; default: the bundled demo scene");
+    app.add_option("-o,--output", output,
+                   "image to write: .png/.jpg (8-bit sRGB) or .exr "
+                   "(linear half float)")
+        ->capture_default_str();
+    app.add_option("--width", settings.width, "image width in pixels")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 16384));
+    app.add_option("--height", settings.height, "image height in pixels")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 16384));
+    app.add_option("--camera", cameraIndex,
+                   "index of the glTF camera node (in scene order); -1: frame the scene bounds")
+        ->capture_default_str();
+    app.add_option("--time", time, "scene time in seconds (animations)")->capture_default_str();
+    app.add_option("--fps", fps,
+                   "frame rate: the previous frame for motion blur is at "
+                   "time - 1/fps")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--shutter", settings.motionBlur.shutter,
+                   "fraction of the frame interval the shutter is open (blur length scale)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--blur-samples", settings.motionBlur.samples, "motion-blur taps per pixel")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 64));
+    app.add_option("--max-blur", settings.motionBlur.maxBlurPixels, "longest blur in pixels")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 512.0));
+    app.add_option("--velocity", settings.motionBlur.source,
+                   "velocity source: object (per-node, default) or camera (depth reconstruction)")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, VelocitySource>{{"object", VelocitySource::Object},
+                                                  {"camera", VelocitySource::Camera}},
+            CLI::ignore_case));
+    app.add_flag("--no-blur", noBlur, "turn motion blur off");
+    app.add_flag("--no-shadows", noShadows, "turn shadow mapping off");
+    app.add_option("--shadow-size", settings.shadows.mapSize,
+                   "shadow map resolution per light (cube maps: per face)")
+        ->capture_default_str()
+        ->check(CLI::Range(128, 8192));
+    app.add_option("--pcf", settings.shadows.pcf,
+                   "shadow filter: hw (2x2 hardware), grid4, grid16, grid64 (the source's 8x8), "
+                   "poisson")
+        ->transform(
+            CLI::CheckedTransformer(std::map<std::string, PcfMode>{{"hw", PcfMode::Hardware2x2},
+                                                                   {"grid4", PcfMode::Grid4},
+                                                                   {"grid16", PcfMode::Grid16},
+                                                                   {"grid64", PcfMode::Grid64},
+                                                                   {"poisson", PcfMode::Poisson}},
+                                    CLI::ignore_case));
+    app.add_option("--poisson-radius", settings.shadows.poissonRadius,
+                   "Poisson kernel radius in texels")
+        ->capture_default_str()
+        ->check(CLI::Range(0.5, 16.0));
+    app.add_option("--bias-constant", settings.shadows.constantBias,
+                   "depth offset subtracted before the comparison (the source used 0.005)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 0.1));
+    app.add_option("--bias-slope", settings.shadows.slopeBias, "glPolygonOffset factor")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 16.0));
+    app.add_option("--bias-units", settings.shadows.slopeBiasUnits, "glPolygonOffset units")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1024.0));
+    app.add_option("--bias-normal", settings.shadows.normalOffset,
+                   "normal offset of the lookup in shadow-map texels")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 8.0));
+    app.add_option("--spot-falloff", settings.spotFalloff,
+                   "spot cone edge: smooth (KHR_lights_punctual t^2) or linear (the source's ramp)")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, SpotFalloff>{{"smooth", SpotFalloff::Smooth},
+                                               {"linear", SpotFalloff::Linear}},
+            CLI::ignore_case));
+    app.add_option("--ambient", ambient,
+                   "scene ambient colour a_scene (linear r g b, or one "
+                   "grey value)")
+        ->expected(1, 3);
+    app.add_option("--exposure", settings.exposure, "HDR multiplier before tone mapping")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1e6));
+    app.add_option("--tonemap", settings.toneMapping, "clamp (default), reinhard or aces")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, ToneMapping>{{"clamp", ToneMapping::Clamp},
+                                               {"reinhard", ToneMapping::Reinhard},
+                                               {"aces", ToneMapping::Aces}},
+            CLI::ignore_case));
+    app.add_flag("--stats", stats, "print per-pass GPU times and frame counts");
+    app.add_option("--device", device, "EGL device index")->capture_default_str();
+    app.add_option("--shaders", shaderDir, "shader folder (default: the source tree's shaders/)");
+    CLI11_PARSE(app, argc, argv);
+
+    settings.shadows.enabled = !noShadows;
+    settings.motionBlur.enabled = !noBlur;
+    if (ambient.size() == 1)
+        settings.ambient = glm::vec3(ambient[0]);
+    else if (ambient.size() == 3)
+        settings.ambient = glm::vec3(ambient[0], ambient[1], ambient[2]);
+
+    LoadReport report;
+    std::optional<Scene> scene = loadGltf(scenePath, report);
+    for (const auto& warning : report.warnings)
+        std::cerr << "warning: " << warning << "\n";
+    if (!scene) {
+        std::cerr << "error: " << report.error << "\n";
+        return 1;
+    }
+
+    std::string error;
+    auto context = EglContext::tryCreate({.deviceIndex = device}, error);
+    if (!context || !(error = loadGlFunctions()).empty()) {
+        std::cerr << "error: " << error << "\n";
+        return 1;
+    }
+
+    const std::vector<NodeId> cameras = scene->cameraNodes();
+    if (cameraIndex >= int(cameras.size())) {
+        std::cerr << "error: --camera " << cameraIndex << " but the scene has " << cameras.size()
+                  << " camera node(s)\n";
+        return 1;
+    }
+
+    scene->update(time - 1.0 / fps);
+    scene->update(time);
+    const CameraView camera =
+        cameraIndex >= 0 ? CameraView::fromNode(*scene, cameras[size_t(cameraIndex)])
+                         : CameraView::framing(*scene, double(settings.width) / settings.height);
+
+    try {
+        Renderer renderer(shaderDir);
+        const FrameStats frame = renderer.render(*scene, camera, settings);
+        if (std::string writeError = writeImage(output, renderer.readDisplay(), renderer.readHdr());
+            !writeError.empty()) {
+            std::cerr << "error: " << writeError << "\n";
+            return 1;
+        }
+        std::cout << "wrote " << output << " (" << settings.width << "x" << settings.height
+                  << ")\n";
+        if (stats) {
+            std::cout << "context: " << context->description() << ", " << glVersionDescription()
+                      << "\n";
+            std::cout << "draws " << frame.drawCount << ", lights " << frame.lightCount
+                      << ", shadow maps " << frame.shadowMaps;
+            if (frame.droppedShadowLights)
+                std::cout << " (" << frame.droppedShadowLights << " casters unshadowed)";
+            std::cout << "\n";
+            double total = 0.0;
+            for (const auto& pass : frame.gpuTimes) {
+                std::printf("gpu %-12s %8.3f ms\n", pass.pass.c_str(), pass.milliseconds);
+                total += pass.milliseconds;
+            }
+            std::printf("gpu %-12s %8.3f ms\n", "total", total);
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,43 @@
+# The renderer. Three libraries, so each dependency edge is visible on the link line:
+#   render_core      GL-free helpers (shader text with #include/#line, settings, framing math)
+#   render_platform  GL contexts (EGL headless, GLFW windowed) and GLEW entry-point loading
+#   render           GL objects, passes and the Renderer; depends on scenegraph and render_core
+add_library(render_core
+    core/CameraView.cpp
+    core/RenderSettings.cpp
+    core/ShaderSource.cpp
+    core/ShadowFrustum.cpp
+)
+target_include_directories(render_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(render_core PUBLIC scenegraph)
+
+add_library(render_platform
+    platform/EglContext.cpp
+    platform/GlfwContext.cpp
+    platform/GlLoader.cpp
+)
+target_include_directories(render_platform PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(render_platform
+    PUBLIC GLEW::GLEW OpenGL::OpenGL glm::glm
+    PRIVATE OpenGL::EGL glfw)
+
+add_library(render
+    gl/Program.cpp
+    gl/ShaderLibrary.cpp
+    passes/DisplayPass.cpp
+    passes/ForwardPhongPass.cpp
+    passes/MotionBlurPass.cpp
+    passes/ShadowPass.cpp
+    FrameTimer.cpp
+    DrawList.cpp
+    GpuScene.cpp
+    ImageIo.cpp
+    Renderer.cpp
+    RenderTargets.cpp
+)
+target_include_directories(render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(render
+    PUBLIC render_core render_platform scenegraph GLEW::GLEW OpenGL::OpenGL
+    PRIVATE OpenImageIO::OpenImageIO)
+# Where ShaderLibrary looks when the caller gives no folder (the source tree's shaders/).
+target_compile_definitions(render PRIVATE PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}")

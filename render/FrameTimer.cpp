@@ -1,0 +1,32 @@
+#include "render/FrameTimer.h"
+
+namespace penumbra {
+
+void FrameTimer::begin(const char* pass) {
+    if (!mEnabled)
+        return;
+    const size_t index = mPending.size() * 2;
+    while (mQueries.size() <= index + 1)
+        mQueries.push_back(GlQuery::create(GL_TIMESTAMP));
+    mPending.push_back({pass, index});
+    glQueryCounter(mQueries[index].id(), GL_TIMESTAMP);
+}
+
+void FrameTimer::end() {
+    if (mEnabled && !mPending.empty())
+        glQueryCounter(mQueries[mPending.back().query + 1].id(), GL_TIMESTAMP);
+}
+
+std::vector<PassTime> FrameTimer::collect() {
+    std::vector<PassTime> times;
+    for (const Pending& pending : mPending) {
+        GLuint64 start = 0, end = 0;
+        glGetQueryObjectui64v(mQueries[pending.query].id(), GL_QUERY_RESULT, &start);
+        glGetQueryObjectui64v(mQueries[pending.query + 1].id(), GL_QUERY_RESULT, &end);
+        times.push_back({pending.pass, end > start ? double(end - start) * 1e-6 : 0.0});
+    }
+    mPending.clear();
+    return times;
+}
+
+} // namespace penumbra

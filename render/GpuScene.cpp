@@ -1,0 +1,140 @@
+#include "render/GpuScene.h"
+
+#include "shaders/common/bindings.glsl"
+
+#include <algorithm>
+#include <cmath>
+
+namespace penumbra {
+
+namespace {
+
+template <typename T>
+void addAttribute(GpuPrimitive& gpu, GLuint attribute, const std::vector<T>& data,
+                  GLint components) {
+    if (data.empty())
+        return;
+    GlBuffer buffer = GlBuffer::create();
+    glNamedBufferStorage(buffer.id(), GLsizeiptr(data.size() * sizeof(T)), data.data(), 0);
+    const GLuint binding = GLuint(gpu.buffers.size());
+    glVertexArrayVertexBuffer(gpu.vertexArray.id(), binding, buffer.id(), 0, sizeof(T));
+    glVertexArrayAttribFormat(gpu.vertexArray.id(), attribute, components, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(gpu.vertexArray.id(), attribute, binding);
+    glEnableVertexArrayAttrib(gpu.vertexArray.id(), attribute);
+    gpu.buffers.push_back(std::move(buffer));
+}
+
+GLint wrapMode(Wrap wrap) {
+    switch (wrap) {
+    case Wrap::ClampToEdge:
+        return GL_CLAMP_TO_EDGE;
+    case Wrap::MirroredRepeat:
+        return GL_MIRRORED_REPEAT;
+    case Wrap::Repeat:
+        break;
+    }
+    return GL_REPEAT;
+}
+
+GLint minFilter(const Sampler& s) {
+    const bool linear = s.minFilter == Filter::Linear;
+    switch (s.mipFilter) {
+    case MipFilter::None:
+        return linear ? GL_LINEAR : GL_NEAREST;
+    case MipFilter::Nearest:
+        return linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+    case MipFilter::Linear:
+        break;
+    }
+    return linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+}
+
+} // namespace
+
+GpuScene::GpuScene(const Scene& scene) : mScene(&scene) {
+    mDefaultPhongMaterial = toPhongMaterial(mDefaultMaterial);
+    for (const Material& material : scene.materials)
+        mPhongMaterials.push_back(toPhongMaterial(material));
+
+    mMeshes.resize(scene.meshes.size());
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        for (const Primitive& primitive : scene.meshes[m].primitives) {
+            if (primitive.mode != PrimitiveMode::Triangles || primitive.positions.empty()) {
+                ++mSkippedPrimitives;
+                continue;
+            }
+            GpuPrimitive gpu;
+            gpu.vertexArray = GlVertexArray::create();
+            gpu.vertexArray.label(scene.meshes[m].name.empty() ? "mesh" : scene.meshes[m].name);
+            addAttribute(gpu, ATTRIBUTE_POSITION, primitive.positions, 3);
+            addAttribute(gpu, ATTRIBUTE_NORMAL, primitive.normals, 3);
+            addAttribute(gpu, ATTRIBUTE_TANGENT, primitive.tangents, 4);
+            addAttribute(gpu, ATTRIBUTE_TEXCOORD0, primitive.texcoords[0], 2);
+            addAttribute(gpu, ATTRIBUTE_TEXCOORD1, primitive.texcoords[1], 2);
+            addAttribute(gpu, ATTRIBUTE_COLOR, primitive.colors, 4);
+            gpu.hasTangents = primitive.tangents.size() == primitive.positions.size();
+            gpu.hasColors = primitive.colors.size() == primitive.positions.size();
+            if (!primitive.indices.empty()) {
+                GlBuffer indices = GlBuffer::create();
+                glNamedBufferStorage(indices.id(),
+                                     GLsizeiptr(primitive.indices.size() * sizeof(uint32_t)),
+                                     primitive.indices.data(), 0);
+                glVertexArrayElementBuffer(gpu.vertexArray.id(), indices.id());
+                gpu.buffers.push_back(std::move(indices));
+                gpu.indexed = true;
+            }
+            gpu.elementCount = GLsizei(primitive.elementCount());
+            gpu.material = primitive.material;
+            gpu.bounds = primitive.bounds;
+            mMeshes[m].primitives.push_back(std::move(gpu));
+        }
+    }
+
+    for (const auto& texture : scene.textures) {
+        GlSampler sampler = GlSampler::create();
+        glSamplerParameteri(sampler.id(), GL_TEXTURE_MIN_FILTER, minFilter(texture.sampler));
+        glSamplerParameteri(sampler.id(), GL_TEXTURE_MAG_FILTER,
+                            texture.sampler.magFilter == Filter::Linear ? GL_LINEAR : GL_NEAREST);
+        glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_S, wrapMode(texture.sampler.wrapS));
+        glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_T, wrapMode(texture.sampler.wrapT));
+        glSamplerParameterf(sampler.id(), GL_TEXTURE_MAX_ANISOTROPY, 8.0f);
+        mSamplers.push_back(std::move(sampler));
+    }
+}
+
+const Material& GpuScene::material(MaterialId id) const {
+    return id.valid() && id.index() < mScene->materials.size() ? mScene->materials[id.index()]
+                                                               : mDefaultMaterial;
+}
+
+const PhongMaterial& GpuScene::phongMaterial(MaterialId id) const {
+    return id.valid() && id.index() < mPhongMaterials.size() ? mPhongMaterials[id.index()]
+                                                             : mDefaultPhongMaterial;
+}
+
+GLuint GpuScene::texture(TextureId id, bool srgb) {
+    if (!id.valid() || id.index() >= mScene->textures.size())
+        return 0;
+    const auto key = std::make_pair(id.value, srgb);
+    if (auto found = mTextures.find(key); found != mTextures.end())
+        return found->second.id();
+    const ImageId imageId = mScene->textures[id.index()].image;
+    if (!imageId.valid() || imageId.index() >= mScene->images.size())
+        return 0;
+    const Image& image = mScene->images[imageId.index()];
+    if (!image.decoded() || image.width <= 0 || image.height <= 0)
+        return 0;
+    GlTexture texture = GlTexture::create(GL_TEXTURE_2D);
+    texture.label(image.name.empty() ? image.source : image.name);
+    const int levels = 1 + int(std::floor(std::log2(std::max(image.width, image.height))));
+    glTextureStorage2D(texture.id(), levels, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width,
+                       image.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Rows top to bottom land at t = 0 first, which is where glTF puts uv (0, 0).
+    glTextureSubImage2D(texture.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                        image.pixels.data());
+    glGenerateTextureMipmap(texture.id());
+    return mTextures.emplace(key, std::move(texture)).first->second.id();
+}
+
+} // namespace penumbra

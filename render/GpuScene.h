@@ -1,0 +1,58 @@
+#pragma once
+// The GPU copy of a Scene's meshes and textures: the one bridge from scene data to GL objects
+// (like Magnum's MeshTools::compile). Built once per scene; node transforms, lights and
+// materials are read from the Scene every frame, so animation needs no re-upload.
+
+#include "render/gl/GlHandle.h"
+
+#include "scenegraph/PhongMapping.h"
+#include "scenegraph/Scene.h"
+
+#include <map>
+#include <vector>
+
+namespace penumbra {
+
+struct GpuPrimitive {
+    GlVertexArray vertexArray;
+    std::vector<GlBuffer> buffers; // one per attribute, plus the index buffer
+    GLsizei elementCount = 0;
+    bool indexed = false;
+    bool hasTangents = false;
+    bool hasColors = false;
+    MaterialId material;
+    Aabb bounds; // model space
+};
+
+struct GpuMesh {
+    std::vector<GpuPrimitive> primitives; // triangle primitives only (points/lines are skipped)
+};
+
+class GpuScene {
+public:
+    explicit GpuScene(const Scene& scene);
+
+    const Scene& scene() const { return *mScene; }
+    const GpuMesh& mesh(MeshId id) const { return mMeshes[id.index()]; }
+    // The material of a primitive; the glTF default material for an invalid id.
+    const Material& material(MaterialId id) const;
+    const PhongMaterial& phongMaterial(MaterialId id) const;
+    // The GL texture of a scene texture, decoded as sRGB (base colour, emissive) or linear;
+    // 0 when the image was not decoded. Created on first use.
+    GLuint texture(TextureId id, bool srgb);
+    GLuint sampler(TextureId id) const { return mSamplers[id.index()].id(); }
+    // Triangles skipped because their mode is points or lines (reported once by the app).
+    size_t skippedPrimitives() const { return mSkippedPrimitives; }
+
+private:
+    const Scene* mScene;
+    std::vector<GpuMesh> mMeshes;
+    std::vector<PhongMaterial> mPhongMaterials;
+    Material mDefaultMaterial;
+    PhongMaterial mDefaultPhongMaterial;
+    std::vector<GlSampler> mSamplers;
+    std::map<std::pair<uint32_t, bool>, GlTexture> mTextures;
+    size_t mSkippedPrimitives = 0;
+};
+
+} // namespace penumbra

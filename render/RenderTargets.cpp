@@ -1,0 +1,64 @@
+#include "render/RenderTargets.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace penumbra {
+
+namespace {
+
+GlTexture makeTarget(GLenum format, int width, int height, const char* label) {
+    GlTexture texture = GlTexture::create(GL_TEXTURE_2D);
+    glTextureStorage2D(texture.id(), 1, format, width, height);
+    // The post passes read exact texels (texelFetch) or sample along a line (linear).
+    glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    texture.label(label);
+    return texture;
+}
+
+void checkComplete(const GlFramebuffer& framebuffer, const char* name) {
+    GLenum status = glCheckNamedFramebufferStatus(framebuffer.id(), GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error(std::string("RenderTargets: framebuffer '") + name +
+                                 "' is incomplete (status " + std::to_string(status) + ")");
+}
+
+} // namespace
+
+void RenderTargets::resize(int width, int height) {
+    if (width == mWidth && height == mHeight && mainFramebuffer)
+        return;
+    mWidth = width;
+    mHeight = height;
+    hdrColor = makeTarget(GL_RGBA16F, width, height, "hdr-color");
+    velocity = makeTarget(GL_RG16F, width, height, "velocity");
+    depth = makeTarget(GL_DEPTH_COMPONENT32F, width, height, "depth");
+    glTextureParameteri(depth.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(depth.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    blurredColor = makeTarget(GL_RGBA16F, width, height, "blurred-color");
+    display = makeTarget(GL_RGBA8, width, height, "display");
+
+    mainFramebuffer = GlFramebuffer::create();
+    mainFramebuffer.label("main");
+    glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT0, hdrColor.id(), 0);
+    glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT1, velocity.id(), 0);
+    glNamedFramebufferTexture(mainFramebuffer.id(), GL_DEPTH_ATTACHMENT, depth.id(), 0);
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glNamedFramebufferDrawBuffers(mainFramebuffer.id(), 2, buffers);
+    checkComplete(mainFramebuffer, "main");
+
+    blurFramebuffer = GlFramebuffer::create();
+    blurFramebuffer.label("motion-blur");
+    glNamedFramebufferTexture(blurFramebuffer.id(), GL_COLOR_ATTACHMENT0, blurredColor.id(), 0);
+    checkComplete(blurFramebuffer, "motion-blur");
+
+    displayFramebuffer = GlFramebuffer::create();
+    displayFramebuffer.label("display");
+    glNamedFramebufferTexture(displayFramebuffer.id(), GL_COLOR_ATTACHMENT0, display.id(), 0);
+    checkComplete(displayFramebuffer, "display");
+}
+
+} // namespace penumbra

@@ -1,0 +1,201 @@
+#include "render/Renderer.h"
+
+#include "render/DrawList.h"
+#include "render/GpuLight.h"
+#include "render/GpuScene.h"
+#include "render/passes/DisplayPass.h"
+#include "render/passes/ForwardPhongPass.h"
+#include "render/passes/MotionBlurPass.h"
+#include "render/passes/ShadowPass.h"
+
+#include "scenegraph/PhongMapping.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace penumbra {
+
+namespace {
+
+// Digest eq. 2.x light state in camera-relative world space, plus the light's shadow.
+GpuLight packLight(const PhongLight& light, const LightShadow& shadow, const FrameContext& frame,
+                   const ShadowSettings& settings) {
+    GpuLight gpu;
+    if (light.position.w == 0.0)
+        gpu.position = glm::vec4(glm::vec3(light.position), 0.0f);
+    else
+        gpu.position =
+            glm::vec4(glm::vec3(glm::dvec3(light.position) - frame.cameraPosition), 1.0f);
+    gpu.spotDirection = glm::vec4(glm::vec3(light.spotDirection), 0.0f);
+    gpu.ambient = light.ambient;
+    gpu.diffuse = light.diffuse;
+    gpu.specular = light.specular;
+    const float type = light.type == LightType::Directional ? 0.0f
+                       : light.type == LightType::Point     ? 1.0f
+                                                            : 2.0f;
+    gpu.cone = glm::vec4(light.cosInnerCone, light.cosOuterCone, light.range, type);
+    gpu.attenuation = glm::vec4(light.constantAttenuation, light.linearAttenuation,
+                                light.quadraticAttenuation, 0.0f);
+    gpu.shadow = glm::ivec4(shadow.slot, shadow.cube ? 1 : 0, 0, 0);
+    gpu.shadowParams =
+        glm::vec4(settings.constantBias, shadow.normalOffset, shadow.nearPlane, shadow.farPlane);
+    gpu.shadowMatrix = shadow.matrix;
+    return gpu;
+}
+
+FrameContext makeFrame(const Scene& scene, const CameraView& camera, int width, int height) {
+    FrameContext frame;
+    frame.width = width;
+    frame.height = height;
+    frame.cameraPosition = camera.position();
+    frame.view = camera.view();
+    frame.previousView = camera.previousView();
+    // The image's own aspect wins over the file's aspectRatio, so nothing is stretched.
+    Camera projection = camera.camera;
+    projection.aspectRatio = 0.0;
+    frame.projection = projection.projection(double(width) / double(height));
+    frame.nearPlane = camera.camera.znear;
+    // The visible slice ends at the scene's far side (infinite projections included).
+    double far = camera.camera.zfar;
+    const Aabb bounds = scene.worldBounds();
+    if (!bounds.empty()) {
+        const double sceneFar =
+            glm::length(bounds.center() - frame.cameraPosition) + glm::length(bounds.size()) * 0.5;
+        far = std::min(far, std::max(sceneFar, frame.nearPlane * 2.0));
+    }
+    if (!std::isfinite(far))
+        far = frame.nearPlane * 1000.0;
+    frame.farPlane = far;
+    return frame;
+}
+
+RgbaImageF readFloat(const GlTexture& texture, int width, int height) {
+    RgbaImageF image;
+    image.width = width;
+    image.height = height;
+    std::vector<float> bottomUp(size_t(width) * height * 4);
+    glGetTextureImage(texture.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(bottomUp.size() * sizeof(float)),
+                      bottomUp.data());
+    image.pixels.resize(bottomUp.size());
+    const size_t row = size_t(width) * 4;
+    for (int y = 0; y < height; ++y)
+        std::copy_n(&bottomUp[size_t(height - 1 - y) * row], row, &image.pixels[size_t(y) * row]);
+    return image;
+}
+
+} // namespace
+
+double FrameStats::gpuMilliseconds(const std::string& pass) const {
+    for (const auto& time : gpuTimes) {
+        if (time.pass == pass)
+            return time.milliseconds;
+    }
+    return 0.0;
+}
+
+Renderer::Renderer(std::filesystem::path shaderFolder)
+    : mShaders(std::move(shaderFolder)), mShadowPass(std::make_unique<ShadowPass>(mShaders)),
+      mForwardPass(std::make_unique<ForwardPhongPass>(mShaders)),
+      mMotionBlurPass(std::make_unique<MotionBlurPass>(mShaders)),
+      mDisplayPass(std::make_unique<DisplayPass>(mShaders)) {}
+
+Renderer::~Renderer() = default;
+
+void Renderer::forgetScene() {
+    mGpuScene.reset();
+    mUploadedScene = nullptr;
+}
+
+FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
+                            const RenderSettings& settings) {
+    if (std::string error = settings.validate(); !error.empty())
+        throw std::invalid_argument("Renderer::render(): " + error);
+    if (mUploadedScene != &scene || !mGpuScene) {
+        mGpuScene = std::make_unique<GpuScene>(scene);
+        mUploadedScene = &scene;
+    }
+    mTargets.resize(settings.width, settings.height);
+    mTimer.setEnabled(settings.gpuTimers);
+
+    const FrameContext frame = makeFrame(scene, camera, settings.width, settings.height);
+    const DrawList draws = DrawList::build(*mGpuScene, frame);
+
+    std::vector<PhongLight> lights;
+    std::vector<LightId> lightIds;
+    for (NodeId id : scene.lightNodes()) {
+        const Node& node = scene.node(id);
+        if (!node.light.valid() || node.light.index() >= scene.lights.size())
+            continue;
+        lights.push_back(toPhongLight(scene.lights[node.light.index()], scene.worldMatrix(id)));
+        lightIds.push_back(node.light);
+    }
+
+    FrameStats stats;
+    stats.drawCount = draws.items.size();
+    stats.lightCount = lights.size();
+    stats.skippedPrimitives = mGpuScene->skippedPrimitives();
+
+    mTimer.begin("shadow");
+    const ShadowPass::Outputs shadows =
+        mShadowPass->execute({scene, draws, frame, settings.shadows, lights, lightIds});
+    mTimer.end();
+    stats.shadowMaps = shadows.maps2D.size() + shadows.cubes.size();
+    stats.droppedShadowLights = shadows.droppedLights;
+
+    std::vector<GpuLight> gpuLights;
+    for (size_t i = 0; i < lights.size(); ++i)
+        gpuLights.push_back(packLight(lights[i], shadows.shadows[i], frame, settings.shadows));
+
+    mTimer.begin("main");
+    mForwardPass->execute({*mGpuScene, draws, frame, settings, gpuLights, shadows, mTargets});
+    mTimer.end();
+
+    GLuint finalHdr = mTargets.hdrColor.id();
+    mLastFrameBlurred = settings.motionBlur.enabled;
+    if (settings.motionBlur.enabled) {
+        mTimer.begin("motion-blur");
+        mMotionBlurPass->execute({mTargets, frame, settings.motionBlur});
+        mTimer.end();
+        finalHdr = mTargets.blurredColor.id();
+    }
+
+    mTimer.begin("display");
+    mDisplayPass->execute(mTargets, finalHdr, settings);
+    mTimer.end();
+
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    stats.gpuTimes = mTimer.collect();
+    return stats;
+}
+
+RgbaImage8 Renderer::readDisplay() const {
+    RgbaImage8 image;
+    image.width = mTargets.width();
+    image.height = mTargets.height();
+    std::vector<uint8_t> bottomUp(size_t(image.width) * image.height * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(mTargets.display.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(bottomUp.size()),
+                      bottomUp.data());
+    image.pixels.resize(bottomUp.size());
+    const size_t row = size_t(image.width) * 4;
+    for (int y = 0; y < image.height; ++y)
+        std::copy_n(&bottomUp[size_t(image.height - 1 - y) * row], row,
+                    &image.pixels[size_t(y) * row]);
+    return image;
+}
+
+RgbaImageF Renderer::readHdr() const {
+    return readFloat(mLastFrameBlurred ? mTargets.blurredColor : mTargets.hdrColor,
+                     mTargets.width(), mTargets.height());
+}
+
+RgbaImageF Renderer::readUnblurredHdr() const {
+    return readFloat(mTargets.hdrColor, mTargets.width(), mTargets.height());
+}
+
+RgbaImageF Renderer::readVelocity() const {
+    return readFloat(mTargets.velocity, mTargets.width(), mTargets.height());
+}
+
+} // namespace penumbra

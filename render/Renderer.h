@@ -1,0 +1,78 @@
+#pragma once
+// Runs a frame: shadow pass -> forward Phong pass (HDR colour + velocity) -> motion blur ->
+// display (tone map, sRGB). Needs a current OpenGL 4.5 core context with loaded entry points
+// (render/platform) for its whole life.
+//
+//     Renderer renderer;
+//     scene.update(t - 1.0 / fps);
+//     scene.update(t);
+//     FrameStats stats = renderer.render(scene, CameraView::fromNode(scene, camera), settings);
+//     writeImage("out.png", renderer.readDisplay(), renderer.readHdr());
+
+#include "render/FrameTimer.h"
+#include "render/Image.h"
+#include "render/RenderTargets.h"
+#include "render/core/CameraView.h"
+#include "render/core/RenderSettings.h"
+#include "render/gl/ShaderLibrary.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+class GpuScene;
+class ShadowPass;
+class ForwardPhongPass;
+class MotionBlurPass;
+class DisplayPass;
+
+struct FrameStats {
+    std::vector<PassTime> gpuTimes; // "shadow", "main", "motion-blur", "display"
+    size_t drawCount = 0;
+    size_t lightCount = 0;
+    size_t shadowMaps = 0;          // 2D maps plus cube maps rendered
+    size_t droppedShadowLights = 0; // casters beyond the texture slots (lit unshadowed)
+    size_t skippedPrimitives = 0;   // points/lines primitives, not drawn
+
+    double gpuMilliseconds(const std::string& pass) const;
+};
+
+class Renderer {
+public:
+    // Shaders from `shaderFolder` (empty: ShaderLibrary::defaultFolder()).
+    explicit Renderer(std::filesystem::path shaderFolder = {});
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Throws std::invalid_argument for settings out of range and ShaderError when a shader
+    // does not build. The scene's meshes and textures are uploaded on the first frame that sees
+    // this Scene object; call forgetScene() after changing its geometry or images.
+    FrameStats render(const Scene& scene, const CameraView& camera, const RenderSettings& settings);
+    void forgetScene();
+
+    // The last frame's images (rows top to bottom).
+    RgbaImage8 readDisplay() const;
+    RgbaImageF readHdr() const;          // after motion blur (what EXR files get)
+    RgbaImageF readUnblurredHdr() const; // the main pass's colour
+    RgbaImageF readVelocity() const;     // .r/.g: texture units per frame
+
+    ShaderLibrary& shaders() { return mShaders; }
+
+private:
+    ShaderLibrary mShaders;
+    RenderTargets mTargets;
+    FrameTimer mTimer;
+    std::unique_ptr<GpuScene> mGpuScene;
+    const Scene* mUploadedScene = nullptr;
+    std::unique_ptr<ShadowPass> mShadowPass;
+    std::unique_ptr<ForwardPhongPass> mForwardPass;
+    std::unique_ptr<MotionBlurPass> mMotionBlurPass;
+    std::unique_ptr<DisplayPass> mDisplayPass;
+    bool mLastFrameBlurred = false;
+};
+
+} // namespace penumbra

@@ -1,0 +1,30 @@
+#pragma once
+// The camera a frame is rendered from: its world matrix now and one frame ago (for velocity)
+// and its projection parameters. Built from a camera node (history from the scene graph) or
+// by framing the scene's bounds (a still camera: previous == current).
+
+#include "scenegraph/Camera.h"
+#include "scenegraph/Scene.h"
+
+#include <glm/glm.hpp>
+
+namespace penumbra {
+
+struct CameraView {
+    glm::dmat4 world{1.0};         // camera to world, now
+    glm::dmat4 previousWorld{1.0}; // camera to world, previous frame
+    Camera camera;
+
+    static CameraView fromNode(const Scene& scene, NodeId cameraNode);
+    // Looks at the centre of the scene's bounds from `direction` (towards the camera), far
+    // enough that the bounding sphere fits the vertical and horizontal field of view.
+    static CameraView framing(const Scene& scene, double aspect,
+                              glm::dvec3 direction = glm::dvec3(0.6, 0.5, 1.0));
+
+    glm::dvec3 position() const { return glm::dvec3(world[3]); }
+    glm::dmat4 view() const { return glm::inverse(world); }
+    glm::dmat4 previousView() const { return glm::inverse(previousWorld); }
+    glm::dmat4 projection(double aspect) const { return camera.projection(aspect); }
+};
+
+} // namespace penumbra

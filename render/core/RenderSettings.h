@@ -1,0 +1,89 @@
+#pragma once
+// Every knob of the renderer in one struct, with the defaults the programs start from and the
+// range each accepts (validate() names the first value out of range). docs/rendering.md explains
+// what each one does and how the defaults were measured.
+
+#include "scenegraph/PhongMapping.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+// How the main pass filters the shadow-map comparison (percentage-closer filtering).
+enum class PcfMode {
+    Hardware2x2, // one bilinear hardware-compared tap: 2x2 texels
+    Grid4,       // 2x2 nearest taps, offsets -0.5..0.5 texels
+    Grid16,      // 4x4 nearest taps, offsets -1.5..1.5 texels
+    Grid64,      // 8x8 nearest taps, offsets -3.5..3.5 texels (the source's PCF)
+    Poisson,     // 16 bilinear taps on a Poisson disk, rotated per pixel
+};
+
+// Where the motion-blur pass takes its per-pixel velocity from.
+enum class VelocitySource {
+    Object, // the main pass's velocity target: per-node and camera motion (exact)
+    Camera, // the source's reconstruction from depth and the camera matrices (eq. 3.0-3.3):
+            // camera motion only, objects moving on their own are not blurred
+};
+
+enum class ToneMapping {
+    Clamp,    // clamp(exposure * c, 0, 1): the fixed pipeline's behaviour (default)
+    Reinhard, // c / (1 + c) on exposure * c, per channel
+    Aces,     // Narkowicz's ACES filmic fit on exposure * c
+};
+
+struct ShadowSettings {
+    bool enabled = true;
+    int mapSize = 1024;               // texels per side, 128..8192 (cube maps: per face)
+    std::vector<int> mapSizePerLight; // indexed by LightId; 0 or missing: mapSize
+    PcfMode pcf = PcfMode::Grid16;
+    // The source's constant offset subtracted from the compared depth (depth units, [0, 1]
+    // range of the light's projection). The source used 0.005; range 0..0.1.
+    float constantBias = 0.0005f;
+    // glPolygonOffset(slopeBias, slopeBiasUnits) while rendering the maps: depth grows with the
+    // surface slope as seen from the light. Ranges 0..16 and 0..1024.
+    float slopeBias = 1.5f;
+    float slopeBiasUnits = 2.0f;
+    // The receiver's position moves this many shadow-map texels along its normal before the
+    // lookup (the texel's world size at that point), 0..8.
+    float normalOffset = 1.0f;
+    float poissonRadius = 2.5f; // texels, Poisson kernel radius, 0.5..16
+
+    int mapSizeFor(size_t lightIndex) const {
+        if (lightIndex < mapSizePerLight.size() && mapSizePerLight[lightIndex] > 0)
+            return mapSizePerLight[lightIndex];
+        return mapSize;
+    }
+};
+
+struct MotionBlurSettings {
+    bool enabled = true;
+    int samples = 12;           // taps along the velocity, 1..64
+    float shutter = 0.5f;       // fraction of the frame interval the shutter is open, 0..1
+    float maxBlurPixels = 32.f; // the blur vector's length is clamped to this, 0..512
+    VelocitySource source = VelocitySource::Object;
+};
+
+struct RenderSettings {
+    int width = 1280;         // 1..16384
+    int height = 720;         // 1..16384
+    glm::vec3 ambient{0.03f}; // scene ambient a_scene (GL_LIGHT_MODEL_AMBIENT), linear
+    glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f}; // background, linear
+    SpotFalloff spotFalloff = SpotFalloff::Smooth;
+    ToneMapping toneMapping = ToneMapping::Clamp;
+    float exposure = 1.0f; // multiplies the HDR colour before tone mapping, 0..1e6
+    ShadowSettings shadows;
+    MotionBlurSettings motionBlur;
+    bool gpuTimers = true; // GL_TIME_ELAPSED queries per pass
+
+    // Empty when every value is in range, else e.g. "shadows.mapSize = 50 is outside 128..8192".
+    std::string validate() const;
+};
+
+const char* toString(PcfMode mode);
+const char* toString(VelocitySource source);
+const char* toString(ToneMapping mapping);
+
+} // namespace penumbra

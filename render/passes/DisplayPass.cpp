@@ -1,0 +1,32 @@
+#include "render/passes/DisplayPass.h"
+
+#include "render/gl/DebugGroup.h"
+
+#include "shaders/common/bindings.glsl"
+
+#include <string>
+
+namespace penumbra {
+
+DisplayPass::DisplayPass(ShaderLibrary& shaders)
+    : mShaders(shaders), mEmpty(GlVertexArray::create()) {}
+
+void DisplayPass::execute(RenderTargets& targets, GLuint hdrColor, const RenderSettings& settings) {
+    DebugGroup group("Display Pass");
+    const Program& program =
+        mShaders.get("fullscreen.vert", "display.frag",
+                     {{"TONE_MAPPING", std::to_string(int(settings.toneMapping))}});
+    program.use();
+    program.set("uExposure", settings.exposure);
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.displayFramebuffer.id());
+    glViewport(0, 0, targets.width(), targets.height());
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glBindTextureUnit(TEXTURE_POST_COLOR, hdrColor);
+    glBindSampler(TEXTURE_POST_COLOR, 0);
+    glBindVertexArray(mEmpty.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+} // namespace penumbra

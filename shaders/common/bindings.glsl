@@ -1,0 +1,25 @@
+// Binding points shared by the shaders and render/ShaderBindings.h (kept equal by
+// tests/gl/ShaderBindingsTest.cpp, which includes this file from C++). Only #defines here.
+#define ATTRIBUTE_POSITION 0
+#define ATTRIBUTE_NORMAL 1
+#define ATTRIBUTE_TANGENT 2
+#define ATTRIBUTE_TEXCOORD0 3
+#define ATTRIBUTE_TEXCOORD1 4
+#define ATTRIBUTE_COLOR 5
+
+#define BUFFER_LIGHTS 0
+
+#define TEXTURE_BASE_COLOR 0
+#define TEXTURE_EMISSIVE 1
+#define TEXTURE_NORMAL 2
+#define TEXTURE_SHADOW_2D_FIRST 4
+#define MAX_SHADOW_MAPS_2D 8
+#define TEXTURE_SHADOW_CUBE_FIRST 12
+#define MAX_SHADOW_CUBES 4
+
+#define TEXTURE_POST_COLOR 0
+#define TEXTURE_POST_VELOCITY 1
+#define TEXTURE_POST_DEPTH 2
+
+#define OUTPUT_COLOR 0
+#define OUTPUT_VELOCITY 1

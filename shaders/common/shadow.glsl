@@ -1,0 +1,133 @@
+// Shadow-map lookups with hardware depth comparison and percentage-closer filtering.
+// PCF_MODE (a #define set by the renderer): 0 hardware 2x2 (one bilinear tap), 1/2/3 grids of
+// 2x2 / 4x4 / 8x8 nearest taps one texel apart (offsets -0.5..0.5, -1.5..1.5, -3.5..3.5 texels,
+// the source's 4/16/64), 4 a 16-tap Poisson disk rotated per pixel.
+
+#ifndef PCF_MODE
+#define PCF_MODE 2
+#endif
+
+layout(binding = TEXTURE_SHADOW_2D_FIRST) uniform sampler2DShadow uShadowMaps[MAX_SHADOW_MAPS_2D];
+layout(binding = TEXTURE_SHADOW_CUBE_FIRST) uniform samplerCubeShadow uShadowCubes[MAX_SHADOW_CUBES];
+uniform float uPoissonRadius; // texels
+
+const vec2 kPoisson[16] = vec2[](
+    vec2(-0.94201624, -0.39906216), vec2(0.94558609, -0.76890725),
+    vec2(-0.09418410, -0.92938870), vec2(0.34495938, 0.29387760),
+    vec2(-0.91588581, 0.45771432), vec2(-0.81544232, -0.87912464),
+    vec2(-0.38277543, 0.27676845), vec2(0.97484398, 0.75648379),
+    vec2(0.44323325, -0.97511554), vec2(0.53742981, -0.47373420),
+    vec2(-0.26496911, -0.41893023), vec2(0.79197514, 0.19090188),
+    vec2(-0.24188840, 0.99706507), vec2(-0.81409955, 0.91437590),
+    vec2(0.19984126, 0.78641367), vec2(0.14383161, -0.14100790));
+
+// Interleaved gradient noise (Jimenez 2014): a per-pixel rotation that is stable per frame.
+float pixelNoise() {
+    return fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
+}
+
+float gridRadius() {
+#if PCF_MODE == 1
+    return 0.5;
+#elif PCF_MODE == 2
+    return 1.5;
+#else
+    return 3.5;
+#endif
+}
+
+float shadow2D(int slot, vec3 coord) {
+    // Outside the map: nothing was rendered there, so nothing casts a shadow.
+    if (any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))))
+        return 1.0;
+    coord.z = min(coord.z, 1.0);
+#if PCF_MODE == 0
+    return texture(uShadowMaps[slot], coord);
+#else
+    vec2 texel = 1.0 / vec2(textureSize(uShadowMaps[slot], 0));
+#if PCF_MODE == 4
+    float angle = 6.28318530718 * pixelNoise();
+    mat2 rotation = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
+    float sum = 0.0;
+    for (int i = 0; i < 16; ++i)
+        sum += texture(uShadowMaps[slot],
+                       vec3(coord.xy + rotation * kPoisson[i] * uPoissonRadius * texel, coord.z));
+    return sum / 16.0;
+#else
+    float r = gridRadius();
+    float sum = 0.0, count = 0.0;
+    for (float y = -r; y <= r; y += 1.0) {
+        for (float x = -r; x <= r; x += 1.0) {
+            sum += texture(uShadowMaps[slot], vec3(coord.xy + vec2(x, y) * texel, coord.z));
+            count += 1.0;
+        }
+    }
+    return sum / count;
+#endif
+#endif
+}
+
+// `toFragment` is the vector from the light to the fragment (world axes), `reference` the
+// depth to compare, in the cube faces' [0, 1] depth.
+float shadowCube(int slot, vec3 toFragment, float reference) {
+    reference = min(reference, 1.0);
+#if PCF_MODE == 0
+    return texture(uShadowCubes[slot], vec4(toFragment, reference));
+#else
+    // Offsets in the plane perpendicular to the lookup direction, one texel of the face apart.
+    float texel = 2.0 / float(textureSize(uShadowCubes[slot], 0).x);
+    vec3 axis = abs(toFragment.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0);
+    vec3 u = normalize(cross(axis, toFragment));
+    vec3 v = cross(normalize(toFragment), u);
+    float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
+    u *= texel * major;
+    v *= texel * major;
+#if PCF_MODE == 4
+    float angle = 6.28318530718 * pixelNoise();
+    float c = cos(angle), s = sin(angle);
+    float sum = 0.0;
+    for (int i = 0; i < 16; ++i) {
+        vec2 o = mat2(c, s, -s, c) * kPoisson[i] * uPoissonRadius;
+        sum += texture(uShadowCubes[slot], vec4(toFragment + o.x * u + o.y * v, reference));
+    }
+    return sum / 16.0;
+#else
+    float r = gridRadius();
+    float sum = 0.0, count = 0.0;
+    for (float y = -r; y <= r; y += 1.0) {
+        for (float x = -r; x <= r; x += 1.0) {
+            sum += texture(uShadowCubes[slot], vec4(toFragment + x * u + y * v, reference));
+            count += 1.0;
+        }
+    }
+    return sum / count;
+#endif
+#endif
+}
+
+// Fraction of the light reaching a fragment at camera-relative `position` with geometric
+// normal `normal` (unit) and unit direction `toLight`.
+float shadowFactor(Light light, vec3 position, vec3 normal) {
+    int slot = light.shadow.x;
+    if (slot < 0)
+        return 1.0;
+    bool cube = light.shadow.y == 1;
+    float distanceToLight = light.position.w == 0.0 ? 1.0 : length(light.position.xyz - position);
+    // Normal offset: move the lookup point off the surface by a number of texels at this
+    // distance, so a surface does not compare against its own texels.
+    vec3 shifted = position + normal * light.shadowParams.y * distanceToLight;
+    float bias = light.shadowParams.x;
+    if (cube) {
+        vec3 toFragment = shifted - light.position.xyz;
+        // The depth the face's perspective projection stored for this distance along its axis.
+        float zn = light.shadowParams.z, zf = light.shadowParams.w;
+        float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
+        float ndc = (zf + zn) / (zf - zn) - 2.0 * zf * zn / ((zf - zn) * major);
+        return shadowCube(slot, toFragment, ndc * 0.5 + 0.5 - bias);
+    }
+    vec4 clip = light.shadowMatrix * vec4(shifted, 1.0);
+    vec3 ndc = clip.xyz / clip.w;
+    if (clip.w <= 0.0)
+        return 1.0;
+    return shadow2D(slot, vec3(ndc.xy * 0.5 + 0.5, ndc.z * 0.5 + 0.5 - bias));
+}

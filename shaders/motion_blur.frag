@@ -1,0 +1,54 @@
+// Motion blur, digest eq. 3.0-3.4: average n colour samples along the pixel's velocity,
+// centred on the pixel. VELOCITY_SOURCE 0 reads the main pass's velocity target (object and
+// camera motion); 1 reconstructs it from depth and the camera matrices (camera motion only).
+#include "common/bindings.glsl"
+
+#ifndef VELOCITY_SOURCE
+#define VELOCITY_SOURCE 0
+#endif
+
+in vec2 vTexcoord;
+layout(location = 0) out vec4 outColor;
+
+layout(binding = TEXTURE_POST_COLOR) uniform sampler2D uColor;
+layout(binding = TEXTURE_POST_VELOCITY) uniform sampler2D uVelocity;
+layout(binding = TEXTURE_POST_DEPTH) uniform sampler2D uDepth;
+
+uniform int uSamples;          // n, 1..64
+uniform float uShutter;        // fraction of the frame interval
+uniform float uMaxBlurPixels;  // clamp on the blur length
+// Current NDC -> previous NDC: M_prev * M^-1 of eq. 3.1-3.2, multiplied once on the CPU in
+// double precision (the camera-relative inverse alone loses the far plane in float).
+uniform mat4 uReprojection;
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec4 center = texelFetch(uColor, pixel, 0);
+#if VELOCITY_SOURCE == 0
+    vec2 velocity = texelFetch(uVelocity, pixel, 0).xy;
+#else
+    float depth = texelFetch(uDepth, pixel, 0).r;
+    // GL's texture origin is bottom-left, so y needs no flip (the source's (1 - y) is D3D's).
+    vec4 H = vec4(vTexcoord * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0); // eq. 3.0
+    vec4 previous = uReprojection * H;                              // eq. 3.1, 3.2
+    vec2 velocity = (H.xy - previous.xy / previous.w) * 0.5;         // eq. 3.3
+#endif
+    vec2 size = vec2(textureSize(uColor, 0));
+    vec2 blur = velocity * uShutter * size; // in pixels
+    float len = length(blur);
+    // Below half a pixel every tap lands on this pixel: return it untouched, so still pixels
+    // equal the unblurred image exactly.
+    if (!(len >= 0.5) || uSamples <= 1) {
+        outColor = center;
+        return;
+    }
+    if (len > uMaxBlurPixels)
+        blur *= uMaxBlurPixels / len;
+    vec2 step = blur / size;
+    vec4 sum = vec4(0.0);
+    for (int i = 0; i < uSamples; ++i) {
+        float t = (float(i) + 0.5) / float(uSamples) - 0.5; // -0.5..0.5: centred
+        sum += textureLod(uColor, vTexcoord + step * t, 0.0); // eq. 3.4
+    }
+    outColor = sum / float(uSamples);
+}

@@ -1,0 +1,68 @@
+// The headless context and GL entry-point loading, including the errors a missing or wrong
+// context gives.
+
+#include "GlTestContext.h"
+
+#include "render/platform/GlLoader.h"
+
+#include <doctest/doctest.h>
+
+#include <GL/glew.h>
+
+using namespace penumbra;
+using namespace penumbra::test;
+
+TEST_SUITE("gl") {
+
+    TEST_CASE("EGL device context is OpenGL 4.5 core") {
+        EglContext& context = requireGlContext();
+        GLint major = 0, minor = 0, profile = 0;
+        glGetIntegerv(GL_MAJOR_VERSION, &major);
+        glGetIntegerv(GL_MINOR_VERSION, &minor);
+        glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+        CHECK(major * 10 + minor >= 45);
+        CHECK((profile & GL_CONTEXT_CORE_PROFILE_BIT) != 0);
+        CHECK(context.framebufferSize() == glm::ivec2(0, 0));
+        CHECK(context.description().find("EGL") == 0);
+    }
+
+    TEST_CASE("loading GL functions without a current context names the fix") {
+        EglContext& context = requireGlContext();
+        context.doneCurrent();
+        const std::string error = loadGlFunctions();
+        CHECK(context.makeCurrent());
+        CHECK(error.find("no OpenGL 4.x context: install Mesa's EGL or a GPU driver") == 0);
+        // With the context current again, loading succeeds (GLEW_ERROR_NO_GLX_DISPLAY accepted).
+        CHECK(loadGlFunctions() == "");
+    }
+
+    TEST_CASE("asking for an EGL device that does not exist gives a clear error") {
+        std::string error;
+        auto context = EglContext::tryCreate({.deviceIndex = 1000}, error);
+        CHECK(context == nullptr);
+        CHECK(error.find("no OpenGL 4.x context: EGL device 1000 requested but only") == 0);
+    }
+
+    TEST_CASE("GPU pass timers report plausible times") {
+        requireGlContext();
+        Scene scene;
+        scene.finalize();
+        scene.update(0.0);
+        RenderSettings settings;
+        settings.width = settings.height = 64;
+        Renderer renderer;
+        CameraView view;
+        view.camera.znear = 0.1;
+        view.camera.zfar = 10.0;
+        for (int frame = 0; frame < 2; ++frame) {
+            const FrameStats stats = renderer.render(scene, view, settings);
+            REQUIRE(stats.gpuTimes.size() == 4);
+            for (const auto& time : stats.gpuTimes) {
+                CAPTURE(time.pass);
+                CHECK(time.milliseconds >= 0.0);
+                CHECK(time.milliseconds < 10000.0);
+            }
+        }
+    }
+
+} // TEST_SUITE
