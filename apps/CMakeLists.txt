@@ -1,5 +1,9 @@
 # Thin programs built from the libraries. Each lives in its own folder.
-foreach(app info render view bench)
+set(apps info)
+if(PENUMBRA_BUILD_RENDERER)
+    list(APPEND apps render view bench)
+endif()
+foreach(app IN LISTS apps)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt")
         add_subdirectory(${app})
     endif()

@@ -822,9 +822,11 @@ std::optional<Scene> loadGltf(const std::filesystem::path& path, LoadReport& rep
     std::vector<std::string> warnings;
     try {
         const std::vector<uint8_t> bytes = readFile(path, options.limits.maxFileBytes);
-        const bool isGlb =
+        // The magic decides; a .glb name with other bytes gets the GLB container's error.
+        const bool glbMagic =
             bytes.size() >= 4 &&
             std::equal(bytes.begin(), bytes.begin() + 4, reinterpret_cast<const uint8_t*>("glTF"));
+        const bool isGlb = glbMagic || path.extension() == ".glb";
         GlbChunks chunks;
         if (isGlb)
             chunks = splitGlb(bytes);

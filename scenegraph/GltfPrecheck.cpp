@@ -93,6 +93,10 @@ void precheckJson(std::string_view text, const GlbChunks* glb, const LoadLimits&
         const auto cut = what.find("] ");
         throw LoadError("JSON syntax error: " +
                         (cut == std::string::npos ? what : what.substr(cut + 2)));
+    } catch (const nlohmann::json::exception& e) { // e.g. a number that overflows a double
+        std::string what = e.what();
+        const auto cut = what.find("] ");
+        throw LoadError("JSON error: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
     }
     if (!doc.is_object())
         throw LoadError("the JSON top level is not an object");

@@ -80,9 +80,12 @@ std::string describe(const Scene& scene) {
             out << "perspective, yfov " << c.yfov << " rad";
         else
             out << "orthographic, xmag " << c.xmag << " ymag " << c.ymag;
-        out << ", znear " << c.znear << ", zfar "
-            << (c.infiniteFar() ? "infinite" : std::to_string(c.zfar)) << ", at "
-            << vec(glm::dvec3(scene.worldMatrix(id)[3])) << "\n";
+        out << ", znear " << c.znear << ", zfar ";
+        if (c.infiniteFar())
+            out << "infinite";
+        else
+            out << c.zfar;
+        out << ", at " << vec(glm::dvec3(scene.worldMatrix(id)[3])) << "\n";
     }
     out << "animations:  " << s.animations << " (" << s.animationChannels << " channels)\n";
     for (const Animation& a : scene.animations)

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Penumbra set-up for a fresh Debian 12 machine: installs the Debian packages that are missing,
+# configures and builds, then either runs the main job on the bundled scene (`run`, the
+# default) or the whole test suite (`test`). Safe to run again: it installs nothing and
+# rebuilds nothing when nothing changed.
+#
+#   bash scripts/setup.sh          # build + main job
+#   bash scripts/setup.sh test     # build + every test (what CI runs)
+#
+# PENUMBRA_SAMPLE_ASSETS=/path/to/glTF-Sample-Assets adds the tests over the Khronos models.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode="${1:-run}"
+case "$mode" in run | test) ;; *)
+    echo "usage: bash scripts/setup.sh [run|test]" >&2
+    exit 2
+    ;;
+esac
+
+# Build tools, the libraries the project uses, and Mesa (EGL + llvmpipe) so the GL code and
+# its tests run on a machine without a GPU or display.
+packages=(
+    cmake g++ make pkgconf
+    libtinygltf-dev nlohmann-json3-dev libglm-dev libcli11-dev doctest-dev
+    libopenimageio-dev
+    libglew-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+)
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+    echo "setup: installing ${missing[*]}"
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+        "${missing[@]}" >/dev/null
+fi
+
+if [ -n "${PENUMBRA_SAMPLE_ASSETS:-}" ] && [ ! -d "${PENUMBRA_SAMPLE_ASSETS}" ]; then
+    echo "setup: PENUMBRA_SAMPLE_ASSETS=${PENUMBRA_SAMPLE_ASSETS} is not a folder" >&2
+    exit 1
+fi
+
+cmake --preset default -DPENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS:-}" >/dev/null
+cmake --build --preset default -j "$(nproc)"
+
+if [ "$mode" = test ]; then
+    ctest --preset default
+else
+    bash scripts/main-job.sh
+fi

@@ -1,0 +1,15 @@
+# Tests. tests/cpu needs no GL context; tests/gl does (Mesa's EGL in CI: a GL test that gets no
+# context fails, it never skips). Tests that read ../shared-style sample models get the folder
+# from PENUMBRA_SAMPLE_ASSETS.
+include(doctest)
+
+if(PENUMBRA_SAMPLE_ASSETS AND NOT IS_DIRECTORY "${PENUMBRA_SAMPLE_ASSETS}")
+    message(FATAL_ERROR "PENUMBRA_SAMPLE_ASSETS is set to '${PENUMBRA_SAMPLE_ASSETS}', "
+        "which is not a folder. Point it at a clone of KhronosGroup/glTF-Sample-Assets "
+        "or leave it empty.")
+endif()
+
+add_subdirectory(cpu)
+if(PENUMBRA_BUILD_GL_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/gl/CMakeLists.txt")
+    add_subdirectory(gl)
+endif()

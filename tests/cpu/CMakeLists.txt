@@ -1,0 +1,43 @@
+# CPU tests: scene graph, loader and mappings. No GL context needed.
+add_executable(penumbra-cpu-tests
+    main.cpp
+    AnimationTest.cpp
+    AssetPathTest.cpp
+    LoaderErrorsTest.cpp
+    PhongMappingTest.cpp
+    SceneTest.cpp
+    TransformTest.cpp
+)
+target_link_libraries(penumbra-cpu-tests PRIVATE scenegraph doctest::doctest)
+target_compile_definitions(penumbra-cpu-tests PRIVATE
+    PENUMBRA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
+doctest_discover_tests(penumbra-cpu-tests TEST_PREFIX "cpu: ")
+
+# Every model of a glTF-Sample-Assets folder. Only built when the folder is given; a folder
+# that is given but missing already failed at configure time (tests/CMakeLists.txt).
+if(PENUMBRA_SAMPLE_ASSETS)
+    add_executable(penumbra-sample-tests main.cpp SampleAssetsTest.cpp)
+    target_link_libraries(penumbra-sample-tests PRIVATE scenegraph doctest::doctest
+        nlohmann_json::nlohmann_json)
+    target_compile_definitions(penumbra-sample-tests PRIVATE
+        PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}")
+    doctest_discover_tests(penumbra-sample-tests TEST_PREFIX "samples: ")
+else()
+    message(STATUS "PENUMBRA_SAMPLE_ASSETS is not set: the sample-model tests are not built "
+        "(see README: clone KhronosGroup/glTF-Sample-Assets and pass its folder)")
+endif()
+
+# The dependency rule: scenegraph/ includes no OpenGL, GLEW, GLFW or EGL header.
+add_test(NAME "scenegraph has no GL includes"
+    COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/scenegraph
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckNoGlIncludes.cmake)
+
+# The main job: penumbra-info prints the bundled scene's summary.
+add_test(NAME "penumbra-info summarises the bundled scene" COMMAND penumbra-info)
+set_tests_properties("penumbra-info summarises the bundled scene" PROPERTIES
+    PASS_REGULAR_EXPRESSION "triangles: +3116.*lights: +2.*cameras: +1.*animations: +2")
+add_test(NAME "penumbra-info reports a bad file and exits 1"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-info>;${CMAKE_CURRENT_SOURCE_DIR}/../data/bad/two_parents.gltf"
+            -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=error: .*two_parents.gltf: node 2 has two parents"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)

@@ -1,0 +1,222 @@
+// The loader on hand-made files: the good triangle loads with the facts written in it; every
+// bad file gives its specific error (or warning) and no crash.
+
+#include "scenegraph/GltfLoader.h"
+
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+using namespace penumbra;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kData = PENUMBRA_TEST_DATA_DIR;
+
+fs::path scratchFolder(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("penumbra-test-" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+void writeBytes(const fs::path& path, const std::vector<uint8_t>& bytes) {
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+std::vector<uint8_t> readBytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void put32(std::vector<uint8_t>& out, uint32_t v) {
+    for (int i = 0; i < 4; ++i)
+        out.push_back(uint8_t(v >> (8 * i)));
+}
+
+// A GLB of the test triangle: its JSON with the buffer's uri removed, and triangle.bin as BIN.
+std::vector<uint8_t> triangleGlb() {
+    std::ifstream in(kData / "triangle.gltf");
+    std::string json((std::istreambuf_iterator<char>(in)), {});
+    const std::string uri = "\"uri\": \"triangle.bin\",";
+    json.erase(json.find(uri), uri.size());
+    while (json.size() % 4)
+        json += ' ';
+    std::vector<uint8_t> bin = readBytes(kData / "triangle.bin");
+    while (bin.size() % 4)
+        bin.push_back(0);
+    std::vector<uint8_t> glb;
+    put32(glb, 0x46546C67);
+    put32(glb, 2);
+    put32(glb, uint32_t(12 + 8 + json.size() + 8 + bin.size()));
+    put32(glb, uint32_t(json.size()));
+    put32(glb, 0x4E4F534A);
+    glb.insert(glb.end(), json.begin(), json.end());
+    put32(glb, uint32_t(bin.size()));
+    put32(glb, 0x004E4942);
+    glb.insert(glb.end(), bin.begin(), bin.end());
+    return glb;
+}
+} // namespace
+
+TEST_CASE("the hand-made triangle loads with the facts written in it") {
+    LoadReport report;
+    auto scene = loadGltf(kData / "triangle.gltf", report);
+    REQUIRE_MESSAGE(scene, report.error);
+    CHECK(report.warnings.empty());
+    CHECK(scene->nodeCount() == 1);
+    CHECK(scene->triangleCount() == 1);
+    REQUIRE(scene->meshes.size() == 1);
+    const Primitive& p = scene->meshes[0].primitives[0];
+    // No NORMAL in the file: flat normals are generated (glTF 3.7.2.1), +Z for this winding;
+    // flat normals need unshared vertices, so the indices 0 1 2 are expanded.
+    CHECK(p.indices.empty());
+    REQUIRE(p.positions.size() == 3);
+    CHECK(p.positions[1] == glm::vec3(1, 0, 0));
+    CHECK(p.normalsGenerated);
+    CHECK(p.normals[0] == glm::vec3(0, 0, 1));
+    REQUIRE(scene->animations.size() == 1);
+    CHECK(scene->animations[0].duration() == 2.0);
+    scene->update(1.5);
+    CHECK(scene->worldMatrix(NodeId{0u})[3].x == doctest::Approx(1.5));
+}
+
+TEST_CASE("each bad file gives its own error") {
+    struct Case {
+        const char* file;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"version1.gltf", "asset.version is '1.0': only glTF 2.0 is supported"},
+        {"required_extension.gltf",
+         "requires extension KHR_draco_mesh_compression, which Penumbra does not support"},
+        {"accessor_past_view.gltf", "mesh 0 primitive 0 POSITION: accessor 0: "
+                                    "byteOffset+count*stride (48) exceeds bufferView 0 (36 bytes)"},
+        {"stride_too_small.gltf",
+         "byteStride 4 of bufferView 0 is smaller than the element (12 bytes)"},
+        {"index_out_of_range.gltf", "mesh 0 primitive 0: index 2 (element 2) >= vertex count 2"},
+        {"uri_parent_escape.gltf",
+         "buffer 0: refusing uri '../triangle.bin': '..' climbs out of the asset folder"},
+        {"uri_deep_escape.gltf", "'..' climbs out of the asset folder"},
+        {"uri_absolute.gltf", "refusing uri '/etc/passwd': absolute paths are not allowed"},
+        {"uri_file_scheme.gltf", "URI scheme 'file:' is not allowed"},
+        {"uri_http_scheme.gltf", "URI scheme 'https:' is not allowed"},
+        {"bad_image_uri.gltf", "image 0: refusing uri '../../etc/hostname'"},
+        {"missing_buffer.gltf", "bufferView 0: buffer 3 does not exist"},
+        {"view_past_buffer.gltf",
+         "bufferView 3: byteOffset+byteLength (456) exceeds buffer 0 (92 bytes)"},
+        {"mesh_missing.gltf", "node 0: mesh 9 does not exist"},
+        {"node_cycle.gltf", "node 0 is part of a parent/child cycle"},
+        {"two_parents.gltf", "node 2 has two parents (node 0 and node 1)"},
+        {"unsorted_times.gltf", "animation 0 sampler 0: key times are not increasing (key 2"},
+        {"bad_base64.gltf", "Failed to decode 'uri'"},
+        {"negative_count.gltf", "accessor 1: count is negative (-3)"},
+        {"missing_file.gltf", "File not found : no_such_file.bin"},
+        {"infinite_translation.gltf", "JSON error: number overflow parsing '1e999'"},
+        {"syntax_error.gltf", "JSON syntax error: parse error at line 3, column 29"},
+        {"not_gltf.glb", "not a GLB file (wrong magic)"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.file);
+        LoadReport report;
+        const fs::path path = kData / "bad" / c.file;
+        REQUIRE(fs::exists(path));
+        CHECK_FALSE(loadGltf(path, report));
+        CHECK_MESSAGE(report.error.find(c.message) != std::string::npos, report.error);
+        // Every error names the file it is about.
+        CHECK(report.error.rfind(path.string() + ": ", 0) == 0);
+    }
+}
+
+TEST_CASE("an unknown optional extension is a warning and loading goes on") {
+    LoadReport report;
+    auto scene = loadGltf(kData / "bad" / "optional_extension.gltf", report);
+    REQUIRE_MESSAGE(scene, report.error);
+    REQUIRE(report.warnings.size() == 1);
+    CHECK(report.warnings[0] == "optional_extension.gltf: extension EXT_made_up_extension is "
+                                "not supported and is ignored");
+}
+
+TEST_CASE("GLB: the good container loads, every truncation and header fault is refused") {
+    const fs::path dir = scratchFolder("glb");
+    const std::vector<uint8_t> glb = triangleGlb();
+    writeBytes(dir / "triangle.glb", glb);
+    LoadReport ok;
+    auto scene = loadGltf(dir / "triangle.glb", ok);
+    REQUIRE_MESSAGE(scene, ok.error);
+    CHECK(scene->triangleCount() == 1);
+
+    uint32_t jsonLength;
+    std::memcpy(&jsonLength, glb.data() + 12, 4);
+    const size_t binHeader = 20 + jsonLength;
+    struct Cut {
+        size_t size;
+        const char* message;
+    };
+    const Cut cuts[] = {
+        {0, "GLB header is truncated (0 bytes, needs 12)"},
+        {11, "GLB header is truncated"},
+        {12, "GLB header says"},
+        {20, "GLB header says"},
+        {binHeader, "GLB header says"},
+        {binHeader + 4, "GLB header says"},
+        {glb.size() - 1, "(truncated)"},
+    };
+    for (const Cut& cut : cuts) {
+        CAPTURE(cut.size);
+        writeBytes(dir / "cut.glb", {glb.begin(), glb.begin() + long(cut.size)});
+        LoadReport report;
+        CHECK_FALSE(loadGltf(dir / "cut.glb", report));
+        CHECK_MESSAGE(report.error.find(cut.message) != std::string::npos, report.error);
+    }
+    // A truncated file whose header length was patched to match: the chunk table is wrong.
+    for (size_t size : {size_t(16), binHeader + 4, glb.size() - 4}) {
+        CAPTURE(size);
+        std::vector<uint8_t> patched(glb.begin(), glb.begin() + long(size));
+        const uint32_t length = uint32_t(size);
+        std::memcpy(patched.data() + 8, &length, 4);
+        writeBytes(dir / "patched.glb", patched);
+        LoadReport report;
+        CHECK_FALSE(loadGltf(dir / "patched.glb", report));
+        CHECK(report.error.find("GLB") != std::string::npos);
+    }
+    std::vector<uint8_t> v1 = glb;
+    v1[4] = 1;
+    writeBytes(dir / "v1.glb", v1);
+    LoadReport report;
+    CHECK_FALSE(loadGltf(dir / "v1.glb", report));
+    CHECK(report.error.find("GLB version 1 is not supported (only 2)") != std::string::npos);
+}
+
+TEST_CASE("a symbolic link that points out of the asset folder is not followed") {
+    const fs::path dir = scratchFolder("symlink");
+    const fs::path outside = scratchFolder("symlink-outside");
+    fs::copy_file(kData / "triangle.bin", outside / "triangle.bin");
+    fs::copy_file(kData / "triangle.gltf", dir / "triangle.gltf");
+    fs::create_symlink(outside / "triangle.bin", dir / "triangle.bin");
+    LoadReport report;
+    CHECK_FALSE(loadGltf(dir / "triangle.gltf", report));
+    CHECK_MESSAGE(report.error.find("File not found : triangle.bin") != std::string::npos,
+                  report.error);
+}
+
+TEST_CASE("limits are checked before allocating") {
+    LoadOptions tight;
+    tight.limits.maxAccessorElements = 2;
+    LoadReport report;
+    CHECK_FALSE(loadGltf(kData / "triangle.gltf", report, tight));
+    CHECK(report.error.find("accessor 0: count 3 exceeds the limit of 2") != std::string::npos);
+
+    LoadOptions tinyFiles;
+    tinyFiles.limits.maxFileBytes = 100;
+    LoadReport big;
+    CHECK_FALSE(loadGltf(kData / "triangle.gltf", big, tinyFiles));
+    CHECK(big.error.find("bytes exceed the limit of 100") != std::string::npos);
+
+    LoadReport missing;
+    CHECK_FALSE(loadGltf(kData / "no-such-file.gltf", missing));
+    CHECK(missing.error.find("no-such-file.gltf: file not found") != std::string::npos);
+}

@@ -1,0 +1,96 @@
+// The glTF -> classic Phong state mapping, by value.
+
+#include "scenegraph/PhongMapping.h"
+
+#include <doctest/doctest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <numbers>
+
+using namespace penumbra;
+
+TEST_CASE("roughness -> shininess: (2 / r^4 - 2) / 4, clamped to [1, 8192]") {
+    CHECK(shininessFromRoughness(0.5f) == doctest::Approx((2.0 / 0.0625 - 2.0) / 4.0)); // 7.5
+    CHECK(shininessFromRoughness(0.25f) == doctest::Approx((2.0 / std::pow(0.25, 4) - 2) / 4));
+    CHECK(shininessFromRoughness(0.0f) == 8192.0f);
+    CHECK(shininessFromRoughness(1.0f) == 1.0f); // (2 - 2) / 4 = 0, clamped up
+    CHECK(shininessFromRoughness(std::nanf("")) == 1.0f);
+}
+
+TEST_CASE("metallic splits diffuse and specular; emission carries the strength") {
+    Material m;
+    m.baseColorFactor = {0.8f, 0.4f, 0.2f, 0.5f};
+    m.metallicFactor = 0.25f;
+    m.roughnessFactor = 0.5f;
+    m.emissiveFactor = {1.0f, 0.5f, 0.0f};
+    m.emissiveStrength = 4.0f;
+    const PhongMaterial p = toPhongMaterial(m);
+    CHECK(p.diffuse.r == doctest::Approx(0.8 * 0.75));
+    CHECK(p.diffuse.g == doctest::Approx(0.4 * 0.75));
+    CHECK(p.diffuse.a == doctest::Approx(0.5));
+    CHECK(p.ambient.r == doctest::Approx(0.8));
+    const double lobe = (7.5 + 2.0) / 2.0;
+    CHECK(p.specular.r == doctest::Approx((0.04 * 0.75 + 0.8 * 0.25) * lobe));
+    CHECK(p.specular.b == doctest::Approx((0.04 * 0.75 + 0.2 * 0.25) * lobe));
+    CHECK(p.shininess == doctest::Approx(7.5));
+    CHECK(p.emission.r == doctest::Approx(4.0));
+    CHECK(p.emission.g == doctest::Approx(2.0));
+
+    Material unlit = m;
+    unlit.unlit = true;
+    const PhongMaterial u = toPhongMaterial(unlit);
+    CHECK(u.emission == m.baseColorFactor);
+    CHECK(u.specular == glm::vec4(0.0f));
+    CHECK(glm::vec3(u.diffuse) == glm::vec3(0.0f));
+}
+
+TEST_CASE("directional light: w = 0, direction towards the light, colour * lux / pi") {
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.color = {1.0f, 0.5f, 0.25f};
+    sun.intensity = 3.0f;
+    // Rotated -90 degrees about x: local -Z (the light's direction) becomes world -Y.
+    const glm::dmat4 world = glm::rotate(glm::dmat4(1), -glm::half_pi<double>(), {1, 0, 0});
+    const PhongLight l = toPhongLight(sun, world);
+    CHECK(l.position.w == 0.0);
+    CHECK(l.position.y == doctest::Approx(1.0)); // towards the light: up
+    CHECK(l.spotDirection.y == doctest::Approx(-1.0));
+    CHECK(l.diffuse.r == doctest::Approx(3.0 / std::numbers::pi));
+    CHECK(l.specular.g == doctest::Approx(1.5 / std::numbers::pi));
+    CHECK(distanceAttenuation(l, 1000.0f) == 1.0f);
+}
+
+TEST_CASE("point light: inverse square inside the range window") {
+    Light bulb;
+    bulb.type = LightType::Point;
+    bulb.range = 10.0f;
+    const PhongLight l = toPhongLight(bulb, glm::translate(glm::dmat4(1), {1, 2, 3}));
+    CHECK(l.position == glm::dvec4(1, 2, 3, 1));
+    CHECK(distanceAttenuation(l, 2.0f) == doctest::Approx((1.0 - std::pow(0.2, 4)) / 4.0));
+    CHECK(distanceAttenuation(l, 10.0f) == 0.0f);
+    CHECK(distanceAttenuation(l, 20.0f) == 0.0f);
+    CHECK(std::isfinite(distanceAttenuation(l, 0.0f)));
+    bulb.range = 0.0f; // unlimited
+    CHECK(distanceAttenuation(toPhongLight(bulb, glm::dmat4(1)), 100.0f) == doctest::Approx(1e-4));
+}
+
+TEST_CASE("spot cones: smooth (KHR) and linear (the source) falloff") {
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.innerConeAngle = 0.2f;
+    spot.outerConeAngle = 0.4f;
+    const PhongLight l = toPhongLight(spot, glm::dmat4(1));
+    CHECK(l.cosInnerCone == doctest::Approx(std::cos(0.2)));
+    CHECK(l.cosOuterCone == doctest::Approx(std::cos(0.4)));
+    CHECK(spotFactor(l, std::cos(0.1f), SpotFalloff::Smooth) == 1.0f);
+    CHECK(spotFactor(l, std::cos(0.5f), SpotFalloff::Smooth) == 0.0f);
+    const float between = std::cos(0.3f);
+    const double t = (between - std::cos(0.4)) / (std::cos(0.2) - std::cos(0.4));
+    CHECK(spotFactor(l, between, SpotFalloff::Linear) == doctest::Approx(t));
+    CHECK(spotFactor(l, between, SpotFalloff::Smooth) == doctest::Approx(t * t));
+    // inner == outer: a hard edge, no division by zero.
+    spot.innerConeAngle = spot.outerConeAngle;
+    const PhongLight hard = toPhongLight(spot, glm::dmat4(1));
+    CHECK(spotFactor(hard, std::cos(0.39f), SpotFalloff::Smooth) == 1.0f);
+    CHECK(spotFactor(hard, std::cos(0.41f), SpotFalloff::Smooth) == 0.0f);
+}
