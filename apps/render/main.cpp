@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
                  "and motion blur"};
     std::string scenePath = PENUMBRA_DEFAULT_SCENE;
     std::string output = "penumbra.png";
-    int cameraIndex = -1;
+    int cameraIndex = 0;
     double time = 0.0, fps = 30.0;
     bool stats = false, noShadows = false, noBlur = false;
     int device = 0;
@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::Range(1, 16384));
     app.add_option("--camera", cameraIndex,
-                   "index of the glTF camera node (in scene order); -1: frame the scene bounds")
+                   "index of the glTF camera node (in scene order; default the first); -1 or a "
+                   "scene without cameras: frame the scene bounds")
         ->capture_default_str();
     app.add_option("--time", time, "scene time in seconds (animations)")->capture_default_str();
     app.add_option("--fps", fps,
@@ -154,6 +155,8 @@ int main(int argc, char** argv) {
     }
 
     const std::vector<NodeId> cameras = scene->cameraNodes();
+    if (cameras.empty())
+        cameraIndex = -1;
     if (cameraIndex >= int(cameras.size())) {
         std::cerr << "error: --camera " << cameraIndex << " but the scene has " << cameras.size()
                   << " camera node(s)\n";

@@ -39,15 +39,19 @@ struct ShadowSettings {
     int mapSize = 1024;               // texels per side, 128..8192 (cube maps: per face)
     std::vector<int> mapSizePerLight; // indexed by LightId; 0 or missing: mapSize
     PcfMode pcf = PcfMode::Grid16;
-    // The source's constant offset subtracted from the compared depth (depth units, [0, 1]
-    // range of the light's projection). The source used 0.005; range 0..0.1.
+    // The source's constant offset: the compared depth moves this fraction of the shadow
+    // frustum's depth range (far - near) towards the light. For directional lights (orthographic
+    // maps) that is exactly a depth-buffer unit; for spot and point lights it is applied to the
+    // linear distance, so it has the same world size near and far. The source used 0.005;
+    // range 0..0.1.
     float constantBias = 0.0005f;
     // glPolygonOffset(slopeBias, slopeBiasUnits) while rendering the maps: depth grows with the
     // surface slope as seen from the light. Ranges 0..16 and 0..1024.
     float slopeBias = 1.5f;
     float slopeBiasUnits = 2.0f;
-    // The receiver's position moves this many shadow-map texels along its normal before the
-    // lookup (the texel's world size at that point), 0..8.
+    // The receiver's position moves along its normal before the lookup by this many times the
+    // filter's reach (hw and grid4: 1 texel, grid16: 2, grid64: 4, Poisson: radius + 1), in
+    // world units of one shadow-map texel at that point. 0..8.
     float normalOffset = 1.0f;
     float poissonRadius = 2.5f; // texels, Poisson kernel radius, 0.5..16
 

@@ -35,6 +35,24 @@ glm::mat4 toFloat(const glm::dmat4& m) {
     return glm::mat4(m);
 }
 
+// How far from the lookup point (in texels) the filter reads depth: hardware 2x2 reaches one
+// texel, an NxN nearest grid N/2, Poisson its radius plus the bilinear texel.
+double filterReach(const ShadowSettings& settings) {
+    switch (settings.pcf) {
+    case PcfMode::Hardware2x2:
+        return 1.0;
+    case PcfMode::Grid4:
+        return 1.0;
+    case PcfMode::Grid16:
+        return 2.0;
+    case PcfMode::Grid64:
+        return 4.0;
+    case PcfMode::Poisson:
+        return settings.poissonRadius + 1.0;
+    }
+    return 1.0;
+}
+
 } // namespace
 
 ShadowPass::ShadowPass(ShaderLibrary& shaders)
@@ -123,7 +141,10 @@ ShadowPass::Outputs ShadowPass::execute(const Inputs& in) {
         const PhongLight& phong = in.lights[i];
         const int size = std::clamp(in.settings.mapSizeFor(in.lightIds[i].index()), 128, 8192);
         LightShadow& shadow = out.shadows[i];
-        const float texelOffset = in.settings.normalOffset;
+        // A tap `reach` texels away reads a surface point up to reach * sin(angle) texels closer
+        // to the light on a slope; lifting the receiver by normalOffset * reach texels along its
+        // normal keeps every tap of the kernel in front of its own surface (normalOffset >= 1).
+        const double texelOffset = in.settings.normalOffset * filterReach(in.settings);
         if (phong.type == LightType::Point) {
             if (nextCube >= MAX_SHADOW_CUBES) {
                 ++out.droppedLights;

@@ -105,29 +105,41 @@ float shadowCube(int slot, vec3 toFragment, float reference) {
 #endif
 }
 
+// The [0, 1] depth a perspective shadow projection (near zn, far zf) stores for a point at view
+// depth z, moved `bias` of the frustum's depth range towards the light. The constant bias is a
+// fraction of (far - near) for every light type: for orthographic maps that is exactly a depth
+// unit (the source's offset), for perspective ones it keeps the same world size at any distance.
+float perspectiveReference(float z, float zn, float zf, float bias) {
+    z = max(z - bias * (zf - zn), zn);
+    float ndc = (zf + zn) / (zf - zn) - 2.0 * zf * zn / ((zf - zn) * z);
+    return ndc * 0.5 + 0.5;
+}
+
 // Fraction of the light reaching a fragment at camera-relative `position` with geometric
-// normal `normal` (unit) and unit direction `toLight`.
+// normal `normal` (unit).
 float shadowFactor(Light light, vec3 position, vec3 normal) {
     int slot = light.shadow.x;
     if (slot < 0)
         return 1.0;
-    bool cube = light.shadow.y == 1;
-    float distanceToLight = light.position.w == 0.0 ? 1.0 : length(light.position.xyz - position);
+    bool directional = light.position.w == 0.0;
+    float distanceToLight = directional ? 1.0 : length(light.position.xyz - position);
     // Normal offset: move the lookup point off the surface by a number of texels at this
     // distance, so a surface does not compare against its own texels.
     vec3 shifted = position + normal * light.shadowParams.y * distanceToLight;
     float bias = light.shadowParams.x;
-    if (cube) {
+    float zn = light.shadowParams.z, zf = light.shadowParams.w;
+    if (light.shadow.y == 1) {
         vec3 toFragment = shifted - light.position.xyz;
-        // The depth the face's perspective projection stored for this distance along its axis.
-        float zn = light.shadowParams.z, zf = light.shadowParams.w;
+        // A cube face's view depth is the distance along its major axis.
         float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
-        float ndc = (zf + zn) / (zf - zn) - 2.0 * zf * zn / ((zf - zn) * major);
-        return shadowCube(slot, toFragment, ndc * 0.5 + 0.5 - bias);
+        return shadowCube(slot, toFragment, perspectiveReference(major, zn, zf, bias));
     }
     vec4 clip = light.shadowMatrix * vec4(shifted, 1.0);
-    vec3 ndc = clip.xyz / clip.w;
     if (clip.w <= 0.0)
         return 1.0;
-    return shadow2D(slot, vec3(ndc.xy * 0.5 + 0.5, ndc.z * 0.5 + 0.5 - bias));
+    vec3 ndc = clip.xyz / clip.w;
+    // Spot maps are perspective: clip.w is the view depth.
+    float reference = directional ? ndc.z * 0.5 + 0.5 - bias
+                                  : perspectiveReference(clip.w, zn, zf, bias);
+    return shadow2D(slot, vec3(ndc.xy * 0.5 + 0.5, reference));
 }

@@ -24,3 +24,14 @@ EglContext& requireGlContext() {
 }
 
 } // namespace penumbra::test
+
+#include "render/ImageIo.h"
+
+#include <cstdlib>
+
+namespace penumbra::test {
+void dumpImage(const std::string& name, const RgbaImage8& image) {
+    if (const char* folder = std::getenv("PENUMBRA_TEST_DUMP"))
+        writeImage8(std::filesystem::path(folder) / (name + ".png"), image);
+}
+} // namespace penumbra::test

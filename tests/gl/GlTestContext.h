@@ -11,3 +11,8 @@ namespace penumbra::test {
 EglContext& requireGlContext();
 
 } // namespace penumbra::test
+
+namespace penumbra::test {
+// Writes `image` to $PENUMBRA_TEST_DUMP/<name>.png when that variable is set (for debugging).
+void dumpImage(const std::string& name, const RgbaImage8& image);
+} // namespace penumbra::test
