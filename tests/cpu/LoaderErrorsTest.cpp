@@ -220,3 +220,23 @@ TEST_CASE("limits are checked before allocating") {
     CHECK_FALSE(loadGltf(kData / "no-such-file.gltf", missing));
     CHECK(missing.error.find("no-such-file.gltf: file not found") != std::string::npos);
 }
+
+TEST_CASE("integer and normalized attributes in one interleaved view (KHR_mesh_quantization)") {
+    LoadReport report;
+    auto scene = loadGltf(kData / "quantized_interleaved.gltf", report);
+    REQUIRE_MESSAGE(scene, report.error);
+    const Primitive& p = scene->meshes[0].primitives[0];
+    // SHORT positions are plain integers; the node's 0.01 scale brings them to metres.
+    CHECK(p.positions[1] == glm::vec3(100, 0, 0));
+    CHECK(scene->worldBounds().max.y == doctest::Approx(2.0));
+    // BYTE normalized: c / 127, with -128 clamped to -1.
+    CHECK(p.normals[0] == glm::vec3(0, 0, 1));
+    CHECK(p.normals[1] == glm::vec3(-1, 0, 0));
+    CHECK(p.normals[2] == glm::vec3(0, -1, 0));
+    // UNSIGNED_BYTE normalized: c / 255.
+    CHECK(p.texcoords[0][1].x == 1.0f);
+    CHECK(p.texcoords[0][1].y == doctest::Approx(0.2f));
+    // UNSIGNED_SHORT normalized: c / 65535.
+    CHECK(p.colors[0] == glm::vec4(1, 0, 0, 1));
+    CHECK(p.colors[1].a == doctest::Approx(32768.0 / 65535.0));
+}
