@@ -1,1 +1,129 @@
+// Shader files: #include and #line mapping (pure text, no context needed), and the errors a
+// broken shader gives once the driver sees it.
+
+#include "GlTestContext.h"
+
+#include "render/core/ShaderSource.h"
+#include "render/gl/ShaderLibrary.h"
+
 #include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace penumbra;
+using namespace penumbra::test;
+
+namespace {
+
+// A fresh folder under the system temp folder, filled with the given files.
+std::filesystem::path writeShaderFolder(const char* name,
+                                        std::vector<std::pair<std::string, std::string>> files) {
+    const auto root =
+        std::filesystem::temp_directory_path() / ("penumbra-shaders-" + std::string(name));
+    std::filesystem::remove_all(root);
+    for (const auto& [file, text] : files) {
+        std::filesystem::create_directories((root / file).parent_path());
+        std::ofstream(root / file) << text;
+    }
+    return root;
+}
+
+} // namespace
+
+TEST_SUITE("render_core") {
+
+    TEST_CASE("ShaderSource: includes are expanded with #line markers and defines come first") {
+        const auto root = writeShaderFolder(
+            "include",
+            {{"main.frag", "// main\n#include \"common/a.glsl\"\nvoid main() {}\n"},
+             {"common/a.glsl", "#include \"common/b.glsl\"\nfloat a() { return b(); }\n"},
+             {"common/b.glsl", "float b() { return 1.0; }\n"}});
+        std::string error;
+        auto source =
+            ShaderSource::load(root, "main.frag", {{"PCF_MODE", "3"}, {"FLAG", ""}}, error);
+        REQUIRE_MESSAGE(source, error);
+        CHECK(source->files() ==
+              std::vector<std::string>{"main.frag", "common/a.glsl", "common/b.glsl"});
+        CHECK(source->text() == "#version 450 core\n#define PCF_MODE 3\n#define FLAG\n"
+                                "#line 1 0\n// main\n"
+                                "#line 1 1\n"
+                                "#line 1 2\nfloat b() { return 1.0; }\n"
+                                "#line 2 1\nfloat a() { return b(); }\n"
+                                "#line 3 0\nvoid main() {}\n");
+    }
+
+    TEST_CASE("ShaderSource: driver messages are mapped back to file and line") {
+        const auto root = writeShaderFolder(
+            "map", {{"main.frag", "#include \"common/a.glsl\"\n"}, {"common/a.glsl", "x\n"}});
+        std::string error;
+        auto source = ShaderSource::load(root, "main.frag", {}, error);
+        REQUIRE(source);
+        CHECK(source->describeLocations("1:7(3): error: syntax error\n") ==
+              "common/a.glsl:7: 1:7(3): error: syntax error\n");
+        CHECK(source->describeLocations("0(12) : error C0000: bad\n") ==
+              "main.frag:12: 0(12) : error C0000: bad\n");
+    }
+
+    TEST_CASE(
+        "ShaderSource: a missing include, a malformed one and a cycle are errors with a place") {
+        const auto root =
+            writeShaderFolder("errors", {{"missing.frag", "\n#include \"common/nope.glsl\"\n"},
+                                         {"malformed.frag", "#include <common/a.glsl>\n"},
+                                         {"cycle.frag", "#include \"common/c1.glsl\"\n"},
+                                         {"common/c1.glsl", "#include \"common/c2.glsl\"\n"},
+                                         {"common/c2.glsl", "#include \"common/c1.glsl\"\n"}});
+        std::string error;
+        CHECK_FALSE(ShaderSource::load(root, "missing.frag", {}, error));
+        CHECK(error.find("missing.frag:2: cannot open included file") == 0);
+        CHECK_FALSE(ShaderSource::load(root, "malformed.frag", {}, error));
+        CHECK(error.find("malformed.frag:1: malformed #include") == 0);
+        CHECK_FALSE(ShaderSource::load(root, "cycle.frag", {}, error));
+        CHECK(error == "common/c2.glsl:1: #include \"common/c1.glsl\" forms a cycle");
+        CHECK_FALSE(ShaderSource::load(root, "absent.frag", {}, error));
+        CHECK(error.find("cannot open shader file") == 0);
+    }
+
+} // TEST_SUITE
+
+TEST_SUITE("gl") {
+
+    TEST_CASE("a broken shader reports its file, line and the driver's log") {
+        requireGlContext();
+        const auto root = writeShaderFolder(
+            "broken", {{"ok.vert", "void main() { gl_Position = vec4(0.0); }\n"},
+                       {"broken.frag", "out vec4 color;\n#include \"common/bad.glsl\"\n"
+                                       "void main() { color = vec4(shade()); }\n"},
+                       {"common/bad.glsl", "float shade() {\n    return 1.0\n}\n"}});
+        ShaderLibrary library(root);
+        std::string message;
+        try {
+            library.get("ok.vert", "broken.frag");
+        } catch (const ShaderError& e) {
+            message = e.what();
+        }
+        INFO(message);
+        CHECK(message.find("shader compile failed") == 0);
+        CHECK(message.find("fragment stage broken.frag") != std::string::npos);
+        // The missing semicolon is reported on line 3 of the included file (Mesa names the line
+        // where the parser stops), with the driver's own text after it.
+        CHECK(message.find("common/bad.glsl:3: ") != std::string::npos);
+        CHECK(message.find("error") != std::string::npos);
+    }
+
+    TEST_CASE("every shipped shader program compiles and links") {
+        requireGlContext();
+        ShaderLibrary library;
+        for (int pcf = 0; pcf <= 4; ++pcf)
+            CHECK_NOTHROW(
+                library.get("phong.vert", "phong.frag", {{"PCF_MODE", std::to_string(pcf)}}));
+        CHECK_NOTHROW(library.get("shadow_depth.vert", "shadow_depth.frag"));
+        for (const char* source : {"0", "1"})
+            CHECK_NOTHROW(
+                library.get("fullscreen.vert", "motion_blur.frag", {{"VELOCITY_SOURCE", source}}));
+        for (const char* mapping : {"0", "1", "2"})
+            CHECK_NOTHROW(
+                library.get("fullscreen.vert", "display.frag", {{"TONE_MAPPING", mapping}}));
+    }
+
+} // TEST_SUITE
