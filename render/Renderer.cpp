@@ -10,6 +10,8 @@
 
 #include "scenegraph/PhongMapping.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -129,6 +131,19 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
             continue;
         lights.push_back(toPhongLight(scene.lights[node.light.index()], scene.worldMatrix(id)));
         lightIds.push_back(node.light);
+    }
+
+    if (lights.empty() && settings.defaultLight) {
+        Light light;
+        light.type = LightType::Directional;
+        light.intensity = 3.0f;
+        // Rotation only: the light's -Z axis along (0.4, -0.6, -1) in camera space.
+        const glm::dvec3 d = glm::normalize(glm::dvec3(0.4, -0.6, -1.0));
+        const glm::dmat4 aim = glm::inverse(glm::lookAt(glm::dvec3(0.0), d, glm::dvec3(0, 1, 0)));
+        glm::dmat4 cameraRotation = camera.world;
+        cameraRotation[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
+        lights.push_back(toPhongLight(light, cameraRotation * aim));
+        lightIds.push_back(LightId::invalid()); // not a scene light: casts, default map size
     }
 
     FrameStats stats;

@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 
@@ -137,6 +138,14 @@ int main(int argc, char** argv) {
         settings.ambient = glm::vec3(ambient[0]);
     else if (ambient.size() == 3)
         settings.ambient = glm::vec3(ambient[0], ambient[1], ambient[2]);
+
+    // Refuse an unknown image format before spending time on loading and rendering.
+    if (std::string ext = std::filesystem::path(output).extension().string();
+        ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".exr") {
+        std::cerr << "error: cannot write " << output << ": unknown extension '" << ext
+                  << "' (use .png, .jpg or .exr)\n";
+        return 1;
+    }
 
     LoadReport report;
     std::optional<Scene> scene = loadGltf(scenePath, report);

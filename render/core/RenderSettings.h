@@ -80,7 +80,10 @@ struct RenderSettings {
     float exposure = 1.0f; // multiplies the HDR colour before tone mapping, 0..1e6
     ShadowSettings shadows;
     MotionBlurSettings motionBlur;
-    bool gpuTimers = true; // GL_TIME_ELAPSED queries per pass
+    bool gpuTimers = true; // GPU timer queries per pass
+    // A scene without lights gets one directional light (3 lux, white, casting shadows) shining
+    // from above the camera's left shoulder, fixed to the camera, as glTF viewers do.
+    bool defaultLight = true;
 
     // Empty when every value is in range, else e.g. "shadows.mapSize = 50 is outside 128..8192".
     std::string validate() const;

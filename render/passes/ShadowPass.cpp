@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace penumbra {
 
@@ -135,11 +136,13 @@ ShadowPass::Outputs ShadowPass::execute(const Inputs& in) {
                                                 in.frame.nearPlane, in.frame.farPlane);
     size_t next2D = 0, nextCube = 0;
     for (size_t i = 0; i < in.lights.size(); ++i) {
-        const Light& light = in.scene.lights[in.lightIds[i].index()];
-        if (!light.castsShadows)
+        // An invalid id is the renderer's default light, which always casts.
+        const LightId id = in.lightIds[i];
+        if (id.valid() && !in.scene.lights[id.index()].castsShadows)
             continue;
         const PhongLight& phong = in.lights[i];
-        const int size = std::clamp(in.settings.mapSizeFor(in.lightIds[i].index()), 128, 8192);
+        const int size =
+            std::clamp(in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX), 128, 8192);
         LightShadow& shadow = out.shadows[i];
         // A tap `reach` texels away reads a surface point up to reach * sin(angle) texels closer
         // to the light on a slope; lifting the receiver by normalOffset * reach texels along its

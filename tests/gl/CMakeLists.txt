@@ -19,5 +19,20 @@ target_compile_definitions(penumbra-gl-tests PRIVATE
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}"
     PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}"
     PENUMBRA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+if(PENUMBRA_SAMPLE_ASSETS)
+    target_compile_definitions(penumbra-gl-tests PRIVATE PENUMBRA_HAVE_SAMPLE_ASSETS)
+endif()
 # Each test case runs in its own process (its own EGL context), so one failure cannot hide others.
 doctest_discover_tests(penumbra-gl-tests)
+
+# The headless renderer end to end: the bundled scene to a PNG and an EXR.
+add_test(NAME penumbra_render_png
+    COMMAND penumbra-render --width 160 --height 90 -o "${CMAKE_CURRENT_BINARY_DIR}/render-smoke.png")
+add_test(NAME penumbra_render_exr_stats
+    COMMAND penumbra-render --width 160 --height 90 --stats
+            -o "${CMAKE_CURRENT_BINARY_DIR}/render-smoke.exr")
+set_tests_properties(penumbra_render_exr_stats PROPERTIES
+    PASS_REGULAR_EXPRESSION "gpu main +[0-9.]+ ms")
+add_test(NAME penumbra_render_rejects_bad_extension
+    COMMAND penumbra-render --width 16 --height 16 -o "${CMAKE_CURRENT_BINARY_DIR}/render.bmpx")
+set_tests_properties(penumbra_render_rejects_bad_extension PROPERTIES WILL_FAIL TRUE)

@@ -1,1 +1,154 @@
+// Whole frames against committed golden images: the bundled demo scene and two Khronos sample
+// models. Regenerate every golden with one command (then review the PNGs before committing):
+//
+//     PENUMBRA_UPDATE_GOLDENS=1 ctest --test-dir build -R golden
+//
+// Tolerance, per 8-bit channel: max 80 levels and mean 0.3 levels. llvmpipe renders these
+// frames bit-identically run to run (measured difference 0); the slack is for other drivers,
+// whose rasterisers may resolve a silhouette or a shadow-map texel edge on the other side of
+// a pixel centre (one pixel flips fully, hence the max), while a real regression moves many
+// pixels (the shadow-less demo frame below is 4x over the mean limit).
+
+#include "GlTestContext.h"
+
+#include "render/ImageIo.h"
+
+#include "scenegraph/GltfLoader.h"
+
 #include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+
+using namespace penumbra;
+using namespace penumbra::test;
+
+namespace {
+
+constexpr int kMaxThreshold = 80;
+constexpr double kMeanThreshold = 0.3;
+
+struct GoldenCase {
+    std::string name; // golden file: tests/gl/golden/<name>.png
+    std::filesystem::path scene;
+    int width, height;
+    double time;
+    std::function<void(RenderSettings&)> adjust;
+};
+
+// Renders like penumbra-render: previous frame at time - 1/30, first camera or framing.
+RgbaImage8 renderCase(const GoldenCase& c) {
+    requireGlContext();
+    LoadReport report;
+    std::optional<Scene> scene = loadGltf(c.scene, report);
+    INFO(report.error);
+    REQUIRE(scene);
+    scene->update(c.time - 1.0 / 30.0);
+    scene->update(c.time);
+    RenderSettings settings;
+    settings.width = c.width;
+    settings.height = c.height;
+    if (c.adjust)
+        c.adjust(settings);
+    const auto cameras = scene->cameraNodes();
+    const CameraView view = cameras.empty()
+                                ? CameraView::framing(*scene, double(c.width) / c.height)
+                                : CameraView::fromNode(*scene, cameras[0]);
+    Renderer renderer;
+    renderer.render(*scene, view, settings);
+    return renderer.readDisplay();
+}
+
+struct Difference {
+    int max = 0;
+    double mean = 0.0;
+};
+
+Difference compare(const RgbaImage8& a, const RgbaImage8& b) {
+    REQUIRE(a.width == b.width);
+    REQUIRE(a.height == b.height);
+    Difference d;
+    double sum = 0.0;
+    for (size_t i = 0; i < a.pixels.size(); ++i) {
+        if (i % 4 == 3)
+            continue; // alpha is 1 everywhere
+        const int delta = std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+        d.max = std::max(d.max, delta);
+        sum += delta;
+    }
+    d.mean = sum / (double(a.pixels.size()) * 0.75);
+    return d;
+}
+
+void checkGolden(const GoldenCase& c) {
+    const RgbaImage8 image = renderCase(c);
+    const std::filesystem::path golden =
+        std::filesystem::path(PENUMBRA_GOLDEN_DIR) / (c.name + ".png");
+    if (std::getenv("PENUMBRA_UPDATE_GOLDENS")) {
+        CHECK(writeImage8(golden, image) == "");
+        MESSAGE("updated " << golden.string());
+        return;
+    }
+    std::string error;
+    const std::optional<RgbaImage8> expected = readImage8(golden, error);
+    INFO(error << " (regenerate with PENUMBRA_UPDATE_GOLDENS=1 ctest -R golden)");
+    REQUIRE(expected);
+    const Difference d = compare(image, *expected);
+    MESSAGE(c.name << ": max " << d.max << ", mean " << d.mean);
+    if (d.max > kMaxThreshold || d.mean > kMeanThreshold) {
+        const auto actual = std::filesystem::temp_directory_path() / (c.name + "-actual.png");
+        writeImage8(actual, image);
+        MESSAGE("wrote the differing frame to " << actual.string());
+    }
+    CHECK(d.max <= kMaxThreshold);
+    CHECK(d.mean <= kMeanThreshold);
+}
+
+GoldenCase demoCase() {
+    return {"demo", PENUMBRA_DEFAULT_SCENE, 320, 180, 1.0, nullptr};
+}
+
+} // namespace
+
+TEST_SUITE("gl") {
+
+    TEST_CASE("golden: the bundled demo scene (shadows, Phong, motion blur)") {
+        checkGolden(demoCase());
+    }
+
+    TEST_CASE("golden: the tolerance catches a frame without shadows") {
+        GoldenCase c = demoCase();
+        c.adjust = [](RenderSettings& s) { s.shadows.enabled = false; };
+        const RgbaImage8 image = renderCase(c);
+        std::string error;
+        const std::optional<RgbaImage8> expected =
+            readImage8(std::filesystem::path(PENUMBRA_GOLDEN_DIR) / "demo.png", error);
+        INFO(error);
+        REQUIRE(expected);
+        const Difference d = compare(image, *expected);
+        MESSAGE("demo without shadows: max " << d.max << ", mean " << d.mean);
+        CHECK(d.max > kMaxThreshold);
+        CHECK(d.mean > kMeanThreshold);
+    }
+
+#ifdef PENUMBRA_HAVE_SAMPLE_ASSETS
+    TEST_CASE("golden: BoxTextured (sRGB base colour texture, default light)") {
+        checkGolden({"BoxTextured",
+                     std::filesystem::path(PENUMBRA_SAMPLE_ASSETS) /
+                         "Models/BoxTextured/glTF/BoxTextured.gltf",
+                     128, 128, 0.0, nullptr});
+    }
+
+    TEST_CASE("golden: LightsPunctualLamp (five point lights, cube shadows, ACES)") {
+        checkGolden({"LightsPunctualLamp",
+                     std::filesystem::path(PENUMBRA_SAMPLE_ASSETS) /
+                         "Models/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf",
+                     160, 160, 0.0, [](RenderSettings& s) {
+                         s.toneMapping = ToneMapping::Aces;
+                         s.exposure = 0.1f;
+                     }});
+    }
+#endif
+
+} // TEST_SUITE
