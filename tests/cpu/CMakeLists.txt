@@ -41,3 +41,13 @@ add_test(NAME "penumbra-info reports a bad file and exits 1"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-info>;${CMAKE_CURRENT_SOURCE_DIR}/../data/bad/two_parents.gltf"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=error: .*two_parents.gltf: node 2 has two parents"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+
+# CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
+# a test name with a semicolon would turn into tests that run nothing: refuse them.
+foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp LoaderErrorsTest.cpp
+                        PhongMappingTest.cpp SampleAssetsTest.cpp SceneTest.cpp TransformTest.cpp)
+    file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
+    if(bad)
+        message(FATAL_ERROR "${source}: a test name contains ';': ${bad}")
+    endif()
+endforeach()

@@ -17,7 +17,7 @@ TEST_CASE("roughness -> shininess: (2 / r^4 - 2) / 4, clamped to [1, 8192]") {
     CHECK(shininessFromRoughness(std::nanf("")) == 1.0f);
 }
 
-TEST_CASE("metallic splits diffuse and specular; emission carries the strength") {
+TEST_CASE("metallic splits diffuse and specular and emission carries the strength") {
     Material m;
     m.baseColorFactor = {0.8f, 0.4f, 0.2f, 0.5f};
     m.metallicFactor = 0.25f;

@@ -22,7 +22,7 @@ TEST_CASE("finalize refuses cycles and bad references with the node named") {
     CHECK(other.finalize() == "node 0: mesh 3 does not exist (0 meshes)");
 }
 
-TEST_CASE("without glTF scenes every root node is shown; scenes can be switched") {
+TEST_CASE("without glTF scenes every root node is shown and scenes can be switched") {
     Scene scene;
     scene.addNode({});
     scene.addNode({});

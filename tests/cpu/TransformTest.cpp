@@ -40,7 +40,7 @@ TEST_CASE("TRS composes as translate * rotate * scale") {
     CHECK(p.y == doctest::Approx(1.0));
 }
 
-TEST_CASE("world matrices follow the hierarchy; matrix nodes and TRS nodes mix") {
+TEST_CASE("world matrices follow the hierarchy of matrix and TRS nodes") {
     Scene scene;
     Node root;
     root.trs = moved({10, 0, 0});
