@@ -72,7 +72,9 @@ void main() {
     outVelocity = (vClip.xy / vClip.w - vPreviousClip.xy / vPreviousClip.w) * 0.5;
 
     if (uUnlit) {
-        outColor = vec4(emission, uAlphaMode == 2 ? alpha : 1.0);
+        // KHR_materials_unlit: PhongMapping puts the base colour factor in m_e; the texture and
+        // vertex colour multiply it as they would the diffuse colour.
+        outColor = vec4(uMaterialEmission.rgb * base.rgb, uAlphaMode == 2 ? alpha : 1.0);
         return;
     }
 
