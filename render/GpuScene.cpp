@@ -97,9 +97,10 @@ GpuScene::GpuScene(const Scene& scene) : mScene(&scene) {
                             texture.sampler.magFilter == Filter::Linear ? GL_LINEAR : GL_NEAREST);
         glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_S, wrapMode(texture.sampler.wrapS));
         glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_T, wrapMode(texture.sampler.wrapT));
-        // Anisotropic filtering only for trilinear sampling: with it, llvmpipe blends texels
-        // even for NEAREST samplers, which pixel-art textures must not get.
-        if (minFilter(texture.sampler) == GL_LINEAR_MIPMAP_LINEAR)
+        // Anisotropic filtering only for mipmapped, magnified-linear sampling: with it,
+        // llvmpipe blends texels even for NEAREST samplers, which pixel art must not get.
+        if (texture.sampler.mipFilter != MipFilter::None &&
+            texture.sampler.magFilter == Filter::Linear)
             glSamplerParameterf(sampler.id(), GL_TEXTURE_MAX_ANISOTROPY, 8.0f);
         mSamplers.push_back(std::move(sampler));
     }
