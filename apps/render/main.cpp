@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
                                                {"reinhard", ToneMapping::Reinhard},
                                                {"aces", ToneMapping::Aces}},
             CLI::ignore_case));
-    app.add_flag("--stats", stats, "print per-pass GPU times and frame counts");
+    app.add_flag("--stats", stats, "print per-pass GPU times (of a second, warm frame) and counts");
     app.add_option("--device", device, "EGL device index")->capture_default_str();
     app.add_option("--shaders", shaderDir, "shader folder (default: the source tree's shaders/)");
     CLI11_PARSE(app, argc, argv);
@@ -180,7 +180,11 @@ int main(int argc, char** argv) {
 
     try {
         Renderer renderer(shaderDir);
-        const FrameStats frame = renderer.render(*scene, camera, settings);
+        // The first frame compiles the shaders and uploads the scene; --stats times a second,
+        // identical frame so the numbers show the passes alone.
+        FrameStats frame = renderer.render(*scene, camera, settings);
+        if (stats)
+            frame = renderer.render(*scene, camera, settings);
         if (std::string writeError = writeImage(output, renderer.readDisplay(), renderer.readHdr());
             !writeError.empty()) {
             std::cerr << "error: " << writeError << "\n";

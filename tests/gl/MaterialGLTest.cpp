@@ -226,4 +226,42 @@ TEST_SUITE("gl") {
         CHECK(worst <= 2);
     }
 
+    TEST_CASE("geometry: a scene 5e6 units from the origin renders like the same scene at it") {
+        requireGlContext();
+        // Camera-relative rendering: world matrices stay double until the camera's position is
+        // subtracted, so float precision (0.5 units at 5e6) never reaches the GPU.
+        auto renderAt = [](const glm::dvec3& offset) {
+            SceneBuilder builder;
+            const MaterialId id = builder.addMaterial(matteMaterial({0.8f, 0.6f, 0.4f}));
+            builder.addMesh(makeSphere(1.0, 48, 24), id, offset);
+            builder.addMesh(makePlane(3.0f), id, offset + glm::dvec3(0.0, -1.0, 0.0));
+            Light spot;
+            spot.type = LightType::Spot;
+            spot.intensity = 30.0f;
+            spot.outerConeAngle = 0.5f;
+            spot.innerConeAngle = 0.3f;
+            builder.addLight(
+                spot, aimAlong(offset + glm::dvec3(0.5, 4.0, 1.0), glm::dvec3(-0.5, -4.0, -1.0)));
+            Camera camera;
+            camera.yfov = 0.9;
+            camera.znear = 0.1;
+            camera.zfar = 50.0;
+            const NodeId cameraNode =
+                builder.addCamera(camera, offset + glm::dvec3(2.0, 1.5, 4.0), offset);
+            Scene scene = builder.finish();
+            RenderSettings settings = plainSettings();
+            settings.shadows.enabled = true;
+            return renderScene(scene, cameraNode, settings);
+        };
+        const RgbaImage8 near = renderAt(glm::dvec3(0.0));
+        const RgbaImage8 far = renderAt(glm::dvec3(5e6, 0.0, -5e6));
+        int worst = 0, lit = 0;
+        for (size_t i = 0; i < near.pixels.size(); ++i) {
+            worst = std::max(worst, std::abs(int(near.pixels[i]) - int(far.pixels[i])));
+            lit += i % 4 == 0 && near.pixels[i] > 60;
+        }
+        CHECK(lit > 200); // the spot lights a good part of the frame
+        CHECK(worst <= 3);
+    }
+
 } // TEST_SUITE

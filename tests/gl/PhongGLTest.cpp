@@ -151,4 +151,82 @@ TEST_SUITE("gl") {
         }
     }
 
+    TEST_CASE("Phong: forty lights of all three types are all summed (no fixed light cap)") {
+        requireGlContext();
+        SceneBuilder builder;
+        Material material = matteMaterial({0.7f, 0.7f, 0.7f});
+        material.roughnessFactor = 0.6f;
+        const MaterialId materialId = builder.addMaterial(material);
+        const Primitive sphere = makeSphere(1.0, 96, 48);
+        const NodeId sphereNode = builder.addMesh(sphere, materialId, glm::dvec3(0.0));
+        std::vector<Light> lights;
+        for (int i = 0; i < 40; ++i) {
+            Light light;
+            light.type = i % 3 == 0   ? LightType::Directional
+                         : i % 3 == 1 ? LightType::Point
+                                      : LightType::Spot;
+            light.intensity = light.type == LightType::Directional ? 0.05f : 0.4f;
+            light.color = {0.5f + 0.5f * float(i % 2), 0.6f, 1.0f - 0.02f * float(i)};
+            light.outerConeAngle = 0.6f;
+            light.innerConeAngle = 0.3f;
+            light.castsShadows = false;
+            const double a = 2.0 * 3.14159265 * i / 40.0;
+            const glm::dvec3 position(3.0 * std::cos(a), 1.5 * std::sin(3.0 * a),
+                                      2.0 + 1.5 * std::sin(a));
+            builder.addLight(light, aimAlong(position, -position));
+            lights.push_back(light);
+        }
+        Camera camera;
+        camera.yfov = 0.8;
+        camera.znear = 0.5;
+        camera.zfar = 20.0;
+        const glm::dvec3 eye(0.0, 0.0, 4.0);
+        const NodeId cameraNode = builder.addCamera(camera, eye, glm::dvec3(0.0));
+        Scene scene = builder.finish();
+        scene.update(0.0);
+
+        RenderSettings settings;
+        settings.width = settings.height = kSize;
+        settings.ambient = glm::vec3(0.02f);
+        settings.motionBlur.enabled = false;
+        Renderer renderer;
+        const CameraView view = CameraView::fromNode(scene, cameraNode);
+        const FrameStats stats = renderer.render(scene, view, settings);
+        CHECK(stats.lightCount == 40);
+        const RgbaImage8 image = renderer.readDisplay();
+
+        std::vector<PhongLight> phongLights;
+        const auto lightNodes = scene.lightNodes();
+        for (size_t i = 0; i < lightNodes.size(); ++i)
+            phongLights.push_back(toPhongLight(lights[i], scene.worldMatrix(lightNodes[i])));
+        std::vector<PhongLight> firstEight(phongLights.begin(), phongLights.begin() + 8);
+        const glm::dmat4 viewProjection = view.projection(1.0) * view.view();
+        int compared = 0, worst = 0, differsFromEight = 0;
+        for (int y = 1; y < kSize; y += 3) {
+            for (int x = 1; x < kSize; x += 3) {
+                glm::dvec3 origin, direction;
+                pixelRay(viewProjection, kSize, kSize, x, y, origin, direction);
+                auto hit = intersect(sphere, scene.worldMatrix(sphereNode), origin, direction);
+                if (!hit || glm::dot(hit->normal, -direction) < 0.3)
+                    continue;
+                const glm::dvec3 expected = evaluatePhong(
+                    toPhongMaterial(material), phongLights, glm::dvec3(settings.ambient),
+                    hit->position, hit->normal, eye, SpotFalloff::Smooth);
+                const glm::dvec3 partial = evaluatePhong(
+                    toPhongMaterial(material), firstEight, glm::dvec3(settings.ambient),
+                    hit->position, hit->normal, eye, SpotFalloff::Smooth);
+                for (int k = 0; k < 3; ++k) {
+                    worst = std::max(worst,
+                                     std::abs(int(image.at(x, y)[k]) - encodeSrgb8(expected[k])));
+                    differsFromEight +=
+                        std::abs(encodeSrgb8(partial[k]) - encodeSrgb8(expected[k])) > 10;
+                }
+                ++compared;
+            }
+        }
+        CHECK(compared > 300);
+        CHECK(differsFromEight > 100); // the later lights matter: a cap at 8 would be caught
+        CHECK(worst <= 2);
+    }
+
 } // TEST_SUITE

@@ -337,4 +337,83 @@ TEST_SUITE("gl") {
         }
     }
 
+    TEST_CASE(
+        "shadow: a spot light's perspective map shadows what the segment to the light crosses") {
+        requireGlContext();
+        SceneBuilder builder;
+        const MaterialId material = builder.addMaterial(matteMaterial({0.7f, 0.7f, 0.7f}));
+        builder.addMesh(makePlane(kPlaneHalf), material, glm::dvec3(0.0));
+        builder.addMesh(makeBox({0.5f, 0.25f, 0.5f}), material, glm::dvec3(0.0, 1.25, 0.0));
+        Light light;
+        light.type = LightType::Spot;
+        light.intensity = 60.0f;
+        light.innerConeAngle = 0.6f;
+        light.outerConeAngle = 0.7f;
+        const glm::dvec3 lightPosition(-1.0, 4.0, 0.3);
+        builder.addLight(light, aimAlong(lightPosition, glm::dvec3(0.5, 0.0, 0.0) - lightPosition));
+        Camera camera;
+        camera.type = Camera::Type::Orthographic;
+        camera.xmag = camera.ymag = kPlaneHalf;
+        camera.znear = 0.1;
+        camera.zfar = 20.0;
+        const NodeId cameraNode = builder.addCamera(camera, glm::dvec3(0.0, 10.0, 0.0),
+                                                    glm::dvec3(0.0), glm::dvec3(0.0, 0.0, -1.0));
+        Scene scene = builder.finish();
+        scene.update(0.0);
+        const CameraView view = CameraView::fromNode(scene, cameraNode);
+        const PhongLight phong = toPhongLight(light, scene.worldMatrix(scene.lightNodes()[0]));
+
+        // Does the segment from p to the light cross the box grown by `grow` on every side?
+        auto blocked = [&](const glm::dvec3& p, double grow) {
+            const glm::dvec3 lo(-0.5 - grow, 1.0 - grow, -0.5 - grow),
+                hi(0.5 + grow, 1.5 + grow, 0.5 + grow);
+            const glm::dvec3 d = lightPosition - p;
+            double t0 = 0.0, t1 = 1.0;
+            for (int k = 0; k < 3; ++k) {
+                const double a = (lo[k] - p[k]) / d[k], b = (hi[k] - p[k]) / d[k];
+                t0 = std::max(t0, std::min(a, b));
+                t1 = std::min(t1, std::max(a, b));
+            }
+            return t0 <= t1;
+        };
+        for (PcfMode pcf : {PcfMode::Hardware2x2, PcfMode::Grid64}) {
+            CAPTURE(std::string(toString(pcf)));
+            RenderSettings settings = shadowSettings();
+            settings.shadows.pcf = pcf;
+            Renderer renderer;
+            renderer.render(scene, view, settings);
+            const RgbaImage8 image = renderer.readDisplay();
+            RenderSettings unshadowed = settings;
+            unshadowed.shadows.enabled = false;
+            renderer.render(scene, view, unshadowed);
+            const RgbaImage8 reference = renderer.readDisplay();
+            const int ambientOnly = encodeSrgb8(0.1 * 0.7);
+            int inside = 0, insideDark = 0, outside = 0, outsideLit = 0;
+            for (int y = 0; y < kSize; ++y) {
+                for (int x = 0; x < kSize; ++x) {
+                    const glm::dvec3 p = groundPoint(view, x, y);
+                    const double cosAngle =
+                        glm::dot(glm::normalize(p - lightPosition), phong.spotDirection);
+                    if (cosAngle < phong.cosInnerCone + 0.01 || std::abs(p.x) > kPlaneHalf - 0.1 ||
+                        std::abs(p.z) > kPlaneHalf - 0.1)
+                        continue; // only the fully lit disc of the cone
+                    if (std::abs(p.x) < 0.75 && std::abs(p.z) < 0.75)
+                        continue; // under the box (the camera sees its top)
+                    const int red = image.at(x, y)[0];
+                    if (blocked(p, -0.12)) {
+                        ++inside;
+                        insideDark += std::abs(red - ambientOnly) <= 2;
+                    } else if (!blocked(p, 0.12)) {
+                        ++outside;
+                        outsideLit += std::abs(red - int(reference.at(x, y)[0])) <= 2;
+                    }
+                }
+            }
+            CHECK(inside > 100);
+            CHECK(insideDark == inside);
+            CHECK(outside > 1000);
+            CHECK(outsideLit == outside);
+        }
+    }
+
 } // TEST_SUITE
