@@ -153,7 +153,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
 
     mTimer.begin("shadow");
     const ShadowPass::Outputs shadows =
-        mShadowPass->execute({scene, draws, frame, settings.shadows, lights, lightIds});
+        mShadowPass->execute({scene, *mGpuScene, draws, frame, settings.shadows, lights, lightIds});
     mTimer.end();
     stats.shadowMaps = shadows.maps2D.size() + shadows.cubes.size();
     stats.droppedShadowLights = shadows.droppedLights;

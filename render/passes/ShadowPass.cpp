@@ -86,23 +86,41 @@ ShadowPass::DepthMap& ShadowPass::map(std::vector<DepthMap>& maps, size_t slot, 
     return depthMap;
 }
 
-void ShadowPass::renderDepth(const DrawList& draws, const glm::dmat4& lightViewProjection,
-                             GLuint fbo, int size) {
-    const Program& program = mShaders.get("shadow_depth.vert", "shadow_depth.frag");
-    program.use();
+void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
+                             const glm::dmat4& lightViewProjection, GLuint fbo, int size) {
+    const Program& opaque = mShaders.get("shadow_depth.vert", "shadow_depth.frag");
+    const Program& cutout =
+        mShaders.get("shadow_depth.vert", "shadow_depth.frag", {{"ALPHA_TEST", ""}});
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, size, size);
     const float one = 1.0f;
     glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
-    const GLint location = program.location("uLightModelViewProjection");
     for (const DrawItem& item : draws.items) {
-        const glm::mat4 mvp = toFloat(lightViewProjection * item.world);
-        glProgramUniformMatrix4fv(program.id(), location, 1, GL_FALSE, glm::value_ptr(mvp));
-        glBindVertexArray(item.primitive->vertexArray.id());
-        if (item.primitive->indexed)
-            glDrawElements(GL_TRIANGLES, item.primitive->elementCount, GL_UNSIGNED_INT, nullptr);
+        const GpuPrimitive& primitive = *item.primitive;
+        const Material& material = gpuScene.material(primitive.material);
+        const bool alphaTested = material.alphaMode != AlphaMode::Opaque;
+        const Program& program = alphaTested ? cutout : opaque;
+        program.use();
+        program.set("uLightModelViewProjection", toFloat(lightViewProjection * item.world));
+        if (alphaTested) {
+            const TextureRef& base = material.baseColorTexture;
+            const GLuint texture = base.valid() ? gpuScene.texture(base.texture, true) : 0;
+            program.set("uBaseAlpha", material.baseColorFactor.a);
+            program.set("uHasBaseColorTexture", texture != 0 ? 1 : 0);
+            program.set("uBaseColorTexcoord", int(base.texCoord));
+            program.set("uBaseColorTransform", base.transform.matrix());
+            program.set("uHasColors", primitive.hasColors ? 1 : 0);
+            // Blended surfaces cast where they are at least half opaque.
+            program.set("uAlphaCutoff",
+                        material.alphaMode == AlphaMode::Mask ? material.alphaCutoff : 0.5f);
+            glBindTextureUnit(TEXTURE_BASE_COLOR, texture);
+            glBindSampler(TEXTURE_BASE_COLOR, texture ? gpuScene.sampler(base.texture) : 0);
+        }
+        glBindVertexArray(primitive.vertexArray.id());
+        if (primitive.indexed)
+            glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
         else
-            glDrawArrays(GL_TRIANGLES, 0, item.primitive->elementCount);
+            glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
     }
 }
 
@@ -161,7 +179,7 @@ ShadowPass::Outputs ShadowPass::execute(const Inputs& in) {
             const auto faces = cubeShadowFaces(position, range.x, range.y, size);
             DepthMap& depthMap = map(mCubes, nextCube, size, true);
             for (size_t face = 0; face < 6; ++face)
-                renderDepth(in.draws, faces[face].viewProjection(),
+                renderDepth(in.gpuScene, in.draws, faces[face].viewProjection(),
                             depthMap.framebuffers[face].id(), size);
             shadow.slot = int(nextCube++);
             shadow.cube = true;
@@ -190,7 +208,8 @@ ShadowPass::Outputs ShadowPass::execute(const Inputs& in) {
                               range.x, range.y, size);
         }
         DepthMap& depthMap = map(m2D, next2D, size, false);
-        renderDepth(in.draws, projection.viewProjection(), depthMap.framebuffers[0].id(), size);
+        renderDepth(in.gpuScene, in.draws, projection.viewProjection(),
+                    depthMap.framebuffers[0].id(), size);
         shadow.slot = int(next2D++);
         shadow.matrix = toFloat(projection.viewProjection() * fromRelative);
         shadow.normalOffset = float(texelOffset * projection.texelWorldSize);

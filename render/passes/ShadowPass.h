@@ -28,6 +28,7 @@ class ShadowPass {
 public:
     struct Inputs {
         const Scene& scene;
+        GpuScene& gpuScene; // materials and base colour textures for alpha-tested casters
         const DrawList& draws;
         const FrameContext& frame;
         const ShadowSettings& settings;
@@ -53,8 +54,8 @@ private:
         int size = 0;
     };
     DepthMap& map(std::vector<DepthMap>& maps, size_t slot, int size, bool cube);
-    void renderDepth(const DrawList& draws, const glm::dmat4& lightViewProjection, GLuint fbo,
-                     int size);
+    void renderDepth(GpuScene& gpuScene, const DrawList& draws,
+                     const glm::dmat4& lightViewProjection, GLuint fbo, int size);
 
     ShaderLibrary& mShaders;
     std::vector<DepthMap> m2D, mCubes;

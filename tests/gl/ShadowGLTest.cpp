@@ -416,4 +416,65 @@ TEST_SUITE("gl") {
         }
     }
 
+    TEST_CASE("shadow: an alpha-masked caster shadows only where it is opaque") {
+        requireGlContext();
+        SceneBuilder builder;
+        const MaterialId ground = builder.addMaterial(matteMaterial({0.7f, 0.7f, 0.7f}));
+        builder.addMesh(makePlane(kPlaneHalf), ground, glm::dvec3(0.0));
+        Material cutout = matteMaterial({0.7f, 0.7f, 0.7f});
+        cutout.alphaMode = AlphaMode::Mask;
+        cutout.alphaCutoff = 0.5f;
+        // Vertex alpha 0 at x = -1, 1 at x = +1: opaque where x > 0 after the cutoff.
+        Primitive slab = makePlane(1.0f);
+        slab.colors.clear();
+        for (const auto& p : slab.positions)
+            slab.colors.push_back(glm::vec4(1.0f, 1.0f, 1.0f, p.x > 0.0f ? 1.0f : 0.0f));
+        const NodeId slabNode = builder.addMesh(slab, builder.addMaterial(cutout), glm::dvec3(0.0));
+        Light light;
+        light.type = LightType::Directional;
+        light.intensity = 2.5f;
+        builder.addLight(light, aimAlong(glm::dvec3(0.0), glm::dvec3(0.0, -1.0, 0.0)));
+        Camera camera;
+        camera.type = Camera::Type::Orthographic;
+        camera.xmag = camera.ymag = kPlaneHalf;
+        camera.znear = 0.1;
+        camera.zfar = 20.0;
+        const NodeId cameraNode = builder.addCamera(camera, glm::dvec3(0.0, 10.0, 0.0),
+                                                    glm::dvec3(0.0), glm::dvec3(0.0, 0.0, -1.0));
+        Scene scene = builder.finish();
+        // Face the slab down, one unit up: the camera culls it and sees the ground beneath, the
+        // shadow pass (both faces) still draws it.
+        Transform flipped;
+        flipped.translation = glm::dvec3(0.0, 1.0, 0.0);
+        flipped.rotation = glm::angleAxis(glm::radians(180.0), glm::dvec3(0.0, 0.0, 1.0));
+        scene.setTransform(slabNode, flipped);
+        scene.update(0.0);
+        const CameraView view = CameraView::fromNode(scene, cameraNode);
+        Renderer renderer;
+        renderer.render(scene, view, shadowSettings());
+        const RgbaImage8 image = renderer.readDisplay();
+        const int shadowLevel = encodeSrgb8(0.1 * 0.7);
+        int opaqueSide = 0, opaqueDark = 0, clearSide = 0, clearLit = 0;
+        for (int y = 0; y < kSize; ++y) {
+            for (int x = 0; x < kSize; ++x) {
+                const glm::dvec3 p = groundPoint(view, x, y);
+                if (std::abs(p.z) > 0.8)
+                    continue;
+                const int red = image.at(x, y)[0];
+                // Rotated 180 degrees about Z, the slab's opaque half (model x > 0) lies at x < 0.
+                if (p.x < -0.2 && p.x > -0.8) {
+                    ++opaqueSide;
+                    opaqueDark += std::abs(red - shadowLevel) <= 2;
+                } else if (p.x > 0.2 && p.x < 0.8) {
+                    ++clearSide;
+                    clearLit += red > shadowLevel + 60;
+                }
+            }
+        }
+        CHECK(opaqueSide > 200);
+        CHECK(opaqueDark == opaqueSide);
+        CHECK(clearSide > 200);
+        CHECK(clearLit == clearSide);
+    }
+
 } // TEST_SUITE
