@@ -80,6 +80,10 @@ int main(int argc, char** argv) {
                    "shadow map resolution per light (cube maps: per face)")
         ->capture_default_str()
         ->check(CLI::Range(128, 8192));
+    std::vector<std::string> lightShadowSizes;
+    app.add_option("--light-shadow-size", lightShadowSizes,
+                   "shadow map size for one light, LIGHT=SIZE with LIGHT the glTF light index "
+                   "(repeatable)");
     app.add_option("--pcf", settings.shadows.pcf,
                    "shadow filter: hw (2x2 hardware), grid4, grid16, grid64 (the source's 8x8), "
                    "poisson")
@@ -133,6 +137,25 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     settings.shadows.enabled = !noShadows;
+    for (const std::string& entry : lightShadowSizes) {
+        const size_t equals = entry.find('=');
+        try {
+            if (equals == std::string::npos)
+                throw std::invalid_argument(entry);
+            const size_t light = std::stoul(entry.substr(0, equals));
+            const int size = std::stoi(entry.substr(equals + 1));
+            if (settings.shadows.mapSizePerLight.size() <= light)
+                settings.shadows.mapSizePerLight.resize(light + 1, 0);
+            settings.shadows.mapSizePerLight[light] = size;
+        } catch (const std::exception&) {
+            std::cerr << "error: --light-shadow-size " << entry << ": expected LIGHT=SIZE\n";
+            return 1;
+        }
+    }
+    if (std::string error = settings.validate(); !error.empty()) {
+        std::cerr << "error: " << error << "\n";
+        return 1;
+    }
     settings.motionBlur.enabled = !noBlur;
     if (ambient.size() == 1)
         settings.ambient = glm::vec3(ambient[0]);
