@@ -86,4 +86,24 @@ std::optional<RgbaImage8> readImage8(const std::filesystem::path& path, std::str
     return image;
 }
 
+std::optional<RgbaImageF> readImageF(const std::filesystem::path& path, std::string& error) {
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) {
+        error = "cannot read " + path.string() + ": " + OIIO::geterror();
+        return std::nullopt;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    RgbaImageF image;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.pixels.assign(size_t(spec.width) * spec.height * 4, 1.0f);
+    const int channels = std::min(spec.nchannels, 4);
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, image.pixels.data(),
+                        4 * sizeof(float))) {
+        error = "cannot read " + path.string() + ": " + in->geterror();
+        return std::nullopt;
+    }
+    return image;
+}
+
 } // namespace penumbra

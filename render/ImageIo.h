@@ -18,5 +18,7 @@ std::string writeImageF(const std::filesystem::path& path, const RgbaImageF& ima
 
 // Reads any OpenImageIO format as 8-bit RGBA (alpha 255 when the file has none).
 std::optional<RgbaImage8> readImage8(const std::filesystem::path& path, std::string& error);
+// Reads any OpenImageIO format as float RGBA (alpha 1 when the file has none).
+std::optional<RgbaImageF> readImageF(const std::filesystem::path& path, std::string& error);
 
 } // namespace penumbra

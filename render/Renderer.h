@@ -52,6 +52,10 @@ public:
     // does not build. The scene's meshes and textures are uploaded on the first frame that sees
     // this Scene object; call forgetScene() after changing its geometry or images.
     FrameStats render(const Scene& scene, const CameraView& camera, const RenderSettings& settings);
+    // The same from a camera node (its camera and its world matrices now and one frame ago).
+    FrameStats render(const Scene& scene, NodeId cameraNode, const RenderSettings& settings) {
+        return render(scene, CameraView::fromNode(scene, cameraNode), settings);
+    }
     void forgetScene();
 
     // The last frame's images (rows top to bottom).

@@ -98,8 +98,9 @@ int main(int argc, char** argv) {
                    "Poisson kernel radius in texels")
         ->capture_default_str()
         ->check(CLI::Range(0.5, 16.0));
-    app.add_option("--bias-constant", settings.shadows.constantBias,
-                   "depth offset subtracted before the comparison (the source used 0.005)")
+    app.add_option(
+           "--bias-constant", settings.shadows.constantBias,
+           "constant bias: fraction of the light frustum's depth range (the source used 0.005)")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 0.1));
     app.add_option("--bias-slope", settings.shadows.slopeBias, "glPolygonOffset factor")
@@ -109,7 +110,7 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1024.0));
     app.add_option("--bias-normal", settings.shadows.normalOffset,
-                   "normal offset of the lookup in shadow-map texels")
+                   "normal offset of the lookup, in texels times the PCF filter's reach")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 8.0));
     app.add_option("--spot-falloff", settings.spotFalloff,

@@ -7,6 +7,7 @@ add_executable(penumbra-gl-tests
     PhongReference.cpp
     ContextGLTest.cpp
     GoldenGLTest.cpp
+    ImageOutputGLTest.cpp
     MaterialGLTest.cpp
     MotionBlurGLTest.cpp
     PhongGLTest.cpp
