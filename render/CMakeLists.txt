@@ -14,6 +14,7 @@ target_link_libraries(render_core PUBLIC scenegraph)
 add_library(render_platform
     platform/EglContext.cpp
     platform/GlfwContext.cpp
+    platform/GlDebugLog.cpp
     platform/GlLoader.cpp
 )
 target_include_directories(render_platform PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")

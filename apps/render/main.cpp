@@ -11,6 +11,7 @@
 #include "render/core/RenderSettings.h"
 #include "render/gl/Program.h"
 #include "render/platform/EglContext.h"
+#include "render/platform/GlDebugLog.h"
 #include "render/platform/GlLoader.h"
 
 #include "scenegraph/GltfLoader.h"
@@ -123,6 +124,11 @@ int main(int argc, char** argv) {
                    "scene ambient colour a_scene (linear r g b, or one "
                    "grey value)")
         ->expected(1, 3);
+    std::vector<float> background;
+    app.add_option("--background", background, "background colour (linear r g b)")->expected(3);
+    bool noDefaultLight = false;
+    app.add_flag("--no-default-light", noDefaultLight,
+                 "do not add a light to scenes that have none");
     app.add_option("--exposure", settings.exposure, "HDR multiplier before tone mapping")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1e6));
@@ -134,10 +140,15 @@ int main(int argc, char** argv) {
             CLI::ignore_case));
     app.add_flag("--stats", stats, "print per-pass GPU times (of a second, warm frame) and counts");
     app.add_option("--device", device, "EGL device index")->capture_default_str();
+    bool glDebug = false;
+    app.add_flag("--gl-debug", glDebug, "debug context; print the driver's KHR_debug messages");
     app.add_option("--shaders", shaderDir, "shader folder (default: the source tree's shaders/)");
     CLI11_PARSE(app, argc, argv);
 
     settings.shadows.enabled = !noShadows;
+    settings.defaultLight = !noDefaultLight;
+    if (background.size() == 3)
+        settings.clearColor = glm::vec4(background[0], background[1], background[2], 1.0f);
     for (const std::string& entry : lightShadowSizes) {
         const size_t equals = entry.find('=');
         try {
@@ -181,11 +192,13 @@ int main(int argc, char** argv) {
     }
 
     std::string error;
-    auto context = EglContext::tryCreate({.deviceIndex = device}, error);
+    auto context = EglContext::tryCreate({.deviceIndex = device, .debug = glDebug}, error);
     if (!context || !(error = loadGlFunctions()).empty()) {
         std::cerr << "error: " << error << "\n";
         return 1;
     }
+    if (glDebug)
+        enableGlDebugLog();
 
     const std::vector<NodeId> cameras = scene->cameraNodes();
     if (cameras.empty())

@@ -11,6 +11,7 @@ add_executable(penumbra-gl-tests
     MaterialGLTest.cpp
     MotionBlurGLTest.cpp
     PhongGLTest.cpp
+    RenderSettingsTest.cpp
     ShaderGLTest.cpp
     ShadowFrustumTest.cpp
     ShadowGLTest.cpp
