@@ -4,6 +4,9 @@ add_library(scenegraph
     Animation.cpp
     Bounds.cpp
     Camera.cpp
+    CameraPath.cpp
+    CameraPathJson.cpp
+    CatmullRomSpline.cpp
     AccessorReader.cpp
     AssetPath.cpp
     GltfLoader.cpp

@@ -3,6 +3,7 @@ add_executable(penumbra-cpu-tests
     main.cpp
     AnimationTest.cpp
     AssetPathTest.cpp
+    CameraPathTest.cpp
     LoaderErrorsTest.cpp
     PhongMappingTest.cpp
     SceneTest.cpp
@@ -45,7 +46,8 @@ add_test(NAME "penumbra-info reports a bad file and exits 1"
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
 foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp LoaderErrorsTest.cpp
-                        PhongMappingTest.cpp SampleAssetsTest.cpp SceneTest.cpp TransformTest.cpp)
+                        CameraPathTest.cpp PhongMappingTest.cpp SampleAssetsTest.cpp SceneTest.cpp
+                        TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
     if(bad)
         message(FATAL_ERROR "${source}: a test name contains ';': ${bad}")
