@@ -1,0 +1,269 @@
+#include "ControlPanel.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+
+namespace penumbra {
+
+namespace {
+
+// ImGui::Combo over an enum whose values are 0..N-1 in the order of `names`.
+template <typename Enum, size_t N>
+bool enumCombo(const char* label, Enum& value, const std::array<const char*, N>& names) {
+    int index = int(value);
+    if (!ImGui::Combo(label, &index, names.data(), int(N)))
+        return false;
+    value = Enum(index);
+    return true;
+}
+
+// Power-of-two shadow-map sizes in RenderSettings' range; `allowDefault` adds "default" (0).
+bool mapSizeCombo(const char* label, int& size, bool allowDefault) {
+    static constexpr std::array<int, 7> kSizes{128, 256, 512, 1024, 2048, 4096, 8192};
+    char preview[16];
+    std::snprintf(preview, sizeof preview, size > 0 ? "%d" : "default", size);
+    bool changed = false;
+    if (ImGui::BeginCombo(label, preview)) {
+        if (allowDefault && ImGui::Selectable("default", size <= 0))
+            size = 0, changed = true;
+        for (int candidate : kSizes) {
+            char text[16];
+            std::snprintf(text, sizeof text, "%d", candidate);
+            if (ImGui::Selectable(text, size == candidate))
+                size = candidate, changed = true;
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+void timingGraph(const TimingHistory& timings, TimingSeries series, const char* name) {
+    char overlay[48];
+    std::snprintf(overlay, sizeof overlay, "%s %.2f ms", name, timings.latest(series));
+    ImGui::PlotLines("##timing", timings.values(series), int(TimingHistory::kFrames),
+                     timings.offset(series), overlay, 0.0f,
+                     std::max(timings.maximum(series) * 1.1f, 1.0f), ImVec2(-1.0f, 36.0f));
+}
+
+void sceneSection(ViewerState& state, PanelActions& actions) {
+    if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    ImGui::TextWrapped("%s", state.scenePath.c_str());
+    const SceneSummary& s = state.summary;
+    ImGui::Text("nodes %zu, triangles %zu", s.activeNodes, s.triangles);
+    ImGui::Text("lights %zu, cameras %zu, animations %zu", s.lights, s.cameras, s.animations);
+    ImGui::Text("draws %zu, shadow maps %zu", state.stats.drawCount, state.stats.shadowMaps);
+    if (state.stats.droppedShadowLights)
+        ImGui::Text("%zu casters without a shadow map", state.stats.droppedShadowLights);
+    ImGui::SetNextItemWidth(-60.0f);
+    const bool entered =
+        ImGui::InputText("##open", &state.openPath, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if ((ImGui::Button("Open") || entered) && !state.openPath.empty())
+        actions.open = state.openPath;
+    ImGui::TextDisabled("or drop a .gltf/.glb on the window");
+}
+
+void cameraSection(ViewerState& state, PanelActions& actions) {
+    if (!ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    const char* preview = state.cameraChoice < 0 ? "viewer (orbit/fly)"
+                                                 : state.cameraNames[state.cameraChoice].c_str();
+    if (ImGui::BeginCombo("camera", preview)) {
+        if (ImGui::Selectable("viewer (orbit/fly)", state.cameraChoice < 0))
+            state.cameraChoice = -1, actions.cut = true;
+        for (int i = 0; i < int(state.cameraNames.size()); ++i)
+            if (ImGui::Selectable(state.cameraNames[i].c_str(), state.cameraChoice == i))
+                state.cameraChoice = i, actions.cut = true;
+        ImGui::EndCombo();
+    }
+    int mode = int(state.camera.mode());
+    ImGui::RadioButton("orbit", &mode, int(CameraMode::Orbit));
+    ImGui::SameLine();
+    ImGui::RadioButton("fly (Tab)", &mode, int(CameraMode::Fly));
+    state.camera.setMode(CameraMode(mode));
+    float fovDegrees = float(glm::degrees(state.camera.yfov()));
+    if (ImGui::SliderFloat("fov", &fovDegrees, 10.0f, 120.0f, "%.0f deg"))
+        state.camera.setYfov(glm::radians(double(fovDegrees)));
+    float flySpeed = float(state.camera.flySpeed());
+    if (ImGui::SliderFloat("fly speed", &flySpeed, 0.05f, 5.0f, "%.2f radii/s",
+                           ImGuiSliderFlags_Logarithmic))
+        state.camera.setFlySpeed(flySpeed);
+    actions.frame |= ImGui::Button("Frame (F)");
+    ImGui::SameLine();
+    actions.reset |= ImGui::Button("Reset (R)");
+}
+
+void animationSection(ViewerState& state, PanelActions& actions) {
+    if (!ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    AnimationClock& clock = state.clock;
+    if (ImGui::Button(clock.playing() ? "Pause (Space)" : "Play (Space)"))
+        clock.setPlaying(!clock.playing());
+    ImGui::SameLine();
+    ImGui::Text("%.3f s", clock.time());
+    float speed = float(clock.speed());
+    if (ImGui::SliderFloat("speed", &speed, -4.0f, 4.0f, "%.2fx"))
+        clock.setSpeed(speed);
+    float time = float(clock.time());
+    const float end = float(std::max(clock.duration(), 1.0));
+    if (ImGui::SliderFloat("time", &time, 0.0f, end, "%.3f s")) {
+        clock.setTime(time);
+        actions.cut = true; // a scrub is a jump, not motion
+    }
+}
+
+void shadowSection(ViewerState& state) {
+    if (!ImGui::CollapsingHeader("Shadows"))
+        return;
+    ShadowSettings& s = state.settings.shadows;
+    ImGui::Checkbox("shadows", &s.enabled);
+    mapSizeCombo("map size", s.mapSize, false);
+    enumCombo("PCF", s.pcf, std::array{"hw 2x2", "grid 4", "grid 16", "grid 64", "poisson"});
+    if (s.pcf == PcfMode::Poisson)
+        ImGui::SliderFloat("poisson radius", &s.poissonRadius, 0.5f, 16.0f, "%.2f texels");
+    ImGui::SliderFloat("constant bias", &s.constantBias, 0.0f, 0.1f, "%.5f",
+                       ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("slope bias", &s.slopeBias, 0.0f, 16.0f, "%.2f");
+    ImGui::SliderFloat("slope units", &s.slopeBiasUnits, 0.0f, 1024.0f, "%.1f",
+                       ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("normal offset", &s.normalOffset, 0.0f, 8.0f, "%.2f");
+}
+
+void motionBlurSection(ViewerState& state) {
+    if (!ImGui::CollapsingHeader("Motion blur"))
+        return;
+    MotionBlurSettings& m = state.settings.motionBlur;
+    ImGui::Checkbox("motion blur", &m.enabled);
+    ImGui::SliderInt("samples", &m.samples, 1, 64);
+    ImGui::SliderFloat("shutter", &m.shutter, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("max blur", &m.maxBlurPixels, 0.0f, 512.0f, "%.0f px");
+    enumCombo("velocity", m.source, std::array{"object", "camera"});
+}
+
+void displaySection(ViewerState& state, PanelActions& actions) {
+    if (!ImGui::CollapsingHeader("Display"))
+        return;
+    RenderSettings& r = state.settings;
+    enumCombo("tone map", r.toneMapping, std::array{"clamp", "reinhard", "aces"});
+    ImGui::SliderFloat("exposure", &r.exposure, 0.01f, 100.0f, "%.3f",
+                       ImGuiSliderFlags_Logarithmic);
+    ImGui::ColorEdit3("ambient", &r.ambient.x, ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("background", &r.clearColor.x, ImGuiColorEditFlags_Float);
+    enumCombo("spot falloff", r.spotFalloff, std::array{"smooth", "linear"});
+    ImGui::Checkbox("default light (light-less scenes)", &r.defaultLight);
+    ImGui::Checkbox("GPU timers", &r.gpuTimers);
+    actions.vsyncChanged |= ImGui::Checkbox("vsync", &state.vsync);
+    actions.reloadShaders |= ImGui::Button("Reload shaders");
+}
+
+void lightSection(ViewerState& state) {
+    if (!ImGui::CollapsingHeader("Lights"))
+        return;
+    if (state.lights.empty())
+        ImGui::TextDisabled("no lights (the default light is used)");
+    std::vector<int>& sizes = state.settings.shadows.mapSizePerLight;
+    for (size_t i = 0; i < state.lights.size(); ++i) {
+        ImGui::PushID(int(i));
+        ImGui::TextUnformatted(state.lightNames[i].c_str());
+        ImGui::Checkbox("on", &state.lights[i].enabled);
+        ImGui::SameLine();
+        ImGui::Checkbox("casts shadows", &state.lights[i].castsShadows);
+        if (sizes.size() <= i)
+            sizes.resize(i + 1, 0);
+        mapSizeCombo("shadow map", sizes[i], true);
+        ImGui::PopID();
+    }
+}
+
+void screenshotSection(ViewerState& state, PanelActions& actions) {
+    if (!ImGui::CollapsingHeader("Screenshot"))
+        return;
+    enumCombo("kind", state.screenshotKind,
+              std::array{"PNG (rendered)", "EXR (linear HDR)", "PNG (window + panel)"});
+    ImGui::InputText("folder", &state.screenshotFolder);
+    actions.screenshot |= ImGui::Button("Save (F12)");
+}
+
+void timingSection(ViewerState& state, const TimingHistory& timings) {
+    if (!ImGui::CollapsingHeader("GPU timings", ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    ImGui::Text("frame %.1f ms (%.1f fps)", state.frameMilliseconds,
+                state.frameMilliseconds > 0.0f ? 1000.0f / state.frameMilliseconds : 0.0f);
+    if (!state.settings.gpuTimers)
+        ImGui::TextDisabled("GPU timers are off (Display)");
+    ImGui::PushID("frame");
+    timingGraph(timings, TimingSeries::Frame, "frame");
+    ImGui::PopID();
+    ImGui::PushID("shadow");
+    timingGraph(timings, TimingSeries::Shadow, "shadow");
+    ImGui::PopID();
+    ImGui::PushID("main");
+    timingGraph(timings, TimingSeries::Main, "main");
+    ImGui::PopID();
+    ImGui::PushID("blur");
+    timingGraph(timings, TimingSeries::MotionBlur, "blur");
+    ImGui::PopID();
+}
+
+void messageSection(const ViewerState& state) {
+    for (const ViewerMessage& message : state.messages) {
+        if (message.error)
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.35f, 1.0f));
+        ImGui::TextWrapped("%s", message.text.c_str());
+        if (message.error)
+            ImGui::PopStyleColor();
+    }
+    if (!state.messages.empty())
+        ImGui::Separator();
+}
+
+} // namespace
+
+PanelActions ControlPanel::draw(ViewerState& state, const TimingHistory& timings) {
+    PanelActions actions;
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kWidth, io.DisplaySize.y), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    if (ImGui::Begin("Penumbra (H hides)")) {
+        ImGui::PushItemWidth(-110.0f);
+        messageSection(state);
+        sceneSection(state, actions);
+        cameraSection(state, actions);
+        animationSection(state, actions);
+        shadowSection(state);
+        motionBlurSection(state);
+        displaySection(state, actions);
+        lightSection(state);
+        screenshotSection(state, actions);
+        timingSection(state, timings);
+        ImGui::PopItemWidth();
+    }
+    ImGui::End();
+    return actions;
+}
+
+void ControlPanel::drawErrorOverlay(const ViewerState& state) {
+    const ViewerMessage* newest = nullptr;
+    for (const ViewerMessage& message : state.messages)
+        if (message.error)
+            newest = &message;
+    if (!newest)
+        return;
+    ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.75f);
+    ImGui::Begin("##error", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                     ImGuiWindowFlags_NoInputs);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.35f, 1.0f));
+    ImGui::TextUnformatted(newest->text.c_str());
+    ImGui::PopStyleColor();
+    ImGui::End();
+}
+
+} // namespace penumbra

@@ -1,0 +1,444 @@
+#include "ViewerApp.h"
+
+#include "ImGuiLayer.h"
+
+#include "render/ImageIo.h"
+#include "render/Renderer.h"
+#include "render/platform/GlLoader.h"
+#include "render/platform/GlfwContext.h"
+#include "scenegraph/GltfLoader.h"
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+namespace penumbra {
+
+namespace {
+
+const char* lightTypeName(LightType type) {
+    switch (type) {
+    case LightType::Directional:
+        return "directional";
+    case LightType::Point:
+        return "point";
+    case LightType::Spot:
+        return "spot";
+    }
+    return "?";
+}
+
+double nowSeconds() {
+    using Clock = std::chrono::steady_clock;
+    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+} // namespace
+
+ViewerApp::ViewerApp(ViewerOptions options) : mOptions(std::move(options)) {
+    mState.settings = mOptions.settings;
+    mState.vsync = mOptions.vsync;
+    mState.showPanel = mOptions.showPanel;
+    mState.screenshotFolder = mOptions.screenshotFolder;
+    mState.clock.setTime(mOptions.time);
+    mState.clock.setPlaying(!mOptions.paused);
+}
+
+ViewerApp::~ViewerApp() {
+    // GL objects go while the context still exists.
+    mRenderer.reset();
+    mPresenter = FramePresenter();
+    mImGui.reset();
+    mContext.reset();
+}
+
+bool ViewerApp::loadScene(const std::string& path) {
+    LoadReport report;
+    std::optional<Scene> loaded = loadGltf(path, report);
+    for (const std::string& warning : report.warnings) {
+        std::cerr << "warning: " << warning << "\n";
+        mState.report(false, "warning: " + warning);
+    }
+    if (!loaded) {
+        const std::string message = "cannot open " + path + ": " + report.error +
+                                    (mScene ? " (keeping the current scene)" : "");
+        std::cerr << "error: " << message << "\n";
+        mState.report(true, message);
+        return false;
+    }
+    if (mRenderer)
+        mRenderer->forgetScene(); // the new Scene may live at the old one's address
+    mScene = std::make_unique<Scene>(std::move(*loaded));
+    mState.scenePath = path;
+    mState.openPath = path;
+    mFileLights = mScene->lights;
+    mState.lights.assign(mFileLights.size(), LightSwitch{});
+    mState.lightNames.clear();
+    for (size_t i = 0; i < mFileLights.size(); ++i) {
+        mState.lights[i].castsShadows = mFileLights[i].castsShadows;
+        const std::string name =
+            mFileLights[i].name.empty() ? "light " + std::to_string(i) : mFileLights[i].name;
+        mState.lightNames.push_back(name + " (" + lightTypeName(mFileLights[i].type) + ")");
+    }
+    mState.settings.shadows.mapSizePerLight.clear();
+    mCameraNodes = mScene->cameraNodes();
+    mState.cameraNames.clear();
+    for (size_t i = 0; i < mCameraNodes.size(); ++i) {
+        const std::string& name = mScene->node(mCameraNodes[i]).name;
+        mState.cameraNames.push_back(std::to_string(i) + ": " +
+                                     (name.empty() ? std::string("camera") : name));
+    }
+    mScene->update(mState.clock.time());
+    mState.summary = summarize(*mScene);
+    mState.clock.setDuration(mState.summary.animationDuration);
+    mState.report(false, "loaded " + path);
+    resetView();
+    return true;
+}
+
+void ViewerApp::resetView() {
+    const glm::ivec2 size = mContext ? mContext->framebufferSize() : glm::ivec2(1);
+    const double aspect = double(std::max(size.x, 1)) / std::max(size.y, 1);
+    mState.camera = CameraController();
+    if (mScene)
+        mState.camera.frame(mScene->worldBounds(), aspect);
+    mState.cameraChoice = mOptions.camera < int(mCameraNodes.size()) ? mOptions.camera : -1;
+    mCut = true;
+}
+
+void ViewerApp::frameScene() {
+    if (!mScene)
+        return;
+    const glm::ivec2 size = mContext->framebufferSize();
+    mState.camera.frame(mScene->worldBounds(), double(std::max(size.x, 1)) / std::max(size.y, 1));
+    mState.cameraChoice = -1;
+    mCut = true;
+}
+
+void ViewerApp::applyLightSwitches() {
+    for (size_t i = 0; i < mFileLights.size() && i < mScene->lights.size(); ++i) {
+        Light light = mFileLights[i];
+        const LightSwitch& s = mState.lights[i];
+        light.castsShadows = s.enabled && s.castsShadows && light.castsShadows;
+        if (!s.enabled)
+            light.intensity = 0.0f; // no per-light enable in RenderSettings: a dark light
+        mScene->lights[i] = light;
+    }
+}
+
+void ViewerApp::handleActions(const PanelActions& actions) {
+    if (actions.cut)
+        mCut = true;
+    if (actions.frame)
+        frameScene();
+    if (actions.reset) {
+        mState.clock.setTime(mOptions.time);
+        resetView();
+    }
+    if (actions.vsyncChanged)
+        glfwSwapInterval(mState.vsync ? 1 : 0);
+    if (actions.screenshot)
+        mScreenshotRequested = true;
+    if (actions.reloadShaders) {
+        mRenderer = std::make_unique<Renderer>(mOptions.shaderFolder);
+        mLastRenderError.clear();
+        mCut = true;
+        mState.report(false, "shaders reloaded");
+    }
+    if (!actions.open.empty())
+        loadScene(actions.open);
+}
+
+void ViewerApp::handleMouse(double seconds) {
+    GLFWwindow* window = mContext->window();
+    glm::dvec2 cursor;
+    glfwGetCursorPos(window, &cursor.x, &cursor.y);
+    const glm::dvec2 delta = cursor - mLastCursor;
+    mLastCursor = cursor;
+    const double scroll = mScroll;
+    mScroll = 0.0;
+    if (!mScene)
+        return;
+    const Aabb bounds = mScene->worldBounds();
+
+    const bool mouseFree = !mImGui->wantsMouse();
+    const bool left = mouseFree && glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT);
+    const bool right = mouseFree && glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT);
+    const bool middle = mouseFree && glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE);
+    const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                       glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    glm::dvec3 move(0.0);
+    if (!mImGui->wantsKeyboard()) {
+        const auto held = [&](int key) { return glfwGetKey(window, key) == GLFW_PRESS; };
+        move.x = double(held(GLFW_KEY_D)) - double(held(GLFW_KEY_A));
+        move.y = double(held(GLFW_KEY_E)) - double(held(GLFW_KEY_Q));
+        move.z = double(held(GLFW_KEY_S)) - double(held(GLFW_KEY_W));
+    }
+    const bool dragging = (left || right || middle) && delta != glm::dvec2(0.0);
+    const bool scrolling = mouseFree && scroll != 0.0;
+    const bool moving = move != glm::dvec3(0.0);
+    if (!dragging && !scrolling && !moving)
+        return;
+
+    CameraController& camera = mState.camera;
+    if (mState.cameraChoice >= 0) {
+        // Touching the controls leaves the file camera: the viewer camera takes over its pose.
+        mScene->updateWorldTransforms();
+        camera.takeOver(CameraView::fromNode(*mScene, mCameraNodes[mState.cameraChoice]), bounds);
+        mState.cameraChoice = -1;
+        mCut = true;
+    }
+    const double viewportHeight = mContext->framebufferSize().y;
+    if (dragging) {
+        if (middle || (left && shift) || (right && camera.mode() == CameraMode::Orbit))
+            camera.pan(delta.x, delta.y, viewportHeight);
+        else if (camera.mode() == CameraMode::Fly)
+            camera.look(delta.x, delta.y);
+        else
+            camera.orbit(delta.x, delta.y);
+    }
+    if (scrolling)
+        camera.dolly(scroll);
+    if (moving)
+        camera.fly(move, seconds * (shift ? 4.0 : 1.0), bounds);
+}
+
+void ViewerApp::onKey(int key, int mods) {
+    (void)mods;
+    switch (key) {
+    case GLFW_KEY_F:
+        frameScene();
+        break;
+    case GLFW_KEY_R:
+        mState.clock.setTime(mOptions.time);
+        resetView();
+        break;
+    case GLFW_KEY_SPACE:
+        mState.clock.setPlaying(!mState.clock.playing());
+        break;
+    case GLFW_KEY_TAB:
+        mState.camera.setMode(mState.camera.mode() == CameraMode::Orbit ? CameraMode::Fly
+                                                                        : CameraMode::Orbit);
+        break;
+    case GLFW_KEY_C:
+        // Cycles viewer camera -> file camera 0 -> 1 -> ... -> viewer camera.
+        mState.cameraChoice =
+            mState.cameraChoice + 1 < int(mCameraNodes.size()) ? mState.cameraChoice + 1 : -1;
+        mCut = true;
+        break;
+    case GLFW_KEY_H:
+        mState.showPanel = !mState.showPanel;
+        break;
+    case GLFW_KEY_V:
+        mState.vsync = !mState.vsync;
+        glfwSwapInterval(mState.vsync ? 1 : 0);
+        break;
+    case GLFW_KEY_LEFT:
+    case GLFW_KEY_RIGHT:
+        mState.clock.setTime(mState.clock.time() + (key == GLFW_KEY_RIGHT ? 1.0 : -1.0) / 30.0);
+        mCut = true;
+        break;
+    case GLFW_KEY_F12:
+    case GLFW_KEY_P:
+        mScreenshotRequested = true;
+        break;
+    case GLFW_KEY_ESCAPE:
+        glfwSetWindowShouldClose(mContext->window(), GLFW_TRUE);
+        break;
+    default:
+        break;
+    }
+}
+
+void ViewerApp::keyCallback(GLFWwindow* window, int key, int, int action, int mods) {
+    auto* app = static_cast<ViewerApp*>(glfwGetWindowUserPointer(window));
+    if (action == GLFW_PRESS && app->mImGui && !app->mImGui->wantsKeyboard())
+        app->onKey(key, mods);
+}
+
+void ViewerApp::scrollCallback(GLFWwindow* window, double, double dy) {
+    static_cast<ViewerApp*>(glfwGetWindowUserPointer(window))->mScroll += dy;
+}
+
+void ViewerApp::dropCallback(GLFWwindow* window, int count, const char** paths) {
+    auto* app = static_cast<ViewerApp*>(glfwGetWindowUserPointer(window));
+    for (int i = 0; i < count; ++i)
+        app->mDroppedPaths.emplace_back(paths[i]);
+}
+
+CameraView ViewerApp::currentView(double aspect) {
+    (void)aspect;
+    if (mState.cameraChoice >= 0 && mState.cameraChoice < int(mCameraNodes.size()))
+        return CameraView::fromNode(*mScene, mCameraNodes[size_t(mState.cameraChoice)]);
+    return mState.camera.view(mScene->worldBounds());
+}
+
+bool ViewerApp::renderScene(glm::ivec2 framebufferSize) {
+    mState.settings.width = framebufferSize.x;
+    mState.settings.height = framebufferSize.y;
+    if (mCut) {
+        mScene->resetHistory();
+        mState.camera.cut();
+        mCut = false;
+    }
+    applyLightSwitches();
+    mScene->update(mState.clock.time());
+    const CameraView view = currentView(double(framebufferSize.x) / framebufferSize.y);
+    try {
+        mState.stats = mRenderer->render(*mScene, view, mState.settings);
+        mLastRenderError.clear();
+    } catch (const std::exception& e) {
+        // Shader errors, settings out of range: show them, keep the window alive.
+        if (mLastRenderError != e.what()) {
+            mLastRenderError = e.what();
+            std::cerr << "error: " << mLastRenderError << "\n";
+            mState.report(true, mLastRenderError);
+        }
+        mLastRenderErrorTime = nowSeconds();
+        return false;
+    }
+    mState.camera.commitFrame();
+    const double shadow = mState.stats.gpuMilliseconds("shadow");
+    mTimings.push(TimingSeries::Shadow, float(shadow));
+    mTimings.push(TimingSeries::Main, float(mState.stats.gpuMilliseconds("main")));
+    mTimings.push(TimingSeries::MotionBlur, float(mState.stats.gpuMilliseconds("motion-blur")));
+    mTimings.push(TimingSeries::Display, float(mState.stats.gpuMilliseconds("display")));
+    return true;
+}
+
+std::string ViewerApp::nextScreenshotPath() const {
+    const char* extension = mState.screenshotKind == ScreenshotKind::Hdr ? "exr" : "png";
+    for (int i = 1;; ++i) {
+        char name[64];
+        std::snprintf(name, sizeof name, "penumbra-view-%04d.%s", i, extension);
+        const std::filesystem::path path = std::filesystem::path(mState.screenshotFolder) / name;
+        std::error_code ignored;
+        if (!std::filesystem::exists(path, ignored))
+            return path.string();
+    }
+}
+
+std::string ViewerApp::saveScreenshot(ScreenshotKind kind, const std::string& path,
+                                      glm::ivec2 framebufferSize) {
+    if (kind == ScreenshotKind::Window)
+        return writeImage8(path, mPresenter.readWindow(framebufferSize));
+    if (!mHasFrame)
+        return "cannot save " + path + ": no frame has been rendered (see the errors above)";
+    if (kind == ScreenshotKind::Hdr && std::filesystem::path(path).extension() != ".exr")
+        return "cannot save " + path + ": the linear HDR image needs an .exr file";
+    // The same call penumbra-render makes: .png/.jpg get the display image, .exr linear HDR.
+    return writeImage(path, mRenderer->readDisplay(), mRenderer->readHdr());
+}
+
+int ViewerApp::run() {
+    std::string error;
+    mContext = GlfwContext::tryCreate({.width = mOptions.width,
+                                       .height = mOptions.height,
+                                       .title = "Penumbra",
+                                       .visible = true,
+                                       .vsync = mOptions.vsync},
+                                      error);
+    if (!mContext || !(error = loadGlFunctions()).empty()) {
+        std::cerr << "error: " << error << "\n";
+        return 1;
+    }
+    GLFWwindow* window = mContext->window();
+    glfwSetWindowUserPointer(window, this);
+    glfwSetKeyCallback(window, keyCallback);
+    glfwSetScrollCallback(window, scrollCallback);
+    glfwSetDropCallback(window, dropCallback);
+    mImGui = std::make_unique<ImGuiLayer>(window); // after our callbacks: it chains to them
+    mRenderer = std::make_unique<Renderer>(mOptions.shaderFolder);
+
+    const bool batch = mOptions.frames > 0;
+    if (batch) // the last frame lands on --time, the one before it 1/fps earlier
+        mState.clock.setTime(mOptions.time - (mOptions.frames - 1) / mOptions.fps);
+    if (!loadScene(mOptions.scenePath) && batch)
+        return 1;
+    if (!mScene) { // nothing to show yet: an empty scene until a file is dropped or opened
+        mScene = std::make_unique<Scene>();
+        mScene->finalize();
+    }
+    if (mOptions.camera >= int(mCameraNodes.size()) && !mCameraNodes.empty())
+        mState.report(true, "--camera " + std::to_string(mOptions.camera) + " but the scene has " +
+                                std::to_string(mCameraNodes.size()) + " camera node(s)");
+
+    int exitCode = 0;
+    double lastTime = nowSeconds();
+    glfwGetCursorPos(window, &mLastCursor.x, &mLastCursor.y);
+    for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
+        glfwPollEvents();
+        const double now = nowSeconds();
+        const double wallSeconds = now - lastTime;
+        lastTime = now;
+        mState.frameMilliseconds = float(wallSeconds * 1000.0);
+        if (frame > 0)
+            mTimings.push(TimingSeries::Frame, mState.frameMilliseconds);
+
+        for (const std::string& path : std::exchange(mDroppedPaths, {}))
+            loadScene(path);
+
+        const glm::ivec2 size = mContext->framebufferSize();
+        if (size.x <= 0 || size.y <= 0) { // minimised
+            glfwWaitEvents();
+            continue;
+        }
+
+        mImGui->beginFrame();
+        if (mState.showPanel)
+            handleActions(mPanel.draw(mState, mTimings));
+        else
+            mPanel.drawErrorOverlay(mState);
+        const double step = batch ? 1.0 / mOptions.fps : wallSeconds;
+        if (!batch)
+            handleMouse(step);
+        if (frame > 0 && mState.clock.advance(step))
+            mCut = true; // looped back to the start
+
+        // After a failure, try again once a second rather than every frame.
+        const bool retry = mLastRenderError.empty() || now - mLastRenderErrorTime > 1.0;
+        if (retry && renderScene(size)) {
+            mPresenter.present(mRenderer->readDisplay(), size);
+            mHasFrame = true;
+        } else if (!mHasFrame || !mLastRenderError.empty()) {
+            mPresenter.clear(size);
+        }
+        mImGui->endFrame();
+
+        if (mScreenshotRequested) {
+            mScreenshotRequested = false;
+            const std::string path = nextScreenshotPath();
+            const std::string saveError = saveScreenshot(mState.screenshotKind, path, size);
+            if (!saveError.empty())
+                std::cerr << "error: " << saveError << "\n";
+            else
+                std::cout << "wrote " << path << "\n";
+            mState.report(!saveError.empty(), saveError.empty() ? "wrote " + path : saveError);
+        }
+        if (batch && frame + 1 >= mOptions.frames) {
+            const std::pair<ScreenshotKind, std::string> outputs[] = {
+                {ScreenshotKind::Display, mOptions.screenshotPath},
+                {ScreenshotKind::Window, mOptions.windowScreenshotPath}};
+            for (const auto& [kind, path] : outputs) {
+                if (path.empty())
+                    continue;
+                const std::string saveError = saveScreenshot(kind, path, size);
+                if (!saveError.empty()) {
+                    std::cerr << "error: " << saveError << "\n";
+                    exitCode = 1;
+                } else {
+                    std::cout << "wrote " << path << " (" << size.x << "x" << size.y << ")\n";
+                }
+            }
+            if (!mLastRenderError.empty())
+                exitCode = 1;
+            break;
+        }
+        mContext->swapBuffers();
+    }
+    return exitCode;
+}
+
+} // namespace penumbra

@@ -1,0 +1,84 @@
+#pragma once
+// The viewer's loop: window + context, scene loading (command line, panel, drag and drop),
+// camera and animation input, one Renderer frame per window frame, the panel on top, and
+// screenshots. Batch mode (ViewerOptions::frames > 0) renders a fixed number of frames at a
+// fixed step, saves the screenshots and returns, which is how the test drives it.
+//
+//     ViewerApp viewer(options);
+//     return viewer.run();
+
+#include "ControlPanel.h"
+#include "FramePresenter.h"
+#include "TimingHistory.h"
+#include "ViewerOptions.h"
+#include "ViewerState.h"
+
+#include "scenegraph/Scene.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace penumbra {
+
+class GlfwContext;
+class ImGuiLayer;
+class Renderer;
+
+class ViewerApp {
+public:
+    explicit ViewerApp(ViewerOptions options);
+    ~ViewerApp();
+    ViewerApp(const ViewerApp&) = delete;
+    ViewerApp& operator=(const ViewerApp&) = delete;
+
+    // Returns the process exit code: 0, or 1 when the window, context or (batch mode) the
+    // scene or a screenshot failed.
+    int run();
+
+private:
+    // Loads `path`; on failure reports why and keeps the current scene. A cut.
+    bool loadScene(const std::string& path);
+    void resetView();  // the start-up camera choice and framing, the start-up time
+    void frameScene(); // the viewer camera, framed on the bounds
+    void applyLightSwitches();
+    void handleActions(const PanelActions& actions);
+    void handleMouse(double seconds);
+    void onKey(int key, int mods);
+    CameraView currentView(double aspect);
+    bool renderScene(glm::ivec2 framebufferSize);
+    std::string nextScreenshotPath() const;
+    // Writes the image `kind` names to `path`; returns the error, empty on success.
+    std::string saveScreenshot(ScreenshotKind kind, const std::string& path,
+                               glm::ivec2 framebufferSize);
+
+    static void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods);
+    static void scrollCallback(GLFWwindow* window, double dx, double dy);
+    static void dropCallback(GLFWwindow* window, int count, const char** paths);
+
+    ViewerOptions mOptions;
+    ViewerState mState;
+    std::unique_ptr<GlfwContext> mContext;
+    std::unique_ptr<ImGuiLayer> mImGui;
+    std::unique_ptr<Renderer> mRenderer;
+    std::unique_ptr<Scene> mScene;
+    std::vector<Light> mFileLights; // the lights as loaded; switches apply on a copy
+    std::vector<NodeId> mCameraNodes;
+    ControlPanel mPanel;
+    FramePresenter mPresenter;
+    TimingHistory mTimings;
+
+    bool mCut = true; // the next frame starts a new motion history
+    bool mHasFrame = false;
+    bool mScreenshotRequested = false;
+    std::string mLastRenderError;
+    double mLastRenderErrorTime = -1e9;
+    std::vector<std::string> mDroppedPaths;
+    double mScroll = 0.0;
+    glm::dvec2 mLastCursor{0.0};
+};
+
+} // namespace penumbra

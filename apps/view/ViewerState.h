@@ -1,0 +1,61 @@
+#pragma once
+// Everything the control panel shows and edits, owned by ViewerApp: the render settings, the
+// clock, the camera choice, per-light switches and the messages shown in the window.
+
+#include "AnimationClock.h"
+#include "CameraController.h"
+
+#include "render/Renderer.h"
+#include "render/core/RenderSettings.h"
+#include "scenegraph/SceneSummary.h"
+
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+// RenderSettings has no per-light switches, so the viewer applies these to its copy of the
+// scene's lights each frame (disabled: intensity 0 and no shadow map).
+struct LightSwitch {
+    bool enabled = true;
+    bool castsShadows = true;
+};
+
+enum class ScreenshotKind { Display, Hdr, Window };
+
+struct ViewerMessage {
+    bool error = false;
+    std::string text;
+};
+
+struct ViewerState {
+    RenderSettings settings;
+    AnimationClock clock;
+    CameraController camera;
+    int cameraChoice = -1; // -1: the viewer's orbit/fly camera, else an index into cameraNodes
+    std::vector<LightSwitch> lights;
+    bool vsync = true;
+    bool showPanel = true;
+
+    std::string scenePath;
+    SceneSummary summary;
+    std::vector<std::string> cameraNames; // of the active scene's camera nodes
+    std::vector<std::string> lightNames;  // indexed like Scene::lights
+    FrameStats stats;                     // the last frame's
+    float frameMilliseconds = 0.0f;       // wall time between the last two frames
+
+    ScreenshotKind screenshotKind = ScreenshotKind::Display;
+    std::string screenshotFolder = ".";
+    std::string openPath; // the panel's "open file" field
+
+    std::deque<ViewerMessage> messages; // newest last, a few kept
+
+    void report(bool isError, std::string text) {
+        messages.push_back({isError, std::move(text)});
+        while (messages.size() > 6)
+            messages.pop_front();
+    }
+};
+
+} // namespace penumbra
