@@ -14,6 +14,7 @@ endif()
 option(PENUMBRA_WERROR "Treat compiler warnings as errors" OFF)
 option(PENUMBRA_BUILD_TESTS "Build the test suite" ON)
 option(PENUMBRA_BUILD_RENDERER "Build render/ and the programs that need OpenGL (off: scene library, penumbra-info)" ON)
+option(PENUMBRA_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; see scripts/fuzz-loader.sh)" OFF)
 option(PENUMBRA_BUILD_GL_TESTS "Build tests that need an OpenGL context (Mesa's EGL in CI)" ON)
 set(PENUMBRA_SAMPLE_ASSETS "$ENV{PENUMBRA_SAMPLE_ASSETS}" CACHE PATH
     "Folder laid out like Khronos glTF-Sample-Assets (Models/<Model>/<variant>/...); empty: skip")

@@ -816,68 +816,96 @@ std::vector<std::string> splitLines(const std::string& text) {
 
 } // namespace
 
+namespace {
+
+// The one loading path: bytes of a .gltf or .glb whose external files live in `folder`.
+Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::path& folder,
+                    const LoadOptions& options, std::vector<std::string>& warnings) {
+    // The magic decides; a .glb name with other bytes gets the GLB container's error.
+    const bool glbMagic = bytes.size() >= 4 && std::equal(bytes.begin(), bytes.begin() + 4,
+                                                          reinterpret_cast<const uint8_t*>("glTF"));
+    const bool isGlb = glbMagic || glbName;
+    GlbChunks chunks;
+    if (isGlb)
+        chunks = splitGlb(bytes);
+    else
+        chunks.json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    precheckJson(chunks.json, isGlb ? &chunks : nullptr, options.limits, warnings);
+
+    CallbackContext ctx;
+    std::error_code ec;
+    ctx.folder = fs::weakly_canonical(fs::absolute(folder, ec), ec);
+    ctx.options = &options;
+    ctx.warnings = &warnings;
+
+    tinygltf::TinyGLTF gltf;
+    gltf.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &ctx});
+    gltf.SetImageLoader(&loadImageData, &ctx);
+    gltf.SetPreserveImageChannels(false);
+
+    tinygltf::Model model;
+    std::string err, warn;
+    const std::string baseDir = ctx.folder.string();
+    const bool ok = isGlb ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                                      unsigned(bytes.size()), baseDir)
+                          : gltf.LoadASCIIFromString(&model, &err, &warn,
+                                                     reinterpret_cast<const char*>(bytes.data()),
+                                                     unsigned(bytes.size()), baseDir);
+    for (auto& line : splitLines(warn))
+        warnings.push_back(line);
+    if (!ok) {
+        std::string message;
+        for (const auto& l : splitLines(err))
+            message += (message.empty() ? "" : "; ") + l;
+        throw LoadError(message.empty() ? "tinygltf could not parse the file" : message);
+    }
+    return Importer(model, options, warnings).run();
+}
+
+// Runs `load`, turning every failure into report.error (prefixed with `name`) and prefixing
+// warnings with the file name.
+template <typename Load>
+std::optional<Scene> reported(const std::string& name, const std::string& fileName,
+                              LoadReport& report, Load&& load) {
+    std::vector<std::string> warnings;
+    std::optional<Scene> scene;
+    try {
+        scene = load(warnings);
+    } catch (const LoadError& e) {
+        report.error = name + ": " + e.what();
+    } catch (const std::bad_alloc&) {
+        report.error = name + ": out of memory while loading";
+    } catch (const std::exception& e) {
+        report.error = name + ": " + e.what();
+    }
+    for (auto& w : warnings)
+        report.warnings.push_back(fileName + ": " + w);
+    return scene;
+}
+
+} // namespace
+
 std::optional<Scene> loadGltf(const std::filesystem::path& path, LoadReport& report,
                               const LoadOptions& options) {
-    const std::string fileName = path.filename().string();
-    std::vector<std::string> warnings;
-    try {
+    return reported(path.string(), path.filename().string(), report, [&](auto& warnings) {
         const std::vector<uint8_t> bytes = readFile(path, options.limits.maxFileBytes);
-        // The magic decides; a .glb name with other bytes gets the GLB container's error.
-        const bool glbMagic =
-            bytes.size() >= 4 &&
-            std::equal(bytes.begin(), bytes.begin() + 4, reinterpret_cast<const uint8_t*>("glTF"));
-        const bool isGlb = glbMagic || path.extension() == ".glb";
-        GlbChunks chunks;
-        if (isGlb)
-            chunks = splitGlb(bytes);
-        else
-            chunks.json =
-                std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-        precheckJson(chunks.json, isGlb ? &chunks : nullptr, options.limits, warnings);
-
-        CallbackContext ctx;
         std::error_code ec;
-        ctx.folder = fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec);
-        ctx.options = &options;
-        ctx.warnings = &warnings;
+        return loadFromBytes(bytes, path.extension() == ".glb",
+                             fs::absolute(path, ec).parent_path(), options, warnings);
+    });
+}
 
-        tinygltf::TinyGLTF gltf;
-        gltf.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &ctx});
-        gltf.SetImageLoader(&loadImageData, &ctx);
-        gltf.SetPreserveImageChannels(false);
-
-        tinygltf::Model model;
-        std::string err, warn;
-        const std::string baseDir = ctx.folder.string();
-        const bool ok = isGlb
-                            ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                                        unsigned(bytes.size()), baseDir)
-                            : gltf.LoadASCIIFromString(&model, &err, &warn,
-                                                       reinterpret_cast<const char*>(bytes.data()),
-                                                       unsigned(bytes.size()), baseDir);
-        for (auto& line : splitLines(warn))
-            warnings.push_back(line);
-        if (!ok) {
-            const auto lines = splitLines(err);
-            std::string message;
-            for (const auto& l : lines)
-                message += (message.empty() ? "" : "; ") + l;
-            throw LoadError(message.empty() ? "tinygltf could not parse the file" : message);
-        }
-        Scene scene = Importer(model, options, warnings).run();
-        for (auto& w : warnings)
-            report.warnings.push_back(fileName + ": " + w);
-        return scene;
-    } catch (const LoadError& e) {
-        for (auto& w : warnings)
-            report.warnings.push_back(fileName + ": " + w);
-        report.error = path.string() + ": " + e.what();
-    } catch (const std::bad_alloc&) {
-        report.error = path.string() + ": out of memory while loading";
-    } catch (const std::exception& e) {
-        report.error = path.string() + ": " + e.what();
-    }
-    return std::nullopt;
+std::optional<Scene> loadGltfFromMemory(std::span<const uint8_t> bytes,
+                                        const std::filesystem::path& folder,
+                                        const std::string& name, LoadReport& report,
+                                        const LoadOptions& options) {
+    return reported(name, name, report, [&](auto& warnings) {
+        if (bytes.size() > options.limits.maxFileBytes)
+            throw LoadError(std::to_string(bytes.size()) + " bytes exceed the limit of " +
+                            std::to_string(options.limits.maxFileBytes));
+        const std::vector<uint8_t> copy(bytes.begin(), bytes.end());
+        return loadFromBytes(copy, fs::path(name).extension() == ".glb", folder, options, warnings);
+    });
 }
 
 } // namespace penumbra

@@ -118,6 +118,13 @@ TEST_CASE("each bad file gives its own error") {
         {"infinite_translation.gltf", "JSON error: number overflow parsing '1e999'"},
         {"syntax_error.gltf", "JSON syntax error: parse error at line 3, column 29"},
         {"not_gltf.glb", "not a GLB file (wrong magic)"},
+        {"sparse_index_out_of_range.gltf",
+         "POSITION: accessor 0: sparse index 7 (entry 0) >= count 3"},
+        {"huge_count.gltf", "accessor 0: count 1000000000000 exceeds the limit of 268435456"},
+        {"buffer_length_mismatch.gltf", "requestedBytes 200, but got 92"},
+        {"nan_position.gltf", "mesh 0 primitive 0 POSITION: vertex 1 is not finite"},
+        {"nan_key_time.gltf", "animation 0 sampler 0: key time 1 is not finite"},
+        {"inf_key_value.gltf", "animation 0 sampler 0: output has a non-finite value"},
     };
     for (const Case& c : cases) {
         CAPTURE(c.file);
@@ -138,6 +145,60 @@ TEST_CASE("an unknown optional extension is a warning and loading goes on") {
     REQUIRE(report.warnings.size() == 1);
     CHECK(report.warnings[0] == "optional_extension.gltf: extension EXT_made_up_extension is "
                                 "not supported and is ignored");
+}
+
+TEST_CASE("images that cannot be decoded or are too large are warnings and loading goes on") {
+    struct Case {
+        const char* file;
+        const char* warning;
+    };
+    for (const Case& c : {Case{"image_huge.gltf", "image 0 (huge.png): 100000x100000 pixels "
+                                                  "exceeds the limit of 268435456 pixels"},
+                          Case{"image_garbage.gltf", "image 0 (garbage.png): cannot decode"}}) {
+        CAPTURE(c.file);
+        LoadReport report;
+        auto scene = loadGltf(kData / "bad" / c.file, report);
+        REQUIRE_MESSAGE(scene, report.error);
+        REQUIRE(report.warnings.size() == 1);
+        CHECK_MESSAGE(report.warnings[0].find(c.warning) != std::string::npos, report.warnings[0]);
+        REQUIRE(scene->images.size() == 1);
+        CHECK_FALSE(scene->images[0].decoded());
+        CHECK(scene->triangleCount() == 1);
+    }
+}
+
+TEST_CASE("a 100 000-deep node chain in a file loads, and the node limit refuses it") {
+    const fs::path dir = scratchFolder("deep");
+    const int depth = 100000;
+    std::string nodes;
+    for (int i = 0; i < depth; ++i)
+        nodes += std::string(i ? "," : "") + "{\"translation\":[0,1,0]" +
+                 (i + 1 < depth ? ",\"children\":[" + std::to_string(i + 1) + "]}" : "}");
+    std::ofstream(dir / "deep.gltf") << R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],)"
+                                     << R"("nodes":[)" << nodes << "]}";
+    LoadReport report;
+    auto scene = loadGltf(dir / "deep.gltf", report);
+    REQUIRE_MESSAGE(scene, report.error);
+    CHECK(scene->nodeCount() == size_t(depth));
+    CHECK(scene->worldMatrix(NodeId{uint32_t(depth - 1)})[3].y == doctest::Approx(depth));
+
+    LoadOptions limited;
+    limited.limits.maxNodes = 1000;
+    LoadReport refused;
+    CHECK_FALSE(loadGltf(dir / "deep.gltf", refused, limited));
+    CHECK(refused.error.find("100000 nodes exceed the limit of 1000") != std::string::npos);
+}
+
+TEST_CASE("loading from memory: same scene, messages carry the given name") {
+    const std::vector<uint8_t> glb = triangleGlb();
+    LoadReport report;
+    auto scene = loadGltfFromMemory(glb, kData, "memory.glb", report);
+    REQUIRE_MESSAGE(scene, report.error);
+    CHECK(scene->triangleCount() == 1);
+    const std::vector<uint8_t> broken(glb.begin(), glb.begin() + 30);
+    LoadReport bad;
+    CHECK_FALSE(loadGltfFromMemory(broken, kData, "memory.glb", bad));
+    CHECK(bad.error.rfind("memory.glb: GLB header says", 0) == 0);
 }
 
 TEST_CASE("GLB: the good container loads, every truncation and header fault is refused") {
