@@ -353,10 +353,11 @@ int ViewerApp::run() {
     mRenderer = std::make_unique<Renderer>(mOptions.shaderFolder);
 
     const bool batch = mOptions.frames > 0;
-    if (batch) // the last frame lands on --time, the one before it 1/fps earlier
-        mState.clock.setTime(mOptions.time - (mOptions.frames - 1) / mOptions.fps);
+    // Loaded (and framed) at --time, as penumbra-render frames the bounds at its --time.
     if (!loadScene(mOptions.scenePath) && batch)
         return 1;
+    if (batch) // the last frame lands on --time, the one before it 1/fps earlier
+        mState.clock.setTime(mOptions.time - (mOptions.frames - 1) / mOptions.fps);
     if (!mScene) { // nothing to show yet: an empty scene until a file is dropped or opened
         mScene = std::make_unique<Scene>();
         mScene->finalize();

@@ -1,0 +1,40 @@
+# The viewer in a real window: penumbra-view under Xvfb (GLX on Mesa's llvmpipe) renders a few
+# frames of a sample scene, saves them through its own screenshot path, and the images are
+# compared with penumbra-render's (EGL) of the same camera, size and time. A run that gets no
+# display or context fails; nothing here skips.
+add_executable(penumbra-view-image-compare ImageCompare.cpp)
+target_link_libraries(penumbra-view-image-compare PRIVATE render CLI11::CLI11)
+
+find_program(PENUMBRA_XVFB_RUN xvfb-run) # packages xvfb and xauth
+if(NOT PENUMBRA_XVFB_RUN)
+    set(PENUMBRA_XVFB_RUN "xvfb-run-not-found") # the tests then fail and say so
+endif()
+
+# Small windows: llvmpipe is slow. 400 wide leaves 150 pixels right of the 250-pixel panel.
+set(view_test_common
+    -DXVFB_RUN=${PENUMBRA_XVFB_RUN}
+    -DVIEWER=$<TARGET_FILE:penumbra-view>
+    -DRENDER=$<TARGET_FILE:penumbra-render>
+    -DCOMPARE=$<TARGET_FILE:penumbra-view-image-compare>
+    -DSCENE=${PENUMBRA_DEFAULT_SCENE}
+    -DWIDTH=400 -DHEIGHT=240 -DPANEL_WIDTH=250)
+set(view_test_script "${CMAKE_CURRENT_SOURCE_DIR}/RunViewerTest.cmake")
+
+# The file's camera at t = 1 s (animated objects, so motion blur is part of the match).
+add_test(NAME view_matches_headless_file_camera
+    COMMAND ${CMAKE_COMMAND} ${view_test_common} -DMODE=png -DCAMERA=0 -DTIME=1
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/file-camera -P ${view_test_script})
+# The viewer's own camera framing the bounds, against penumbra-render --camera -1.
+add_test(NAME view_matches_headless_framing
+    COMMAND ${CMAKE_COMMAND} ${view_test_common} -DMODE=png -DCAMERA=-1 -DTIME=0.5
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/framing -P ${view_test_script})
+# The EXR screenshot (linear HDR) against penumbra-render's EXR.
+add_test(NAME view_exr_screenshot_matches_headless
+    COMMAND ${CMAKE_COMMAND} ${view_test_common} -DMODE=exr -DCAMERA=0 -DTIME=1
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/exr -P ${view_test_script})
+# A file that does not load: a message naming it and exit code 1, no crash.
+add_test(NAME view_reports_bad_file
+    COMMAND ${CMAKE_COMMAND} ${view_test_common} -DMODE=bad-file -DCAMERA=0 -DTIME=0
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad-file -P ${view_test_script})
+set_tests_properties(view_matches_headless_file_camera view_matches_headless_framing
+    view_exr_screenshot_matches_headless view_reports_bad_file PROPERTIES TIMEOUT 300)
