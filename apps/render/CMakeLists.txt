@@ -1,4 +1,14 @@
-add_executable(penumbra-render main.cpp)
-target_link_libraries(penumbra-render PRIVATE render render_platform scenegraph CLI11::CLI11)
+# penumbra-render: main.cpp parses the flags; the sequence (--path) and scene-test (--compare,
+# --suite) commands are parts of their own, on top of render/sequence.
+add_executable(penumbra-render
+    main.cpp
+    ProgressBar.cpp
+    SceneTestCommand.cpp
+    SequenceCommand.cpp
+    SequenceRenderer.cpp
+    VideoEncoder.cpp
+)
+target_link_libraries(penumbra-render PRIVATE render render_platform render_sequence scenegraph
+    CLI11::CLI11)
 target_compile_definitions(penumbra-render PRIVATE
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")

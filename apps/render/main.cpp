@@ -4,6 +4,12 @@
 //
 // Motion blur needs the previous frame: the scene is updated at t - 1/fps, then at t, and the
 // frame at t is rendered with the velocities between the two.
+//
+// --path renders an image sequence along a camera path (SequenceCommand), --compare and --suite
+// run scene tests (SceneTestCommand); see docs/camera-paths.md and docs/scene-tests.md.
+
+#include "SceneTestCommand.h"
+#include "SequenceCommand.h"
 
 #include "render/ImageIo.h"
 #include "render/Renderer.h"
@@ -143,6 +149,10 @@ int main(int argc, char** argv) {
     bool glDebug = false;
     app.add_flag("--gl-debug", glDebug, "debug context; print the driver's KHR_debug messages");
     app.add_option("--shaders", shaderDir, "shader folder (default: the source tree's shaders/)");
+    SequenceOptions sequence;
+    addSequenceOptions(app, sequence);
+    SceneTestOptions sceneTests;
+    addSceneTestOptions(app, sceneTests);
     CLI11_PARSE(app, argc, argv);
 
     settings.shadows.enabled = !noShadows;
@@ -174,6 +184,10 @@ int main(int argc, char** argv) {
     else if (ambient.size() == 3)
         settings.ambient = glm::vec3(ambient[0], ambient[1], ambient[2]);
 
+    if (sceneTests.update && sceneTests.compare.empty() && sceneTests.suite.empty()) {
+        std::cerr << "error: --update goes with --compare or --suite\n";
+        return 2;
+    }
     // Refuse an unknown image format before spending time on loading and rendering.
     if (std::string ext = std::filesystem::path(output).extension().string();
         ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".exr") {
@@ -207,6 +221,30 @@ int main(int argc, char** argv) {
         std::cerr << "error: --camera " << cameraIndex << " but the scene has " << cameras.size()
                   << " camera node(s)\n";
         return 1;
+    }
+
+    try {
+        if (!sceneTests.suite.empty())
+            return runSuite(sceneTests, shaderDir);
+        const NodeId cameraNode = cameraIndex >= 0 ? cameras[size_t(cameraIndex)] : NodeId{};
+        if (!sequence.path.empty() && sceneTests.compare.empty())
+            return runSequence(*scene, cameraNode, sequence, output, fps, settings, shaderDir);
+        if (!sceneTests.compare.empty()) {
+            std::optional<CameraSource> source =
+                cameraNode.valid() ? CameraSource::fromNode(cameraNode) : CameraSource::framing();
+            if (!sequence.path.empty())
+                source = pathCameraSource(sequence.path, cameraNode, error);
+            if (!source) {
+                std::cerr << "error: " << error << "\n";
+                return 2;
+            }
+            Renderer renderer(shaderDir);
+            SequenceRenderer frames(renderer, *scene, std::move(*source), settings, fps);
+            return runCompare(frames, time, output, sceneTests);
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
     }
 
     scene->update(time - 1.0 / fps);

@@ -1,0 +1,212 @@
+#include "SceneTestCommand.h"
+
+#include "SequenceCommand.h"
+
+#include "render/ImageIo.h"
+#include "render/sequence/JUnitReport.h"
+#include "render/sequence/SceneTestSuite.h"
+#include "scenegraph/GltfLoader.h"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+namespace penumbra {
+
+void addSceneTestOptions(CLI::App& app, SceneTestOptions& options) {
+    app.add_option("--compare", options.compare,
+                   "compare the render with this reference image; exit 1 when a tolerance is "
+                   "exceeded, 2 when the comparison cannot run");
+    app.add_option("--diff", options.diff,
+                   "difference heat map to write (default: the output's name + .diff.png)");
+    app.add_option("--suite", options.suite, "run the scene-test suite in this JSON file");
+    app.add_option("--junit", options.junit, "write a JUnit XML report of the suite");
+    app.add_option("--output-dir", options.outputDir, "folder for a suite's renders and heat maps")
+        ->capture_default_str();
+    app.add_flag("--update", options.update,
+                 "rewrite the references with the new renders (after reviewing them)");
+    ComparisonTolerances& t = options.tolerances;
+    app.add_option("--max-rmse", t.maxRmse, "largest allowed RMSE (0..1)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--min-psnr", t.minPsnr, "smallest allowed PSNR in dB (0: not checked)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--pixel-threshold", t.pixelThreshold,
+                   "a pixel differs when a channel differs by more than this (0..1)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--max-over-threshold", t.maxOverThreshold,
+                   "largest allowed share of differing pixels (0..1)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--max-difference", t.maxDifference,
+                   "largest allowed channel difference (0..1; 1: not checked)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+}
+
+namespace {
+
+struct Verdict {
+    SceneTestResult::Outcome outcome = SceneTestResult::Outcome::Passed;
+    std::string message, details;
+};
+
+// Renders have been made; compares (or updates) one frame and writes its heat map.
+Verdict judge(const RgbaImage8& rendered, const std::filesystem::path& reference,
+              const std::filesystem::path& heatMap, const ComparisonTolerances& tolerances,
+              bool update) {
+    Verdict verdict;
+    if (update) {
+        if (std::string error = writePng(reference, rendered); !error.empty())
+            return {SceneTestResult::Outcome::Error, error, ""};
+        verdict.details = "updated " + reference.string();
+        return verdict;
+    }
+    std::string error;
+    std::optional<RgbaImage8> expected = readReference(reference, error);
+    std::optional<ImageComparison> result;
+    if (expected)
+        result = compareImages(rendered, *expected, tolerances.pixelThreshold, error);
+    if (!result)
+        return {SceneTestResult::Outcome::Error, error, ""};
+    verdict.details = result->summary();
+    if (std::string writeError =
+            writePng(heatMap, differenceHeatMap(rendered, *expected, tolerances.pixelThreshold));
+        !writeError.empty())
+        verdict.details += "; " + writeError;
+    else
+        verdict.details += "; heat map " + heatMap.string();
+    const std::vector<std::string> failures = result->failures(tolerances);
+    if (!failures.empty()) {
+        verdict.outcome = SceneTestResult::Outcome::Failed;
+        for (const std::string& failure : failures)
+            verdict.message += (verdict.message.empty() ? "" : "; ") + failure;
+    }
+    return verdict;
+}
+
+int exitCode(SceneTestResult::Outcome outcome) {
+    return outcome == SceneTestResult::Outcome::Passed   ? 0
+           : outcome == SceneTestResult::Outcome::Failed ? 1
+                                                         : 2;
+}
+
+} // namespace
+
+int runCompare(SequenceRenderer& frames, double time, const std::string& output,
+               const SceneTestOptions& options) {
+    const RenderedFrame frame = frames.renderAt(time);
+    if (std::string error = writePng(output, frame.display); !error.empty()) {
+        std::cerr << "error: " << error << "\n";
+        return 2;
+    }
+    std::filesystem::path heatMap = options.diff;
+    if (heatMap.empty())
+        heatMap = std::filesystem::path(output).replace_extension(".diff.png");
+    const Verdict verdict =
+        judge(frame.display, options.compare, heatMap, options.tolerances, options.update);
+    const char* label = verdict.outcome == SceneTestResult::Outcome::Passed   ? "PASS"
+                        : verdict.outcome == SceneTestResult::Outcome::Failed ? "FAIL"
+                                                                              : "ERROR";
+    std::cout << label << " " << options.compare << ": " << verdict.details << "\n";
+    if (!verdict.message.empty())
+        std::cerr << (verdict.outcome == SceneTestResult::Outcome::Error ? "error: " : "fail: ")
+                  << verdict.message << "\n";
+    return exitCode(verdict.outcome);
+}
+
+int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
+    std::string error;
+    std::optional<SceneTestSuite> suite = loadSceneTestSuite(options.suite, error);
+    if (!suite) {
+        std::cerr << "error: " << error << "\n";
+        return 2;
+    }
+    Renderer renderer(shaderDir);
+    std::map<std::string, std::unique_ptr<Scene>> scenes; // each file loaded once
+    std::vector<SceneTestResult> results;
+    const std::filesystem::path outDir = options.outputDir;
+    for (const SceneTestCase& c : suite->cases) {
+        auto fail = [&](const std::string& message) {
+            for (size_t i = 0; i < c.times.size(); ++i)
+                results.push_back(
+                    {c.name, c.frameName(i), SceneTestResult::Outcome::Error, message, "", 0.0});
+        };
+        auto& scene = scenes[c.scene.string()];
+        if (!scene) {
+            LoadReport report;
+            std::optional<Scene> loaded = loadGltf(c.scene.string(), report);
+            if (!loaded) {
+                fail(report.error);
+                continue;
+            }
+            scene = std::make_unique<Scene>(std::move(*loaded));
+        }
+        const std::vector<NodeId> cameras = scene->cameraNodes();
+        std::optional<CameraSource> camera;
+        if (!c.cameraPath.empty()) {
+            camera = pathCameraSource(c.cameraPath.string(), NodeId{}, error);
+        } else if (c.camera < 0 || cameras.empty()) {
+            camera = CameraSource::framing();
+        } else if (size_t(c.camera) < cameras.size()) {
+            camera = CameraSource::fromNode(cameras[size_t(c.camera)]);
+        } else {
+            error = "camera " + std::to_string(c.camera) + " but the scene has " +
+                    std::to_string(cameras.size()) + " camera node(s)";
+        }
+        if (!camera) {
+            fail(error);
+            continue;
+        }
+        SequenceRenderer frames(renderer, *scene, std::move(*camera), c.settings, c.fps);
+        for (size_t i = 0; i < c.times.size(); ++i) {
+            const auto start = std::chrono::steady_clock::now();
+            SceneTestResult result{c.name, c.frameName(i), SceneTestResult::Outcome::Passed, "", "",
+                                   0.0};
+            try {
+                const RenderedFrame frame = frames.renderAt(c.times[i]);
+                const std::filesystem::path render = outDir / (c.fileStem(i) + ".png");
+                if (std::string writeError = writePng(render, frame.display); !writeError.empty())
+                    throw std::runtime_error(writeError);
+                const Verdict verdict =
+                    judge(frame.display, c.referenceFor(i), outDir / (c.fileStem(i) + ".diff.png"),
+                          c.tolerances, options.update);
+                result.outcome = verdict.outcome;
+                result.message = verdict.message;
+                result.details = verdict.details;
+            } catch (const std::exception& e) {
+                result.outcome = SceneTestResult::Outcome::Error;
+                result.message = e.what();
+            }
+            result.seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            results.push_back(result);
+        }
+    }
+    int passed = 0, failed = 0, errors = 0;
+    for (const SceneTestResult& r : results) {
+        const char* label = r.outcome == SceneTestResult::Outcome::Passed   ? "PASS "
+                            : r.outcome == SceneTestResult::Outcome::Failed ? "FAIL "
+                                                                            : "ERROR";
+        passed += r.outcome == SceneTestResult::Outcome::Passed;
+        failed += r.outcome == SceneTestResult::Outcome::Failed;
+        errors += r.outcome == SceneTestResult::Outcome::Error;
+        std::cout << label << " " << r.caseName << " " << r.frameName << ": "
+                  << (r.message.empty() ? "" : r.message + " | ") << r.details << "\n";
+    }
+    std::cout << "suite " << suite->name << ": " << passed << " passed, " << failed << " failed, "
+              << errors << " errors" << (options.update ? " (references updated)" : "") << "\n";
+    if (!options.junit.empty())
+        if (std::string writeError = writeJUnitReport(options.junit, suite->name, results);
+            !writeError.empty()) {
+            std::cerr << "error: " << writeError << "\n";
+            return 2;
+        }
+    return errors ? 2 : failed ? 1 : 0;
+}
+
+} // namespace penumbra

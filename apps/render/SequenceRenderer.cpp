@@ -1,0 +1,24 @@
+#include "SequenceRenderer.h"
+
+namespace penumbra {
+
+SequenceRenderer::SequenceRenderer(Renderer& renderer, Scene& scene, CameraSource camera,
+                                   RenderSettings settings, double fps)
+    : mRenderer(renderer), mScene(scene), mCamera(std::move(camera)),
+      mSettings(std::move(settings)), mFps(fps) {}
+
+RenderedFrame SequenceRenderer::renderAt(double time, bool withHdr) {
+    const double dt = 1.0 / mFps;
+    mScene.resetHistory();
+    mScene.update(time - dt);
+    mScene.update(time);
+    const double aspect = double(mSettings.width) / mSettings.height;
+    RenderedFrame frame;
+    frame.stats = mRenderer.render(mScene, mCamera.viewAt(mScene, time, dt, aspect), mSettings);
+    frame.display = mRenderer.readDisplay();
+    if (withHdr)
+        frame.hdr = mRenderer.readHdr();
+    return frame;
+}
+
+} // namespace penumbra

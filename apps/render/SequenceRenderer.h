@@ -1,0 +1,38 @@
+#pragma once
+// Renders frames of a scene at given times, each one on its own: the scene's history is reset,
+// updated at time - 1/fps and then at time, and the camera source gives the view at both times.
+// So a frame's pixels depend only on its time, never on the frames rendered before it, which is
+// what lets --frames A:B reproduce a full run byte for byte.
+//
+//     SequenceRenderer frames(renderer, scene, CameraSource::fromPath(path), settings, 30.0);
+//     RenderedFrame frame = frames.renderAt(2.0);
+//     writeImage("f.png", frame.display, frame.hdr);
+
+#include "render/Renderer.h"
+#include "render/sequence/CameraSource.h"
+
+namespace penumbra {
+
+struct RenderedFrame {
+    RgbaImage8 display;
+    RgbaImageF hdr; // only read when `withHdr`
+    FrameStats stats;
+};
+
+class SequenceRenderer {
+public:
+    SequenceRenderer(Renderer& renderer, Scene& scene, CameraSource camera, RenderSettings settings,
+                     double fps);
+
+    RenderedFrame renderAt(double time, bool withHdr = false);
+    const RenderSettings& settings() const { return mSettings; }
+
+private:
+    Renderer& mRenderer;
+    Scene& mScene;
+    CameraSource mCamera;
+    RenderSettings mSettings;
+    double mFps;
+};
+
+} // namespace penumbra

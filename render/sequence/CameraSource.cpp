@@ -1,0 +1,40 @@
+#include "render/sequence/CameraSource.h"
+
+namespace penumbra {
+
+CameraSource CameraSource::fromNode(NodeId node) {
+    CameraSource source;
+    source.mNode = node;
+    return source;
+}
+
+CameraSource CameraSource::fromPath(CameraPath path) {
+    CameraSource source;
+    source.mPath = std::move(path);
+    return source;
+}
+
+CameraSource CameraSource::framing() {
+    return CameraSource{};
+}
+
+CameraView CameraSource::viewAt(const Scene& scene, double time, double dt, double aspect) const {
+    if (mPath) {
+        CameraView view;
+        const CameraPose now = mPath->sample(time);
+        view.world = now.worldMatrix();
+        // The previous frame comes from the path too, not from last frame's state, so a frame
+        // does not depend on which frames were rendered before it.
+        view.previousWorld = mPath->sample(time - dt).worldMatrix();
+        view.camera.type = Camera::Type::Perspective;
+        view.camera.yfov = now.yfov;
+        view.camera.znear = mPath->options().znear;
+        view.camera.zfar = mPath->options().zfar;
+        return view;
+    }
+    if (mNode.valid())
+        return CameraView::fromNode(scene, mNode);
+    return CameraView::framing(scene, aspect);
+}
+
+} // namespace penumbra

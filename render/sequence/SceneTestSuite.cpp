@@ -1,0 +1,300 @@
+#include "render/sequence/SceneTestSuite.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace penumbra {
+
+namespace {
+
+using nlohmann::json;
+
+struct SuiteFormatError {
+    std::string message;
+};
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+    throw SuiteFormatError{where + what};
+}
+
+std::string shown(const json& value) {
+    std::string text = value.dump();
+    return text.size() > 60 ? text.substr(0, 57) + "..." : text;
+}
+
+void rejectUnknown(const json& object, const std::set<std::string>& known,
+                   const std::string& where) {
+    for (const auto& [name, value] : object.items())
+        if (!known.count(name))
+            fail(where, "unknown field '" + name + "' (a typo?)");
+}
+
+double number(const json& value, const std::string& field, const std::string& where) {
+    if (!value.is_number())
+        fail(where, "field '" + field + "': expected a number, got " + shown(value));
+    return value.get<double>();
+}
+
+bool boolean(const json& value, const std::string& field, const std::string& where) {
+    if (!value.is_boolean())
+        fail(where, "field '" + field + "': expected true or false, got " + shown(value));
+    return value.get<bool>();
+}
+
+std::string text(const json& value, const std::string& field, const std::string& where) {
+    if (!value.is_string() || value.get<std::string>().empty())
+        fail(where, "field '" + field + "': expected a non-empty string, got " + shown(value));
+    return value.get<std::string>();
+}
+
+glm::vec3 colour(const json& value, const std::string& field, const std::string& where) {
+    bool ok = value.is_array() && value.size() == 3;
+    for (size_t i = 0; ok && i < 3; ++i)
+        ok = value[i].is_number();
+    if (!ok)
+        fail(where, "field '" + field + "': expected [r, g, b], got " + shown(value));
+    return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
+}
+
+template <typename Enum>
+Enum choice(const json& value, const std::string& field, const std::map<std::string, Enum>& names,
+            const std::string& where) {
+    if (value.is_string())
+        if (auto it = names.find(value.get<std::string>()); it != names.end())
+            return it->second;
+    std::string allowed;
+    for (const auto& [name, e] : names)
+        allowed += (allowed.empty() ? "" : ", ") + ("\"" + name + "\"");
+    fail(where, "field '" + field + "': expected one of " + allowed + ", got " + shown(value));
+}
+
+// Settings and tolerances of a case: the suite's "defaults" first, then the case's own fields.
+void applySettings(const json& object, RenderSettings& s, const std::string& where) {
+    rejectUnknown(object,
+                  {"width", "height", "shadows", "shadowSize", "pcf", "motionBlur", "shutter",
+                   "blurSamples", "maxBlur", "velocity", "exposure", "toneMapping", "ambient",
+                   "background", "defaultLight"},
+                  where + "settings: ");
+    const std::string at = where + "settings: ";
+    for (const auto& [key, value] : object.items()) {
+        if (key == "width")
+            s.width = int(number(value, key, at));
+        else if (key == "height")
+            s.height = int(number(value, key, at));
+        else if (key == "shadows")
+            s.shadows.enabled = boolean(value, key, at);
+        else if (key == "shadowSize")
+            s.shadows.mapSize = int(number(value, key, at));
+        else if (key == "pcf")
+            s.shadows.pcf = choice(value, key,
+                                   std::map<std::string, PcfMode>{{"hw", PcfMode::Hardware2x2},
+                                                                  {"grid4", PcfMode::Grid4},
+                                                                  {"grid16", PcfMode::Grid16},
+                                                                  {"grid64", PcfMode::Grid64},
+                                                                  {"poisson", PcfMode::Poisson}},
+                                   at);
+        else if (key == "motionBlur")
+            s.motionBlur.enabled = boolean(value, key, at);
+        else if (key == "shutter")
+            s.motionBlur.shutter = float(number(value, key, at));
+        else if (key == "blurSamples")
+            s.motionBlur.samples = int(number(value, key, at));
+        else if (key == "maxBlur")
+            s.motionBlur.maxBlurPixels = float(number(value, key, at));
+        else if (key == "velocity")
+            s.motionBlur.source =
+                choice(value, key,
+                       std::map<std::string, VelocitySource>{{"object", VelocitySource::Object},
+                                                             {"camera", VelocitySource::Camera}},
+                       at);
+        else if (key == "exposure")
+            s.exposure = float(number(value, key, at));
+        else if (key == "toneMapping")
+            s.toneMapping =
+                choice(value, key,
+                       std::map<std::string, ToneMapping>{{"clamp", ToneMapping::Clamp},
+                                                          {"reinhard", ToneMapping::Reinhard},
+                                                          {"aces", ToneMapping::Aces}},
+                       at);
+        else if (key == "ambient")
+            s.ambient = colour(value, key, at);
+        else if (key == "background")
+            s.clearColor = glm::vec4(colour(value, key, at), 1.0f);
+        else if (key == "defaultLight")
+            s.defaultLight = boolean(value, key, at);
+    }
+}
+
+void applyTolerances(const json& object, ComparisonTolerances& t, const std::string& where) {
+    const std::string at = where + "tolerances: ";
+    rejectUnknown(
+        object, {"maxRmse", "minPsnr", "pixelThreshold", "maxOverThreshold", "maxDifference"}, at);
+    for (const auto& [key, value] : object.items()) {
+        const double v = number(value, key, at);
+        if (key != "minPsnr" && (v < 0.0 || v > 1.0))
+            fail(at, "field '" + key + "': " + shown(value) + " is outside 0..1");
+        if (key == "maxRmse")
+            t.maxRmse = v;
+        else if (key == "minPsnr")
+            t.minPsnr = v;
+        else if (key == "pixelThreshold")
+            t.pixelThreshold = v;
+        else if (key == "maxOverThreshold")
+            t.maxOverThreshold = v;
+        else if (key == "maxDifference")
+            t.maxDifference = v;
+    }
+}
+
+void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem::path& folder,
+                     const std::string& where, bool defaults) {
+    for (const auto& [key, value] : object.items()) {
+        if (key == "name") {
+            c.name = text(value, key, where);
+            if (!std::regex_match(c.name, std::regex("[A-Za-z0-9_.-]+")))
+                fail(where,
+                     "field 'name': '" + c.name +
+                         "' may only use letters, digits, '_', '.' and '-' (it names files)");
+        } else if (key == "scene") {
+            c.scene = folder / text(value, key, where);
+        } else if (key == "camera") {
+            if (!value.is_number_integer() || value.get<int>() < -1)
+                fail(where, "field 'camera': expected a camera index >= 0 or -1 (frame the "
+                            "bounds), got " +
+                                shown(value));
+            c.camera = value.get<int>();
+        } else if (key == "path") {
+            c.cameraPath = folder / text(value, key, where);
+        } else if (key == "times") {
+            if (!value.is_array() || value.empty())
+                fail(where,
+                     "field 'times': expected a non-empty array of seconds, got " + shown(value));
+            c.times.clear();
+            for (const json& t : value)
+                c.times.push_back(number(t, "times", where));
+        } else if (key == "fps") {
+            c.fps = number(value, key, where);
+            if (!(c.fps > 0.0))
+                fail(where, "field 'fps': " + shown(value) + " is not positive");
+        } else if (key == "reference") {
+            c.reference = folder / text(value, key, where);
+        } else if (key == "settings") {
+            if (!value.is_object())
+                fail(where, "field 'settings': expected an object, got " + shown(value));
+            applySettings(value, c.settings, where);
+        } else if (key == "tolerances") {
+            if (!value.is_object())
+                fail(where, "field 'tolerances': expected an object, got " + shown(value));
+            applyTolerances(value, c.tolerances, where);
+        } else {
+            fail(where, "unknown field '" + key + "' (a typo?)");
+        }
+    }
+    (void)defaults;
+}
+
+} // namespace
+
+std::filesystem::path SceneTestCase::referenceFor(size_t index) const {
+    if (times.size() <= 1)
+        return reference;
+    std::filesystem::path file = reference;
+    return file.replace_filename(reference.stem().string() + "_" + std::to_string(index) +
+                                 reference.extension().string());
+}
+
+std::string SceneTestCase::frameName(size_t index) const {
+    std::ostringstream out;
+    out << "t=" << times[index];
+    return out.str();
+}
+
+std::string SceneTestCase::fileStem(size_t index) const {
+    return times.size() <= 1 ? name : name + "_" + std::to_string(index);
+}
+
+std::optional<SceneTestSuite> parseSceneTestSuite(const std::string& text,
+                                                  const std::filesystem::path& file,
+                                                  std::string& error) {
+    const std::string source = file.string() + ": ";
+    json root;
+    try {
+        root = json::parse(text);
+    } catch (const json::parse_error& e) {
+        error = source + "not valid JSON: " + e.what();
+        return std::nullopt;
+    }
+    try {
+        if (!root.is_object())
+            fail("", "expected an object with \"cases\"");
+        rejectUnknown(root, {"name", "description", "defaults", "cases"}, "");
+        SceneTestSuite suite;
+        suite.file = file;
+        suite.name =
+            root.contains("name") ? penumbra::text(root["name"], "name", "") : file.stem().string();
+        const std::filesystem::path folder = file.parent_path();
+        SceneTestCase defaults;
+        if (root.contains("defaults")) {
+            if (!root["defaults"].is_object())
+                fail("", "field 'defaults': expected an object");
+            json d = root["defaults"];
+            for (const char* perCase : {"name", "reference"})
+                if (d.contains(perCase))
+                    fail("defaults: ", std::string("field '") + perCase +
+                                           "' belongs to each case, not to the defaults");
+            applyCaseFields(d, defaults, folder, "defaults: ", true);
+        }
+        if (!root.contains("cases") || !root["cases"].is_array() || root["cases"].empty())
+            fail("", "field 'cases': expected a non-empty array of cases");
+        std::set<std::string> names;
+        for (size_t i = 0; i < root["cases"].size(); ++i) {
+            const json& entry = root["cases"][i];
+            std::string where = "case " + std::to_string(i) + ": ";
+            if (!entry.is_object())
+                fail(where, "expected an object, got " + shown(entry));
+            if (entry.contains("name") && entry["name"].is_string())
+                where =
+                    "case " + std::to_string(i) + " (" + entry["name"].get<std::string>() + "): ";
+            SceneTestCase c = defaults;
+            // Objects merge field by field with the defaults; everything else replaces them.
+            json own = entry;
+            applyCaseFields(own, c, folder, where, false);
+            for (const char* required : {"name", "scene", "reference"})
+                if (!entry.contains(required) &&
+                    !(std::string(required) == "scene" && !defaults.scene.empty()))
+                    fail(where, std::string("field '") + required + "' is missing");
+            if (entry.contains("path") && entry.contains("camera"))
+                fail(where, "give 'camera' or 'path', not both");
+            if (!names.insert(c.name).second)
+                fail(where, "a second case named '" + c.name + "' (names must be unique)");
+            if (std::string problem = c.settings.validate(); !problem.empty())
+                fail(where, "settings: " + problem);
+            suite.cases.push_back(std::move(c));
+        }
+        return suite;
+    } catch (const SuiteFormatError& e) {
+        error = source + e.message;
+    } catch (const json::exception& e) {
+        error = source + e.what();
+    }
+    return std::nullopt;
+}
+
+std::optional<SceneTestSuite> loadSceneTestSuite(const std::filesystem::path& file,
+                                                 std::string& error) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        error = file.string() + ": cannot open the suite file";
+        return std::nullopt;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseSceneTestSuite(text.str(), file, error);
+}
+
+} // namespace penumbra
