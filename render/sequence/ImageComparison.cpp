@@ -102,7 +102,9 @@ std::optional<ImageComparison> compareImages(const RgbaImage8& rendered,
     rgb.chend = 3; // alpha is always opaque in the display image; leave it out of the metrics
     const OIIO::ImageBufAlgo::CompareResults r =
         OIIO::ImageBufAlgo::compare(a, b, float(pixelThreshold), float(pixelThreshold), rgb, 1);
-    if (r.error) {
+    // OpenImageIO 2.4 also raises `error` when pixels exceed the fail threshold; only an error
+    // without failing pixels is a real one (the sizes and formats were checked above).
+    if (r.error && r.nfail == 0) {
         error = "ImageBufAlgo::compare failed: " + OIIO::geterror();
         return std::nullopt;
     }
