@@ -44,6 +44,7 @@ add_executable(penumbra-view
     ControlPanel.cpp
     FramePresenter.cpp
     ImGuiLayer.cpp
+    PathCamera.cpp
     ViewerApp.cpp
 )
 target_link_libraries(penumbra-view PRIVATE

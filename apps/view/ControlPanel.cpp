@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <filesystem>
 
 namespace penumbra {
 
@@ -44,15 +45,17 @@ bool mapSizeCombo(const char* label, int& size, bool allowDefault) {
 void timingGraph(const TimingHistory& timings, TimingSeries series, const char* name) {
     char overlay[48];
     std::snprintf(overlay, sizeof overlay, "%s %.2f ms", name, timings.latest(series));
-    ImGui::PlotLines("##timing", timings.values(series), int(TimingHistory::kFrames),
-                     timings.offset(series), overlay, 0.0f,
-                     std::max(timings.maximum(series) * 1.1f, 1.0f), ImVec2(-1.0f, 36.0f));
+    ImGui::PlotLines("##timing", timings.values(series), timings.count(series),
+                     timings.offset(series), overlay, 0.0f, timings.scale(series),
+                     ImVec2(ImGui::GetContentRegionAvail().x, 36.0f)); // 1.86: no -1 "fill"
 }
 
 void sceneSection(ViewerState& state, PanelActions& actions) {
     if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
         return;
-    ImGui::TextWrapped("%s", state.scenePath.c_str());
+    ImGui::TextWrapped("%s", std::filesystem::path(state.scenePath).filename().c_str());
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s", state.scenePath.c_str());
     const SceneSummary& s = state.summary;
     ImGui::Text("nodes %zu, triangles %zu", s.activeNodes, s.triangles);
     ImGui::Text("lights %zu, cameras %zu, animations %zu", s.lights, s.cameras, s.animations);
@@ -65,17 +68,22 @@ void sceneSection(ViewerState& state, PanelActions& actions) {
     ImGui::SameLine();
     if ((ImGui::Button("Open") || entered) && !state.openPath.empty())
         actions.open = state.openPath;
-    ImGui::TextDisabled("or drop a .gltf/.glb on the window");
+    ImGui::TextDisabled("or drop a .gltf/.glb (scene) or .json (camera path) on the window");
 }
 
 void cameraSection(ViewerState& state, PanelActions& actions) {
     if (!ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen))
         return;
-    const char* preview = state.cameraChoice < 0 ? "viewer (orbit/fly)"
-                                                 : state.cameraNames[state.cameraChoice].c_str();
+    const std::string pathLabel = "path: " + state.cameraPathName;
+    const char* preview = state.cameraChoice == kPathCamera ? pathLabel.c_str()
+                          : state.cameraChoice < 0          ? "viewer (orbit/fly)"
+                                                   : state.cameraNames[state.cameraChoice].c_str();
     if (ImGui::BeginCombo("camera", preview)) {
-        if (ImGui::Selectable("viewer (orbit/fly)", state.cameraChoice < 0))
-            state.cameraChoice = -1, actions.cut = true;
+        if (ImGui::Selectable("viewer (orbit/fly)", state.cameraChoice == kViewerCamera))
+            state.cameraChoice = kViewerCamera, actions.cut = true;
+        if (!state.cameraPathName.empty() &&
+            ImGui::Selectable(pathLabel.c_str(), state.cameraChoice == kPathCamera))
+            state.cameraChoice = kPathCamera, actions.cut = true;
         for (int i = 0; i < int(state.cameraNames.size()); ++i)
             if (ImGui::Selectable(state.cameraNames[i].c_str(), state.cameraChoice == i))
                 state.cameraChoice = i, actions.cut = true;
@@ -234,6 +242,7 @@ PanelActions ControlPanel::draw(ViewerState& state, const TimingHistory& timings
         ImGui::PushItemWidth(-110.0f);
         messageSection(state);
         sceneSection(state, actions);
+        timingSection(state, timings);
         cameraSection(state, actions);
         animationSection(state, actions);
         shadowSection(state);
@@ -241,7 +250,6 @@ PanelActions ControlPanel::draw(ViewerState& state, const TimingHistory& timings
         displaySection(state, actions);
         lightSection(state);
         screenshotSection(state, actions);
-        timingSection(state, timings);
         ImGui::PopItemWidth();
     }
     ImGui::End();

@@ -1,11 +1,13 @@
 #include "ViewerApp.h"
 
 #include "ImGuiLayer.h"
+#include "PathCamera.h"
 
 #include "render/ImageIo.h"
 #include "render/Renderer.h"
 #include "render/platform/GlLoader.h"
 #include "render/platform/GlfwContext.h"
+#include "scenegraph/CameraPathJson.h"
 #include "scenegraph/GltfLoader.h"
 
 #include <GLFW/glfw3.h>
@@ -92,10 +94,42 @@ bool ViewerApp::loadScene(const std::string& path) {
     }
     mScene->update(mState.clock.time());
     mState.summary = summarize(*mScene);
-    mState.clock.setDuration(mState.summary.animationDuration);
-    mState.report(false, "loaded " + path);
+    updateDuration();
+    std::cout << "loaded " << path << "\n";
     resetView();
     return true;
+}
+
+bool ViewerApp::loadCameraPath(const std::string& file) {
+    std::string error;
+    std::optional<CameraPath> path = penumbra::loadCameraPath(file, error);
+    if (!path) {
+        std::cerr << "error: " << error << "\n";
+        mState.report(true, "cannot load camera path: " + error);
+        return false;
+    }
+    mCameraPath = std::move(path);
+    mState.cameraPathName = std::filesystem::path(file).filename().string();
+    mState.cameraChoice = kPathCamera;
+    updateDuration();
+    mCut = true;
+    mState.report(false, "camera path " + mState.cameraPathName);
+    return true;
+}
+
+void ViewerApp::loadDropped(const std::string& file) {
+    if (std::filesystem::path(file).extension() == ".json")
+        loadCameraPath(file);
+    else
+        loadScene(file);
+}
+
+void ViewerApp::updateDuration() {
+    // One clock for the file's animations and the camera path: both loop together.
+    double duration = mState.summary.animationDuration;
+    if (mCameraPath)
+        duration = std::max(duration, mCameraPath->endTime());
+    mState.clock.setDuration(duration);
 }
 
 void ViewerApp::resetView() {
@@ -104,7 +138,10 @@ void ViewerApp::resetView() {
     mState.camera = CameraController();
     if (mScene)
         mState.camera.frame(mScene->worldBounds(), aspect);
-    mState.cameraChoice = mOptions.camera < int(mCameraNodes.size()) ? mOptions.camera : -1;
+    mState.cameraChoice =
+        mOptions.camera < int(mCameraNodes.size()) ? mOptions.camera : kViewerCamera;
+    if (mCameraPath && !mOptions.cameraPathFile.empty())
+        mState.cameraChoice = kPathCamera;
     mCut = true;
 }
 
@@ -113,7 +150,7 @@ void ViewerApp::frameScene() {
         return;
     const glm::ivec2 size = mContext->framebufferSize();
     mState.camera.frame(mScene->worldBounds(), double(std::max(size.x, 1)) / std::max(size.y, 1));
-    mState.cameraChoice = -1;
+    mState.cameraChoice = kViewerCamera;
     mCut = true;
 }
 
@@ -183,11 +220,15 @@ void ViewerApp::handleMouse(double seconds) {
         return;
 
     CameraController& camera = mState.camera;
-    if (mState.cameraChoice >= 0) {
-        // Touching the controls leaves the file camera: the viewer camera takes over its pose.
-        mScene->updateWorldTransforms();
-        camera.takeOver(CameraView::fromNode(*mScene, mCameraNodes[mState.cameraChoice]), bounds);
-        mState.cameraChoice = -1;
+    if (mState.cameraChoice != kViewerCamera) {
+        // Touching the controls leaves the file camera or path: the viewer camera takes over
+        // its pose.
+        const double time = mState.clock.time();
+        camera.takeOver(mState.cameraChoice == kPathCamera
+                            ? pathCameraView(*mCameraPath, time, time)
+                            : CameraView::fromNode(*mScene, mCameraNodes[mState.cameraChoice]),
+                        bounds);
+        mState.cameraChoice = kViewerCamera;
         mCut = true;
     }
     const double viewportHeight = mContext->framebufferSize().y;
@@ -223,9 +264,13 @@ void ViewerApp::onKey(int key, int mods) {
                                                                         : CameraMode::Orbit);
         break;
     case GLFW_KEY_C:
-        // Cycles viewer camera -> file camera 0 -> 1 -> ... -> viewer camera.
-        mState.cameraChoice =
-            mState.cameraChoice + 1 < int(mCameraNodes.size()) ? mState.cameraChoice + 1 : -1;
+        // Cycles viewer camera -> file camera 0 -> 1 -> ... -> camera path -> viewer camera.
+        if (mState.cameraChoice == kPathCamera)
+            mState.cameraChoice = kViewerCamera;
+        else if (mState.cameraChoice + 1 < int(mCameraNodes.size()))
+            mState.cameraChoice = mState.cameraChoice + 1;
+        else
+            mState.cameraChoice = mCameraPath ? kPathCamera : kViewerCamera;
         mCut = true;
         break;
     case GLFW_KEY_H:
@@ -270,6 +315,8 @@ void ViewerApp::dropCallback(GLFWwindow* window, int count, const char** paths) 
 
 CameraView ViewerApp::currentView(double aspect) {
     (void)aspect;
+    if (mState.cameraChoice == kPathCamera && mCameraPath)
+        return pathCameraView(*mCameraPath, mState.clock.time(), mPreviousTime);
     if (mState.cameraChoice >= 0 && mState.cameraChoice < int(mCameraNodes.size()))
         return CameraView::fromNode(*mScene, mCameraNodes[size_t(mState.cameraChoice)]);
     return mState.camera.view(mScene->worldBounds());
@@ -281,6 +328,7 @@ bool ViewerApp::renderScene(glm::ivec2 framebufferSize) {
     if (mCut) {
         mScene->resetHistory();
         mState.camera.cut();
+        mPreviousTime = mState.clock.time();
         mCut = false;
     }
     applyLightSwitches();
@@ -300,6 +348,7 @@ bool ViewerApp::renderScene(glm::ivec2 framebufferSize) {
         return false;
     }
     mState.camera.commitFrame();
+    mPreviousTime = mState.clock.time();
     const double shadow = mState.stats.gpuMilliseconds("shadow");
     mTimings.push(TimingSeries::Shadow, float(shadow));
     mTimings.push(TimingSeries::Main, float(mState.stats.gpuMilliseconds("main")));
@@ -358,6 +407,8 @@ int ViewerApp::run() {
         return 1;
     if (batch) // the last frame lands on --time, the one before it 1/fps earlier
         mState.clock.setTime(mOptions.time - (mOptions.frames - 1) / mOptions.fps);
+    if (!mOptions.cameraPathFile.empty() && !loadCameraPath(mOptions.cameraPathFile) && batch)
+        return 1;
     if (!mScene) { // nothing to show yet: an empty scene until a file is dropped or opened
         mScene = std::make_unique<Scene>();
         mScene->finalize();
@@ -379,7 +430,7 @@ int ViewerApp::run() {
             mTimings.push(TimingSeries::Frame, mState.frameMilliseconds);
 
         for (const std::string& path : std::exchange(mDroppedPaths, {}))
-            loadScene(path);
+            loadDropped(path);
 
         const glm::ivec2 size = mContext->framebufferSize();
         if (size.x <= 0 || size.y <= 0) { // minimised

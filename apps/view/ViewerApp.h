@@ -13,10 +13,12 @@
 #include "ViewerOptions.h"
 #include "ViewerState.h"
 
+#include "scenegraph/CameraPath.h"
 #include "scenegraph/Scene.h"
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,10 @@ public:
 private:
     // Loads `path`; on failure reports why and keeps the current scene. A cut.
     bool loadScene(const std::string& path);
+    // Loads a JSON camera path and switches to it; on failure reports why and keeps the old.
+    bool loadCameraPath(const std::string& file);
+    void loadDropped(const std::string& file); // .json: camera path, else a scene
+    void updateDuration();
     void resetView();  // the start-up camera choice and framing, the start-up time
     void frameScene(); // the viewer camera, framed on the bounds
     void applyLightSwitches();
@@ -67,6 +73,8 @@ private:
     std::unique_ptr<Scene> mScene;
     std::vector<Light> mFileLights; // the lights as loaded; switches apply on a copy
     std::vector<NodeId> mCameraNodes;
+    std::optional<CameraPath> mCameraPath;
+    double mPreviousTime = 0.0; // the clock at the last rendered frame (the path's blur)
     ControlPanel mPanel;
     FramePresenter mPresenter;
     TimingHistory mTimings;

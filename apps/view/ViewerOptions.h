@@ -9,8 +9,9 @@ namespace penumbra {
 
 struct ViewerOptions {
     std::string scenePath;
-    std::string shaderFolder; // empty: the source tree's shaders/
-    int width = 1280;         // window size in screen coordinates
+    std::string cameraPathFile; // a JSON camera path to start on (docs/camera-paths.md)
+    std::string shaderFolder;   // empty: the source tree's shaders/
+    int width = 1280;           // window size in screen coordinates
     int height = 720;
     bool vsync = true;
     bool showPanel = true;

@@ -29,11 +29,15 @@ struct ViewerMessage {
     std::string text;
 };
 
+// ViewerState::cameraChoice values besides the file cameras' indices.
+constexpr int kViewerCamera = -1; // the orbit/fly CameraController
+constexpr int kPathCamera = -2;   // the loaded camera path
+
 struct ViewerState {
     RenderSettings settings;
     AnimationClock clock;
     CameraController camera;
-    int cameraChoice = -1; // -1: the viewer's orbit/fly camera, else an index into cameraNodes
+    int cameraChoice = kViewerCamera; // or kPathCamera, or an index into the file's cameras
     std::vector<LightSwitch> lights;
     bool vsync = true;
     bool showPanel = true;
@@ -47,7 +51,8 @@ struct ViewerState {
 
     ScreenshotKind screenshotKind = ScreenshotKind::Display;
     std::string screenshotFolder = ".";
-    std::string openPath; // the panel's "open file" field
+    std::string openPath;       // the panel's "open file" field
+    std::string cameraPathName; // the loaded camera path's file, empty: none
 
     std::deque<ViewerMessage> messages; // newest last, a few kept
 

@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
                    "glTF camera node to start with (scene order); -1: the viewer's orbit camera "
                    "framing the scene (also used when the file has no camera)")
         ->capture_default_str();
+    app.add_option("--path", options.cameraPathFile,
+                   "JSON camera path to play (docs/camera-paths.md), on the scene's clock");
     app.add_option("--time", options.time,
                    "scene time in seconds at start (with --frames: of the last frame)")
         ->capture_default_str();
