@@ -17,6 +17,7 @@ set(view_test_common
     -DRENDER=$<TARGET_FILE:penumbra-render>
     -DCOMPARE=$<TARGET_FILE:penumbra-view-image-compare>
     -DSCENE=${PENUMBRA_DEFAULT_SCENE}
+    -DSHADERS=${PENUMBRA_SHADER_DIR}
     -DWIDTH=400 -DHEIGHT=240 -DPANEL_WIDTH=250)
 set(view_test_script "${CMAKE_CURRENT_SOURCE_DIR}/RunViewerTest.cmake")
 
@@ -36,5 +37,10 @@ add_test(NAME view_exr_screenshot_matches_headless
 add_test(NAME view_reports_bad_file
     COMMAND ${CMAKE_COMMAND} ${view_test_common} -DMODE=bad-file -DCAMERA=0 -DTIME=0
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad-file -P ${view_test_script})
+# A shader that does not compile: shown in the window and on stderr, exit code 1, no crash.
+add_test(NAME view_reports_shader_error
+    COMMAND ${CMAKE_COMMAND} ${view_test_common} -DMODE=shader-error -DCAMERA=0 -DTIME=0
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shader-error -P ${view_test_script})
 set_tests_properties(view_matches_headless_file_camera view_matches_headless_framing
-    view_exr_screenshot_matches_headless view_reports_bad_file PROPERTIES TIMEOUT 300)
+    view_exr_screenshot_matches_headless view_reports_bad_file view_reports_shader_error
+    PROPERTIES TIMEOUT 300)

@@ -5,6 +5,7 @@
 #                (panel included) equals it right of the panel and differs on the panel.
 # MODE exr:      the EXR screenshot (linear HDR) equals the headless EXR.
 # MODE bad-file: a missing scene gives exit code 1 and a message naming the file.
+# MODE shader-error: a broken shader is reported (stderr, window), no crash, exit code 1.
 #
 # Tolerance (8-bit levels per channel). Xvfb's GLX is always Mesa's software rasteriser; when
 # penumbra-render's EGL context is llvmpipe too, both run the same driver code on the same
@@ -13,8 +14,8 @@
 # mean 0.08) or one frame of time off (max 182, mean 2.2). When EGL picks a GPU instead, the
 # golden tests' limits apply (max 80, mean 0.3, docs/rendering.md): silhouettes and
 # shadow-texel edges may land on the other side of a pixel centre on another driver.
-foreach(variable XVFB_RUN VIEWER RENDER COMPARE SCENE WIDTH HEIGHT PANEL_WIDTH MODE CAMERA TIME
-                 WORK)
+foreach(variable XVFB_RUN VIEWER RENDER COMPARE SCENE SHADERS WIDTH HEIGHT PANEL_WIDTH MODE
+                 CAMERA TIME WORK)
     if(NOT DEFINED ${variable})
         message(FATAL_ERROR "RunViewerTest.cmake: -D${variable}=... is missing")
     endif()
@@ -52,6 +53,28 @@ if(MODE STREQUAL "bad-file")
     endif()
     if(EXISTS "${WORK}/never.png")
         message(FATAL_ERROR "a screenshot was written although the scene did not load")
+    endif()
+    return()
+endif()
+
+if(MODE STREQUAL "shader-error")
+    # A copy of the shaders with a syntax error in the main pass: the viewer must keep running,
+    # show the driver's message (file and line) in the window and on stderr, and exit 1.
+    file(COPY "${SHADERS}/" DESTINATION "${WORK}/shaders")
+    file(APPEND "${WORK}/shaders/phong.frag" "\nthis is not GLSL;\n")
+    execute_process(
+        COMMAND ${xvfb} "${VIEWER}" "${SCENE}" --width ${WIDTH} --height ${HEIGHT} --frames 3
+                --shaders "${WORK}/shaders" --window-screenshot "${WORK}/window.png"
+        RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 240)
+    message(STATUS "viewer with a broken shader: exit ${result}\n${out}${err}")
+    if(NOT result EQUAL 1)
+        message(FATAL_ERROR "expected exit code 1 after a shader error, got ${result}")
+    endif()
+    if(NOT err MATCHES "phong\\.frag:[0-9]+: .*error")
+        message(FATAL_ERROR "expected the driver's error located as phong.frag:LINE on stderr")
+    endif()
+    if(NOT EXISTS "${WORK}/window.png")
+        message(FATAL_ERROR "the window (with the error in the panel) was not saved")
     endif()
     return()
 endif()
