@@ -1,0 +1,102 @@
+# Camera-path sequences and scene tests. penumbra-scenetest-tests needs no GL context (metrics,
+# heat maps, suites, JUnit, frame ranges); penumbra-sequence-gl-tests and the penumbra-render
+# runs below do (Mesa's EGL in CI: no context is a failure, never a skip).
+set(scenetest_data "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(run_scene_test "${CMAKE_CURRENT_SOURCE_DIR}/RunSceneTest.cmake")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
+
+add_executable(penumbra-scenetest-tests ${PROJECT_SOURCE_DIR}/tests/cpu/main.cpp
+    SceneTestLibraryTest.cpp)
+target_link_libraries(penumbra-scenetest-tests PRIVATE render_sequence scenegraph doctest::doctest)
+target_compile_definitions(penumbra-scenetest-tests PRIVATE
+    PENUMBRA_ASSET_DIR="${PENUMBRA_ASSET_DIR}"
+    PENUMBRA_SCENETEST_DATA="${scenetest_data}")
+doctest_discover_tests(penumbra-scenetest-tests TEST_PREFIX "scenetest: ")
+
+add_executable(penumbra-sequence-gl-tests ${PROJECT_SOURCE_DIR}/tests/cpu/main.cpp
+    SequenceGLTest.cpp
+    ${PROJECT_SOURCE_DIR}/apps/render/SequenceRenderer.cpp)
+target_include_directories(penumbra-sequence-gl-tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/render)
+target_link_libraries(penumbra-sequence-gl-tests PRIVATE render render_platform render_sequence
+    scenegraph doctest::doctest)
+target_compile_definitions(penumbra-sequence-gl-tests PRIVATE
+    PENUMBRA_ASSET_DIR="${PENUMBRA_ASSET_DIR}"
+    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
+doctest_discover_tests(penumbra-sequence-gl-tests TEST_PREFIX "sequence: ")
+
+# --frames A:B through the CLI: the same names and bytes as the full run, for a JSON path and
+# for the glTF camera's own animation.
+add_test(NAME "penumbra-render path frames 5 to 8 equal the full run"
+    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:penumbra-render> -DOUT=${out}/path-json
+            "-DARGS=--path;${PENUMBRA_ASSET_DIR}/paths/demo_orbit.json;--fps;1;--width;96;--height;54;--quiet"
+            -DFIRST=5 -DLAST=8 -P ${CMAKE_CURRENT_SOURCE_DIR}/CompareSequenceRuns.cmake)
+add_test(NAME "penumbra-render gltf camera animation frames 3 to 4 equal the full run"
+    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:penumbra-render> -DOUT=${out}/path-gltf
+            "-DARGS=--path;gltf;--fps;2;--width;96;--height;54;--quiet"
+            -DFIRST=3 -DLAST=4 -P ${CMAKE_CURRENT_SOURCE_DIR}/CompareSequenceRuns.cmake)
+add_test(NAME "penumbra-render path reports a bad path file with its keyframe and field"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--path;${scenetest_data}/bad_path.json;-o;${out}/bad/f_%d.png"
+            -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=error: .*bad_path.json: keyframe 1: field 'yfov'"
+            -P ${run_scene_test})
+add_test(NAME "penumbra-render path says clearly when ffmpeg is missing"
+    COMMAND ${CMAKE_COMMAND} -DENV_PATH=/nonexistent
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--path;gltf;--fps;1;--width;32;--height;18;--quiet;-o;${out}/video/f_%02d.png;--video;${out}/video/v.mp4"
+            -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=ffmpeg is not on PATH, so no video was made"
+            "-DEXPECT_FILES=${out}/video/f_00.png" -DCLEAN=${out}/video -P ${run_scene_test})
+
+# --compare: a passing frame, a failing one (heat map written, exit 1), a corrupt reference.
+set(reference0 "${PENUMBRA_ASSET_DIR}/suites/demo_suite/file-camera_0.png")
+add_test(NAME "penumbra-render compare passes against its own reference"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--width;160;--height;90;--shadow-size;512;--compare;${reference0};-o;${out}/compare-pass/render.png"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=PASS .*RMSE 0.00000"
+            "-DEXPECT_FILES=${out}/compare-pass/render.png;${out}/compare-pass/render.diff.png"
+            -DCLEAN=${out}/compare-pass -P ${run_scene_test})
+add_test(NAME "penumbra-render compare fails a moved frame with a heat map and exit 1"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--width;160;--height;90;--shadow-size;512;--time;1.0;--compare;${reference0};-o;${out}/compare-fail/render.png;--diff;${out}/compare-fail/heat.png"
+            -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=FAIL .*fail: RMSE [0-9.]+ > 0.01000"
+            "-DEXPECT_FILES=${out}/compare-fail/heat.png" -DCLEAN=${out}/compare-fail
+            -P ${run_scene_test})
+add_test(NAME "penumbra-render compare reports a corrupt reference and exits 2"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--width;160;--height;90;--compare;${scenetest_data}/corrupt.png;-o;${out}/compare-corrupt/render.png"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=corrupt.png: cannot read the reference image"
+            -P ${run_scene_test})
+
+# Suites: our own demo suite passes (dogfooding); a suite with one case per outcome reports
+# them in the summary and the JUnit file.
+add_test(NAME "penumbra-render runs the demo suite and it passes"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--suite;${PENUMBRA_ASSET_DIR}/suites/demo_suite.json;--output-dir;${out}/demo-suite;--junit;${out}/demo-suite/junit.xml"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=suite demo: 4 passed, 0 failed, 0 errors"
+            "-DEXPECT_FILES=${out}/demo-suite/orbit-path.png;${out}/demo-suite/orbit-path.diff.png"
+            -DMATCH_FILE=${out}/demo-suite/junit.xml
+            "-DMATCH_REGEX=<testsuite name=\"demo\" tests=\"4\" failures=\"0\" errors=\"0\""
+            -DCLEAN=${out}/demo-suite -P ${run_scene_test})
+add_test(NAME "penumbra-render suite reports a pass, a failure and an error in JUnit"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--suite;${scenetest_data}/failing_suite.json;--output-dir;${out}/failing-suite;--junit;${out}/failing-suite/junit.xml"
+            -DEXPECT_EXIT=2
+            "-DEXPECT_OUTPUT=PASS  passes t=0.*FAIL  moved t=1: RMSE.*ERROR corrupt t=0: .*corrupt.png: cannot read the reference image.*suite failing: 1 passed, 1 failed, 1 errors"
+            "-DEXPECT_FILES=${out}/failing-suite/moved.diff.png"
+            -DMATCH_FILE=${out}/failing-suite/junit.xml
+            "-DMATCH_REGEX=tests=\"3\" failures=\"1\" errors=\"1\".*<failure message=\"RMSE.*<error message=\"[^\"]*corrupt.png"
+            -DCLEAN=${out}/failing-suite -P ${run_scene_test})
+# --update writes references into the build tree, so the suite is generated there.
+file(WRITE "${out}/update_suite.json" "{\"cases\": [{\"name\": \"still\", \"scene\": \"${PENUMBRA_DEFAULT_SCENE}\", \"settings\": {\"width\": 64, \"height\": 36}, \"reference\": \"update-refs/still.png\"}]}\n")
+add_test(NAME "penumbra-render suite update rewrites the references"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--suite;${out}/update_suite.json;--update;--output-dir;${out}/update-suite"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=updated .*update-refs/still.png.*references updated"
+            "-DEXPECT_FILES=${out}/update-refs/still.png" -DCLEAN=${out}/update-refs
+            -P ${run_scene_test})
+
+# CTest splits names at ';' (see tests/cpu): refuse them here too.
+foreach(source IN ITEMS SceneTestLibraryTest.cpp SequenceGLTest.cpp)
+    file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
+    if(bad)
+        message(FATAL_ERROR "${source}: a test name contains ';': ${bad}")
+    endif()
+endforeach()

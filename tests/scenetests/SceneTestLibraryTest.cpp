@@ -1,0 +1,288 @@
+// The GL-free scene-test parts: metrics and heat map, suite parsing and its errors, JUnit XML,
+// frame ranges and names, and the path camera's previous frame.
+
+#include "render/sequence/CameraSource.h"
+#include "render/sequence/FrameSequence.h"
+#include "render/sequence/ImageComparison.h"
+#include "render/sequence/JUnitReport.h"
+#include "render/sequence/SceneTestSuite.h"
+#include "scenegraph/CameraPathJson.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace penumbra;
+
+namespace {
+
+RgbaImage8 flat(int width, int height, uint8_t value) {
+    RgbaImage8 image{width, height, {}};
+    image.pixels.assign(size_t(width) * height * 4, value);
+    for (size_t i = 3; i < image.pixels.size(); i += 4)
+        image.pixels[i] = 255;
+    return image;
+}
+
+// A small XML well-formedness check: every tag closes in order, attributes are quoted, '&'
+// starts a known entity, and there is one root element. Returns "" or the problem.
+std::string xmlProblem(const std::string& xml) {
+    std::vector<std::string> open;
+    size_t i = 0, roots = 0;
+    if (xml.rfind("<?xml", 0) == 0)
+        i = xml.find("?>") + 2;
+    while (i < xml.size()) {
+        if (xml[i] == '&') {
+            const size_t end = xml.find(';', i);
+            const std::string entity = xml.substr(i, end - i + 1);
+            if (entity != "&amp;" && entity != "&lt;" && entity != "&gt;" && entity != "&quot;" &&
+                entity != "&apos;")
+                return "bad entity at " + std::to_string(i);
+            i = end + 1;
+        } else if (xml[i] == '<') {
+            const size_t end = xml.find('>', i);
+            if (end == std::string::npos)
+                return "unclosed tag at " + std::to_string(i);
+            std::string tag = xml.substr(i + 1, end - i - 1);
+            const size_t quotes = std::count(tag.begin(), tag.end(), '"');
+            if (quotes % 2 || tag.find('<') != std::string::npos)
+                return "bad tag '" + tag + "'";
+            if (tag[0] == '/') {
+                if (open.empty() || open.back() != tag.substr(1))
+                    return "closing '" + tag + "' does not match";
+                open.pop_back();
+            } else {
+                const std::string name = tag.substr(0, tag.find_first_of(" />"));
+                if (open.empty())
+                    ++roots;
+                if (tag.back() != '/')
+                    open.push_back(name);
+            }
+            i = end + 1;
+        } else {
+            if (xml[i] == '>')
+                return "stray '>' at " + std::to_string(i);
+            if (open.empty() && !std::isspace(static_cast<unsigned char>(xml[i])))
+                return "text outside the root at " + std::to_string(i);
+            ++i;
+        }
+    }
+    if (!open.empty())
+        return "'" + open.back() + "' is never closed";
+    return roots == 1 ? "" : "expected one root element";
+}
+
+std::string suiteError(const std::string& text) {
+    std::string error;
+    CHECK_FALSE(parseSceneTestSuite(text, "/suites/s.json", error));
+    return error;
+}
+
+} // namespace
+
+TEST_CASE("image comparison of identical images passes with zero error") {
+    const RgbaImage8 a = flat(16, 8, 100);
+    std::string error;
+    const auto result = compareImages(a, a, 0.1, error);
+    REQUIRE_MESSAGE(result, error);
+    CHECK(result->rmse == 0.0);
+    CHECK(std::isinf(result->psnr));
+    CHECK(result->pixelsOverThreshold == 0);
+    CHECK(result->failures(ComparisonTolerances{}).empty());
+}
+
+TEST_CASE("image comparison measures RMSE, PSNR, max difference and the share over threshold") {
+    const RgbaImage8 reference = flat(10, 10, 100);
+    RgbaImage8 rendered = reference;
+    // 5 of 100 pixels off by 51 levels (0.2) in red only; one more off by 5 levels in green.
+    for (int p = 0; p < 5; ++p)
+        rendered.pixels[size_t(p) * 4] = 151;
+    rendered.pixels[50 * 4 + 1] = 105;
+    std::string error;
+    const auto r = compareImages(rendered, reference, 0.1, error);
+    REQUIRE_MESSAGE(r, error);
+    const double expectedRmse = std::sqrt((5 * 0.2 * 0.2 + (5 / 255.0) * (5 / 255.0)) / 300.0);
+    CHECK(r->rmse == doctest::Approx(expectedRmse).epsilon(1e-3));
+    CHECK(r->psnr == doctest::Approx(20.0 * std::log10(1.0 / expectedRmse)).epsilon(1e-3));
+    CHECK(r->maxDifference == doctest::Approx(0.2).epsilon(1e-3));
+    CHECK(r->pixelsOverThreshold == 5);
+    CHECK(r->overThresholdShare() == doctest::Approx(0.05));
+    ComparisonTolerances loose;
+    loose.maxRmse = 0.1;
+    loose.maxOverThreshold = 0.05;
+    CHECK(r->failures(loose).empty());
+    ComparisonTolerances strict;
+    strict.maxRmse = 0.01;
+    strict.maxOverThreshold = 0.01;
+    strict.minPsnr = 40.0;
+    strict.maxDifference = 0.1;
+    CHECK(r->failures(strict).size() == 4);
+}
+
+TEST_CASE("image comparison refuses different sizes") {
+    std::string error;
+    CHECK_FALSE(compareImages(flat(4, 4, 0), flat(4, 5, 0), 0.1, error));
+    CHECK(error == "the render is 4x4 but the reference is 4x5");
+}
+
+TEST_CASE("difference heat map marks differing pixels and dims the rest") {
+    const RgbaImage8 reference = flat(4, 1, 200);
+    RgbaImage8 rendered = reference;
+    rendered.pixels[4 * 1] = 203; // small difference: blue
+    rendered.pixels[4 * 2] = 0;   // large: red
+    const RgbaImage8 map = differenceHeatMap(rendered, reference, 0.1);
+    CHECK(map.at(0, 0)[0] == 50); // a quarter of the grey
+    CHECK(map.at(0, 0)[0] == map.at(0, 0)[2]);
+    CHECK(map.at(1, 0)[2] == 255);
+    CHECK(map.at(2, 0)[0] == 255);
+    CHECK(map.at(2, 0)[1] == 0);
+}
+
+TEST_CASE("reference images that are missing or corrupt give a clear error") {
+    std::string error;
+    CHECK_FALSE(readReference("/nonexistent/ref.png", error));
+    CHECK(error == "/nonexistent/ref.png: reference image not found (run with --update to "
+                   "create it)");
+    CHECK_FALSE(readReference(PENUMBRA_SCENETEST_DATA "/corrupt.png", error));
+    CHECK(error.find("corrupt.png: cannot read the reference image") != std::string::npos);
+}
+
+TEST_CASE("png written and read back is the same image") {
+    RgbaImage8 image = flat(3, 2, 7);
+    image.pixels[5] = 250;
+    const auto file = std::filesystem::temp_directory_path() / "penumbra-scenetest-rt.png";
+    REQUIRE(writePng(file, image).empty());
+    std::string error;
+    const auto back = readReference(file, error);
+    REQUIRE_MESSAGE(back, error);
+    CHECK(back->pixels == image.pixels);
+}
+
+TEST_CASE("the demo suite parses with its defaults merged into each case") {
+    std::string error;
+    const auto suite = loadSceneTestSuite(PENUMBRA_ASSET_DIR "/suites/demo_suite.json", error);
+    REQUIRE_MESSAGE(suite, error);
+    CHECK(suite->name == "demo");
+    REQUIRE(suite->cases.size() == 3);
+    const SceneTestCase& first = suite->cases[0];
+    CHECK(first.settings.width == 160);
+    CHECK(first.times.size() == 2);
+    CHECK(first.referenceFor(1).filename().string() == "file-camera_1.png");
+    CHECK(std::filesystem::exists(first.referenceFor(0)));
+    CHECK(std::string(toString(suite->cases[1].settings.shadows.pcf)) == toString(PcfMode::Poisson));
+}
+
+TEST_CASE("suite errors name the file, the case and the field") {
+    const std::string scene = R"("scene": "a.gltf", "reference": "r.png")";
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene + R"(, "tiems": [1]}]})") ==
+          "/suites/s.json: case 0 (x): unknown field 'tiems' (a typo?)");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
+                     R"(, "settings": {"pcf": "grid5"}}]})") ==
+          "/suites/s.json: case 0 (x): settings: field 'pcf': expected one of \"grid16\", "
+          "\"grid4\", \"grid64\", \"hw\", \"poisson\", got \"grid5\"");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
+                     R"(, "tolerances": {"maxRmse": 3}}]})") ==
+          "/suites/s.json: case 0 (x): tolerances: field 'maxRmse': 3 is outside 0..1");
+    CHECK(suiteError(R"({"cases": [{"name": "x", "scene": "a.gltf"}]})") ==
+          "/suites/s.json: case 0 (x): field 'reference' is missing");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene + R"(}, {"name": "x", )" + scene +
+                     "}]}") ==
+          "/suites/s.json: case 1 (x): a second case named 'x' (names must be unique)");
+    CHECK(suiteError(R"({"cases": [{"name": "a b", )" + scene + "}]}")
+              .find("field 'name': 'a b' may only use") != std::string::npos);
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene + R"(, "settings": {"width": 0}}]})")
+              .find("case 0 (x): settings: width = 0") != std::string::npos);
+    CHECK(suiteError("{\"cases\": [").rfind("/suites/s.json: not valid JSON", 0) == 0);
+    std::string error;
+    CHECK_FALSE(loadSceneTestSuite("/nonexistent/suite.json", error));
+    CHECK(error == "/nonexistent/suite.json: cannot open the suite file");
+}
+
+TEST_CASE("suite paths resolve against the suite file's folder") {
+    std::string error;
+    const auto suite = parseSceneTestSuite(
+        R"({"defaults": {"scene": "scenes/a.gltf"},
+            "cases": [{"name": "x", "path": "p.json", "reference": "refs/x.png", "times": [0, 1, 2]}]})",
+        "/suites/s.json", error);
+    REQUIRE_MESSAGE(suite, error);
+    const SceneTestCase& c = suite->cases[0];
+    CHECK(c.scene.string() == "/suites/scenes/a.gltf");
+    CHECK(c.cameraPath.string() == "/suites/p.json");
+    CHECK(c.referenceFor(2).string() == "/suites/refs/x_2.png");
+    CHECK(c.frameName(1) == "t=1");
+    CHECK(c.fileStem(2) == "x_2");
+}
+
+TEST_CASE("JUnit XML is well-formed and counts passes, failures and errors") {
+    std::vector<SceneTestResult> results{
+        {"plain", "t=0", SceneTestResult::Outcome::Passed, "", "RMSE 0", 0.5},
+        {"odd <name> & \"quotes\"", "t=1", SceneTestResult::Outcome::Failed,
+         "RMSE 0.2 > 0.01 & <more>", "details\x01 with a control character", 0.25},
+        {"broken", "t=2", SceneTestResult::Outcome::Error, "ref.png: cannot read", "", 0.0},
+        {"fine", "t=3", SceneTestResult::Outcome::Passed, "", "", 0.0}};
+    const std::string xml = junitXml("demo's", results);
+    CHECK(xmlProblem(xml) == "");
+    CHECK(xml.find(
+              R"(<testsuite name="demo&apos;s" tests="4" failures="1" errors="1" time="0.750">)") !=
+          std::string::npos);
+    CHECK(xml.find(R"(<failure message="RMSE 0.2 &gt; 0.01 &amp; &lt;more&gt;">)") !=
+          std::string::npos);
+    CHECK(xml.find(R"(<error message="ref.png: cannot read">)") != std::string::npos);
+    CHECK(xml.find('\x01') == std::string::npos);
+    // The checker itself rejects broken XML (so the check above can fail).
+    CHECK(xmlProblem("<a><b></a></b>") != "");
+    CHECK(xmlProblem("<a x=\"1>text & more</a>") != "");
+    const auto file = std::filesystem::temp_directory_path() / "penumbra-junit" / "r.xml";
+    REQUIRE(writeJUnitReport(file, "demo", results).empty());
+    CHECK(std::filesystem::file_size(file) == junitXml("demo", results).size());
+}
+
+TEST_CASE("frame ranges parse A to B, open ends and single frames") {
+    std::string error;
+    auto range = parseFrameRange("10:19", 100, error);
+    REQUIRE(range);
+    CHECK(range->first == 10);
+    CHECK(range->count() == 10);
+    CHECK(parseFrameRange("90:", 100, error)->last == 99);
+    CHECK(parseFrameRange(":4", 100, error)->first == 0);
+    CHECK(parseFrameRange("7", 100, error)->count() == 1);
+    CHECK_FALSE(parseFrameRange("5:100", 100, error));
+    CHECK(error == "--frames '5:100': frames 5..100 are not inside the sequence's 0..99");
+    CHECK_FALSE(parseFrameRange("9:3", 100, error));
+    CHECK_FALSE(parseFrameRange("a:b", 100, error));
+    CHECK(error == "--frames 'a:b': expected A:B, A:, :B or A (frame numbers from 0)");
+}
+
+TEST_CASE("frame times and names depend only on the frame number") {
+    FrameSequence sequence{.start = 1.0, .fps = 30.0, .count = 100};
+    CHECK(sequence.timeOf(45) == 1.0 + 45.0 / 30.0);
+    CHECK(framesFor(2.0, 30.0, false) == 61); // a clamped path includes its end
+    CHECK(framesFor(2.0, 30.0, true) == 60);  // a loop's end is its start
+    CHECK(framesFor(0.1, 30.0, false) == 4);
+    CHECK(frameFileName("out/frame_%05d.png", 42) == "out/frame_00042.png");
+    CHECK(checkFramePattern("f_%04d.png") == "");
+    CHECK(checkFramePattern("100%%_%d.png") == "");
+    CHECK(checkFramePattern("frame.png") != "");
+    CHECK(checkFramePattern("%d_%d.png") != "");
+    CHECK(checkFramePattern("%s.png") != "");
+}
+
+TEST_CASE("a path camera takes its previous frame from the path at t - dt") {
+    std::string error;
+    auto path = loadCameraPath(PENUMBRA_ASSET_DIR "/paths/demo_orbit.json", error);
+    REQUIRE_MESSAGE(path, error);
+    const CameraSource source = CameraSource::fromPath(*path);
+    Scene scene;
+    const CameraView view = source.viewAt(scene, 2.0, 0.25, 16.0 / 9.0);
+    const glm::dmat4 now = path->sample(2.0).worldMatrix();
+    const glm::dmat4 before = path->sample(1.75).worldMatrix();
+    for (int c = 0; c < 4; ++c) {
+        CHECK(glm::length(view.world[c] - now[c]) < 1e-12);
+        CHECK(glm::length(view.previousWorld[c] - before[c]) < 1e-12);
+    }
+    CHECK(view.camera.yfov == doctest::Approx(path->sample(2.0).yfov));
+    CHECK(glm::length(view.world[3] - view.previousWorld[3]) > 0.1); // it does move
+}
