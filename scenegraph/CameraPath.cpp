@@ -47,6 +47,18 @@ std::optional<glm::dquat> lookAtOrientation(glm::dvec3 position, glm::dvec3 targ
     return glm::normalize(glm::quat_cast(basis));
 }
 
+CameraKeyframe keyframeFromWorldMatrix(double time, const glm::dmat4& cameraToWorld, double yfov) {
+    CameraKeyframe key;
+    key.time = time;
+    key.position = glm::dvec3(cameraToWorld[3]);
+    glm::dmat3 rotation(cameraToWorld);
+    for (int c = 0; c < 3; ++c)
+        rotation[c] = glm::normalize(rotation[c]);
+    key.orientation = glm::normalize(glm::quat_cast(rotation));
+    key.yfov = yfov;
+    return key;
+}
+
 std::optional<CameraPath> CameraPath::create(std::vector<CameraKeyframe> keys,
                                              CameraPathOptions options, std::string& error) {
     auto fail = [&](const std::string& message) {

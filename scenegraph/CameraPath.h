@@ -69,6 +69,10 @@ struct CameraPose {
 // or the view direction is parallel to `up`.
 std::optional<glm::dquat> lookAtOrientation(glm::dvec3 position, glm::dvec3 target, glm::dvec3 up);
 
+// A keyframe at a camera's current view (the viewer's "add keyframe"): position and rotation
+// of a camera-to-world matrix (scale, if any, is divided out).
+CameraKeyframe keyframeFromWorldMatrix(double time, const glm::dmat4& cameraToWorld, double yfov);
+
 class CameraPath {
 public:
     // Checks the keys (at least 2, strictly increasing times, field of view in (0, pi), look-at

@@ -152,7 +152,7 @@ void applyTolerances(const json& object, ComparisonTolerances& t, const std::str
 }
 
 void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem::path& folder,
-                     const std::string& where, bool defaults) {
+                     const std::string& where) {
     for (const auto& [key, value] : object.items()) {
         if (key == "name") {
             c.name = text(value, key, where);
@@ -168,6 +168,7 @@ void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem
                             "bounds), got " +
                                 shown(value));
             c.camera = value.get<int>();
+            c.cameraPath.clear(); // a case's camera overrides a path from the defaults
         } else if (key == "path") {
             c.cameraPath = folder / text(value, key, where);
         } else if (key == "times") {
@@ -195,7 +196,6 @@ void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem
             fail(where, "unknown field '" + key + "' (a typo?)");
         }
     }
-    (void)defaults;
 }
 
 } // namespace
@@ -247,7 +247,7 @@ std::optional<SceneTestSuite> parseSceneTestSuite(const std::string& text,
                 if (d.contains(perCase))
                     fail("defaults: ", std::string("field '") + perCase +
                                            "' belongs to each case, not to the defaults");
-            applyCaseFields(d, defaults, folder, "defaults: ", true);
+            applyCaseFields(d, defaults, folder, "defaults: ");
         }
         if (!root.contains("cases") || !root["cases"].is_array() || root["cases"].empty())
             fail("", "field 'cases': expected a non-empty array of cases");
@@ -261,13 +261,14 @@ std::optional<SceneTestSuite> parseSceneTestSuite(const std::string& text,
                 where =
                     "case " + std::to_string(i) + " (" + entry["name"].get<std::string>() + "): ";
             SceneTestCase c = defaults;
-            // Objects merge field by field with the defaults; everything else replaces them.
-            json own = entry;
-            applyCaseFields(own, c, folder, where, false);
-            for (const char* required : {"name", "scene", "reference"})
-                if (!entry.contains(required) &&
-                    !(std::string(required) == "scene" && !defaults.scene.empty()))
-                    fail(where, std::string("field '") + required + "' is missing");
+            // Settings and tolerances merge field by field with the defaults; the rest replaces.
+            applyCaseFields(entry, c, folder, where);
+            if (!entry.contains("name"))
+                fail(where, "field 'name' is missing");
+            if (c.scene.empty())
+                fail(where, "field 'scene' is missing (in the case or in the defaults)");
+            if (!entry.contains("reference"))
+                fail(where, "field 'reference' is missing");
             if (entry.contains("path") && entry.contains("camera"))
                 fail(where, "give 'camera' or 'path', not both");
             if (!names.insert(c.name).second)

@@ -285,3 +285,18 @@ TEST_CASE("the bundled demo orbit path loads and starts at the demo camera") {
     CHECK(glm::length(path->sample(0.0).position - glm::dvec3(-1.0, 3.8, 9.5)) < 1e-6);
     CHECK(path->options().ends == PathEnds::Loop);
 }
+
+TEST_CASE("a keyframe recorded from a camera matrix reproduces that view") {
+    CameraPathOptions options;
+    options.orientation = OrientationBlend::Squad;
+    const CameraPath path = makePath(wigglyKeys(), options);
+    std::vector<CameraKeyframe> recorded;
+    for (double t : {0.0, 1.1, 2.3, 4.0})
+        recorded.push_back(keyframeFromWorldMatrix(t, path.sample(t).worldMatrix(), 0.7));
+    const CameraPath replay = makePath(recorded);
+    for (const CameraKeyframe& key : recorded) {
+        const CameraPose original = path.sample(key.time);
+        CHECK(glm::length(replay.sample(key.time).position - original.position) < 1e-9);
+        CHECK(rotationDistance(replay.sample(key.time).orientation, original.orientation) < 1e-9);
+    }
+}
