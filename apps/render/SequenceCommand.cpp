@@ -9,6 +9,7 @@
 #include "scenegraph/CameraPathJson.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -122,9 +123,10 @@ int runSequence(Scene& scene, NodeId cameraNode, const SequenceOptions& options,
         progress.frameDone(f);
     }
     progress.finish();
-    std::cout << "wrote frames " << range.first << ".." << range.last << " of " << sequence.count
-              << " (" << settings.width << "x" << settings.height << ", " << fps << " fps, "
-              << progress.secondsPerFrame() << " s/frame) to " << pattern << "\n";
+    std::printf("wrote frames %d..%d of %d (%dx%d, %g fps, %.3f s/frame) to %s\n", range.first,
+                range.last, sequence.count, settings.width, settings.height, fps,
+                progress.secondsPerFrame(), pattern.c_str());
+    std::fflush(stdout);
     if (!options.video.empty()) {
         if (std::string videoError = encodeVideo(pattern, range.first, fps, options.video);
             !videoError.empty()) {
