@@ -58,7 +58,8 @@ void sceneSection(ViewerState& state, PanelActions& actions) {
         ImGui::SetTooltip("%s", state.scenePath.c_str());
     const SceneSummary& s = state.summary;
     ImGui::Text("nodes %zu, triangles %zu", s.activeNodes, s.triangles);
-    ImGui::Text("lights %zu, cameras %zu, animations %zu", s.lights, s.cameras, s.animations);
+    ImGui::Text("lights %zu, cameras %zu", s.lights, s.cameras);
+    ImGui::Text("animations %zu (%.2f s)", s.animations, s.animationDuration);
     ImGui::Text("draws %zu, shadow maps %zu", state.stats.drawCount, state.stats.shadowMaps);
     if (state.stats.droppedShadowLights)
         ImGui::Text("%zu casters without a shadow map", state.stats.droppedShadowLights);
@@ -68,7 +69,9 @@ void sceneSection(ViewerState& state, PanelActions& actions) {
     ImGui::SameLine();
     if ((ImGui::Button("Open") || entered) && !state.openPath.empty())
         actions.open = state.openPath;
-    ImGui::TextDisabled("or drop a .gltf/.glb (scene) or .json (camera path) on the window");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("or drop a .gltf/.glb (scene) or .json (camera path) on the window");
+    ImGui::PopStyleColor();
 }
 
 void cameraSection(ViewerState& state, PanelActions& actions) {
@@ -163,7 +166,9 @@ void displaySection(ViewerState& state, PanelActions& actions) {
     ImGui::ColorEdit3("ambient", &r.ambient.x, ImGuiColorEditFlags_Float);
     ImGui::ColorEdit3("background", &r.clearColor.x, ImGuiColorEditFlags_Float);
     enumCombo("spot falloff", r.spotFalloff, std::array{"smooth", "linear"});
-    ImGui::Checkbox("default light (light-less scenes)", &r.defaultLight);
+    ImGui::Checkbox("default light", &r.defaultLight);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("a directional light for scenes without lights");
     ImGui::Checkbox("GPU timers", &r.gpuTimers);
     actions.vsyncChanged |= ImGui::Checkbox("vsync", &state.vsync);
     actions.reloadShaders |= ImGui::Button("Reload shaders");

@@ -213,7 +213,11 @@ void ViewerApp::handleMouse(double seconds) {
         move.y = double(held(GLFW_KEY_E)) - double(held(GLFW_KEY_Q));
         move.z = double(held(GLFW_KEY_S)) - double(held(GLFW_KEY_W));
     }
-    const bool dragging = (left || right || middle) && delta != glm::dvec2(0.0);
+    // A drag moves the camera from its second frame on: the cursor may have jumped to where
+    // the button went down within the first one.
+    const bool buttonDown = left || right || middle;
+    const bool dragging = buttonDown && mWasDragging && delta != glm::dvec2(0.0);
+    mWasDragging = buttonDown;
     const bool scrolling = mouseFree && scroll != 0.0;
     const bool moving = move != glm::dvec3(0.0);
     if (!dragging && !scrolling && !moving)

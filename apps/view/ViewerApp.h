@@ -87,6 +87,7 @@ private:
     std::vector<std::string> mDroppedPaths;
     double mScroll = 0.0;
     glm::dvec2 mLastCursor{0.0};
+    bool mWasDragging = false; // a mouse button was down over the scene last frame
 };
 
 } // namespace penumbra
