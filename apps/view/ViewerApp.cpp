@@ -95,7 +95,7 @@ bool ViewerApp::loadScene(const std::string& path) {
     mScene->update(mState.clock.time());
     mState.summary = summarize(*mScene);
     updateDuration();
-    std::cout << "loaded " << path << "\n";
+    std::cout << "loaded " << path << std::endl;
     resetView();
     return true;
 }
@@ -470,7 +470,7 @@ int ViewerApp::run() {
             if (!saveError.empty())
                 std::cerr << "error: " << saveError << "\n";
             else
-                std::cout << "wrote " << path << "\n";
+                std::cout << "wrote " << path << std::endl; // flushed: scripts wait for it
             mState.report(!saveError.empty(), saveError.empty() ? "wrote " + path : saveError);
         }
         if (batch && frame + 1 >= mOptions.frames) {

@@ -41,6 +41,13 @@ add_test(NAME view_reports_bad_file
 add_test(NAME view_reports_shader_error
     COMMAND ${CMAKE_COMMAND} ${view_test_common} -DMODE=shader-error -DCAMERA=0 -DTIME=0
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shader-error -P ${view_test_script})
+# Keys, mouse and a window resize through synthetic X input (xdotool): frame, orbit, resize.
+add_test(NAME view_keys_mouse_resize
+    COMMAND ${PENUMBRA_XVFB_RUN} -a -s "-screen 0 800x600x24"
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/input_test.sh $<TARGET_FILE:penumbra-view>
+            $<TARGET_FILE:penumbra-render> $<TARGET_FILE:penumbra-view-image-compare>
+            ${PENUMBRA_DEFAULT_SCENE} ${CMAKE_CURRENT_BINARY_DIR}/input)
+# One Xvfb at a time: two `xvfb-run -a` starting together can pick the same display number.
 set_tests_properties(view_matches_headless_file_camera view_matches_headless_framing
     view_exr_screenshot_matches_headless view_reports_bad_file view_reports_shader_error
-    PROPERTIES TIMEOUT 300)
+    view_keys_mouse_resize PROPERTIES TIMEOUT 300 RESOURCE_LOCK penumbra_xvfb)
