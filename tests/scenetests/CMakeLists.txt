@@ -100,3 +100,8 @@ foreach(source IN ITEMS SceneTestLibraryTest.cpp SequenceGLTest.cpp)
         message(FATAL_ERROR "${source}: a test name contains ';': ${bad}")
     endif()
 endforeach()
+
+# render/sequence is the GL-free half: no GL header, directly or through a render/ header.
+add_test(NAME "render/sequence has no GL includes"
+    COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/render/sequence
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGlFree.cmake)
