@@ -172,7 +172,8 @@ TEST_CASE("the demo suite parses with its defaults merged into each case") {
     CHECK(first.times.size() == 2);
     CHECK(first.referenceFor(1).filename().string() == "file-camera_1.png");
     CHECK(std::filesystem::exists(first.referenceFor(0)));
-    CHECK(std::string(toString(suite->cases[1].settings.shadows.pcf)) == toString(PcfMode::Poisson));
+    CHECK(std::string(toString(suite->cases[1].settings.shadows.pcf)) ==
+          toString(PcfMode::Poisson));
 }
 
 TEST_CASE("suite errors name the file, the case and the field") {
