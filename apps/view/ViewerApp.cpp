@@ -250,8 +250,7 @@ void ViewerApp::handleMouse(double seconds) {
         camera.fly(move, seconds * (shift ? 4.0 : 1.0), bounds);
 }
 
-void ViewerApp::onKey(int key, int mods) {
-    (void)mods;
+void ViewerApp::onKey(int key) {
     switch (key) {
     case GLFW_KEY_F:
         frameScene();
@@ -301,10 +300,10 @@ void ViewerApp::onKey(int key, int mods) {
     }
 }
 
-void ViewerApp::keyCallback(GLFWwindow* window, int key, int, int action, int mods) {
+void ViewerApp::keyCallback(GLFWwindow* window, int key, int, int action, int) {
     auto* app = static_cast<ViewerApp*>(glfwGetWindowUserPointer(window));
     if (action == GLFW_PRESS && app->mImGui && !app->mImGui->wantsKeyboard())
-        app->onKey(key, mods);
+        app->onKey(key);
 }
 
 void ViewerApp::scrollCallback(GLFWwindow* window, double, double dy) {
@@ -317,8 +316,7 @@ void ViewerApp::dropCallback(GLFWwindow* window, int count, const char** paths) 
         app->mDroppedPaths.emplace_back(paths[i]);
 }
 
-CameraView ViewerApp::currentView(double aspect) {
-    (void)aspect;
+CameraView ViewerApp::currentView() const {
     if (mState.cameraChoice == kPathCamera && mCameraPath)
         return pathCameraView(*mCameraPath, mState.clock.time(), mPreviousTime);
     if (mState.cameraChoice >= 0 && mState.cameraChoice < int(mCameraNodes.size()))
@@ -337,7 +335,7 @@ bool ViewerApp::renderScene(glm::ivec2 framebufferSize) {
     }
     applyLightSwitches();
     mScene->update(mState.clock.time());
-    const CameraView view = currentView(double(framebufferSize.x) / framebufferSize.y);
+    const CameraView view = currentView();
     try {
         mState.stats = mRenderer->render(*mScene, view, mState.settings);
         mLastRenderError.clear();

@@ -53,8 +53,8 @@ private:
     void applyLightSwitches();
     void handleActions(const PanelActions& actions);
     void handleMouse(double seconds);
-    void onKey(int key, int mods);
-    CameraView currentView(double aspect);
+    void onKey(int key);
+    CameraView currentView() const; // of the chosen camera, at the scene's current state
     bool renderScene(glm::ivec2 framebufferSize);
     std::string nextScreenshotPath() const;
     // Writes the image `kind` names to `path`; returns the error, empty on success.
