@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes the glTF loader with libFuzzer (clang, ASan + UBSan) for SECONDS (default 600).
+# The per-input timeout is 60 s: a slow instrumented image decode on a busy machine is not a
+# hang (a 120 KB input that timed out at 10 s under load replays in 1.2 s alone).
 #
 #   bash scripts/fuzz-loader.sh [SECONDS]
 #
@@ -26,7 +28,7 @@ if [ -n "${PENUMBRA_SAMPLE_ASSETS:-}" ]; then
 fi
 
 ./build-fuzz/bin/penumbra-fuzz-loader "$work/new" "$work/seeds" \
-    -max_total_time="$seconds" -max_len=300000 -timeout=10 -rss_limit_mb=2048 \
+    -max_total_time="$seconds" -max_len=300000 -timeout=60 -rss_limit_mb=2048 \
     -artifact_prefix=build-fuzz/crashes/ -print_final_stats=1
 
 # Keep only inputs that add coverage over what is already saved.

@@ -5,7 +5,7 @@
 # rebuilds nothing when nothing changed.
 #
 #   bash scripts/setup.sh          # build + main job
-#   bash scripts/setup.sh test     # build + every test (what CI runs)
+#   bash scripts/setup.sh test     # build + every test, then again under ASan + UBSan (CI)
 #
 # PENUMBRA_SAMPLE_ASSETS=/path/to/glTF-Sample-Assets adds the tests over the Khronos models.
 set -euo pipefail
@@ -50,6 +50,17 @@ cmake --build --preset default -j "$(nproc)"
 
 if [ "$mode" = test ]; then
     ctest --preset default
+    # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/). The
+    # CPU suites run with leak detection; the GL ones without, because Mesa's llvmpipe leaks
+    # 112 bytes at context teardown from a library it has already unloaded, so LeakSanitizer
+    # can neither attribute nor suppress it. The CTest summary stays the last line.
+    cmake --preset asan -DPENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS:-}" >/dev/null
+    cmake --build --preset asan -j "$(nproc)"
+    ./build-asan/bin/penumbra-cpu-tests --minimal
+    if [ -x ./build-asan/bin/penumbra-sample-tests ]; then
+        ./build-asan/bin/penumbra-sample-tests --minimal
+    fi
+    ASAN_OPTIONS=detect_leaks=0 ctest --preset asan
 else
     bash scripts/main-job.sh
 fi
