@@ -184,6 +184,10 @@ int main(int argc, char** argv) {
     else if (ambient.size() == 3)
         settings.ambient = glm::vec3(ambient[0], ambient[1], ambient[2]);
 
+    if (sequence.path.empty() && (!sequence.frames.empty() || !sequence.video.empty())) {
+        std::cerr << "error: --frames and --video go with --path\n";
+        return 1;
+    }
     if (sceneTests.update && sceneTests.compare.empty() && sceneTests.suite.empty()) {
         std::cerr << "error: --update goes with --compare or --suite\n";
         return 2;
