@@ -102,7 +102,11 @@ Renderer::Renderer(std::filesystem::path shaderFolder)
       mMotionBlurPass(std::make_unique<MotionBlurPass>(mShaders)),
       mDisplayPass(std::make_unique<DisplayPass>(mShaders)) {}
 
-Renderer::~Renderer() = default;
+Renderer::~Renderer() {
+    // glDeleteProgram only flags the program that is still current; unbind it so every
+    // program really goes when the members are destroyed (the GL object census test counts).
+    glUseProgram(0);
+}
 
 void Renderer::forgetScene() {
     mGpuScene.reset();

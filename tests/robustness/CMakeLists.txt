@@ -1,0 +1,23 @@
+# Robustness checks that need a GL context: GL object accounting over every model, and a soak
+# run of the bundled scene. (The hostile-file and fuzz-corpus tests need none: tests/cpu,
+# tests/fuzz.)
+add_executable(penumbra-robustness-tests main.cpp GlObjectCensus.cpp RobustnessContext.cpp
+    ResourceAccountingGLTest.cpp)
+target_link_libraries(penumbra-robustness-tests PRIVATE render render_platform scenegraph
+    doctest::doctest GLEW::GLEW)
+target_compile_definitions(penumbra-robustness-tests PRIVATE
+    PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"
+    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}"
+    PENUMBRA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}")
+doctest_discover_tests(penumbra-robustness-tests)
+
+add_executable(penumbra-soak SoakRun.cpp)
+target_link_libraries(penumbra-soak PRIVATE render render_platform scenegraph CLI11::CLI11)
+target_compile_definitions(penumbra-soak PRIVATE
+    PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"
+    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
+# The short version: 600 frames at 160x90 after a 100-frame warm-up.
+add_test(NAME "soak: 600 frames of the bundled scene keep resident memory flat"
+    COMMAND penumbra-soak --frames 600 --warmup 100 --width 160 --height 90
+            --max-growth-mib 8)
