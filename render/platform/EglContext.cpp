@@ -111,7 +111,10 @@ EglContext::~EglContext() {
         eglMakeCurrent(mDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (mContext)
             eglDestroyContext(mDisplay, mContext);
-        eglTerminate(mDisplay);
+        // No eglTerminate: the device display is a process-wide singleton (a later tryCreate
+        // gets the same one back), and Mesa 22.3 leaks two 56-byte blocks in eglTerminate and
+        // then unloads the driver, so LeakSanitizer fails every GL program without being able
+        // to name the culprit. The driver's memory goes with the process.
     }
 }
 

@@ -2,6 +2,7 @@
 // context gives.
 
 #include "GlTestContext.h"
+#include "TestScenes.h"
 
 #include "render/platform/GlLoader.h"
 
@@ -45,24 +46,37 @@ TEST_SUITE("gl") {
 
     TEST_CASE("GPU pass timers report plausible times") {
         requireGlContext();
-        Scene scene;
-        scene.finalize();
+        // A small lit box: an empty frame (clears only) makes Mesa 22.3's llvmpipe leak two small
+        // blocks from its JIT code, which LeakSanitizer reports.
+        SceneBuilder builder;
+        builder.addMesh(makeBox(glm::vec3(0.5f)),
+                        builder.addMaterial(matteMaterial({0.5f, 0.5f, 0.5f})), glm::dvec3(0.0));
+        Camera camera;
+        camera.znear = 0.1;
+        camera.zfar = 10.0;
+        const NodeId cameraNode =
+            builder.addCamera(camera, glm::dvec3(1.0, 1.0, 3.0), glm::dvec3(0.0));
+        Scene scene = builder.finish();
         scene.update(0.0);
         RenderSettings settings;
         settings.width = settings.height = 64;
         Renderer renderer;
-        CameraView view;
-        view.camera.znear = 0.1;
-        view.camera.zfar = 10.0;
         for (int frame = 0; frame < 2; ++frame) {
-            const FrameStats stats = renderer.render(scene, view, settings);
+            const FrameStats stats = renderer.render(scene, cameraNode, settings);
             REQUIRE(stats.gpuTimes.size() == 4);
+            CHECK(stats.gpuTimes[0].pass == "shadow");
+            CHECK(stats.gpuTimes[1].pass == "main");
+            CHECK(stats.gpuTimes[2].pass == "motion-blur");
+            CHECK(stats.gpuTimes[3].pass == "display");
             for (const auto& time : stats.gpuTimes) {
                 CAPTURE(time.pass);
                 CHECK(time.milliseconds >= 0.0);
                 CHECK(time.milliseconds < 10000.0);
             }
+            CHECK(stats.gpuMilliseconds("main") > 0.0);
         }
+        settings.gpuTimers = false;
+        CHECK(renderer.render(scene, cameraNode, settings).gpuTimes.empty());
     }
 
 } // TEST_SUITE
