@@ -45,6 +45,7 @@ add_executable(penumbra-view
     FramePresenter.cpp
     ImGuiLayer.cpp
     PathCamera.cpp
+    PathRecorder.cpp
     ViewerApp.cpp
 )
 target_link_libraries(penumbra-view PRIVATE

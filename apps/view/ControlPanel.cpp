@@ -109,6 +109,19 @@ void cameraSection(ViewerState& state, PanelActions& actions) {
     actions.reset |= ImGui::Button("Reset (R)");
 }
 
+void recordSection(ViewerState& state, PanelActions& actions) {
+    if (!ImGui::CollapsingHeader("Record path"))
+        return;
+    ImGui::Text("%zu keyframes", state.recordedKeys);
+    actions.addKeyframe |= ImGui::Button("Add (K)");
+    ImGui::SameLine();
+    actions.playRecording |= ImGui::Button("Play");
+    ImGui::SameLine();
+    actions.clearRecording |= ImGui::Button("Clear");
+    ImGui::InputText("file", &state.recordPath);
+    actions.saveRecording |= ImGui::Button("Save");
+}
+
 void animationSection(ViewerState& state, PanelActions& actions) {
     if (!ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen))
         return;
@@ -250,6 +263,7 @@ PanelActions ControlPanel::draw(ViewerState& state, const TimingHistory& timings
         timingSection(state, timings);
         cameraSection(state, actions);
         animationSection(state, actions);
+        recordSection(state, actions);
         shadowSection(state);
         motionBlurSection(state);
         displaySection(state, actions);

@@ -17,6 +17,10 @@ struct PanelActions {
     bool screenshot = false; // write one of state.screenshotKind
     bool vsyncChanged = false;
     bool reloadShaders = false; // rebuild the renderer (re-reads every shader file)
+    bool addKeyframe = false;   // record the current view
+    bool clearRecording = false;
+    bool playRecording = false; // switch to the recorded path
+    bool saveRecording = false; // to state.recordPath
     std::string open;           // a file to load, empty: none
 };
 

@@ -108,13 +108,26 @@ bool ViewerApp::loadCameraPath(const std::string& file) {
         mState.report(true, "cannot load camera path: " + error);
         return false;
     }
+    useCameraPath(std::move(*path), std::filesystem::path(file).filename().string());
+    return true;
+}
+
+void ViewerApp::useCameraPath(CameraPath path, std::string name) {
     mCameraPath = std::move(path);
-    mState.cameraPathName = std::filesystem::path(file).filename().string();
+    mState.cameraPathName = std::move(name);
     mState.cameraChoice = kPathCamera;
     updateDuration();
     mCut = true;
     mState.report(false, "camera path " + mState.cameraPathName);
-    return true;
+}
+
+void ViewerApp::addKeyframe() {
+    mRecorder.add(mState.clock.time(), currentView());
+    mState.recordedKeys = mRecorder.size();
+    char text[64];
+    std::snprintf(text, sizeof text, "keyframe %zu at %.3f s", mRecorder.size(),
+                  mRecorder.lastTime());
+    mState.report(false, text);
 }
 
 void ViewerApp::loadDropped(const std::string& file) {
@@ -183,6 +196,32 @@ void ViewerApp::handleActions(const PanelActions& actions) {
         mLastRenderError.clear();
         mCut = true;
         mState.report(false, "shaders reloaded");
+    }
+    if (actions.addKeyframe)
+        addKeyframe();
+    if (actions.clearRecording) {
+        mRecorder.clear();
+        mState.recordedKeys = 0;
+    }
+    if (actions.playRecording) {
+        std::string error;
+        std::optional<CameraPath> path = mRecorder.build(error);
+        if (!path) {
+            std::cerr << "error: " << error << "\n";
+            mState.report(true, error);
+        } else {
+            useCameraPath(std::move(*path), "recorded");
+        }
+    }
+    if (actions.saveRecording) {
+        const std::string error = mRecorder.save(mState.recordPath);
+        if (!error.empty()) {
+            std::cerr << "error: " << error << "\n";
+            mState.report(true, error);
+        } else {
+            std::cout << "wrote " << mState.recordPath << std::endl;
+            mState.report(false, "wrote " + mState.recordPath);
+        }
     }
     if (!actions.open.empty())
         loadScene(actions.open);
@@ -275,6 +314,9 @@ void ViewerApp::onKey(int key) {
         else
             mState.cameraChoice = mCameraPath ? kPathCamera : kViewerCamera;
         mCut = true;
+        break;
+    case GLFW_KEY_K:
+        addKeyframe();
         break;
     case GLFW_KEY_H:
         mState.showPanel = !mState.showPanel;

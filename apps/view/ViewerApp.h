@@ -9,6 +9,7 @@
 
 #include "ControlPanel.h"
 #include "FramePresenter.h"
+#include "PathRecorder.h"
 #include "TimingHistory.h"
 #include "ViewerOptions.h"
 #include "ViewerState.h"
@@ -46,6 +47,8 @@ private:
     bool loadScene(const std::string& path);
     // Loads a JSON camera path and switches to it; on failure reports why and keeps the old.
     bool loadCameraPath(const std::string& file);
+    void useCameraPath(CameraPath path, std::string name);
+    void addKeyframe();
     void loadDropped(const std::string& file); // .json: camera path, else a scene
     void updateDuration();
     void resetView();  // the start-up camera choice and framing, the start-up time
@@ -75,6 +78,7 @@ private:
     std::vector<NodeId> mCameraNodes;
     std::optional<CameraPath> mCameraPath;
     double mPreviousTime = 0.0; // the clock at the last rendered frame (the path's blur)
+    PathRecorder mRecorder;
     ControlPanel mPanel;
     FramePresenter mPresenter;
     TimingHistory mTimings;

@@ -53,6 +53,8 @@ struct ViewerState {
     std::string screenshotFolder = ".";
     std::string openPath;       // the panel's "open file" field
     std::string cameraPathName; // the loaded camera path's file, empty: none
+    size_t recordedKeys = 0;    // keyframes the path recorder holds
+    std::string recordPath = "recorded-path.json";
 
     std::deque<ViewerMessage> messages; // newest last, a few kept
 

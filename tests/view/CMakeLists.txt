@@ -5,6 +5,16 @@
 add_executable(penumbra-view-image-compare ImageCompare.cpp)
 target_link_libraries(penumbra-view-image-compare PRIVATE render CLI11::CLI11)
 
+# The viewer's GL-free parts (clock, camera controller, path recorder), no display needed.
+add_executable(penumbra-view-parts-tests
+    ViewerPartsTest.cpp
+    ${PROJECT_SOURCE_DIR}/apps/view/AnimationClock.cpp
+    ${PROJECT_SOURCE_DIR}/apps/view/CameraController.cpp
+    ${PROJECT_SOURCE_DIR}/apps/view/PathRecorder.cpp)
+target_include_directories(penumbra-view-parts-tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/view)
+target_link_libraries(penumbra-view-parts-tests PRIVATE render_core scenegraph doctest::doctest)
+add_test(NAME view_parts COMMAND penumbra-view-parts-tests)
+
 find_program(PENUMBRA_XVFB_RUN xvfb-run) # packages xvfb and xauth
 if(NOT PENUMBRA_XVFB_RUN)
     set(PENUMBRA_XVFB_RUN "xvfb-run-not-found") # the tests then fail and say so

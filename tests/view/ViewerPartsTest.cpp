@@ -1,0 +1,131 @@
+// The viewer's GL-free parts: the clock, the camera controller and the path recorder.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include "AnimationClock.h"
+#include "CameraController.h"
+#include "PathRecorder.h"
+
+#include "render/core/CameraView.h"
+#include "scenegraph/CameraPathJson.h"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+
+using namespace penumbra;
+
+namespace {
+
+Scene boxScene() {
+    Scene scene;
+    Mesh mesh;
+    Primitive primitive;
+    primitive.positions = {{-1, 0, -2}, {3, 2, 1}, {0, 1, 0}};
+    primitive.indices = {0, 1, 2};
+    mesh.primitives.push_back(primitive);
+    mesh.bounds.extend(glm::dvec3(-1, 0, -2));
+    mesh.bounds.extend(glm::dvec3(3, 2, 1));
+    scene.meshes.push_back(mesh);
+    Node node;
+    node.mesh = MeshId(size_t(0));
+    scene.addNode(node);
+    scene.sceneRoots.push_back({"", {NodeId(size_t(0))}});
+    REQUIRE(scene.finalize().empty());
+    scene.update(0.0);
+    return scene;
+}
+
+} // namespace
+
+TEST_CASE("AnimationClock plays at speed, pauses, and wraps (reporting the jump)") {
+    AnimationClock clock;
+    clock.setDuration(2.0);
+    CHECK_FALSE(clock.advance(0.5));
+    CHECK(clock.time() == doctest::Approx(0.5));
+    clock.setSpeed(2.0);
+    CHECK_FALSE(clock.advance(0.25));
+    CHECK(clock.time() == doctest::Approx(1.0));
+    CHECK(clock.advance(0.75)); // 2.5 -> 0.5
+    CHECK(clock.time() == doctest::Approx(0.5));
+    clock.setSpeed(-1.0);
+    CHECK(clock.advance(1.0)); // -0.5 -> 1.5
+    CHECK(clock.time() == doctest::Approx(1.5));
+    clock.setPlaying(false);
+    CHECK_FALSE(clock.advance(10.0));
+    CHECK(clock.time() == doctest::Approx(1.5));
+}
+
+TEST_CASE("CameraController::frame matches CameraView::framing, and near/far enclose the bounds") {
+    const Scene scene = boxScene();
+    const double aspect = 400.0 / 240.0;
+    CameraController controller;
+    controller.frame(scene.worldBounds(), aspect);
+    const CameraView mine = controller.view(scene.worldBounds());
+    const CameraView reference = CameraView::framing(scene, aspect);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            CHECK(mine.world[c][r] == doctest::Approx(reference.world[c][r]).epsilon(1e-9));
+    CHECK(mine.camera.znear == doctest::Approx(reference.camera.znear));
+    CHECK(mine.camera.zfar == doctest::Approx(reference.camera.zfar));
+    CHECK(mine.previousWorld == mine.world); // a cut: no motion from the jump
+}
+
+TEST_CASE("CameraController keeps the previous pose until a cut") {
+    const Scene scene = boxScene();
+    CameraController controller;
+    controller.frame(scene.worldBounds(), 1.0);
+    controller.commitFrame();
+    const glm::dmat4 before = controller.view(scene.worldBounds()).world;
+    controller.orbit(40.0, 0.0);
+    CameraView moved = controller.view(scene.worldBounds());
+    CHECK(moved.previousWorld == before);
+    CHECK(moved.world != before);
+    controller.cut();
+    moved = controller.view(scene.worldBounds());
+    CHECK(moved.previousWorld == moved.world);
+}
+
+TEST_CASE("CameraController::takeOver keeps another camera's pose") {
+    const Scene scene = boxScene();
+    CameraController source;
+    source.frame(scene.worldBounds(), 1.5);
+    source.orbit(100.0, -30.0);
+    CameraView view = source.view(scene.worldBounds());
+    view.camera.yfov = 0.6;
+    CameraController controller;
+    controller.takeOver(view, scene.worldBounds());
+    const CameraView taken = controller.view(scene.worldBounds());
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            CHECK(taken.world[c][r] == doctest::Approx(view.world[c][r]).epsilon(1e-9));
+    CHECK(controller.yfov() == doctest::Approx(0.6));
+}
+
+TEST_CASE("PathRecorder: increasing key times, playback through the keys, JSON round trip") {
+    const Scene scene = boxScene();
+    CameraController camera;
+    camera.frame(scene.worldBounds(), 1.0);
+    PathRecorder recorder;
+    std::string error;
+    recorder.add(0.0, camera.view(scene.worldBounds()));
+    CHECK_FALSE(recorder.build(error));
+    CHECK(error.find("at least 2") != std::string::npos);
+    camera.orbit(80.0, 10.0);
+    const CameraView second = camera.view(scene.worldBounds());
+    recorder.add(0.0, second); // paused: goes one second later
+    CHECK(recorder.lastTime() == doctest::Approx(1.0));
+    std::optional<CameraPath> path = recorder.build(error);
+    REQUIRE_MESSAGE(path, error);
+    const glm::dmat4 atSecond = path->sample(1.0).worldMatrix();
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            CHECK(atSecond[c][r] == doctest::Approx(second.world[c][r]).epsilon(1e-6));
+
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() / "penumbra-view-recorded-path.json";
+    REQUIRE(recorder.save(file.string()).empty());
+    std::optional<CameraPath> loaded = loadCameraPath(file, error);
+    REQUIRE_MESSAGE(loaded, error);
+    CHECK(loaded->keyframes().size() == 2);
+    CHECK(loaded->endTime() == doctest::Approx(1.0));
+    std::filesystem::remove(file);
+}
