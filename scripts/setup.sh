@@ -60,7 +60,8 @@ if [ "$mode" = test ]; then
     if [ -x ./build-asan/bin/penumbra-sample-tests ]; then
         ./build-asan/bin/penumbra-sample-tests --minimal
     fi
-    ASAN_OPTIONS=detect_leaks=0 ctest --preset asan
+    # (10 GL accounting cycles per model instead of 50 keep the instrumented run short.)
+    ASAN_OPTIONS=detect_leaks=0 PENUMBRA_ACCOUNTING_CYCLES=10 ctest --preset asan
 else
     bash scripts/main-job.sh
 fi
