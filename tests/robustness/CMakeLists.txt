@@ -21,3 +21,9 @@ target_compile_definitions(penumbra-soak PRIVATE
 add_test(NAME "soak: 600 frames of the bundled scene keep resident memory flat"
     COMMAND penumbra-soak --frames 600 --warmup 100 --width 160 --height 90
             --max-growth-mib 8)
+# Under AddressSanitizer freed memory sits in a quarantine (up to 256 MiB), which reads as
+# growth (24.6 MiB over these 500 frames); with the quarantine off the ASan build grows 0.00
+# MiB. Leak detection is off for GL programs anyway (see scripts/setup.sh). Ignored elsewhere.
+set_tests_properties("soak: 600 frames of the bundled scene keep resident memory flat"
+    PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0:quarantine_size_mb=0:thread_local_quarantine_size_kb=0")
