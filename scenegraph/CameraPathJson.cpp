@@ -1,5 +1,7 @@
 #include "CameraPathJson.h"
 
+#include "JsonFields.h"
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -13,26 +15,9 @@ namespace {
 
 using nlohmann::json;
 
-// Thrown inside the parser with the location already in the message.
-struct PathFormatError {
-    std::string message;
-};
-
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-    throw PathFormatError{where + what};
-}
-
-std::string shown(const json& value) {
-    std::string text = value.dump();
-    return text.size() > 60 ? text.substr(0, 57) + "..." : text;
-}
-
-void rejectUnknownFields(const json& object, const std::set<std::string>& known,
-                         const std::string& where) {
-    for (const auto& [name, value] : object.items())
-        if (!known.count(name))
-            fail(where, "unknown field '" + name + "' (a typo?)");
-}
+using json_fields::fail;
+using json_fields::rejectUnknownFields;
+using json_fields::shown;
 
 double number(const json& object, const char* field, const std::string& where) {
     const json& value = object.at(field);
@@ -164,7 +149,7 @@ std::optional<CameraPath> parseCameraPath(const std::string& text, const std::st
         if (!path)
             error = source + ": " + pathError;
         return path;
-    } catch (const PathFormatError& e) {
+    } catch (const json_fields::FormatError& e) {
         error = source + ": " + e.message;
     } catch (const json::exception& e) {
         error = source + ": " + e.what();

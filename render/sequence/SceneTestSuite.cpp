@@ -1,5 +1,7 @@
 #include "render/sequence/SceneTestSuite.h"
 
+#include "scenegraph/JsonFields.h"
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -14,25 +16,9 @@ namespace {
 
 using nlohmann::json;
 
-struct SuiteFormatError {
-    std::string message;
-};
-
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-    throw SuiteFormatError{where + what};
-}
-
-std::string shown(const json& value) {
-    std::string text = value.dump();
-    return text.size() > 60 ? text.substr(0, 57) + "..." : text;
-}
-
-void rejectUnknown(const json& object, const std::set<std::string>& known,
-                   const std::string& where) {
-    for (const auto& [name, value] : object.items())
-        if (!known.count(name))
-            fail(where, "unknown field '" + name + "' (a typo?)");
-}
+using json_fields::fail;
+using json_fields::rejectUnknownFields;
+using json_fields::shown;
 
 double number(const json& value, const std::string& field, const std::string& where) {
     if (!value.is_number())
@@ -75,11 +61,11 @@ Enum choice(const json& value, const std::string& field, const std::map<std::str
 
 // Settings and tolerances of a case: the suite's "defaults" first, then the case's own fields.
 void applySettings(const json& object, RenderSettings& s, const std::string& where) {
-    rejectUnknown(object,
-                  {"width", "height", "shadows", "shadowSize", "pcf", "motionBlur", "shutter",
-                   "blurSamples", "maxBlur", "velocity", "exposure", "toneMapping", "ambient",
-                   "background", "defaultLight"},
-                  where + "settings: ");
+    rejectUnknownFields(object,
+                        {"width", "height", "shadows", "shadowSize", "pcf", "motionBlur", "shutter",
+                         "blurSamples", "maxBlur", "velocity", "exposure", "toneMapping", "ambient",
+                         "background", "defaultLight"},
+                        where + "settings: ");
     const std::string at = where + "settings: ";
     for (const auto& [key, value] : object.items()) {
         if (key == "width")
@@ -132,7 +118,7 @@ void applySettings(const json& object, RenderSettings& s, const std::string& whe
 
 void applyTolerances(const json& object, ComparisonTolerances& t, const std::string& where) {
     const std::string at = where + "tolerances: ";
-    rejectUnknown(
+    rejectUnknownFields(
         object, {"maxRmse", "minPsnr", "pixelThreshold", "maxOverThreshold", "maxDifference"}, at);
     for (const auto& [key, value] : object.items()) {
         const double v = number(value, key, at);
@@ -232,7 +218,7 @@ std::optional<SceneTestSuite> parseSceneTestSuite(const std::string& text,
     try {
         if (!root.is_object())
             fail("", "expected an object with \"cases\"");
-        rejectUnknown(root, {"name", "description", "defaults", "cases"}, "");
+        rejectUnknownFields(root, {"name", "description", "defaults", "cases"}, "");
         SceneTestSuite suite;
         suite.file = file;
         suite.name =
@@ -278,7 +264,7 @@ std::optional<SceneTestSuite> parseSceneTestSuite(const std::string& text,
             suite.cases.push_back(std::move(c));
         }
         return suite;
-    } catch (const SuiteFormatError& e) {
+    } catch (const json_fields::FormatError& e) {
         error = source + e.message;
     } catch (const json::exception& e) {
         error = source + e.what();
