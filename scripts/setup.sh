@@ -25,7 +25,7 @@ packages=(
     libtinygltf-dev nlohmann-json3-dev libglm-dev libcli11-dev doctest-dev
     libopenimageio-dev
     libglew-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-    libimgui-dev libstb-dev xvfb xauth xdotool
+    libimgui-dev libstb-dev xvfb xauth xfonts-base xdotool
 )
 missing=()
 for p in "${packages[@]}"; do
