@@ -53,8 +53,8 @@ add_test(NAME view_reports_shader_error
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shader-error -P ${view_test_script})
 # Keys, mouse and a window resize through synthetic X input (xdotool): frame, orbit, resize.
 add_test(NAME view_keys_mouse_resize
-    COMMAND ${PENUMBRA_XVFB_RUN} -a -s "-screen 0 800x600x24"
-            bash ${CMAKE_CURRENT_SOURCE_DIR}/input_test.sh $<TARGET_FILE:penumbra-view>
+    COMMAND ${PENUMBRA_XVFB_RUN} -a -f ${CMAKE_CURRENT_BINARY_DIR}/input-Xauthority
+            -s "-screen 0 800x600x24" bash ${CMAKE_CURRENT_SOURCE_DIR}/input_test.sh $<TARGET_FILE:penumbra-view>
             $<TARGET_FILE:penumbra-render> $<TARGET_FILE:penumbra-view-image-compare>
             ${PENUMBRA_DEFAULT_SCENE} ${CMAKE_CURRENT_BINARY_DIR}/input)
 # One Xvfb at a time: two `xvfb-run -a` starting together can pick the same display number.

@@ -28,7 +28,10 @@ file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 
 set(frames 3)
-set(xvfb ${XVFB_RUN} -a -s "-screen 0 1024x768x24")
+# Our own authority file (-f): xvfb-run then has no temporary folder to remove, and its
+# clean-up failing ("problem while cleaning up temporary directory", exit 5, seen once under
+# load) can no longer replace the viewer's exit code.
+set(xvfb ${XVFB_RUN} -a -f "${WORK}/Xauthority" -s "-screen 0 1024x768x24")
 
 function(run_checked description)
     execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE out
