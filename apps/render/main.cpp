@@ -77,10 +77,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.0, 512.0));
     app.add_option("--velocity", settings.motionBlur.source,
                    "velocity source: object (per-node, default) or camera (depth reconstruction)")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, VelocitySource>{{"object", VelocitySource::Object},
-                                                  {"camera", VelocitySource::Camera}},
-            CLI::ignore_case));
+        ->transform(CLI::CheckedTransformer(velocitySourceNames(), CLI::ignore_case));
     app.add_flag("--no-blur", noBlur, "turn motion blur off");
     app.add_flag("--no-shadows", noShadows, "turn shadow mapping off");
     app.add_option("--shadow-size", settings.shadows.mapSize,
@@ -94,13 +91,7 @@ int main(int argc, char** argv) {
     app.add_option("--pcf", settings.shadows.pcf,
                    "shadow filter: hw (2x2 hardware), grid4, grid16, grid64 (the source's 8x8), "
                    "poisson")
-        ->transform(
-            CLI::CheckedTransformer(std::map<std::string, PcfMode>{{"hw", PcfMode::Hardware2x2},
-                                                                   {"grid4", PcfMode::Grid4},
-                                                                   {"grid16", PcfMode::Grid16},
-                                                                   {"grid64", PcfMode::Grid64},
-                                                                   {"poisson", PcfMode::Poisson}},
-                                    CLI::ignore_case));
+        ->transform(CLI::CheckedTransformer(pcfModeNames(), CLI::ignore_case));
     app.add_option("--poisson-radius", settings.shadows.poissonRadius,
                    "Poisson kernel radius in texels")
         ->capture_default_str()
@@ -139,11 +130,7 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1e6));
     app.add_option("--tonemap", settings.toneMapping, "clamp (default), reinhard or aces")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, ToneMapping>{{"clamp", ToneMapping::Clamp},
-                                               {"reinhard", ToneMapping::Reinhard},
-                                               {"aces", ToneMapping::Aces}},
-            CLI::ignore_case));
+        ->transform(CLI::CheckedTransformer(toneMappingNames(), CLI::ignore_case));
     app.add_flag("--stats", stats, "print per-pass GPU times (of a second, warm frame) and counts");
     app.add_option("--device", device, "EGL device index")->capture_default_str();
     bool glDebug = false;

@@ -68,13 +68,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(128, 8192));
     app.add_option("--pcf", settings.shadows.pcf,
                    "shadow filter: hw, grid4, grid16, grid64, poisson")
-        ->transform(
-            CLI::CheckedTransformer(std::map<std::string, PcfMode>{{"hw", PcfMode::Hardware2x2},
-                                                                   {"grid4", PcfMode::Grid4},
-                                                                   {"grid16", PcfMode::Grid16},
-                                                                   {"grid64", PcfMode::Grid64},
-                                                                   {"poisson", PcfMode::Poisson}},
-                                    CLI::ignore_case));
+        ->transform(CLI::CheckedTransformer(pcfModeNames(), CLI::ignore_case));
     app.add_option("--blur-samples", settings.motionBlur.samples, "motion-blur taps per pixel")
         ->capture_default_str()
         ->check(CLI::Range(1, 64));

@@ -41,36 +41,46 @@ std::string RenderSettings::validate() const {
     return {};
 }
 
+const std::map<std::string, PcfMode>& pcfModeNames() {
+    static const std::map<std::string, PcfMode> names = {{"hw", PcfMode::Hardware2x2},
+                                                         {"grid4", PcfMode::Grid4},
+                                                         {"grid16", PcfMode::Grid16},
+                                                         {"grid64", PcfMode::Grid64},
+                                                         {"poisson", PcfMode::Poisson}};
+    return names;
+}
+
+const std::map<std::string, VelocitySource>& velocitySourceNames() {
+    static const std::map<std::string, VelocitySource> names = {{"object", VelocitySource::Object},
+                                                                {"camera", VelocitySource::Camera}};
+    return names;
+}
+
+const std::map<std::string, ToneMapping>& toneMappingNames() {
+    static const std::map<std::string, ToneMapping> names = {{"clamp", ToneMapping::Clamp},
+                                                             {"reinhard", ToneMapping::Reinhard},
+                                                             {"aces", ToneMapping::Aces}};
+    return names;
+}
+
+namespace {
+template <typename Enum>
+const char* nameOf(const std::map<std::string, Enum>& names, Enum value) {
+    for (const auto& [name, v] : names)
+        if (v == value)
+            return name.c_str();
+    return "?";
+}
+} // namespace
+
 const char* toString(PcfMode mode) {
-    switch (mode) {
-    case PcfMode::Hardware2x2:
-        return "hw";
-    case PcfMode::Grid4:
-        return "grid4";
-    case PcfMode::Grid16:
-        return "grid16";
-    case PcfMode::Grid64:
-        return "grid64";
-    case PcfMode::Poisson:
-        return "poisson";
-    }
-    return "?";
+    return nameOf(pcfModeNames(), mode);
 }
-
 const char* toString(VelocitySource source) {
-    return source == VelocitySource::Object ? "object" : "camera";
+    return nameOf(velocitySourceNames(), source);
 }
-
 const char* toString(ToneMapping mapping) {
-    switch (mapping) {
-    case ToneMapping::Clamp:
-        return "clamp";
-    case ToneMapping::Reinhard:
-        return "reinhard";
-    case ToneMapping::Aces:
-        return "aces";
-    }
-    return "?";
+    return nameOf(toneMappingNames(), mapping);
 }
 
 } // namespace penumbra

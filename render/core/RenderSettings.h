@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,12 @@ struct RenderSettings {
     // Empty when every value is in range, else e.g. "shadows.mapSize = 50 is outside 128..8192".
     std::string validate() const;
 };
+
+// The names of the choices, as command lines, suite files, the viewer and logs spell them:
+// one table per enum, so every front end accepts the same words.
+const std::map<std::string, PcfMode>& pcfModeNames(); // hw grid4 grid16 grid64 poisson
+const std::map<std::string, VelocitySource>& velocitySourceNames(); // object camera
+const std::map<std::string, ToneMapping>& toneMappingNames();       // clamp reinhard aces
 
 const char* toString(PcfMode mode);
 const char* toString(VelocitySource source);

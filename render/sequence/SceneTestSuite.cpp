@@ -77,13 +77,7 @@ void applySettings(const json& object, RenderSettings& s, const std::string& whe
         else if (key == "shadowSize")
             s.shadows.mapSize = int(number(value, key, at));
         else if (key == "pcf")
-            s.shadows.pcf = choice(value, key,
-                                   std::map<std::string, PcfMode>{{"hw", PcfMode::Hardware2x2},
-                                                                  {"grid4", PcfMode::Grid4},
-                                                                  {"grid16", PcfMode::Grid16},
-                                                                  {"grid64", PcfMode::Grid64},
-                                                                  {"poisson", PcfMode::Poisson}},
-                                   at);
+            s.shadows.pcf = choice(value, key, pcfModeNames(), at);
         else if (key == "motionBlur")
             s.motionBlur.enabled = boolean(value, key, at);
         else if (key == "shutter")
@@ -93,20 +87,11 @@ void applySettings(const json& object, RenderSettings& s, const std::string& whe
         else if (key == "maxBlur")
             s.motionBlur.maxBlurPixels = float(number(value, key, at));
         else if (key == "velocity")
-            s.motionBlur.source =
-                choice(value, key,
-                       std::map<std::string, VelocitySource>{{"object", VelocitySource::Object},
-                                                             {"camera", VelocitySource::Camera}},
-                       at);
+            s.motionBlur.source = choice(value, key, velocitySourceNames(), at);
         else if (key == "exposure")
             s.exposure = float(number(value, key, at));
         else if (key == "toneMapping")
-            s.toneMapping =
-                choice(value, key,
-                       std::map<std::string, ToneMapping>{{"clamp", ToneMapping::Clamp},
-                                                          {"reinhard", ToneMapping::Reinhard},
-                                                          {"aces", ToneMapping::Aces}},
-                       at);
+            s.toneMapping = choice(value, key, toneMappingNames(), at);
         else if (key == "ambient")
             s.ambient = colour(value, key, at);
         else if (key == "background")
