@@ -1,6 +1,7 @@
 #include "render/DrawList.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace penumbra {
 
@@ -13,6 +14,11 @@ DrawList DrawList::build(GpuScene& gpuScene, const FrameContext& frame) {
         if (!node.mesh.valid() || node.mesh.index() >= scene.meshes.size())
             continue;
         const glm::dmat4& world = scene.worldMatrix(id);
+        // A zero scale (or a non-finite matrix) flattens the node to nothing: it has no area to
+        // draw and no normal matrix (the inverse does not exist).
+        const double determinant = glm::determinant(glm::dmat3(world));
+        if (determinant == 0.0 || !std::isfinite(determinant))
+            continue;
         for (const GpuPrimitive& primitive : gpuScene.mesh(node.mesh).primitives) {
             DrawItem item;
             item.node = id;

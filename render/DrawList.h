@@ -1,6 +1,7 @@
 #pragma once
 // What a frame draws: one item per (mesh node, triangle primitive) of the active scene, with
-// the node's world matrix now and one frame ago. Opaque and mask items come first; blended
+// the node's world matrix now and one frame ago; nodes with a singular world matrix (a zero
+// scale) are left out. Opaque and mask items come first; blended
 // items follow, sorted back to front by their bounds' centre in view space.
 
 #include "render/GpuScene.h"

@@ -26,16 +26,29 @@ void checkComplete(const GlFramebuffer& framebuffer, const char* name) {
                                  "' is incomplete (status " + std::to_string(status) + ")");
 }
 
+GLenum depthInternalFormat(DepthFormat format) {
+    switch (format) {
+    case DepthFormat::Fixed16:
+        return GL_DEPTH_COMPONENT16;
+    case DepthFormat::Fixed24:
+        return GL_DEPTH_COMPONENT24;
+    case DepthFormat::Float32:
+        break;
+    }
+    return GL_DEPTH_COMPONENT32F;
+}
+
 } // namespace
 
-void RenderTargets::resize(int width, int height) {
-    if (width == mWidth && height == mHeight && mainFramebuffer)
+void RenderTargets::resize(int width, int height, DepthFormat depthFormat) {
+    if (width == mWidth && height == mHeight && depthFormat == mDepthFormat && mainFramebuffer)
         return;
     mWidth = width;
     mHeight = height;
+    mDepthFormat = depthFormat;
     hdrColor = makeTarget(GL_RGBA16F, width, height, "hdr-color");
     velocity = makeTarget(GL_RG16F, width, height, "velocity");
-    depth = makeTarget(GL_DEPTH_COMPONENT32F, width, height, "depth");
+    depth = makeTarget(depthInternalFormat(depthFormat), width, height, "depth");
     glTextureParameteri(depth.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(depth.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     blurredColor = makeTarget(GL_RGBA16F, width, height, "blurred-color");

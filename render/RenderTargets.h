@@ -1,15 +1,17 @@
 #pragma once
 // The frame's textures and framebuffers, sized to the output: the main pass's HDR colour
-// (RGBA16F), velocity (RG16F, texture units per frame) and depth (32F); the blurred HDR colour;
-// the 8-bit display image (sRGB-encoded values). resize() recreates them only on a size change.
+// (RGBA16F), velocity (RG16F, texture units per frame) and depth (16, 24 or 32F bits); the
+// blurred HDR colour; the 8-bit display image (sRGB-encoded values). resize() recreates them
+// only on a size or depth-format change.
 
+#include "render/core/RenderSettings.h"
 #include "render/gl/GlHandle.h"
 
 namespace penumbra {
 
 class RenderTargets {
 public:
-    void resize(int width, int height);
+    void resize(int width, int height, DepthFormat depthFormat = DepthFormat::Float32);
     int width() const { return mWidth; }
     int height() const { return mHeight; }
 
@@ -18,6 +20,7 @@ public:
 
 private:
     int mWidth = 0, mHeight = 0;
+    DepthFormat mDepthFormat = DepthFormat::Float32;
 };
 
 } // namespace penumbra

@@ -46,17 +46,23 @@ GpuLight packLight(const PhongLight& light, const LightShadow& shadow, const Fra
     return gpu;
 }
 
-FrameContext makeFrame(const Scene& scene, const CameraView& camera, int width, int height) {
+FrameContext makeFrame(const Scene& scene, const CameraView& camera, int width, int height,
+                       bool reversedZ) {
     FrameContext frame;
     frame.width = width;
     frame.height = height;
     frame.cameraPosition = camera.position();
     frame.view = camera.view();
     frame.previousView = camera.previousView();
+    frame.reversedZ = reversedZ;
     // The image's own aspect wins over the file's aspectRatio, so nothing is stretched.
-    Camera projection = camera.camera;
-    projection.aspectRatio = 0.0;
-    frame.projection = projection.projection(double(width) / double(height));
+    const double aspect = double(width) / double(height);
+    auto projectionOf = [&](Camera projection) {
+        projection.aspectRatio = 0.0;
+        return reversedZ ? projection.reversedZProjection(aspect) : projection.projection(aspect);
+    };
+    frame.projection = projectionOf(camera.camera);
+    frame.previousProjection = projectionOf(camera.previousCamera.value_or(camera.camera));
     frame.nearPlane = camera.camera.znear;
     // The visible slice ends at the scene's far side (infinite projections included).
     double far = camera.camera.zfar;
@@ -121,10 +127,11 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         mGpuScene = std::make_unique<GpuScene>(scene);
         mUploadedScene = &scene;
     }
-    mTargets.resize(settings.width, settings.height);
+    mTargets.resize(settings.width, settings.height, settings.depth.format);
     mTimer.setEnabled(settings.gpuTimers);
 
-    const FrameContext frame = makeFrame(scene, camera, settings.width, settings.height);
+    const FrameContext frame =
+        makeFrame(scene, camera, settings.width, settings.height, settings.depth.reversedZ);
     const DrawList draws = DrawList::build(*mGpuScene, frame);
 
     std::vector<PhongLight> lights;
@@ -167,7 +174,13 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         gpuLights.push_back(packLight(lights[i], shadows.shadows[i], frame, settings.shadows));
 
     mTimer.begin("main");
+    // Reversed-Z needs a 0..1 clip depth; only the main pass uses it (the shadow maps keep GL's
+    // -1..1), so it is restored right after.
+    if (frame.reversedZ)
+        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     mForwardPass->execute({*mGpuScene, draws, frame, settings, gpuLights, shadows, mTargets});
+    if (frame.reversedZ)
+        glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     mTimer.end();
 
     GLuint finalHdr = mTargets.hdrColor.id();

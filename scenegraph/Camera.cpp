@@ -31,4 +31,20 @@ glm::dmat4 Camera::projection(double viewportAspect) const {
     return p;
 }
 
+glm::dmat4 Camera::reversedZProjection(double viewportAspect) const {
+    glm::dmat4 p = projection(viewportAspect);
+    // Only the depth row changes: z_clip = a z_view + b (w_clip = -z_view for perspective).
+    if (type == Type::Perspective) {
+        // depth = (a z + b) / -z: 1 at z = -near, 0 at z = -far (or as z -> -infinity).
+        const bool infinite = infiniteFar();
+        p[2][2] = infinite ? 0.0 : znear / (zfar - znear);
+        p[3][2] = infinite ? znear : zfar * znear / (zfar - znear);
+    } else {
+        const double far = infiniteFar() ? 1e9 : zfar;
+        p[2][2] = 1.0 / (far - znear);
+        p[3][2] = far / (far - znear);
+    }
+    return p;
+}
+
 } // namespace penumbra

@@ -1,6 +1,7 @@
 #pragma once
 // glTF cameras. The view matrix is the inverse of the camera node's world matrix; projections
-// follow OpenGL's clip convention (right-handed view space looking down -Z, depth in [-1, 1]).
+// follow OpenGL's clip convention (right-handed view space looking down -Z, depth in [-1, 1]), or
+// reversed-Z with depth in [0, 1].
 
 #include <glm/glm.hpp>
 
@@ -24,6 +25,9 @@ struct Camera {
     bool infiniteFar() const { return zfar == std::numeric_limits<double>::infinity(); }
     // Projection for a viewport of the given width / height.
     glm::dmat4 projection(double viewportAspect) const;
+    // The same frustum for reversed-Z with a 0..1 clip depth (glClipControl GL_ZERO_TO_ONE):
+    // near -> 1, far -> 0 (infinity -> 0 when zfar is absent), x and y as projection().
+    glm::dmat4 reversedZProjection(double viewportAspect) const;
 };
 
 } // namespace penumbra

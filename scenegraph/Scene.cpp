@@ -12,8 +12,10 @@ NodeId Scene::addNode(Node node) {
     mNodes.push_back(std::move(node));
     mWorld.emplace_back(1.0);
     mPreviousWorld.emplace_back(1.0);
+    mFrameWorld.emplace_back(1.0);
     mLocalDirty.push_back(1);
     mChanged.push_back(0);
+    mHasHistory.push_back(0); // its first update is its first frame
     return id;
 }
 
@@ -101,7 +103,13 @@ std::string Scene::setActiveScene(size_t index) {
     if (index >= sceneRoots.size())
         return "scene " + std::to_string(index) + " does not exist (" +
                std::to_string(sceneRoots.size()) + " scenes)";
+    // Another scene is a cut; the same one rebuilt (nodes added) keeps the others' history.
+    if (index != mActiveScene)
+        mHistoryValid = false;
     mActiveScene = index;
+    std::vector<uint8_t> wasActive(mNodes.size(), 0);
+    for (NodeId id : mActiveOrder)
+        wasActive[id.index()] = 1;
     // Breadth-first from the roots gives a parent-before-child order for the update loop.
     mActiveOrder.clear();
     for (NodeId root : sceneRoots[index].roots)
@@ -110,8 +118,11 @@ std::string Scene::setActiveScene(size_t index) {
         const Node& node = mNodes[mActiveOrder[head].index()];
         mActiveOrder.insert(mActiveOrder.end(), node.children.begin(), node.children.end());
     }
+    // Nodes not updated while outside the active scene have stale history when they enter it.
+    for (NodeId id : mActiveOrder)
+        if (!wasActive[id.index()])
+            mHasHistory[id.index()] = 0;
     std::fill(mLocalDirty.begin(), mLocalDirty.end(), 1);
-    mHistoryValid = false;
     updateWorldTransforms();
     return {};
 }
@@ -162,13 +173,30 @@ void Scene::update(double time) {
                 applyAnimation(animations[id.index()], time);
     }
     const bool newHistory = !mHistoryValid;
-    if (!newHistory)
-        mPreviousWorld = mWorld;
     updateWorldTransforms();
-    if (newHistory) {
-        mPreviousWorld = mWorld;
-        mHistoryValid = true;
+    // The last frame is what the last update() computed, not mWorld as it is now: a rebuild
+    // of the active scene or updateWorldTransforms() in between may have refreshed it.
+    mPreviousWorld = newHistory ? mWorld : mFrameWorld;
+    // A node seen for the first time (just added, or back in the active scene) has no last
+    // frame: its previous matrix is its current one, not an identity or a stale matrix.
+    for (NodeId id : mActiveOrder) {
+        const size_t i = id.index();
+        if (!mHasHistory[i] || newHistory) {
+            mPreviousWorld[i] = mWorld[i];
+            mHasHistory[i] = 1;
+        }
     }
+    mFrameWorld = mWorld;
+    mPreviousCameras = newHistory ? cameras : mCamerasAtUpdate;
+    mCamerasAtUpdate = cameras;
+    mHistoryValid = true;
+}
+
+const Camera& Scene::previousCamera(CameraId id) const {
+    // Cameras added since the last update have no history yet.
+    if (id.index() < mPreviousCameras.size())
+        return mPreviousCameras[id.index()];
+    return cameras[id.index()];
 }
 
 void Scene::updateWorldTransforms() {

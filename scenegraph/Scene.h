@@ -64,7 +64,8 @@ public:
     // --- Frame update ---------------------------------------------------------------------
     // Applies the playing animations at `time` (seconds), recomputes the world matrices of
     // changed subtrees and keeps the previous frame's. The first update after construction or
-    // resetHistory() sets previous = current, so velocities are zero there.
+    // resetHistory() sets previous = current, so velocities are zero there; so does the first
+    // update of a node that has just appeared (added, or newly in the active scene).
     void update(double time);
     // Recomputes world matrices without touching history or animations.
     void updateWorldTransforms();
@@ -78,6 +79,9 @@ public:
 
     const glm::dmat4& worldMatrix(NodeId id) const { return mWorld[id.index()]; }
     const glm::dmat4& previousWorldMatrix(NodeId id) const { return mPreviousWorld[id.index()]; }
+    // cameras[id] as it was at the previous update() (equal to it after a history reset), so a
+    // zoom (yfov change) gives the right velocity.
+    const Camera& previousCamera(CameraId id) const;
 
     // Which glTF scene is shown (the file's "scene", else 0). Switching rebuilds the update
     // order and starts a new history.
@@ -106,8 +110,11 @@ private:
     std::vector<Node> mNodes;
     std::vector<glm::dmat4> mWorld;
     std::vector<glm::dmat4> mPreviousWorld;
-    std::vector<uint8_t> mLocalDirty; // 1: local transform changed since the last update
-    std::vector<uint8_t> mChanged;    // scratch: world matrix recomputed in this update
+    std::vector<glm::dmat4> mFrameWorld; // mWorld as the last update() left it
+    std::vector<uint8_t> mLocalDirty;    // 1: local transform changed since the last update
+    std::vector<uint8_t> mChanged;       // scratch: world matrix recomputed in this update
+    std::vector<uint8_t> mHasHistory;    // 1: mPreviousWorld holds this node's last-frame matrix
+    std::vector<Camera> mCamerasAtUpdate, mPreviousCameras; // cameras at the last two updates
     std::vector<NodeId> mActiveOrder;
     std::vector<AnimationId> mPlaying;
     bool mPlayingAll = true;

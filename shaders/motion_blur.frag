@@ -20,6 +20,7 @@ uniform float uMaxBlurPixels;  // clamp on the blur length
 // Current NDC -> previous NDC: M_prev * M^-1 of eq. 3.1-3.2, multiplied once on the CPU in
 // double precision (the camera-relative inverse alone loses the far plane in float).
 uniform mat4 uReprojection;
+uniform bool uReversedZ; // depth is already NDC z (0..1, glClipControl zero-to-one)
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -29,7 +30,7 @@ void main() {
 #else
     float depth = texelFetch(uDepth, pixel, 0).r;
     // GL's texture origin is bottom-left, so y needs no flip (the source's (1 - y) is D3D's).
-    vec4 H = vec4(vTexcoord * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0); // eq. 3.0
+    vec4 H = vec4(vTexcoord * 2.0 - 1.0, uReversedZ ? depth : depth * 2.0 - 1.0, 1.0); // eq. 3.0
     vec4 previous = uReprojection * H;                              // eq. 3.1, 3.2
     vec2 velocity = (H.xy - previous.xy / previous.w) * 0.5;         // eq. 3.3
 #endif
@@ -38,7 +39,8 @@ void main() {
     float len = length(blur);
     // Below half a pixel every tap lands on this pixel: return it untouched, so still pixels
     // equal the unblurred image exactly.
-    if (!(len >= 0.5) || uSamples <= 1) {
+    // Not finite (a point at infinity or behind the previous camera): no usable velocity.
+    if (!(len >= 0.5) || isinf(len) || uSamples <= 1) {
         outColor = center;
         return;
     }

@@ -21,6 +21,7 @@ in vec4 vClip;
 in vec4 vPreviousClip;
 
 layout(location = OUTPUT_COLOR) out vec4 outColor;
+const float kMaxHdr = 65504.0; // the largest 16-bit float
 layout(location = OUTPUT_VELOCITY) out vec2 outVelocity;
 
 struct TextureSlot {
@@ -74,21 +75,27 @@ void main() {
     if (uUnlit) {
         // KHR_materials_unlit: PhongMapping puts the base colour factor in m_e; the texture and
         // vertex colour multiply it as they would the diffuse colour.
-        outColor = vec4(uMaterialEmission.rgb * base.rgb, uAlphaMode == 2 ? alpha : 1.0);
+        outColor = vec4(min(uMaterialEmission.rgb * base.rgb, vec3(kMaxHdr)),
+                        uAlphaMode == 2 ? alpha : 1.0);
         return;
     }
 
-    vec3 geometricNormal = normalize(vNormal);
+    // Zero-length or NaN normals in the data: the triangle's own normal (facing the viewer).
+    vec3 interpolated = vNormal;
+    if (!(dot(interpolated, interpolated) > 1e-30) || any(isinf(interpolated)))
+        interpolated = cross(dFdx(vPosition), dFdy(vPosition));
+    vec3 geometricNormal = normalize(interpolated);
     if (uDoubleSided && !gl_FrontFacing)
         geometricNormal = -geometricNormal;
     vec3 N = geometricNormal;
-    if (uNormalSlot.enabled && vTangent.w != 0.0) {
-        vec3 T = normalize(vTangent.xyz - N * dot(N, vTangent.xyz));
+    // A zero or NaN tangent (or one along the normal) cannot carry a normal map.
+    vec3 tangent = vTangent.xyz - N * dot(N, vTangent.xyz);
+    if (uNormalSlot.enabled && vTangent.w != 0.0 && dot(tangent, tangent) > 1e-20) {
+        vec3 T = normalize(tangent);
         vec3 B = cross(N, T) * sign(vTangent.w);
         vec3 n = texture(uNormalTexture, slotTexcoord(uNormalSlot)).xyz * 2.0 - 1.0;
         n.xy *= uNormalScale;
-        N = normalize(mat3(T, B, (uDoubleSided && !gl_FrontFacing) ? -normalize(vNormal)
-                                                                   : normalize(vNormal)) * n);
+        N = normalize(mat3(T, B, geometricNormal) * n);
     }
     vec3 V = normalize(-vPosition); // the camera sits at the origin of camera-relative space
 
@@ -119,10 +126,15 @@ void main() {
         vec3 specular = vec3(0.0);
         if (NdotL > 0.0) {
             vec3 R = reflect(-L, N);
-            specular = ms * light.specular.rgb * pow(max(dot(R, V), 0.0), uShininess); // 2.2
+            // pow(0, 0) is undefined in GLSL; GL's fixed pipeline defines the limit 1.
+            float RdotV = max(dot(R, V), 0.0);
+            float lobe = uShininess > 0.0 ? pow(RdotV, uShininess) : 1.0;
+            specular = ms * light.specular.rgb * lobe; // 2.2
         }
         float shadow = (NdotL > 0.0) ? shadowFactor(light, vPosition, geometricNormal) : 1.0;
         color += attenuation * (ma * light.ambient.rgb + shadow * (diffuse + specular));
     }
-    outColor = vec4(color, uAlphaMode == 2 ? alpha : 1.0);
+    // RGBA16F holds at most 65504: clamp instead of overflowing to infinity (which motion blur
+    // and tone mapping would spread as NaN).
+    outColor = vec4(min(color, vec3(kMaxHdr)), uAlphaMode == 2 ? alpha : 1.0);
 }

@@ -80,10 +80,15 @@ int main(int argc, char** argv) {
         ->transform(CLI::CheckedTransformer(velocitySourceNames(), CLI::ignore_case));
     app.add_flag("--no-blur", noBlur, "turn motion blur off");
     app.add_flag("--no-shadows", noShadows, "turn shadow mapping off");
+    app.add_option("--depth", settings.depth.format, "main depth buffer: 16, 24 or 32f (default)")
+        ->transform(CLI::CheckedTransformer(depthFormatNames(), CLI::ignore_case));
+    bool noReversedZ = false;
+    app.add_flag("--no-reversed-z", noReversedZ,
+                 "standard GL depth (-1..1, near -> 0) instead of reversed-Z");
     app.add_option("--shadow-size", settings.shadows.mapSize,
                    "shadow map resolution per light (cube maps: per face)")
         ->capture_default_str()
-        ->check(CLI::Range(128, 8192));
+        ->check(CLI::Range(1, 8192));
     std::vector<std::string> lightShadowSizes;
     app.add_option("--light-shadow-size", lightShadowSizes,
                    "shadow map size for one light, LIGHT=SIZE with LIGHT the glTF light index "
@@ -143,6 +148,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     settings.shadows.enabled = !noShadows;
+    settings.depth.reversedZ = !noReversedZ;
     settings.defaultLight = !noDefaultLight;
     if (background.size() == 3)
         settings.clearColor = glm::vec4(background[0], background[1], background[2], 1.0f);

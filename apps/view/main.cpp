@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     app.add_flag("--no-blur", noBlur, "start with motion blur off");
     app.add_option("--shadow-size", settings.shadows.mapSize, "shadow map resolution")
         ->capture_default_str()
-        ->check(CLI::Range(128, 8192));
+        ->check(CLI::Range(1, 8192));
     app.add_option("--pcf", settings.shadows.pcf,
                    "shadow filter: hw, grid4, grid16, grid64, poisson")
         ->transform(CLI::CheckedTransformer(pcfModeNames(), CLI::ignore_case));

@@ -12,8 +12,10 @@ CameraView CameraView::fromNode(const Scene& scene, NodeId cameraNode) {
     view.world = scene.worldMatrix(cameraNode);
     view.previousWorld = scene.previousWorldMatrix(cameraNode);
     const Node& node = scene.node(cameraNode);
-    if (node.camera.valid() && node.camera.index() < scene.cameras.size())
+    if (node.camera.valid() && node.camera.index() < scene.cameras.size()) {
         view.camera = scene.cameras[node.camera.index()];
+        view.previousCamera = scene.previousCamera(node.camera);
+    }
     return view;
 }
 
@@ -30,9 +32,9 @@ CameraView CameraView::framing(const Scene& scene, double aspect, glm::dvec3 dir
     const double distance = radius / std::sin(std::min(halfX, halfY)) * 1.05;
     const glm::dvec3 eye = center + glm::normalize(direction) * distance;
     view.world = glm::inverse(glm::lookAt(eye, center, glm::dvec3(0.0, 1.0, 0.0)));
-    view.previousWorld = view.world;
     view.camera.znear = std::max(distance - radius * 1.5, distance * 1e-3);
     view.camera.zfar = distance + radius * 1.5;
+    view.clearHistory();
     return view;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// The camera a frame is rendered from: its world matrix now and one frame ago (for velocity)
-// and its projection parameters. Built from a camera node (history from the scene graph) or
+// The camera a frame is rendered from: its world matrix and projection parameters now and one
+// frame ago (for velocity). Built from a camera node (history from the scene graph) or
 // by framing the scene's bounds (a still camera: previous == current).
 
 #include "scenegraph/Camera.h"
@@ -8,12 +8,16 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
+
 namespace penumbra {
 
 struct CameraView {
     glm::dmat4 world{1.0};         // camera to world, now
     glm::dmat4 previousWorld{1.0}; // camera to world, previous frame
     Camera camera;
+    // The projection parameters one frame ago (a zoom changes them); empty: the same as camera.
+    std::optional<Camera> previousCamera;
 
     static CameraView fromNode(const Scene& scene, NodeId cameraNode);
     // Looks at the centre of the scene's bounds from `direction` (towards the camera), far
@@ -25,6 +29,11 @@ struct CameraView {
     glm::dmat4 view() const { return glm::inverse(world); }
     glm::dmat4 previousView() const { return glm::inverse(previousWorld); }
     glm::dmat4 projection(double aspect) const { return camera.projection(aspect); }
+    // A still camera: no history (a cut, or a view built by hand).
+    void clearHistory() {
+        previousWorld = world;
+        previousCamera.reset();
+    }
 };
 
 } // namespace penumbra

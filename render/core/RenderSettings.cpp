@@ -22,7 +22,7 @@ std::string RenderSettings::validate() const {
     std::string e;
     if (outside(e, "width", width, 1, 16384) || outside(e, "height", height, 1, 16384) ||
         outside(e, "exposure", exposure, 0.0f, 1e6f) ||
-        outside(e, "shadows.mapSize", shadows.mapSize, 128, 8192) ||
+        outside(e, "shadows.mapSize", shadows.mapSize, 1, 8192) ||
         outside(e, "shadows.constantBias", shadows.constantBias, 0.0f, 0.1f) ||
         outside(e, "shadows.slopeBias", shadows.slopeBias, 0.0f, 16.0f) ||
         outside(e, "shadows.slopeBiasUnits", shadows.slopeBiasUnits, 0.0f, 1024.0f) ||
@@ -33,7 +33,7 @@ std::string RenderSettings::validate() const {
         outside(e, "motionBlur.maxBlurPixels", motionBlur.maxBlurPixels, 0.0f, 512.0f))
         return e;
     for (int size : shadows.mapSizePerLight) {
-        if (size != 0 && outside(e, "shadows.mapSizePerLight[i]", size, 128, 8192))
+        if (size != 0 && outside(e, "shadows.mapSizePerLight[i]", size, 1, 8192))
             return e;
     }
     if (ambient.r < 0 || ambient.g < 0 || ambient.b < 0)
@@ -63,6 +63,12 @@ const std::map<std::string, ToneMapping>& toneMappingNames() {
     return names;
 }
 
+const std::map<std::string, DepthFormat>& depthFormatNames() {
+    static const std::map<std::string, DepthFormat> names = {
+        {"16", DepthFormat::Fixed16}, {"24", DepthFormat::Fixed24}, {"32f", DepthFormat::Float32}};
+    return names;
+}
+
 namespace {
 template <typename Enum>
 const char* nameOf(const std::map<std::string, Enum>& names, Enum value) {
@@ -81,6 +87,9 @@ const char* toString(VelocitySource source) {
 }
 const char* toString(ToneMapping mapping) {
     return nameOf(toneMappingNames(), mapping);
+}
+const char* toString(DepthFormat format) {
+    return nameOf(depthFormatNames(), format);
 }
 
 } // namespace penumbra

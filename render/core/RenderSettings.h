@@ -35,9 +35,24 @@ enum class ToneMapping {
     Aces,     // Narkowicz's ACES filmic fit on exposure * c
 };
 
+// The main pass's depth buffer.
+enum class DepthFormat {
+    Fixed16, // GL_DEPTH_COMPONENT16
+    Fixed24, // GL_DEPTH_COMPONENT24
+    Float32, // GL_DEPTH_COMPONENT32F (default)
+};
+
+struct DepthSettings {
+    DepthFormat format = DepthFormat::Float32;
+    // Reversed-Z: clip depth 0..1 (glClipControl), near -> 1 and far (or infinity) -> 0, depth
+    // cleared to 0 and tested with GL_GREATER. With a float buffer the float exponent then
+    // cancels the perspective 1/z, so precision is nearly constant in relative depth.
+    bool reversedZ = true;
+};
+
 struct ShadowSettings {
     bool enabled = true;
-    int mapSize = 1024;               // texels per side, 128..8192 (cube maps: per face)
+    int mapSize = 1024;               // texels per side, 1..8192 (cube maps: per face)
     std::vector<int> mapSizePerLight; // indexed by LightId; 0 or missing: mapSize
     PcfMode pcf = PcfMode::Grid16;
     // The source's constant offset: the compared depth moves this fraction of the shadow
@@ -79,6 +94,7 @@ struct RenderSettings {
     SpotFalloff spotFalloff = SpotFalloff::Smooth;
     ToneMapping toneMapping = ToneMapping::Clamp;
     float exposure = 1.0f; // multiplies the HDR colour before tone mapping, 0..1e6
+    DepthSettings depth;
     ShadowSettings shadows;
     MotionBlurSettings motionBlur;
     bool gpuTimers = true; // GPU timer queries per pass
@@ -86,7 +102,7 @@ struct RenderSettings {
     // from above the camera's left shoulder, fixed to the camera, as glTF viewers do.
     bool defaultLight = true;
 
-    // Empty when every value is in range, else e.g. "shadows.mapSize = 50 is outside 128..8192".
+    // Empty when every value is in range, else e.g. "shadows.mapSize = 0 is outside 1..8192".
     std::string validate() const;
 };
 
@@ -95,9 +111,11 @@ struct RenderSettings {
 const std::map<std::string, PcfMode>& pcfModeNames(); // hw grid4 grid16 grid64 poisson
 const std::map<std::string, VelocitySource>& velocitySourceNames(); // object camera
 const std::map<std::string, ToneMapping>& toneMappingNames();       // clamp reinhard aces
+const std::map<std::string, DepthFormat>& depthFormatNames();       // 16 24 32f
 
 const char* toString(PcfMode mode);
 const char* toString(VelocitySource source);
 const char* toString(ToneMapping mapping);
+const char* toString(DepthFormat format);
 
 } // namespace penumbra

@@ -80,7 +80,9 @@ ShadowProjection fitSpotShadow(const glm::dvec3& position, const glm::dvec3& dir
     const glm::dvec3 d = glm::normalize(direction);
     result.view = glm::lookAt(position, position + d, anyPerpendicularUp(d));
     // One texel of margin so the cone's edge is never filtered against the border.
-    const double half = std::min(outerConeAngle * (1.0 + 2.0 / mapSize), glm::radians(85.0));
+    // A cone of (nearly) zero angle still gets a frustum: tan(0) would make it singular.
+    const double half =
+        std::clamp(outerConeAngle * (1.0 + 2.0 / mapSize), 1e-4, glm::radians(85.0));
     result.projection = glm::perspective(2.0 * half, 1.0, nearPlane, farPlane);
     result.texelWorldSize = 2.0 * std::tan(half) / mapSize;
     result.nearPlane = nearPlane;

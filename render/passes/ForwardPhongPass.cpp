@@ -6,6 +6,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace penumbra {
@@ -17,6 +19,18 @@ void setSlot(const Program& program, const char* name, const TextureRef& ref, bo
     program.set((prefix + ".enabled").c_str(), enabled ? 1 : 0);
     program.set((prefix + ".texcoord").c_str(), int(ref.texCoord));
     program.set((prefix + ".transform").c_str(), ref.transform.matrix());
+}
+
+// The inverse transpose of the model's 3x3 (normals stay perpendicular under shear and
+// non-uniform scale), divided by its largest entry: the shader normalises anyway, and scales of
+// 1e-6 or 1e6 would otherwise push the squared length past float's range.
+glm::mat3 normalMatrix(const glm::dmat4& world) {
+    glm::dmat3 m = glm::transpose(glm::inverse(glm::dmat3(world)));
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            largest = std::max(largest, std::abs(m[c][r]));
+    return glm::mat3(largest > 0.0 ? m / largest : m);
 }
 
 int alphaModeIndex(AlphaMode mode) {
@@ -76,11 +90,12 @@ void ForwardPhongPass::execute(const Inputs& in) {
                               glm::value_ptr(settings.clearColor));
     const float zeroVelocity[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_COLOR, 1, zeroVelocity);
-    const float one = 1.0f;
-    glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_DEPTH, 0, &one);
+    // Reversed-Z: the far plane (or infinity) is depth 0 and nearer is greater.
+    const float farDepth = in.frame.reversedZ ? 0.0f : 1.0f;
+    glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_DEPTH, 0, &farDepth);
 
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(in.frame.reversedZ ? GL_GREATER : GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
 
@@ -105,8 +120,7 @@ void ForwardPhongPass::execute(const Inputs& in) {
 
         const glm::mat4 model(toRelative * item.world);
         program.set("uModel", model);
-        program.set("uNormalMatrix",
-                    glm::mat3(glm::transpose(glm::inverse(glm::dmat3(item.world)))));
+        program.set("uNormalMatrix", normalMatrix(item.world));
         program.set("uPreviousModelViewProjection",
                     glm::mat4(previousViewProjection * item.previousWorld));
         program.set("uHasTangents", primitive.hasTangents ? 1 : 0);

@@ -18,6 +18,7 @@ void MotionBlurPass::execute(const Inputs& in) {
     program.set("uSamples", in.settings.samples);
     program.set("uShutter", in.settings.shutter);
     program.set("uMaxBlurPixels", in.settings.maxBlurPixels);
+    program.set("uReversedZ", in.frame.reversedZ ? 1 : 0);
     // NDC now -> NDC one frame ago, through world space (eq. 3.1 and 3.2 in one matrix).
     program.set("uReprojection", glm::mat4(in.frame.previousViewProjection() *
                                            glm::inverse(in.frame.viewProjection())));

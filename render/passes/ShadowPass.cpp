@@ -160,7 +160,7 @@ ShadowPass::Outputs ShadowPass::execute(const Inputs& in) {
             continue;
         const PhongLight& phong = in.lights[i];
         const int size =
-            std::clamp(in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX), 128, 8192);
+            std::clamp(in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX), 1, 8192);
         LightShadow& shadow = out.shadows[i];
         // A tap `reach` texels away reads a surface point up to reach * sin(angle) texels closer
         // to the light on a slope; lifting the receiver by normalOffset * reach texels along its

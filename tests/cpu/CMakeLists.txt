@@ -7,6 +7,7 @@ add_executable(penumbra-cpu-tests
     LoaderErrorsTest.cpp
     PhongMappingTest.cpp
     SceneTest.cpp
+    StabilityTest.cpp
     TransformTest.cpp
 )
 target_link_libraries(penumbra-cpu-tests PRIVATE scenegraph doctest::doctest)

@@ -5,7 +5,11 @@ add_executable(penumbra-gl-tests
     GlTestContext.cpp
     TestScenes.cpp
     PhongReference.cpp
+    StabilityHelpers.cpp
     ContextGLTest.cpp
+    DepthPrecisionGLTest.cpp
+    StabilityGLTest.cpp
+    StabilityBlurShadowGLTest.cpp
     GoldenGLTest.cpp
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp

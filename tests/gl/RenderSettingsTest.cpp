@@ -15,8 +15,8 @@ TEST_SUITE("render_core") {
     TEST_CASE("RenderSettings: defaults are valid and each range names the bad value") {
         CHECK(RenderSettings{}.validate() == "");
         RenderSettings s;
-        s.shadows.mapSize = 100;
-        CHECK(s.validate() == "shadows.mapSize = 100 is outside 128..8192");
+        s.shadows.mapSize = 0;
+        CHECK(s.validate() == "shadows.mapSize = 0 is outside 1..8192");
         s = {};
         s.motionBlur.samples = 65;
         CHECK(s.validate() == "motionBlur.samples = 65 is outside 1..64");
@@ -25,7 +25,7 @@ TEST_SUITE("render_core") {
         CHECK(s.validate() == "motionBlur.shutter = 1.5 is outside 0..1");
         s = {};
         s.shadows.mapSizePerLight = {0, 9000};
-        CHECK(s.validate() == "shadows.mapSizePerLight[i] = 9000 is outside 128..8192");
+        CHECK(s.validate() == "shadows.mapSizePerLight[i] = 9000 is outside 1..8192");
         s = {};
         s.width = 0;
         CHECK(s.validate() == "width = 0 is outside 1..16384");

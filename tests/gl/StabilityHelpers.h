@@ -1,0 +1,24 @@
+#pragma once
+// Measurements shared by the numerical-stability GL tests (docs/stability.md): non-finite
+// pixels, image differences and settings for small, plain renders.
+
+#include "render/Image.h"
+#include "render/core/RenderSettings.h"
+
+namespace penumbra::test {
+
+// Shadows, motion blur and the default light off, ambient 0, the given size.
+RenderSettings plainSettings(int width, int height);
+
+// NaN or infinite values among all channels.
+size_t countNonFinite(const RgbaImageF& image);
+// Largest |a - b| over all channels (the images have the same size).
+float maxAbsDifference(const RgbaImageF& a, const RgbaImageF& b);
+// Largest distance of a pixel of b (rgb, per channel) outside the range of a's values in its 3x3
+// neighbourhood: 0 when b is a with its edges shifted by at most one pixel (a value between two
+// neighbours is what a sub-pixel shift of an edge or a soft ramp gives).
+float maxDifferenceWithinOnePixel(const RgbaImageF& a, const RgbaImageF& b);
+// Largest value of channel c.
+float maxChannel(const RgbaImageF& image, int c);
+
+} // namespace penumbra::test
