@@ -43,3 +43,4 @@ target_link_libraries(render
 # Where ShaderLibrary looks when the caller gives no folder (the source tree's shaders/).
 target_compile_definitions(render PRIVATE PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}")
 add_subdirectory(sequence) # GL-free: camera sources, frame ranges, image comparison, suites
+add_subdirectory(benchmark) # penumbra-bench parts: timing, scenes, statistics, tables, charts

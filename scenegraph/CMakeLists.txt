@@ -15,6 +15,7 @@ add_library(scenegraph
     Material.cpp
     PhongMapping.cpp
     Scene.cpp
+    SceneAssembly.cpp
     SceneSummary.cpp
     Transform.cpp
 )

@@ -26,6 +26,7 @@ packages=(
     libopenimageio-dev
     libglew-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
     libimgui-dev libstb-dev xvfb xauth xfonts-base xdotool
+    gnuplot-nox # penumbra-bench draws its charts with it
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -20,4 +20,5 @@ if(PENUMBRA_BUILD_RENDERER AND PENUMBRA_BUILD_GL_TESTS AND EXISTS "${CMAKE_CURRE
 endif()
 if(PENUMBRA_BUILD_RENDERER AND PENUMBRA_BUILD_GL_TESTS)
     add_subdirectory(scenetests)
+    add_subdirectory(benchmark)
 endif()

@@ -1,0 +1,12 @@
+# What penumbra-bench is built from: timing many frames (GL), the benchmark scenes, statistics,
+# Pareto fronts, result tables and gnuplot charts (GL-free, unit-tested in tests/benchmark).
+add_library(render_benchmark
+    BenchmarkScenes.cpp
+    FrameMeasurement.cpp
+    GnuplotChart.cpp
+    ParetoFront.cpp
+    ResultTable.cpp
+    Statistics.cpp
+)
+target_include_directories(render_benchmark PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(render_benchmark PUBLIC render render_sequence scenegraph)

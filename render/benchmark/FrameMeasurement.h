@@ -1,0 +1,40 @@
+#pragma once
+// Times a renderer configuration over many frames: warm-up frames first (shader variants built,
+// maps and targets allocated), then per-pass GPU times (timestamp queries) and the frame's wall
+// time (render() to glFinish()), summarised as median and 10th/90th percentiles.
+
+#include "render/Renderer.h"
+#include "render/benchmark/Statistics.h"
+#include "render/sequence/CameraSource.h"
+
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+struct MeasureOptions {
+    int warmupFrames = 3;
+    int frames = 15;
+    double startTime = 0.0; // scene time of the first warm-up frame
+    double fps = 30.0;
+    // Moving: frame i is at startTime + i / fps, with the previous frame as history, so the
+    // animation plays and caches see motion. Still: every frame at startTime with no motion.
+    bool moving = true;
+};
+
+inline constexpr const char* kMeasuredPasses[] = {"shadow", "main", "motion-blur", "display"};
+
+struct Measurement {
+    Spread pass[std::size(kMeasuredPasses)]; // in kMeasuredPasses order (0 when it did not run)
+    Spread gpuTotal;                         // per-frame sum of the passes
+    Spread wall;                             // milliseconds from render() to glFinish()
+    FrameStats lastFrame;
+
+    const Spread& passTime(const std::string& name) const;
+};
+
+// Leaves the scene updated to the last measured frame.
+Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& camera,
+                          const RenderSettings& settings, const MeasureOptions& options);
+
+} // namespace penumbra

@@ -1,0 +1,172 @@
+// The benchmark's GL-free parts: percentiles, Pareto fronts, result tables, gnuplot charts and
+// the assembled stress scene, each against values worked out by hand.
+
+#include "render/benchmark/BenchmarkScenes.h"
+#include "render/benchmark/GnuplotChart.h"
+#include "render/benchmark/ParetoFront.h"
+#include "render/benchmark/ResultTable.h"
+#include "render/benchmark/Statistics.h"
+
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace penumbra;
+
+TEST_CASE("percentiles interpolate between order statistics") {
+    const std::array<double, 5> values{5.0, 1.0, 4.0, 2.0, 3.0};
+    const Spread spread = summarize(values);
+    CHECK(spread.count == 5);
+    CHECK(spread.median == 3.0);
+    CHECK(spread.p10 == doctest::Approx(1.4)); // position 0.4 between 1 and 2
+    CHECK(spread.p90 == doctest::Approx(4.6));
+    const std::array<double, 2> pair{10.0, 20.0};
+    CHECK(summarize(pair).median == 15.0);
+    CHECK(summarize(std::span<const double>{}).median == 0.0);
+}
+
+TEST_CASE("the Pareto front keeps exactly the non-dominated points") {
+    // cost, error: (1, 5) (2, 3) (3, 4) dominated by (2, 3), (4, 1), (2, 6) dominated, (5, 1)
+    // dominated by (4, 1).
+    const std::vector<CostError> points{{1, 5}, {2, 3}, {3, 4}, {4, 1}, {2, 6}, {5, 1}};
+    CHECK(paretoFront(points) == std::vector<size_t>{0, 1, 3});
+    const std::vector<CostError> twins{{1, 1}, {1, 1}};
+    CHECK(paretoFront(twins).size() == 2);
+    CHECK(paretoFront(std::span<const CostError>{}).empty());
+}
+
+TEST_CASE("result tables write CSV with RFC 4180 quoting and Markdown with escaped bars") {
+    ResultTable table({"knob", "value", "ms"});
+    table.addRow({"pcf", "grid16", formatNumber(12.345, 2)});
+    table.addRow({"note, quoted", "say \"hi\"", formatNumber(std::nan(""), 2)});
+    CHECK_THROWS_WITH_AS(table.addRow({"one"}), "ResultTable::addRow: 1 cells for 3 columns",
+                         std::invalid_argument);
+    std::ostringstream csv;
+    table.writeCsv(csv);
+    CHECK(csv.str() == "knob,value,ms\npcf,grid16,12.35\n\"note, quoted\",\"say \"\"hi\"\"\",\n");
+    std::ostringstream md;
+    ResultTable bars({"a|b"});
+    bars.addRow({"x|y"});
+    bars.writeMarkdown(md);
+    CHECK(md.str() == "| a\\|b |\n|---|\n| x\\|y |\n");
+    std::ostringstream some;
+    table.writeMarkdown(some, {"ms", "knob"});
+    CHECK(some.str() == "| ms | knob |\n|---|---|\n| 12.35 | pcf |\n|  | note, quoted |\n");
+    CHECK_THROWS_AS(table.columnIndex("nope"), std::out_of_range);
+}
+
+TEST_CASE("gnuplot draws the chart into a PNG of the requested size") {
+    Chart chart;
+    chart.title = "time vs error";
+    chart.xLabel = "ratio";
+    chart.yLabel = "misclassified %";
+    chart.series.push_back({"configurations", {{1.0, 2.0, "a b"}, {1.5, 0.5, "c"}}, false, true});
+    chart.series.push_back({"front", {{1.0, 2.0, ""}, {1.5, 0.5, ""}}, true, false});
+    CHECK(gnuplotData(chart) == "# configurations\n1 2 a_b\n1.5 0.5 c\n\n\n# front\n1 2 -\n1.5 "
+                                "0.5 -\n");
+
+    const std::filesystem::path png =
+        std::filesystem::path(PENUMBRA_TEST_OUTPUT_DIR) / "benchmark-chart.png";
+    std::filesystem::remove(png);
+    REQUIRE(plotPng(chart, png, 320, 200) == "");
+    // PNG signature, then the IHDR chunk: width and height as big-endian 32-bit integers.
+    std::ifstream file(png, std::ios::binary);
+    std::array<unsigned char, 24> header{};
+    file.read(reinterpret_cast<char*>(header.data()), header.size());
+    REQUIRE(file.gcount() == 24);
+    CHECK(header[1] == 'P');
+    CHECK(header[2] == 'N');
+    CHECK(header[3] == 'G');
+    auto be32 = [&](size_t at) {
+        return (uint32_t(header[at]) << 24) | (uint32_t(header[at + 1]) << 16) |
+               (uint32_t(header[at + 2]) << 8) | uint32_t(header[at + 3]);
+    };
+    CHECK(be32(16) == 320);
+    CHECK(be32(20) == 200);
+}
+
+TEST_CASE("a missing gnuplot is reported, not fatal") {
+    // PATH without gnuplot: the error names the package and where the script was left.
+    const char* saved = std::getenv("PATH");
+    const std::string path = saved ? saved : "";
+    setenv("PATH", "/nonexistent", 1);
+    Chart chart;
+    chart.series.push_back({"s", {{1, 1, ""}}, false, false});
+    const std::filesystem::path png =
+        std::filesystem::path(PENUMBRA_TEST_OUTPUT_DIR) / "benchmark-nognuplot.png";
+    const std::string message = plotPng(chart, png);
+    setenv("PATH", path.c_str(), 1);
+    CHECK(message.find("cannot run gnuplot") == 0);
+    CHECK(message.find("gnuplot-nox") != std::string::npos);
+    CHECK(message.find("benchmark-nognuplot.gp") != std::string::npos);
+}
+
+TEST_CASE("a light ring adds unshadowed point lights around the scene") {
+    Scene scene;
+    Primitive quad;
+    quad.positions = {{-2, 0, -2}, {2, 0, -2}, {2, 0, 2}};
+    quad.bounds.min = glm::dvec3(-2, 0, -2);
+    quad.bounds.max = glm::dvec3(2, 0, 2);
+    Mesh mesh;
+    mesh.primitives.push_back(quad);
+    mesh.bounds = quad.bounds;
+    scene.meshes.push_back(mesh);
+    Node node;
+    node.mesh = MeshId{0u};
+    scene.addNode(node);
+    REQUIRE(scene.finalize() == "");
+    addLightRing(scene, 8);
+    scene.update(0.0);
+    REQUIRE(scene.lightNodes().size() == 8);
+    const double radius = 0.5 * std::sqrt(32.0); // half the bounds' diagonal
+    for (NodeId id : scene.lightNodes()) {
+        const glm::dvec3 p(scene.worldMatrix(id)[3]);
+        CHECK(std::hypot(p.x, p.z) == doctest::Approx(radius));
+        CHECK(p.y == doctest::Approx(0.6 * radius));
+        CHECK_FALSE(scene.lights[scene.node(id).light.index()].castsShadows);
+    }
+}
+
+#ifdef PENUMBRA_SAMPLE_ASSETS
+TEST_CASE("the stress scene reaches its triangle budget from sample models") {
+    std::string error;
+    StressSceneInfo info;
+    auto scene = buildStressScene(PENUMBRA_SAMPLE_ASSETS, 1'000'000, error, &info);
+    REQUIRE_MESSAGE(scene, error);
+    // DamagedHelmet 15452, Duck 4212, Fox 576 triangles (penumbra-info); the ground 2.
+    CHECK(info.triangles == info.helmets * 15452 + info.ducks * 4212 + info.foxes * 576 + 2);
+    CHECK(info.triangles <= 1'000'002);
+    CHECK(info.triangles > 1'000'000 - 576);
+    CHECK(info.helmets == 64); // 988928, then 2 ducks (8424) and 4 foxes (2304): 999656
+    CHECK(info.ducks == 2);
+    CHECK(info.foxes == 4);
+    CHECK(scene->meshes.size() == 4); // ground + one mesh per model: instances share them
+    // Cell 0 spins from phase 0: at t = 1 s (a quarter turn) its x axis points along -z.
+    scene->update(1.0);
+    const Node* cell = nullptr;
+    NodeId cellId;
+    for (size_t i = 0; i < scene->nodeCount(); ++i) {
+        if (scene->nodes()[i].name.ends_with("Cell0")) {
+            cell = &scene->nodes()[i];
+            cellId = NodeId{i};
+        }
+    }
+    REQUIRE(cell);
+    const glm::dvec3 xAxis(scene->worldMatrix(cellId)[0]);
+    CHECK(xAxis.x == doctest::Approx(0.0).epsilon(1e-6));
+    CHECK(xAxis.z == doctest::Approx(-1.0).epsilon(1e-6));
+
+    auto tiny = buildStressScene(PENUMBRA_SAMPLE_ASSETS, 10'000, error, &info);
+    REQUIRE(tiny);
+    CHECK(info.helmets == 0);
+    CHECK(info.ducks == 2);
+    CHECK(info.foxes == 2); // 8424 + 1152 = 9576; a third fox would pass 10k
+    CHECK(tiny->triangleCount() == 9576 + 2);
+
+    CHECK_FALSE(buildStressScene("/nonexistent", 1000, error));
+    CHECK(error.find("/nonexistent/Models/DamagedHelmet/glTF-Binary/DamagedHelmet.glb") == 0);
+}
+#endif
