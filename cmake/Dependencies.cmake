@@ -25,3 +25,5 @@ set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)  # libegl-dev, libgl-dev (GLVND)
 find_package(GLEW REQUIRED)           # libglew-dev
 find_package(glfw3 REQUIRED)          # libglfw3-dev
+# The ray-cast shadow reference (render/reference, GL-free but only built with the renderer).
+find_package(embree 3 REQUIRED)       # libembree-dev (target `embree`)

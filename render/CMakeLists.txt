@@ -33,6 +33,7 @@ add_library(render
     DrawList.cpp
     GpuScene.cpp
     ImageIo.cpp
+    AccumulationReference.cpp
     Renderer.cpp
     RenderTargets.cpp
 )
@@ -43,3 +44,4 @@ target_link_libraries(render
 # Where ShaderLibrary looks when the caller gives no folder (the source tree's shaders/).
 target_compile_definitions(render PRIVATE PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}")
 add_subdirectory(sequence) # GL-free: camera sources, frame ranges, image comparison, suites
+add_subdirectory(reference) # GL-free: Embree shadow reference, error metrics

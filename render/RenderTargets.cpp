@@ -28,8 +28,9 @@ void checkComplete(const GlFramebuffer& framebuffer, const char* name) {
 
 } // namespace
 
-void RenderTargets::resize(int width, int height) {
-    if (width == mWidth && height == mHeight && mainFramebuffer)
+void RenderTargets::resize(int width, int height, bool withShadowFactors) {
+    if (width == mWidth && height == mHeight && mainFramebuffer &&
+        withShadowFactors == hasShadowFactors())
         return;
     mWidth = width;
     mHeight = height;
@@ -46,8 +47,14 @@ void RenderTargets::resize(int width, int height) {
     glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT0, hdrColor.id(), 0);
     glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT1, velocity.id(), 0);
     glNamedFramebufferTexture(mainFramebuffer.id(), GL_DEPTH_ATTACHMENT, depth.id(), 0);
-    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glNamedFramebufferDrawBuffers(mainFramebuffer.id(), 2, buffers);
+    shadowFactors = {};
+    if (withShadowFactors) {
+        shadowFactors = makeTarget(GL_RGBA16F, width, height, "shadow-factors");
+        glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT2, shadowFactors.id(),
+                                  0);
+    }
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    glNamedFramebufferDrawBuffers(mainFramebuffer.id(), withShadowFactors ? 3 : 2, buffers);
     checkComplete(mainFramebuffer, "main");
 
     blurFramebuffer = GlFramebuffer::create();

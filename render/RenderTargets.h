@@ -9,11 +9,15 @@ namespace penumbra {
 
 class RenderTargets {
 public:
-    void resize(int width, int height);
+    // withShadowFactors: also the main pass's shadow-factor target (RenderSettings::
+    // shadowFactorOutput), attachment 2 of the main framebuffer.
+    void resize(int width, int height, bool withShadowFactors = false);
+    bool hasShadowFactors() const { return bool(shadowFactors); }
     int width() const { return mWidth; }
     int height() const { return mHeight; }
 
     GlTexture hdrColor, velocity, depth, blurredColor, display;
+    GlTexture shadowFactors; // RGBA16F, lights 0..3; empty unless asked for
     GlFramebuffer mainFramebuffer, blurFramebuffer, displayFramebuffer;
 
 private:

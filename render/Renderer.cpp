@@ -115,13 +115,30 @@ void Renderer::forgetScene() {
 
 FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
                             const RenderSettings& settings) {
+    return render(scene, camera, settings, nullptr);
+}
+
+FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
+                            const RenderSettings& settings, const ShutterMotion* motion) {
     if (std::string error = settings.validate(); !error.empty())
         throw std::invalid_argument("Renderer::render(): " + error);
+    const bool shutterVelocity =
+        settings.motionBlur.source == VelocitySource::Shutter && settings.motionBlur.enabled;
+    if (shutterVelocity && !motion)
+        throw std::invalid_argument("Renderer::render(): the velocity source 'shutter' needs the "
+                                    "shutter motion (render(..., const ShutterMotion*))");
+    if (shutterVelocity && (motion->openWorld.size() < scene.nodeCount() ||
+                            motion->closeWorld.size() < scene.nodeCount()))
+        throw std::invalid_argument("Renderer::render(): the shutter motion holds " +
+                                    std::to_string(motion->openWorld.size()) + "/" +
+                                    std::to_string(motion->closeWorld.size()) +
+                                    " node matrices, the scene has " +
+                                    std::to_string(scene.nodeCount()) + " nodes");
     if (mUploadedScene != &scene || !mGpuScene) {
         mGpuScene = std::make_unique<GpuScene>(scene);
         mUploadedScene = &scene;
     }
-    mTargets.resize(settings.width, settings.height);
+    mTargets.resize(settings.width, settings.height, settings.shadowFactorOutput);
     mTimer.setEnabled(settings.gpuTimers);
 
     const FrameContext frame = makeFrame(scene, camera, settings.width, settings.height);
@@ -150,6 +167,8 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         lightIds.push_back(LightId::invalid()); // not a scene light: casts, default map size
     }
 
+    mFrameLights = lights;
+
     FrameStats stats;
     stats.drawCount = draws.items.size();
     stats.lightCount = lights.size();
@@ -167,7 +186,8 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         gpuLights.push_back(packLight(lights[i], shadows.shadows[i], frame, settings.shadows));
 
     mTimer.begin("main");
-    mForwardPass->execute({*mGpuScene, draws, frame, settings, gpuLights, shadows, mTargets});
+    mForwardPass->execute({*mGpuScene, draws, frame, settings, gpuLights, shadows, mTargets,
+                           shutterVelocity ? motion : nullptr});
     mTimer.end();
 
     GLuint finalHdr = mTargets.hdrColor.id();
@@ -211,6 +231,13 @@ RgbaImageF Renderer::readHdr() const {
 
 RgbaImageF Renderer::readUnblurredHdr() const {
     return readFloat(mTargets.hdrColor, mTargets.width(), mTargets.height());
+}
+
+RgbaImageF Renderer::readShadowFactors() const {
+    if (!mTargets.hasShadowFactors())
+        throw std::logic_error("Renderer::readShadowFactors(): the last frame was rendered "
+                               "without RenderSettings::shadowFactorOutput");
+    return readFloat(mTargets.shadowFactors, mTargets.width(), mTargets.height());
 }
 
 RgbaImageF Renderer::readVelocity() const {

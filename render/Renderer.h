@@ -14,6 +14,7 @@
 #include "render/RenderTargets.h"
 #include "render/core/CameraView.h"
 #include "render/core/RenderSettings.h"
+#include "render/core/ShutterMotion.h"
 #include "render/gl/ShaderLibrary.h"
 
 #include <filesystem>
@@ -52,6 +53,12 @@ public:
     // does not build. The scene's meshes and textures are uploaded on the first frame that sees
     // this Scene object; call forgetScene() after changing its geometry or images.
     FrameStats render(const Scene& scene, const CameraView& camera, const RenderSettings& settings);
+    // The same with the velocity source `shutter`: velocities from `motion`'s open and close
+    // matrices instead of previous/current (the raster itself stays at the scene's current
+    // matrices). Throws std::invalid_argument when settings ask for `shutter` without a motion
+    // or the motion does not hold a matrix per node.
+    FrameStats render(const Scene& scene, const CameraView& camera, const RenderSettings& settings,
+                      const ShutterMotion* motion);
     // The same from a camera node (its camera and its world matrices now and one frame ago).
     FrameStats render(const Scene& scene, NodeId cameraNode, const RenderSettings& settings) {
         return render(scene, CameraView::fromNode(scene, cameraNode), settings);
@@ -63,6 +70,12 @@ public:
     RgbaImageF readHdr() const;          // after motion blur (what EXR files get)
     RgbaImageF readUnblurredHdr() const; // the main pass's colour
     RgbaImageF readVelocity() const;     // .r/.g: texture units per frame
+    // Lights 0..3's shadow factors (.r = light 0 ...; 1 lit, 0 shadowed, -1 no geometry) of a
+    // frame rendered with settings.shadowFactorOutput; throws std::logic_error otherwise.
+    RgbaImageF readShadowFactors() const;
+    // The last frame's lights in world space, in the order the shader and readShadowFactors()
+    // use (the default light included when the scene has none).
+    const std::vector<PhongLight>& frameLights() const { return mFrameLights; }
 
     ShaderLibrary& shaders() { return mShaders; }
 
@@ -77,6 +90,7 @@ private:
     std::unique_ptr<MotionBlurPass> mMotionBlurPass;
     std::unique_ptr<DisplayPass> mDisplayPass;
     bool mLastFrameBlurred = false;
+    std::vector<PhongLight> mFrameLights;
 };
 
 } // namespace penumbra

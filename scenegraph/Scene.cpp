@@ -171,6 +171,48 @@ void Scene::update(double time) {
     }
 }
 
+void Scene::evaluateWorldMatrices(double time, std::vector<glm::dmat4>& out) const {
+    std::vector<Transform> trs(mNodes.size());
+    std::vector<uint8_t> animated(mNodes.size(), 0); // 1: a TRS channel replaced the matrix
+    for (size_t i = 0; i < mNodes.size(); ++i)
+        trs[i] = mNodes[i].trs;
+    auto apply = [&](const Animation& animation) {
+        for (const AnimationChannel& channel : animation.channels) {
+            const AnimationSampler& sampler = animation.samplers[channel.sampler];
+            const size_t i = channel.node.index();
+            switch (channel.path) {
+            case AnimationPath::Translation:
+                trs[i].translation = sampler.sampleVec3(time);
+                break;
+            case AnimationPath::Rotation:
+                trs[i].rotation = sampler.sampleRotation(time);
+                break;
+            case AnimationPath::Scale:
+                trs[i].scale = sampler.sampleVec3(time);
+                break;
+            case AnimationPath::Weights:
+                continue;
+            }
+            animated[i] = 1;
+        }
+    };
+    if (mPlayingAll) {
+        for (const Animation& a : animations)
+            apply(a);
+    } else {
+        for (AnimationId id : mPlaying)
+            if (id.index() < animations.size())
+                apply(animations[id.index()]);
+    }
+    out = mWorld;
+    for (NodeId id : mActiveOrder) {
+        const size_t i = id.index();
+        const Node& node = mNodes[i];
+        const glm::dmat4 local = node.matrix && !animated[i] ? *node.matrix : trs[i].toMatrix();
+        out[i] = node.parent.valid() ? out[node.parent.index()] * local : local;
+    }
+}
+
 void Scene::updateWorldTransforms() {
     for (NodeId id : mActiveOrder) {
         const size_t i = id.index();

@@ -76,6 +76,13 @@ public:
     const std::vector<AnimationId>& playingAnimations() const { return mPlaying; }
     void applyAnimation(const Animation& animation, double time);
 
+    // The world matrices the playing animations give at `time`, without changing the scene:
+    // animations applied to copies of the local transforms, composed parent first. `out` gets
+    // one matrix per node (nodes outside the active scene keep their current world matrix).
+    // Equals worldMatrix() after update(time); the shutter-exact velocities evaluate the
+    // shutter's open and close times with it.
+    void evaluateWorldMatrices(double time, std::vector<glm::dmat4>& out) const;
+
     const glm::dmat4& worldMatrix(NodeId id) const { return mWorld[id.index()]; }
     const glm::dmat4& previousWorldMatrix(NodeId id) const { return mPreviousWorld[id.index()]; }
 

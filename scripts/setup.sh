@@ -26,6 +26,7 @@ packages=(
     libopenimageio-dev
     libglew-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
     libimgui-dev libstb-dev xvfb xauth xfonts-base xdotool
+    libembree-dev
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -57,6 +58,8 @@ if [ "$mode" = test ]; then
     cmake --preset asan -DPENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS:-}" >/dev/null
     cmake --build --preset asan -j "$(nproc)"
     ./build-asan/bin/penumbra-cpu-tests --minimal
+    # The Embree shadow reference with leak detection too (Embree 3.13 + TBB leave nothing).
+    ./build-asan/bin/penumbra-reference-tests --minimal
     if [ -x ./build-asan/bin/penumbra-sample-tests ]; then
         ./build-asan/bin/penumbra-sample-tests --minimal
     fi

@@ -11,6 +11,13 @@
 #include "common/lights.glsl"
 #include "common/shadow.glsl"
 
+#ifndef SHUTTER_VELOCITY
+#define SHUTTER_VELOCITY 0
+#endif
+#ifndef SHADOW_FACTOR_OUTPUT
+#define SHADOW_FACTOR_OUTPUT 0
+#endif
+
 in vec3 vPosition;
 in vec3 vNormal;
 in vec4 vTangent;
@@ -22,6 +29,13 @@ in vec4 vPreviousClip;
 
 layout(location = OUTPUT_COLOR) out vec4 outColor;
 layout(location = OUTPUT_VELOCITY) out vec2 outVelocity;
+#if SHUTTER_VELOCITY
+in vec4 vCloseClip; // the shutter's close time; vPreviousClip is its open time
+#endif
+#if SHADOW_FACTOR_OUTPUT
+// Debug output for the shadow references: lights 0..3's shadow factors (1 lit, 0 shadowed).
+layout(location = OUTPUT_SHADOW_FACTORS) out vec4 outShadowFactors;
+#endif
 
 struct TextureSlot {
     bool enabled;
@@ -69,7 +83,14 @@ void main() {
         emission *= texture(uEmissiveTexture, slotTexcoord(uEmissiveSlot)).rgb;
 
     // Velocity in texture units, digest eq. 3.3: (H - H_prev) / 2 with both in NDC.
+#if SHUTTER_VELOCITY
+    outVelocity = (vCloseClip.xy / vCloseClip.w - vPreviousClip.xy / vPreviousClip.w) * 0.5;
+#else
     outVelocity = (vClip.xy / vClip.w - vPreviousClip.xy / vPreviousClip.w) * 0.5;
+#endif
+#if SHADOW_FACTOR_OUTPUT
+    outShadowFactors = vec4(1.0);
+#endif
 
     if (uUnlit) {
         // KHR_materials_unlit: PhongMapping puts the base colour factor in m_e; the texture and
@@ -81,6 +102,11 @@ void main() {
     vec3 geometricNormal = normalize(vNormal);
     if (uDoubleSided && !gl_FrontFacing)
         geometricNormal = -geometricNormal;
+#if SHADOW_FACTOR_OUTPUT
+    // Every light's factor, also where N.L <= 0 (the comparison leaves those pixels out).
+    for (int i = 0; i < min(uLightCount, 4); ++i)
+        outShadowFactors[i] = shadowFactor(lights[i], vPosition, geometricNormal);
+#endif
     vec3 N = geometricNormal;
     if (uNormalSlot.enabled && vTangent.w != 0.0) {
         vec3 T = normalize(vTangent.xyz - N * dot(N, vTangent.xyz));

@@ -2,6 +2,10 @@
 // and this frame's and last frame's clip positions for the velocity target.
 #include "common/bindings.glsl"
 
+#ifndef SHUTTER_VELOCITY
+#define SHUTTER_VELOCITY 0
+#endif
+
 layout(location = ATTRIBUTE_POSITION) in vec3 aPosition;
 layout(location = ATTRIBUTE_NORMAL) in vec3 aNormal;
 layout(location = ATTRIBUTE_TANGENT) in vec4 aTangent;
@@ -13,6 +17,12 @@ uniform mat4 uModel;        // model -> camera-relative world
 uniform mat3 uNormalMatrix; // inverse transpose of uModel's 3x3
 uniform mat4 uViewProjection;
 uniform mat4 uPreviousModelViewProjection; // last frame's model, view and projection
+#if SHUTTER_VELOCITY
+// Velocity source `shutter`: uPreviousModelViewProjection holds the shutter's open time, this
+// its close time (render/core/ShutterMotion.h).
+uniform mat4 uCloseModelViewProjection;
+out vec4 vCloseClip;
+#endif
 uniform bool uHasTangents;
 uniform bool uHasColors;
 
@@ -35,5 +45,8 @@ void main() {
     vColor = uHasColors ? aColor : vec4(1.0);
     vClip = uViewProjection * world;
     vPreviousClip = uPreviousModelViewProjection * vec4(aPosition, 1.0);
+#if SHUTTER_VELOCITY
+    vCloseClip = uCloseModelViewProjection * vec4(aPosition, 1.0);
+#endif
     gl_Position = vClip;
 }

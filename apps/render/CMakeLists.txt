@@ -3,12 +3,14 @@
 add_executable(penumbra-render
     main.cpp
     ProgressBar.cpp
+    ReferenceCommand.cpp
     SceneTestCommand.cpp
     SequenceCommand.cpp
     SequenceRenderer.cpp
     VideoEncoder.cpp
 )
-target_link_libraries(penumbra-render PRIVATE render render_platform render_sequence scenegraph
+target_link_libraries(penumbra-render PRIVATE render render_platform render_sequence render_reference
+    scenegraph
     CLI11::CLI11)
 target_compile_definitions(penumbra-render PRIVATE
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")

@@ -1,5 +1,7 @@
 #include "SequenceRenderer.h"
 
+#include <optional>
+
 namespace penumbra {
 
 SequenceRenderer::SequenceRenderer(Renderer& renderer, Scene& scene, CameraSource camera,
@@ -14,7 +16,11 @@ RenderedFrame SequenceRenderer::renderAt(double time, bool withHdr) {
     mScene.update(time);
     const double aspect = double(mSettings.width) / mSettings.height;
     RenderedFrame frame;
-    frame.stats = mRenderer.render(mScene, mCamera.viewAt(mScene, time, dt, aspect), mSettings);
+    std::optional<ShutterMotion> motion;
+    if (mSettings.motionBlur.source == VelocitySource::Shutter)
+        motion = mCamera.shutterMotion(mScene, time, dt, mSettings.motionBlur.shutter, aspect);
+    frame.stats = mRenderer.render(mScene, mCamera.viewAt(mScene, time, dt, aspect), mSettings,
+                                   motion ? &*motion : nullptr);
     frame.display = mRenderer.readDisplay();
     if (withHdr)
         frame.hdr = mRenderer.readHdr();

@@ -5,9 +5,13 @@
 // Motion blur needs the previous frame: the scene is updated at t - 1/fps, then at t, and the
 // frame at t is rendered with the velocities between the two.
 //
+// --reference prints the frame's error against the shadow and motion-blur references
+// (ReferenceCommand, docs/references.md).
+//
 // --path renders an image sequence along a camera path (SequenceCommand), --compare and --suite
 // run scene tests (SceneTestCommand); see docs/camera-paths.md and docs/scene-tests.md.
 
+#include "ReferenceCommand.h"
 #include "SceneTestCommand.h"
 #include "SequenceCommand.h"
 
@@ -19,6 +23,7 @@
 #include "render/platform/EglContext.h"
 #include "render/platform/GlDebugLog.h"
 #include "render/platform/GlLoader.h"
+#include "render/sequence/CameraSource.h"
 
 #include "scenegraph/GltfLoader.h"
 
@@ -28,6 +33,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 
 using namespace penumbra;
 
@@ -76,7 +82,8 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::Range(0.0, 512.0));
     app.add_option("--velocity", settings.motionBlur.source,
-                   "velocity source: object (per-node, default) or camera (depth reconstruction)")
+                   "velocity source: object (per-node, default), camera (depth reconstruction) "
+                   "or shutter (animation curves and camera at the shutter's open and close)")
         ->transform(CLI::CheckedTransformer(velocitySourceNames(), CLI::ignore_case));
     app.add_flag("--no-blur", noBlur, "turn motion blur off");
     app.add_flag("--no-shadows", noShadows, "turn shadow mapping off");
@@ -140,6 +147,8 @@ int main(int argc, char** argv) {
     addSequenceOptions(app, sequence);
     SceneTestOptions sceneTests;
     addSceneTestOptions(app, sceneTests);
+    ReferenceOptions referenceOptions;
+    addReferenceOptions(app, referenceOptions);
     CLI11_PARSE(app, argc, argv);
 
     settings.shadows.enabled = !noShadows;
@@ -218,6 +227,11 @@ int main(int argc, char** argv) {
         if (!sceneTests.suite.empty())
             return runSuite(sceneTests, shaderDir);
         const NodeId cameraNode = cameraIndex >= 0 ? cameras[size_t(cameraIndex)] : NodeId{};
+        if (referenceOptions.report)
+            return runReferenceReport(
+                *scene,
+                cameraNode.valid() ? CameraSource::fromNode(cameraNode) : CameraSource::framing(),
+                !cameraNode.valid(), time, fps, settings, shaderDir, referenceOptions);
         if (!sequence.path.empty() && sceneTests.compare.empty())
             return runSequence(*scene, cameraNode, sequence, output, fps, settings, shaderDir);
         if (!sceneTests.compare.empty()) {
@@ -244,13 +258,23 @@ int main(int argc, char** argv) {
         cameraIndex >= 0 ? CameraView::fromNode(*scene, cameras[size_t(cameraIndex)])
                          : CameraView::framing(*scene, double(settings.width) / settings.height);
 
+    std::optional<ShutterMotion> motion;
+    if (settings.motionBlur.source == VelocitySource::Shutter) {
+        const CameraSource source = cameraIndex >= 0
+                                        ? CameraSource::fromNode(cameras[size_t(cameraIndex)])
+                                        : CameraSource::framing();
+        motion = source.shutterMotion(*scene, time, 1.0 / fps, settings.motionBlur.shutter,
+                                      double(settings.width) / settings.height);
+    }
+    const ShutterMotion* shutterMotion = motion ? &*motion : nullptr;
+
     try {
         Renderer renderer(shaderDir);
         // The first frame compiles the shaders and uploads the scene; --stats times a second,
         // identical frame so the numbers show the passes alone.
-        FrameStats frame = renderer.render(*scene, camera, settings);
+        FrameStats frame = renderer.render(*scene, camera, settings, shutterMotion);
         if (stats)
-            frame = renderer.render(*scene, camera, settings);
+            frame = renderer.render(*scene, camera, settings, shutterMotion);
         if (std::string writeError = writeImage(output, renderer.readDisplay(), renderer.readHdr());
             !writeError.empty()) {
             std::cerr << "error: " << writeError << "\n";

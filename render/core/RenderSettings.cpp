@@ -51,8 +51,10 @@ const std::map<std::string, PcfMode>& pcfModeNames() {
 }
 
 const std::map<std::string, VelocitySource>& velocitySourceNames() {
-    static const std::map<std::string, VelocitySource> names = {{"object", VelocitySource::Object},
-                                                                {"camera", VelocitySource::Camera}};
+    static const std::map<std::string, VelocitySource> names = {
+        {"object", VelocitySource::Object},
+        {"camera", VelocitySource::Camera},
+        {"shutter", VelocitySource::Shutter}};
     return names;
 }
 

@@ -24,9 +24,12 @@ enum class PcfMode {
 
 // Where the motion-blur pass takes its per-pixel velocity from.
 enum class VelocitySource {
-    Object, // the main pass's velocity target: per-node and camera motion (exact)
-    Camera, // the source's reconstruction from depth and the camera matrices (eq. 3.0-3.3):
-            // camera motion only, objects moving on their own are not blurred
+    Object,  // the main pass's velocity target: per-node and camera motion (exact)
+    Camera,  // the source's reconstruction from depth and the camera matrices (eq. 3.0-3.3):
+             // camera motion only, objects moving on their own are not blurred
+    Shutter, // per-node and camera motion between the shutter's open and close times, from the
+             // animation curves and camera path (Renderer::render's ShutterMotion): exact for
+             // the shutter interval, blurred over the whole velocity (no shutter scale)
 };
 
 enum class ToneMapping {
@@ -85,6 +88,10 @@ struct RenderSettings {
     // A scene without lights gets one directional light (3 lux, white, casting shadows) shining
     // from above the camera's left shoulder, fixed to the camera, as glTF viewers do.
     bool defaultLight = true;
+    // Debug output for the shadow references (docs/references.md): the main pass also writes
+    // lights 0..3's shadow factors (1 lit, 0 shadowed, -1 no geometry) into a float target,
+    // read with Renderer::readShadowFactors(). Off: no extra target, no extra shader output.
+    bool shadowFactorOutput = false;
 
     // Empty when every value is in range, else e.g. "shadows.mapSize = 50 is outside 128..8192".
     std::string validate() const;
@@ -93,7 +100,7 @@ struct RenderSettings {
 // The names of the choices, as command lines, suite files, the viewer and logs spell them:
 // one table per enum, so every front end accepts the same words.
 const std::map<std::string, PcfMode>& pcfModeNames(); // hw grid4 grid16 grid64 poisson
-const std::map<std::string, VelocitySource>& velocitySourceNames(); // object camera
+const std::map<std::string, VelocitySource>& velocitySourceNames(); // object camera shutter
 const std::map<std::string, ToneMapping>& toneMappingNames();       // clamp reinhard aces
 
 const char* toString(PcfMode mode);

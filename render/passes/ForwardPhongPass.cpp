@@ -52,8 +52,12 @@ void ForwardPhongPass::execute(const Inputs& in) {
                              in.lights.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHTS, mLightBuffer.id());
 
-    const Program& program = mShaders.get(
-        "phong.vert", "phong.frag", {{"PCF_MODE", std::to_string(int(settings.shadows.pcf))}});
+    const bool shutterVelocity = in.shutterMotion != nullptr;
+    const Program& program =
+        mShaders.get("phong.vert", "phong.frag",
+                     {{"PCF_MODE", std::to_string(int(settings.shadows.pcf))},
+                      {"SHADOW_FACTOR_OUTPUT", settings.shadowFactorOutput ? "1" : "0"},
+                      {"SHUTTER_VELOCITY", shutterVelocity ? "1" : "0"}});
     program.use();
     program.set("uSceneAmbient", settings.ambient);
     program.set("uLightCount", int(lightCount));
@@ -76,6 +80,10 @@ void ForwardPhongPass::execute(const Inputs& in) {
                               glm::value_ptr(settings.clearColor));
     const float zeroVelocity[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_COLOR, 1, zeroVelocity);
+    if (settings.shadowFactorOutput) {
+        const float noGeometry[4] = {-1.0f, -1.0f, -1.0f, -1.0f};
+        glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_COLOR, 2, noGeometry);
+    }
     const float one = 1.0f;
     glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_DEPTH, 0, &one);
 
@@ -98,6 +106,7 @@ void ForwardPhongPass::execute(const Inputs& in) {
                                  GL_ONE_MINUS_SRC_ALPHA);
             glDepthMask(GL_FALSE);
             glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); // factors of the opaque
         }
         const GpuPrimitive& primitive = *item.primitive;
         const Material& material = in.gpuScene.material(primitive.material);
@@ -107,8 +116,20 @@ void ForwardPhongPass::execute(const Inputs& in) {
         program.set("uModel", model);
         program.set("uNormalMatrix",
                     glm::mat3(glm::transpose(glm::inverse(glm::dmat3(item.world)))));
-        program.set("uPreviousModelViewProjection",
-                    glm::mat4(previousViewProjection * item.previousWorld));
+        if (shutterVelocity) {
+            // Open and close in one double-precision product each (as previous/current).
+            const ShutterMotion& motion = *in.shutterMotion;
+            const glm::dmat4 projection = in.frame.projection;
+            program.set("uPreviousModelViewProjection",
+                        glm::mat4(projection * glm::inverse(motion.cameraOpen) *
+                                  motion.openWorld[item.node.index()]));
+            program.set("uCloseModelViewProjection",
+                        glm::mat4(projection * glm::inverse(motion.cameraClose) *
+                                  motion.closeWorld[item.node.index()]));
+        } else {
+            program.set("uPreviousModelViewProjection",
+                        glm::mat4(previousViewProjection * item.previousWorld));
+        }
         program.set("uHasTangents", primitive.hasTangents ? 1 : 0);
         program.set("uHasColors", primitive.hasColors ? 1 : 0);
 
@@ -164,6 +185,7 @@ void ForwardPhongPass::execute(const Inputs& in) {
     glDisablei(GL_BLEND, 0);
     glDepthMask(GL_TRUE);
     glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glFrontFace(GL_CCW);
     glDisable(GL_CULL_FACE);
 }

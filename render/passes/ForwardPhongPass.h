@@ -8,6 +8,7 @@
 #include "render/GpuLight.h"
 #include "render/RenderTargets.h"
 #include "render/core/RenderSettings.h"
+#include "render/core/ShutterMotion.h"
 #include "render/gl/GlHandle.h"
 #include "render/gl/ShaderLibrary.h"
 #include "render/passes/ShadowPass.h"
@@ -26,10 +27,14 @@ public:
         const std::vector<GpuLight>& lights;
         const ShadowPass::Outputs& shadows;
         RenderTargets& targets;
+        // Velocity source `shutter`: velocities between these open and close matrices instead
+        // of previous and current. Null: previous/current.
+        const ShutterMotion* shutterMotion = nullptr;
     };
 
     explicit ForwardPhongPass(ShaderLibrary& shaders) : mShaders(shaders) {}
-    // Writes targets.hdrColor, targets.velocity and targets.depth.
+    // Writes targets.hdrColor, targets.velocity and targets.depth (and targets.shadowFactors
+    // with settings.shadowFactorOutput).
     void execute(const Inputs& inputs);
 
 private:

@@ -13,10 +13,12 @@ void MotionBlurPass::execute(const Inputs& in) {
     DebugGroup group("Motion Blur Pass");
     const Program& program = mShaders.get(
         "fullscreen.vert", "motion_blur.frag",
-        {{"VELOCITY_SOURCE", in.settings.source == VelocitySource::Object ? "0" : "1"}});
+        {{"VELOCITY_SOURCE", in.settings.source == VelocitySource::Camera ? "1" : "0"}});
     program.use();
     program.set("uSamples", in.settings.samples);
-    program.set("uShutter", in.settings.shutter);
+    // Shutter velocities already span the open shutter; the others span one frame interval.
+    program.set("uShutter",
+                in.settings.source == VelocitySource::Shutter ? 1.0f : in.settings.shutter);
     program.set("uMaxBlurPixels", in.settings.maxBlurPixels);
     // NDC now -> NDC one frame ago, through world space (eq. 3.1 and 3.2 in one matrix).
     program.set("uReprojection", glm::mat4(in.frame.previousViewProjection() *

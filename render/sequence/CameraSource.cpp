@@ -37,4 +37,20 @@ CameraView CameraSource::viewAt(const Scene& scene, double time, double dt, doub
     return CameraView::framing(scene, aspect);
 }
 
+ShutterMotion CameraSource::shutterMotion(const Scene& scene, double time, double dt,
+                                          double shutter, double aspect) const {
+    ShutterMotion motion =
+        ShutterMotion::evaluate(scene, ShutterInterval::centred(time, dt, shutter));
+    if (mPath) {
+        motion.cameraOpen = mPath->sample(motion.interval.open).worldMatrix();
+        motion.cameraClose = mPath->sample(motion.interval.close).worldMatrix();
+    } else if (mNode.valid()) {
+        motion.cameraOpen = motion.openWorld[mNode.index()];
+        motion.cameraClose = motion.closeWorld[mNode.index()];
+    } else {
+        motion.cameraOpen = motion.cameraClose = CameraView::framing(scene, aspect).world;
+    }
+    return motion;
+}
+
 } // namespace penumbra

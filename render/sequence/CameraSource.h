@@ -8,6 +8,7 @@
 //     CameraView view = source.viewAt(scene, t, dt, 16.0 / 9.0);
 
 #include "render/core/CameraView.h"
+#include "render/core/ShutterMotion.h"
 #include "scenegraph/CameraPath.h"
 
 #include <optional>
@@ -22,6 +23,13 @@ public:
 
     // The scene must already be updated to `time` with its history at time - dt (for nodes).
     CameraView viewAt(const Scene& scene, double time, double dt, double aspect) const;
+
+    // The velocity source `shutter`'s input: every node and this camera at the shutter's open
+    // and close times (ShutterInterval::centred(time, dt, shutter)), from the animation curves
+    // and the path; a framing camera stays where viewAt() puts it at `time`. The scene must be
+    // updated to `time` (framing reads its bounds).
+    ShutterMotion shutterMotion(const Scene& scene, double time, double dt, double shutter,
+                                double aspect) const;
 
     const CameraPath* path() const { return mPath ? &*mPath : nullptr; }
 

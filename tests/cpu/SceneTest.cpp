@@ -2,8 +2,13 @@
 
 #include "scenegraph/Scene.h"
 #include "scenegraph/Camera.h"
+#include "scenegraph/GltfLoader.h"
 
 #include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
 
 using namespace penumbra;
 
@@ -63,4 +68,71 @@ TEST_CASE("perspective projections: finite and infinite far plane (glTF 3.10.3)"
     CHECK(veryFar.z / veryFar.w == doctest::Approx(1.0));
     const glm::dvec4 nearQ = q * glm::dvec4(0, 0, -0.5, 1);
     CHECK(nearQ.z / nearQ.w == doctest::Approx(-1.0));
+}
+
+namespace {
+double largestDifference(const glm::dmat4& a, const glm::dmat4& b) {
+    double d = 0.0;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            d = std::max(d, std::abs(a[c][r] - b[c][r]));
+    return d;
+}
+} // namespace
+
+TEST_CASE("evaluateWorldMatrices equals update at that time and changes nothing") {
+    LoadReport report;
+    std::optional<Scene> loaded = loadGltf(PENUMBRA_DEFAULT_SCENE, report);
+    REQUIRE(loaded);
+    Scene& scene = *loaded;
+    REQUIRE(scene.animations.size() == 2);
+    scene.update(0.4);
+    const std::vector<NodeId> order = scene.activeNodes();
+    std::vector<glm::dmat4> before, previousBefore;
+    for (NodeId id : order) {
+        before.push_back(scene.worldMatrix(id));
+        previousBefore.push_back(scene.previousWorldMatrix(id));
+    }
+    size_t moved = 0;
+    for (double t : {0.1, 1.3, 2.75}) {
+        std::vector<glm::dmat4> evaluated;
+        std::as_const(scene).evaluateWorldMatrices(t, evaluated);
+        REQUIRE(evaluated.size() == scene.nodeCount());
+        for (size_t k = 0; k < order.size(); ++k) { // the scene itself is untouched
+            CHECK(largestDifference(scene.worldMatrix(order[k]), before[k]) == 0.0);
+            CHECK(largestDifference(scene.previousWorldMatrix(order[k]), previousBefore[k]) == 0.0);
+        }
+        Scene updated = scene;
+        updated.update(t);
+        for (NodeId id : order) {
+            CHECK(largestDifference(evaluated[id.index()], updated.worldMatrix(id)) < 1e-12);
+            if (largestDifference(evaluated[id.index()], scene.worldMatrix(id)) > 1e-6)
+                ++moved;
+        }
+    }
+    CHECK(moved > 0); // the demo's animations really move nodes between these times
+}
+
+TEST_CASE("evaluateWorldMatrices composes an animated parent with its child") {
+    Scene scene;
+    Node parentNode, childNode;
+    childNode.trs.translation = glm::dvec3(2.0, 0.0, 0.0);
+    const NodeId parent = scene.addNode(parentNode);
+    const NodeId child = scene.addNode(childNode);
+    scene.setParent(child, parent);
+    // The parent slides along +Y from 0 to 4 over 2 s.
+    Animation slide;
+    AnimationSampler sampler;
+    sampler.times = {0.0f, 2.0f};
+    sampler.values = {0.0f, 0.0f, 0.0f, 0.0f, 4.0f, 0.0f};
+    slide.samplers.push_back(sampler);
+    slide.channels.push_back({0, parent, AnimationPath::Translation});
+    scene.animations.push_back(slide);
+    REQUIRE(scene.finalize() == "");
+    std::vector<glm::dmat4> world;
+    scene.evaluateWorldMatrices(0.5, world);
+    CHECK(glm::dvec3(world[child.index()][3]).x == doctest::Approx(2.0));
+    CHECK(glm::dvec3(world[child.index()][3]).y == doctest::Approx(1.0));
+    CHECK(glm::dvec3(world[parent.index()][3]).y == doctest::Approx(1.0));
+    CHECK(glm::dvec3(scene.worldMatrix(child)[3]).y == 0.0); // not updated: no mutation
 }

@@ -5,6 +5,7 @@ add_executable(penumbra-gl-tests
     GlTestContext.cpp
     TestScenes.cpp
     PhongReference.cpp
+    ReferenceGLTest.cpp
     ContextGLTest.cpp
     GoldenGLTest.cpp
     ImageOutputGLTest.cpp
@@ -16,7 +17,8 @@ add_executable(penumbra-gl-tests
     ShadowFrustumTest.cpp
     ShadowGLTest.cpp
 )
-target_link_libraries(penumbra-gl-tests PRIVATE render render_platform scenegraph doctest::doctest)
+target_link_libraries(penumbra-gl-tests PRIVATE render render_reference render_platform scenegraph
+    doctest::doctest)
 target_compile_definitions(penumbra-gl-tests PRIVATE
     PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}"
