@@ -25,6 +25,7 @@ Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& 
     scene.resetHistory();
     scene.update(options.startTime - (options.moving ? dt : 0.0));
     Measurement result;
+    ShutterMotion motion;
     const int frameCount = options.warmupFrames + options.frames;
     for (int frame = 0; frame < frameCount; ++frame) {
         const double time = options.startTime + (options.moving ? frame * dt : 0.0);
@@ -32,7 +33,14 @@ Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& 
         const CameraView view = camera.viewAt(scene, time, options.moving ? dt : 0.0, aspect);
         glFinish();
         const auto start = std::chrono::steady_clock::now();
-        result.lastFrame = renderer.render(scene, view, settings);
+        if (settings.motionBlur.source == VelocitySource::Shutter) {
+            // Evaluating the curves at the shutter's ends is part of this source's cost.
+            motion = camera.shutterMotion(scene, time, options.moving ? dt : 0.0,
+                                          settings.motionBlur.shutter, aspect);
+            result.lastFrame = renderer.render(scene, view, settings, &motion);
+        } else {
+            result.lastFrame = renderer.render(scene, view, settings);
+        }
         glFinish();
         const double wallMs =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)

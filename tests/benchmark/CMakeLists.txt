@@ -10,3 +10,13 @@ if(PENUMBRA_SAMPLE_ASSETS)
         PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}")
 endif()
 doctest_discover_tests(penumbra-benchmark-tests TEST_PREFIX "benchmark: ")
+
+# The benchmark itself on one tiny configuration (the full sweep is not a test: docs/benchmark.md).
+add_test(NAME "penumbra-bench smoke run writes its tables and charts"
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-smoke
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckSmokeRun.cmake)
+add_test(NAME "penumbra-bench refuses a sample folder that does not exist"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-bench>;--samples;/nonexistent/samples"
+            -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=penumbra-bench: the sample folder /nonexistent/samples does not exist"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)

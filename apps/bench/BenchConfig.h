@@ -1,0 +1,32 @@
+#pragma once
+// One measured configuration: which knob it turns, to what, and the full settings that result.
+
+#include "render/core/RenderSettings.h"
+
+#include <string>
+#include <vector>
+
+namespace penumbra::bench {
+
+struct BenchConfig {
+    std::string group; // "baseline", "sweep", "preset", "skipping", "scaling-lights", ...
+    std::string knob;  // e.g. "shadows.mapSize"
+    std::string value; // e.g. "2048"
+    RenderSettings settings;
+    bool moving = true; // animation plays during the timed frames
+    bool measureQuality = true;
+
+    std::string label() const { return knob + "=" + value; }
+};
+
+// Plain Phong: no shadow pass, no blur (the figure every ratio is read against).
+RenderSettings baselineSettings(const RenderSettings& base);
+
+// One knob at a time around `base`: shadow map size, PCF taps, bias modes, blur samples,
+// velocity source, depth format, and the optimisations' switches.
+std::vector<BenchConfig> knobSweep(const RenderSettings& base);
+
+// Combinations the presets are chosen from (map size x PCF x blur samples).
+std::vector<BenchConfig> presetCandidates(const RenderSettings& base);
+
+} // namespace penumbra::bench

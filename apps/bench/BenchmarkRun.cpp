@@ -1,0 +1,491 @@
+#include "BenchmarkRun.h"
+
+#include "BenchConfig.h"
+#include "QualityProbe.h"
+
+#include "render/Renderer.h"
+#include "render/benchmark/BenchmarkScenes.h"
+#include "render/benchmark/FrameMeasurement.h"
+#include "render/benchmark/GnuplotChart.h"
+#include "render/benchmark/ParetoFront.h"
+#include "render/benchmark/ResultTable.h"
+#include "render/platform/EglContext.h"
+#include "render/platform/GlLoader.h"
+#include "render/sequence/CameraSource.h"
+
+#include "scenegraph/GltfLoader.h"
+
+#include <GL/glew.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+namespace penumbra::bench {
+
+namespace {
+
+// One scene the benchmark measures, with the camera its frames are seen from.
+struct BenchScene {
+    std::string name;
+    std::string description;
+    Scene scene;
+    CameraSource camera = CameraSource::framing();
+};
+
+const std::vector<std::string> kColumns = {"scene",
+                                           "group",
+                                           "knob",
+                                           "value",
+                                           "width",
+                                           "height",
+                                           "frames",
+                                           "shadow_ms",
+                                           "main_ms",
+                                           "blur_ms",
+                                           "display_ms",
+                                           "gpu_ms",
+                                           "gpu_p10_ms",
+                                           "gpu_p90_ms",
+                                           "wall_ms",
+                                           "wall_p10_ms",
+                                           "wall_p90_ms",
+                                           "ratio",
+                                           "misclassified_pct",
+                                           "shadow_rmse",
+                                           "psnr_db",
+                                           "draws",
+                                           "shadow_maps",
+                                           "triangles",
+                                           "lights"};
+
+CameraSource firstCamera(const Scene& scene) {
+    const auto cameras = scene.cameraNodes();
+    return cameras.empty() ? CameraSource::framing() : CameraSource::fromNode(cameras.front());
+}
+
+std::optional<BenchScene> loadScene(const std::string& name, const BenchOptions& options,
+                                    std::string& error) {
+    BenchScene bench;
+    bench.name = name;
+    std::filesystem::path file;
+    if (name == "demo") {
+        file = PENUMBRA_DEFAULT_SCENE;
+        bench.description = "the bundled scene (assets/demo): 2 lights, orbiting camera";
+    } else if (name == "lamp") {
+        if (options.samples.empty()) {
+            error = "the lamp scene needs --samples or PENUMBRA_SAMPLE_ASSETS";
+            return std::nullopt;
+        }
+        file = options.samples / "Models/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf";
+        bench.description = "LightsPunctualLamp (Khronos sample): several punctual lights";
+    } else {
+        if (options.samples.empty()) {
+            error = "the stress scene needs --samples or PENUMBRA_SAMPLE_ASSETS";
+            return std::nullopt;
+        }
+        StressSceneInfo info;
+        auto scene = buildStressScene(options.samples, options.stressTriangles, error, &info);
+        if (!scene)
+            return std::nullopt;
+        bench.scene = std::move(*scene);
+        bench.camera = firstCamera(bench.scene);
+        bench.description = "stress grid: " + std::to_string(info.helmets) + " DamagedHelmet, " +
+                            std::to_string(info.ducks) + " Duck, " + std::to_string(info.foxes) +
+                            " Fox instances spinning, " + std::to_string(info.triangles) +
+                            " triangles";
+        return bench;
+    }
+    LoadReport report;
+    auto scene = loadGltf(file, report);
+    if (!scene) {
+        error = report.error;
+        return std::nullopt;
+    }
+    bench.scene = std::move(*scene);
+    bench.camera = firstCamera(bench.scene);
+    return bench;
+}
+
+double shadowMs(const Measurement& m) {
+    return m.passTime("shadow").median;
+}
+
+class Run {
+public:
+    Run(const BenchOptions& options, Renderer& renderer)
+        : mOptions(options), mRenderer(renderer), mTable(kColumns) {}
+
+    MeasureOptions measureOptions(bool moving) const {
+        MeasureOptions m;
+        m.warmupFrames = mOptions.warmupFrames;
+        m.frames = mOptions.frames;
+        m.fps = mOptions.fps;
+        // Timed frames end at the evaluated frame's time, so both see the same motion.
+        m.startTime = mOptions.time;
+        m.moving = moving;
+        return m;
+    }
+
+    RenderSettings base() const {
+        RenderSettings s;
+        s.width = mOptions.width;
+        s.height = mOptions.height;
+        return s;
+    }
+
+    struct Row {
+        BenchConfig config;
+        Measurement measurement;
+        Quality quality;
+        double ratio = 0.0;
+    };
+
+    Row measure(BenchScene& bench, const BenchConfig& config, QualityProbe* probe,
+                double baselineGpu) {
+        Row row{config, {}, {}, 0.0};
+        row.measurement = measureFrames(mRenderer, bench.scene, bench.camera, config.settings,
+                                        measureOptions(config.moving));
+        if (probe && config.measureQuality)
+            row.quality = probe->evaluate(config.settings);
+        const double gpu = row.measurement.gpuTotal.median;
+        row.ratio = baselineGpu > 0.0 ? gpu / baselineGpu : 1.0;
+        record(bench, row);
+        return row;
+    }
+
+    void record(const BenchScene& bench, const Row& row) {
+        const Measurement& m = row.measurement;
+        const RenderSettings& s = row.config.settings;
+        auto ms = [&](const char* pass) { return formatNumber(m.passTime(pass).median, 2); };
+        auto psnr = [&](double db) {
+            return std::isinf(db) ? std::string("inf") : formatNumber(db, 2);
+        };
+        mTable.addRow({bench.name,
+                       row.config.group,
+                       row.config.knob,
+                       row.config.value,
+                       std::to_string(s.width),
+                       std::to_string(s.height),
+                       std::to_string(m.gpuTotal.count),
+                       ms("shadow"),
+                       ms("main"),
+                       ms("motion-blur"),
+                       ms("display"),
+                       formatNumber(m.gpuTotal.median, 2),
+                       formatNumber(m.gpuTotal.p10, 2),
+                       formatNumber(m.gpuTotal.p90, 2),
+                       formatNumber(m.wall.median, 2),
+                       formatNumber(m.wall.p10, 2),
+                       formatNumber(m.wall.p90, 2),
+                       formatNumber(row.ratio, 3),
+                       formatNumber(row.quality.misclassifiedPercent, 3),
+                       formatNumber(row.quality.shadowRmse, 4),
+                       psnr(row.quality.psnrDb),
+                       std::to_string(m.lastFrame.drawCount),
+                       std::to_string(m.lastFrame.shadowMaps),
+                       std::to_string(bench.scene.triangleCount()),
+                       std::to_string(m.lastFrame.lightCount)});
+        std::cout << "  " << bench.name << " " << row.config.group << " " << row.config.label()
+                  << ": gpu " << formatNumber(m.gpuTotal.median, 1) << " ms (shadow "
+                  << formatNumber(shadowMs(m), 1) << ", main " << ms("main") << ", blur "
+                  << ms("motion-blur") << ") x" << formatNumber(row.ratio, 2);
+        if (!std::isnan(row.quality.misclassifiedPercent))
+            std::cout << ", misclassified " << formatNumber(row.quality.misclassifiedPercent, 3)
+                      << "%";
+        if (!std::isnan(row.quality.psnrDb))
+            std::cout << ", PSNR " << psnr(row.quality.psnrDb) << " dB";
+        std::cout << std::endl;
+    }
+
+    ResultTable& table() { return mTable; }
+
+    // The last `count` rows recorded, as a Markdown table of `columns`.
+    void writeLastRows(std::ostream& out, size_t count,
+                       const std::vector<std::string>& columns) const {
+        ResultTable subset(mTable.columns());
+        for (size_t i = mTable.rows().size() - count; i < mTable.rows().size(); ++i)
+            subset.addRow(mTable.rows()[i]);
+        subset.writeMarkdown(out, columns);
+    }
+
+private:
+    const BenchOptions& mOptions;
+    Renderer& mRenderer;
+    ResultTable mTable;
+};
+
+} // namespace
+
+namespace {
+
+bool wants(const std::vector<std::string>& list, const std::string& item) {
+    return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+// Time against error for the rows whose knob starts with one of `prefixes` (plus the defaults),
+// the front drawn as a line and labelled.
+Chart paretoChart(const std::string& title, const std::string& yLabel,
+                  const std::vector<Run::Row>& rows, double (*error)(const Quality&),
+                  bool higherIsBetter, const std::vector<std::string>& prefixes) {
+    std::vector<CostError> points;
+    std::vector<const Run::Row*> measured;
+    for (const Run::Row& row : rows) {
+        const double e = error(row.quality);
+        const bool relevant =
+            prefixes.empty() || row.config.knob == "defaults" ||
+            std::any_of(prefixes.begin(), prefixes.end(),
+                        [&](const std::string& p) { return row.config.knob.starts_with(p); });
+        if (!relevant || std::isnan(e) || std::isinf(e))
+            continue;
+        points.push_back({row.ratio, higherIsBetter ? -e : e});
+        measured.push_back(&row);
+    }
+    Chart chart;
+    chart.title = title;
+    chart.xLabel = "frame GPU time / plain Phong frame (log)";
+    chart.yLabel = yLabel;
+    chart.logX = true;
+    ChartSeries all{"configurations", {}, false, false};
+    for (const Run::Row* row : measured)
+        all.points.push_back({row->ratio, error(row->quality), row->config.label()});
+    ChartSeries front{"Pareto front", {}, true, true};
+    for (size_t index : paretoFront(points))
+        front.points.push_back({measured[index]->ratio, error(measured[index]->quality),
+                                measured[index]->config.label()});
+    chart.series = {all, front};
+    return chart;
+}
+
+double misclassified(const Quality& q) {
+    return q.misclassifiedPercent;
+}
+double psnr(const Quality& q) {
+    return q.psnrDb;
+}
+
+void plot(const Chart& chart, const std::filesystem::path& png) {
+    if (std::string problem = plotPng(chart, png); !problem.empty())
+        std::cerr << "penumbra-bench: " << problem << "\n";
+    else
+        std::cout << "wrote " << png.string() << "\n";
+}
+
+} // namespace
+
+int runBenchmark(const BenchOptions& options) {
+    std::string error;
+    auto context = EglContext::tryCreate({.deviceIndex = options.device}, error);
+    if (!context || !(error = loadGlFunctions()).empty()) {
+        std::cerr << "penumbra-bench: " << error << "\n";
+        return 1;
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(options.output, ec);
+    if (ec) {
+        std::cerr << "penumbra-bench: cannot create " << options.output.string() << ": "
+                  << ec.message() << "\n";
+        return 1;
+    }
+    if (!options.samples.empty() && !std::filesystem::is_directory(options.samples)) {
+        std::cerr << "penumbra-bench: the sample folder " << options.samples.string()
+                  << " does not exist\n";
+        return 1;
+    }
+    const std::string rendererName = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string glVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    std::cout << "renderer: " << rendererName << " (" << glVersion << ")\n";
+
+    Renderer renderer;
+    Run run(options, renderer);
+    std::ostringstream markdown;
+    markdown << "# penumbra-bench results\n\nRenderer: `" << rendererName << "`, OpenGL `"
+             << glVersion << "`. " << options.width << "x" << options.height << ", "
+             << options.warmupFrames << " warm-up + " << options.frames
+             << " timed frames per configuration, evaluated frame t = " << options.time << " s at "
+             << options.fps << " fps, motion-blur reference K = " << options.accumulationFrames
+             << ". Times are medians (GPU: timestamp queries per "
+             << "pass; ratio: frame GPU time over the plain Phong frame of the same scene).\n";
+
+    const std::vector<std::string> summaryColumns = {
+        "knob",       "value",      "shadow_ms", "main_ms", "blur_ms",           "gpu_ms",
+        "gpu_p10_ms", "gpu_p90_ms", "wall_ms",   "ratio",   "misclassified_pct", "shadow_rmse",
+        "psnr_db"};
+    auto writeSection = [&](const std::string& heading, const std::vector<Run::Row>& rows,
+                            const std::vector<std::string>& columns) {
+        markdown << "\n### " << heading << "\n\n";
+        run.writeLastRows(markdown, rows.size(), columns);
+    };
+
+    for (const std::string& name : options.scenes) {
+        auto bench = loadScene(name, options, error);
+        if (!bench) {
+            std::cerr << "penumbra-bench: scene " << name << ": " << error << "\n";
+            return 1;
+        }
+        std::cout << "scene " << name << ": " << bench->description << "\n";
+        markdown << "\n## Scene `" << name << "`: " << bench->description << "\n";
+        renderer.forgetScene();
+        QualityProbe probe(renderer, bench->scene, bench->camera,
+                           {options.time, options.fps, options.accumulationFrames});
+        const RenderSettings base = run.base();
+        const Run::Row baseline = run.measure(
+            *bench, {"baseline", "effects", "off (plain Phong)", baselineSettings(base)}, &probe,
+            0.0);
+        const double baselineGpu = baseline.measurement.gpuTotal.median;
+
+        std::vector<Run::Row> rows;
+        if (wants(options.sections, "sweep")) {
+            rows.clear();
+            for (const BenchConfig& config : knobSweep(base)) {
+                if (options.smoke && config.knob != "defaults" && config.value != "shutter")
+                    continue;
+                rows.push_back(run.measure(*bench, config, &probe, baselineGpu));
+            }
+            writeSection("Knob sweep (one knob at a time around the defaults)", rows,
+                         summaryColumns);
+            plot(paretoChart("Shadows: " + name, "misclassified pixels (%)", rows, misclassified,
+                             false, {"shadows", "depth"}),
+                 options.output / ("pareto-shadows-" + name + ".png"));
+            plot(paretoChart("Motion blur: " + name, "PSNR vs accumulated reference (dB)", rows,
+                             psnr, true, {"motionBlur"}),
+                 options.output / ("pareto-blur-" + name + ".png"));
+        }
+        if (wants(options.sections, "presets") && name == "demo") {
+            rows.clear();
+            for (const BenchConfig& config : presetCandidates(base))
+                rows.push_back(run.measure(*bench, config, &probe, baselineGpu));
+            writeSection("Preset candidates (map size / PCF / blur samples)", rows, summaryColumns);
+            plot(paretoChart("Preset candidates: shadows", "misclassified pixels (%)", rows,
+                             misclassified, false, {}),
+                 options.output / "pareto-candidates-shadows.png");
+            plot(paretoChart("Preset candidates: blur", "PSNR (dB)", rows, psnr, true, {}),
+                 options.output / "pareto-candidates-blur.png");
+        }
+        if (wants(options.sections, "skipping")) {
+            rows.clear();
+            BenchConfig bare{"skipping", "main pass alone", "still", baselineSettings(base)};
+            bare.moving = false;
+            bare.measureQuality = false;
+            rows.push_back(run.measure(*bench, bare, nullptr, baselineGpu));
+            BenchConfig still{"skipping", "all effects on", "still", base};
+            still.moving = false;
+            still.measureQuality = false;
+            rows.push_back(run.measure(*bench, still, nullptr, baselineGpu));
+            writeSection(
+                "Work skipping", rows,
+                {"knob", "value", "shadow_ms", "main_ms", "blur_ms", "gpu_ms", "wall_ms", "ratio"});
+        }
+    }
+
+    if (wants(options.sections, "scaling")) {
+        markdown << "\n## Scaling (defaults, moving frames)\n";
+        auto scalingChart = [&](const std::string& title, const std::string& xLabel,
+                                const std::vector<std::pair<double, Measurement>>& points) {
+            Chart chart;
+            chart.title = title;
+            chart.xLabel = xLabel;
+            chart.yLabel = "GPU ms per frame (median)";
+            chart.logX = chart.logY = true;
+            for (const char* pass : {"shadow", "main", "motion-blur"}) {
+                ChartSeries series{pass, {}, true, false};
+                for (const auto& [x, m] : points) {
+                    if (m.passTime(pass).median > 0.0)
+                        series.points.push_back({x, m.passTime(pass).median, ""});
+                }
+                chart.series.push_back(series);
+            }
+            ChartSeries total{"frame", {}, true, false};
+            for (const auto& [x, m] : points)
+                total.points.push_back({x, m.gpuTotal.median, ""});
+            chart.series.push_back(total);
+            return chart;
+        };
+        const std::vector<std::string> scalingColumns = {
+            "scene",  "value",      "lights",     "triangles", "width",
+            "height", "shadow_ms",  "main_ms",    "blur_ms",   "display_ms",
+            "gpu_ms", "gpu_p10_ms", "gpu_p90_ms", "wall_ms"};
+
+        std::vector<std::pair<double, Measurement>> points;
+        std::vector<Run::Row> rows;
+        for (size_t lights : {1, 2, 4, 8, 16, 32, 64}) {
+            auto bench = loadScene("demo", options, error);
+            if (!bench) {
+                std::cerr << "penumbra-bench: " << error << "\n";
+                return 1;
+            }
+            addLightRing(bench->scene, lights);
+            renderer.forgetScene();
+            BenchConfig config{"scaling-lights", "ring lights", std::to_string(lights), run.base()};
+            config.measureQuality = false;
+            rows.push_back(run.measure(*bench, config, nullptr, 0.0));
+            points.emplace_back(double(rows.back().measurement.lastFrame.lightCount),
+                                rows.back().measurement);
+        }
+        markdown << "\n### Lights (the bundled scene's 2 shadowed lights plus a ring of "
+                    "unshadowed point lights)\n\n";
+        run.writeLastRows(markdown, rows.size(), scalingColumns);
+        plot(scalingChart("Cost against lights (bundled scene)", "lights", points),
+             options.output / "scaling-lights.png");
+
+        if (!options.samples.empty()) {
+            points.clear();
+            rows.clear();
+            for (size_t budget : {10'000, 30'000, 100'000, 300'000, 1'000'000}) {
+                BenchOptions sized = options;
+                sized.stressTriangles = budget;
+                auto bench = loadScene("stress", sized, error);
+                if (!bench) {
+                    std::cerr << "penumbra-bench: " << error << "\n";
+                    return 1;
+                }
+                renderer.forgetScene();
+                BenchConfig config{"scaling-triangles", "triangle budget", std::to_string(budget),
+                                   run.base()};
+                config.measureQuality = false;
+                rows.push_back(run.measure(*bench, config, nullptr, 0.0));
+                points.emplace_back(double(bench->scene.triangleCount()), rows.back().measurement);
+            }
+            markdown << "\n### Triangles (the stress grid at several budgets)\n\n";
+            run.writeLastRows(markdown, rows.size(), scalingColumns);
+            plot(scalingChart("Cost against triangles (stress grid)", "triangles", points),
+                 options.output / "scaling-triangles.png");
+        }
+
+        points.clear();
+        rows.clear();
+        auto bench = loadScene("demo", options, error);
+        renderer.forgetScene();
+        for (const auto& [w, h] : std::vector<std::pair<int, int>>{
+                 {640, 360}, {1280, 720}, {1920, 1080}, {3840, 2160}}) {
+            BenchConfig config{"scaling-resolution", "resolution",
+                               std::to_string(w) + "x" + std::to_string(h), run.base()};
+            config.settings.width = w;
+            config.settings.height = h;
+            config.measureQuality = false;
+            rows.push_back(run.measure(*bench, config, nullptr, 0.0));
+            points.emplace_back(double(w) * double(h), rows.back().measurement);
+        }
+        markdown << "\n### Resolution (the bundled scene)\n\n";
+        run.writeLastRows(markdown, rows.size(), scalingColumns);
+        plot(scalingChart("Cost against resolution (bundled scene)", "pixels", points),
+             options.output / "scaling-resolution.png");
+    }
+
+    const std::filesystem::path csv = options.output / "results.csv";
+    std::ofstream(csv) << [&] {
+        std::ostringstream out;
+        run.table().writeCsv(out);
+        return out.str();
+    }();
+    std::ofstream(options.output / "results.md") << markdown.str();
+    std::cout << "wrote " << csv.string() << " and " << (options.output / "results.md").string()
+              << "\n";
+    return 0;
+}
+
+} // namespace penumbra::bench

@@ -1,0 +1,29 @@
+#pragma once
+// The whole benchmark: per scene a baseline, the knob sweep, the preset candidates, the
+// work-skipping checks and the scaling tables; results as CSV, Markdown and gnuplot PNGs in the
+// output folder (docs/benchmark.md describes every column).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace penumbra::bench {
+
+struct BenchOptions {
+    std::filesystem::path output = "bench-out";
+    std::filesystem::path samples; // glTF-Sample-Assets folder; empty: scenes from it are skipped
+    std::vector<std::string> scenes{"demo", "lamp", "stress"};
+    std::vector<std::string> sections{"sweep", "presets", "skipping", "scaling"};
+    int width = 1280, height = 720;
+    int warmupFrames = 3, frames = 15;
+    int accumulationFrames = 64;
+    double time = 1.3, fps = 30.0;
+    size_t stressTriangles = 1'000'000;
+    int device = 0;
+    bool smoke = false; // sweep only the defaults and the shutter velocity source
+};
+
+// Returns the process exit status (0, or 1 after printing what failed).
+int runBenchmark(const BenchOptions& options);
+
+} // namespace penumbra::bench

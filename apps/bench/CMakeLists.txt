@@ -1,0 +1,12 @@
+# penumbra-bench: the speed/accuracy benchmark. The parts (timing, scenes, statistics, tables,
+# charts) live in render/benchmark; this folder holds the run's configuration and reports.
+add_executable(penumbra-bench
+    main.cpp
+    BenchConfig.cpp
+    BenchmarkRun.cpp
+    QualityProbe.cpp
+)
+target_link_libraries(penumbra-bench PRIVATE render_benchmark render_reference render
+    render_platform render_sequence scenegraph CLI11::CLI11)
+target_compile_definitions(penumbra-bench PRIVATE
+    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")

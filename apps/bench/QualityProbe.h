@@ -1,0 +1,48 @@
+#pragma once
+// Error of a configuration against the ground truth at one frame (docs/references.md):
+// shadows against Embree ray casting (misclassified pixels, RMSE of the shadow factor), the
+// blurred image against the accumulation of sub-frames across the shutter (PSNR, display-
+// referred). References are computed once per scene and per shading state, then cached.
+
+#include "render/Renderer.h"
+#include "render/sequence/CameraSource.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace penumbra::bench {
+
+struct Quality {
+    static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+    double misclassifiedPercent = kNone;
+    double shadowRmse = kNone;
+    double psnrDb = kNone; // +inf prints as "inf"
+};
+
+struct ProbeFrame {
+    double time = 0.0; // the frame evaluated
+    double fps = 30.0;
+    int accumulationFrames = 64; // K sub-frames of the shutter reference
+};
+
+class QualityProbe {
+public:
+    QualityProbe(Renderer& renderer, Scene& scene, CameraSource camera, ProbeFrame frame);
+    ~QualityProbe();
+
+    // Renders the frame with `settings` (plus the shadow-factor output) and compares.
+    Quality evaluate(const RenderSettings& settings);
+
+private:
+    struct References;
+    Renderer& mRenderer;
+    Scene& mScene;
+    CameraSource mCamera;
+    ProbeFrame mFrame;
+    std::unique_ptr<References> mReferences;
+};
+
+} // namespace penumbra::bench

@@ -1,0 +1,70 @@
+// penumbra-bench: the speed/accuracy benchmark (docs/benchmark.md). Sweeps the renderer's knobs
+// on fixed scenes at 1280x720, times every pass over many frames and measures each
+// configuration's error against ground truth (Embree shadows, accumulated motion blur).
+//
+//     penumbra-bench --samples ../glTF-Sample-Assets -o bench-out          # the full run
+//     penumbra-bench --smoke -o /tmp/bench                                 # one tiny config
+
+#include "BenchmarkRun.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdlib>
+
+using namespace penumbra::bench;
+
+int main(int argc, char** argv) {
+    CLI::App app{"Measure Penumbra's speed/accuracy trade: per-pass GPU times and errors against "
+                 "ground truth for every knob"};
+    BenchOptions options;
+    if (const char* samples = std::getenv("PENUMBRA_SAMPLE_ASSETS"))
+        options.samples = samples;
+    bool smoke = false;
+    app.add_option("-o,--output", options.output, "folder for results.csv, results.md, *.png")
+        ->capture_default_str();
+    app.add_option("--samples", options.samples,
+                   "glTF-Sample-Assets folder (default $PENUMBRA_SAMPLE_ASSETS); the lamp and "
+                   "stress scenes need it");
+    app.add_option("--scenes", options.scenes, "scenes: demo lamp stress")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"demo", "lamp", "stress"}))
+        ->capture_default_str();
+    app.add_option("--sections", options.sections, "what to run: sweep presets skipping scaling")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"sweep", "presets", "skipping", "scaling"}))
+        ->capture_default_str();
+    app.add_option("--width", options.width)->capture_default_str()->check(CLI::Range(1, 16384));
+    app.add_option("--height", options.height)->capture_default_str()->check(CLI::Range(1, 16384));
+    app.add_option("--warmup", options.warmupFrames, "untimed frames per configuration")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 1000));
+    app.add_option("--frames", options.frames, "timed frames per configuration")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100000));
+    app.add_option("--accumulation", options.accumulationFrames,
+                   "sub-frames K of the motion-blur reference")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 4096));
+    app.add_option("--time", options.time, "scene time of the evaluated frame")
+        ->capture_default_str();
+    app.add_option("--fps", options.fps)->capture_default_str()->check(CLI::PositiveNumber);
+    app.add_option("--stress-triangles", options.stressTriangles,
+                   "triangle budget of the stress scene")
+        ->capture_default_str();
+    app.add_option("--device", options.device, "EGL device index")->capture_default_str();
+    app.add_flag("--smoke", smoke,
+                 "one tiny run for CI: the bundled scene at 160x90, the defaults and the shutter "
+                 "velocity source, 1+2 frames, K=8");
+    CLI11_PARSE(app, argc, argv);
+    if (smoke) {
+        options.smoke = true;
+        options.scenes = {"demo"};
+        options.sections = {"sweep"};
+        options.width = 160;
+        options.height = 90;
+        options.warmupFrames = 1;
+        options.frames = 2;
+        options.accumulationFrames = 8;
+    }
+    return runBenchmark(options);
+}
