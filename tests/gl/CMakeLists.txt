@@ -41,3 +41,13 @@ set_tests_properties(penumbra_render_exr_stats PROPERTIES
 add_test(NAME penumbra_render_rejects_bad_extension
     COMMAND penumbra-render --width 16 --height 16 -o "${CMAKE_CURRENT_BINARY_DIR}/render.bmpx")
 set_tests_properties(penumbra_render_rejects_bad_extension PROPERTIES WILL_FAIL TRUE)
+
+# The shutter-exact velocity source from the command line, and the reference report.
+add_test(NAME penumbra_render_shutter_velocity
+    COMMAND penumbra-render --width 160 --height 90 --time 1.3 --velocity shutter
+            -o "${CMAKE_CURRENT_BINARY_DIR}/render-shutter.png")
+add_test(NAME penumbra_render_reference_report
+    COMMAND penumbra-render --width 96 --height 54 --time 1.3 --reference --accumulate 8
+            -o "${CMAKE_CURRENT_BINARY_DIR}/render-reference.png")
+set_tests_properties(penumbra_render_reference_report PROPERTIES
+    PASS_REGULAR_EXPRESSION "shadow all lights: [0-9]+ px compared, misclassified [0-9.]+ %.*PSNR final \\(blurred\\): display [0-9.]+ dB")

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 using namespace penumbra;
 using namespace penumbra::test;
@@ -203,9 +204,10 @@ TEST_CASE("renderer at the accurate shadow settings agrees with the Embree refer
         RenderSettings settings;
         double maxMisclassifiedPercent, maxRmse;
     };
-    // Thresholds: the figures measured on Mesa llvmpipe (docs/references.md) plus a margin.
-    const Case cases[] = {{"defaults", shadowSettings(), 3.0, 0.15},
-                          {"accurate", accurateShadowSettings(), 1.0, 0.10}};
+    // Thresholds: the figures measured on Mesa llvmpipe (docs/references.md: defaults 0.037 % /
+    // 0.018, accurate 0 % / 0.011 at most over both lights) with a margin.
+    const Case cases[] = {{"defaults", shadowSettings(), 0.3, 0.03},
+                          {"accurate", accurateShadowSettings(), 0.1, 0.02}};
     for (const Case& c : cases) {
         renderer.render(s.scene, view, c.settings);
         const ShadowReference reference =
@@ -213,7 +215,7 @@ TEST_CASE("renderer at the accurate shadow settings agrees with the Embree refer
         const RgbaImageF factors = renderer.readShadowFactors();
         for (int light = 0; light < 2; ++light) {
             const ShadowAgreement a = compareShadows(factors, reference, light);
-            MESSAGE(c.name, " light ", light, ": ", a.comparedPixels, " px compared, ",
+            MESSAGE(std::string(c.name), " light ", light, ": ", a.comparedPixels, " px compared, ",
                     a.misclassifiedPercent, " % misclassified, RMSE ", a.rmse,
                     ", coverage mismatches ", a.coverageMismatches);
             CHECK(a.comparedPixels > 3000);
@@ -289,6 +291,8 @@ TEST_CASE("shutter velocities span the shutter interval and need their motion") 
     const double psnrObject = displayPsnr(objectBlurred, truth, 1.0f, ToneMapping::Clamp);
     MESSAGE("blur PSNR against the accumulated reference: shutter ", psnrShutter,
             " dB, previous-frame ", psnrObject, " dB");
+    // Measured 20.54 dB: the gather blur does not smear the still background over the quad's
+    // trail (docs/rendering.md, single-layer velocity buffer), so this is far from the truth.
     CHECK(psnrShutter >= 20.0);
     // Linear motion: previous-frame differencing gives the same velocity, so the same image.
     CHECK(std::abs(psnrShutter - psnrObject) < 0.5);
