@@ -45,3 +45,4 @@ target_link_libraries(render
 target_compile_definitions(render PRIVATE PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}")
 add_subdirectory(sequence) # GL-free: camera sources, frame ranges, image comparison, suites
 add_subdirectory(reference) # GL-free: Embree shadow reference, error metrics
+add_subdirectory(benchmark) # penumbra-bench parts: timing, scenes, statistics, tables, charts

@@ -26,7 +26,8 @@ packages=(
     libopenimageio-dev
     libglew-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
     libimgui-dev libstb-dev xvfb xauth xfonts-base xdotool
-    libembree-dev
+    libembree-dev # the ray-cast shadow reference (render/reference)
+    gnuplot-nox # penumbra-bench draws its charts with it
 )
 missing=()
 for p in "${packages[@]}"; do
