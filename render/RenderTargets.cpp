@@ -40,8 +40,9 @@ GLenum depthInternalFormat(DepthFormat format) {
 
 } // namespace
 
-void RenderTargets::resize(int width, int height, DepthFormat depthFormat) {
-    if (width == mWidth && height == mHeight && depthFormat == mDepthFormat && mainFramebuffer)
+void RenderTargets::resize(int width, int height, DepthFormat depthFormat, bool withShadowFactors) {
+    if (width == mWidth && height == mHeight && depthFormat == mDepthFormat && mainFramebuffer &&
+        withShadowFactors == hasShadowFactors())
         return;
     mWidth = width;
     mHeight = height;
@@ -59,8 +60,14 @@ void RenderTargets::resize(int width, int height, DepthFormat depthFormat) {
     glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT0, hdrColor.id(), 0);
     glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT1, velocity.id(), 0);
     glNamedFramebufferTexture(mainFramebuffer.id(), GL_DEPTH_ATTACHMENT, depth.id(), 0);
-    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glNamedFramebufferDrawBuffers(mainFramebuffer.id(), 2, buffers);
+    shadowFactors = {};
+    if (withShadowFactors) {
+        shadowFactors = makeTarget(GL_RGBA16F, width, height, "shadow-factors");
+        glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT2, shadowFactors.id(),
+                                  0);
+    }
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    glNamedFramebufferDrawBuffers(mainFramebuffer.id(), withShadowFactors ? 3 : 2, buffers);
     checkComplete(mainFramebuffer, "main");
 
     blurFramebuffer = GlFramebuffer::create();
