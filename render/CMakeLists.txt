@@ -27,6 +27,7 @@ add_library(render
     gl/ShaderLibrary.cpp
     passes/DisplayPass.cpp
     passes/ForwardPhongPass.cpp
+    passes/PhongVariant.cpp
     passes/MotionBlurPass.cpp
     passes/ShadowPass.cpp
     FrameTimer.cpp

@@ -4,35 +4,44 @@
 
 namespace penumbra {
 
-DrawList DrawList::build(GpuScene& gpuScene, const FrameContext& frame) {
+void DrawList::rebuild(GpuScene& gpuScene, const FrameContext& frame) {
     const Scene& scene = gpuScene.scene();
-    DrawList list;
-    std::vector<DrawItem> blended;
-    for (NodeId id : scene.meshNodes()) {
+    items.clear();
+    mBlended.clear();
+    casterBounds = Aabb{};
+    anyNodeMoved = false;
+    for (NodeId id : scene.activeNodes()) {
         const Node& node = scene.node(id);
         if (!node.mesh.valid() || node.mesh.index() >= scene.meshes.size())
             continue;
         const glm::dmat4& world = scene.worldMatrix(id);
+        const glm::dmat4& previousWorld = scene.previousWorldMatrix(id);
         for (const GpuPrimitive& primitive : gpuScene.mesh(node.mesh).primitives) {
             DrawItem item;
             item.node = id;
             item.primitive = &primitive;
             item.world = world;
-            item.previousWorld = scene.previousWorldMatrix(id);
+            item.previousWorld = previousWorld;
+            anyNodeMoved = anyNodeMoved || world != previousWorld;
             const Aabb bounds = primitive.bounds.transformed(world);
-            list.casterBounds.extend(bounds);
+            casterBounds.extend(bounds);
             const glm::dvec4 centre = frame.view * glm::dvec4(bounds.center(), 1.0);
             item.viewDepth = -centre.z;
             item.blended = gpuScene.material(primitive.material).alphaMode == AlphaMode::Blend;
-            (item.blended ? blended : list.items).push_back(item);
+            (item.blended ? mBlended : items).push_back(item);
         }
     }
-    list.firstBlended = list.items.size();
-    std::stable_sort(blended.begin(), blended.end(), [](const DrawItem& a, const DrawItem& b) {
-        return a.viewDepth > b.viewDepth;
+    firstBlended = items.size();
+    // std::sort (std::stable_sort may allocate a buffer); equal depths keep scene order through
+    // the node id, so the order is the same every frame.
+    std::sort(mBlended.begin(), mBlended.end(), [](const DrawItem& a, const DrawItem& b) {
+        if (a.viewDepth != b.viewDepth)
+            return a.viewDepth > b.viewDepth;
+        if (a.node.index() != b.node.index())
+            return a.node.index() < b.node.index();
+        return a.primitive < b.primitive;
     });
-    list.items.insert(list.items.end(), blended.begin(), blended.end());
-    return list;
+    items.insert(items.end(), mBlended.begin(), mBlended.end());
 }
 
 } // namespace penumbra

@@ -1,7 +1,8 @@
 #pragma once
 // What a frame draws: one item per (mesh node, triangle primitive) of the active scene, with
 // the node's world matrix now and one frame ago. Opaque and mask items come first; blended
-// items follow, sorted back to front by their bounds' centre in view space.
+// items follow, sorted back to front by their bounds' centre in view space. rebuild() reuses
+// the list's storage, so a steady frame allocates nothing here.
 
 #include "render/GpuScene.h"
 #include "render/core/FrameContext.h"
@@ -21,10 +22,14 @@ struct DrawItem {
 
 struct DrawList {
     std::vector<DrawItem> items;
-    size_t firstBlended = 0; // items[firstBlended..] are blended, back to front
-    Aabb casterBounds;       // world bounds of everything drawn (all items cast shadows)
+    size_t firstBlended = 0;   // items[firstBlended..] are blended, back to front
+    Aabb casterBounds;         // world bounds of everything drawn (all items cast shadows)
+    bool anyNodeMoved = false; // some item's world matrix differs from the previous frame's
 
-    static DrawList build(GpuScene& gpuScene, const FrameContext& frame);
+    void rebuild(GpuScene& gpuScene, const FrameContext& frame);
+
+private:
+    std::vector<DrawItem> mBlended; // scratch, kept for its capacity
 };
 
 } // namespace penumbra

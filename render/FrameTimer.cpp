@@ -17,13 +17,13 @@ void FrameTimer::end() {
         glQueryCounter(mQueries[mPending.back().query + 1].id(), GL_TIMESTAMP);
 }
 
-std::vector<PassTime> FrameTimer::collect() {
-    std::vector<PassTime> times;
+PassTimes FrameTimer::collect() {
+    PassTimes times;
     for (const Pending& pending : mPending) {
         GLuint64 start = 0, end = 0;
         glGetQueryObjectui64v(mQueries[pending.query].id(), GL_QUERY_RESULT, &start);
         glGetQueryObjectui64v(mQueries[pending.query + 1].id(), GL_QUERY_RESULT, &end);
-        times.push_back({pending.pass, end > start ? double(end - start) * 1e-6 : 0.0});
+        times.push({pending.pass, end > start ? double(end - start) * 1e-6 : 0.0});
     }
     mPending.clear();
     return times;

@@ -1,5 +1,7 @@
 #include "render/RenderTargets.h"
 
+#include "render/gl/TextureBytes.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -7,7 +9,8 @@ namespace penumbra {
 
 namespace {
 
-GlTexture makeTarget(GLenum format, int width, int height, const char* label) {
+GlTexture makeTarget(GLenum format, int width, int height, const char* label, size_t& bytes) {
+    bytes += size_t(width) * size_t(height) * bytesPerTexel(format);
     GlTexture texture = GlTexture::create(GL_TEXTURE_2D);
     glTextureStorage2D(texture.id(), 1, format, width, height);
     // The post passes read exact texels (texelFetch) or sample along a line (linear).
@@ -33,13 +36,14 @@ void RenderTargets::resize(int width, int height) {
         return;
     mWidth = width;
     mHeight = height;
-    hdrColor = makeTarget(GL_RGBA16F, width, height, "hdr-color");
-    velocity = makeTarget(GL_RG16F, width, height, "velocity");
-    depth = makeTarget(GL_DEPTH_COMPONENT32F, width, height, "depth");
+    mBytes = 0;
+    hdrColor = makeTarget(GL_RGBA16F, width, height, "hdr-color", mBytes);
+    velocity = makeTarget(GL_RG16F, width, height, "velocity", mBytes);
+    depth = makeTarget(GL_DEPTH_COMPONENT32F, width, height, "depth", mBytes);
     glTextureParameteri(depth.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(depth.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    blurredColor = makeTarget(GL_RGBA16F, width, height, "blurred-color");
-    display = makeTarget(GL_RGBA8, width, height, "display");
+    blurredColor = makeTarget(GL_RGBA16F, width, height, "blurred-color", mBytes);
+    display = makeTarget(GL_RGBA8, width, height, "display", mBytes);
 
     mainFramebuffer = GlFramebuffer::create();
     mainFramebuffer.label("main");

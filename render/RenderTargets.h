@@ -5,6 +5,8 @@
 
 #include "render/gl/GlHandle.h"
 
+#include <cstddef>
+
 namespace penumbra {
 
 class RenderTargets {
@@ -12,12 +14,15 @@ public:
     void resize(int width, int height);
     int width() const { return mWidth; }
     int height() const { return mHeight; }
+    // GPU memory of the textures above (0 before the first resize()).
+    size_t bytes() const { return mBytes; }
 
     GlTexture hdrColor, velocity, depth, blurredColor, display;
     GlFramebuffer mainFramebuffer, blurFramebuffer, displayFramebuffer;
 
 private:
     int mWidth = 0, mHeight = 0;
+    size_t mBytes = 0;
 };
 
 } // namespace penumbra

@@ -88,9 +88,9 @@ RgbaImageF readFloat(const GlTexture& texture, int width, int height) {
 
 } // namespace
 
-double FrameStats::gpuMilliseconds(const std::string& pass) const {
+double FrameStats::gpuMilliseconds(std::string_view pass) const {
     for (const auto& time : gpuTimes) {
-        if (time.pass == pass)
+        if (pass == time.pass)
             return time.milliseconds;
     }
     return 0.0;
@@ -100,7 +100,7 @@ Renderer::Renderer(std::filesystem::path shaderFolder)
     : mShaders(std::move(shaderFolder)), mShadowPass(std::make_unique<ShadowPass>(mShaders)),
       mForwardPass(std::make_unique<ForwardPhongPass>(mShaders)),
       mMotionBlurPass(std::make_unique<MotionBlurPass>(mShaders)),
-      mDisplayPass(std::make_unique<DisplayPass>(mShaders)) {}
+      mDisplayPass(std::make_unique<DisplayPass>(mShaders)), mDraws(std::make_unique<DrawList>()) {}
 
 Renderer::~Renderer() {
     // glDeleteProgram only flags the program that is still current; unbind it so every
@@ -109,6 +109,8 @@ Renderer::~Renderer() {
 }
 
 void Renderer::forgetScene() {
+    mShadowPass->invalidate();
+    mDraws->items.clear(); // it points into the GpuScene
     mGpuScene.reset();
     mUploadedScene = nullptr;
 }
@@ -120,24 +122,27 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     if (mUploadedScene != &scene || !mGpuScene) {
         mGpuScene = std::make_unique<GpuScene>(scene);
         mUploadedScene = &scene;
+        mShadowPass->invalidate();
     }
     mTargets.resize(settings.width, settings.height);
     mTimer.setEnabled(settings.gpuTimers);
+    const bool skip = settings.skipUnneededWork;
 
     const FrameContext frame = makeFrame(scene, camera, settings.width, settings.height);
-    const DrawList draws = DrawList::build(*mGpuScene, frame);
+    DrawList& draws = *mDraws;
+    draws.rebuild(*mGpuScene, frame);
 
-    std::vector<PhongLight> lights;
-    std::vector<LightId> lightIds;
-    for (NodeId id : scene.lightNodes()) {
+    mLights.clear();
+    mLightIds.clear();
+    for (NodeId id : scene.activeNodes()) {
         const Node& node = scene.node(id);
         if (!node.light.valid() || node.light.index() >= scene.lights.size())
             continue;
-        lights.push_back(toPhongLight(scene.lights[node.light.index()], scene.worldMatrix(id)));
-        lightIds.push_back(node.light);
+        mLights.push_back(toPhongLight(scene.lights[node.light.index()], scene.worldMatrix(id)));
+        mLightIds.push_back(node.light);
     }
 
-    if (lights.empty() && settings.defaultLight) {
+    if (mLights.empty() && settings.defaultLight) {
         Light light;
         light.type = LightType::Directional;
         light.intensity = 3.0f;
@@ -146,45 +151,83 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         const glm::dmat4 aim = glm::inverse(glm::lookAt(glm::dvec3(0.0), d, glm::dvec3(0, 1, 0)));
         glm::dmat4 cameraRotation = camera.world;
         cameraRotation[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
-        lights.push_back(toPhongLight(light, cameraRotation * aim));
-        lightIds.push_back(LightId::invalid()); // not a scene light: casts, default map size
+        mLights.push_back(toPhongLight(light, cameraRotation * aim));
+        mLightIds.push_back(LightId::invalid()); // not a scene light: casts, default map size
     }
 
     FrameStats stats;
     stats.drawCount = draws.items.size();
-    stats.lightCount = lights.size();
+    stats.lightCount = mLights.size();
     stats.skippedPrimitives = mGpuScene->skippedPrimitives();
 
-    mTimer.begin("shadow");
-    const ShadowPass::Outputs shadows =
-        mShadowPass->execute({scene, *mGpuScene, draws, frame, settings.shadows, lights, lightIds});
-    mTimer.end();
+    // The shadow pass's timer brackets only frames that render a map.
+    const bool anyCaster = settings.shadows.enabled && !draws.items.empty() &&
+                           std::any_of(mLightIds.begin(), mLightIds.end(), [&](LightId id) {
+                               return !id.valid() || scene.lights[id.index()].castsShadows;
+                           });
+    if (anyCaster || !skip)
+        mTimer.begin("shadow");
+    const ShadowPass::Outputs& shadows = mShadowPass->execute(
+        {scene, *mGpuScene, draws, frame, settings.shadows, mLights, mLightIds, skip});
+    if (anyCaster || !skip)
+        mTimer.end();
     stats.shadowMaps = shadows.maps2D.size() + shadows.cubes.size();
     stats.droppedShadowLights = shadows.droppedLights;
+    stats.culledShadowLights = shadows.culledLights;
+    stats.passes.shadow = shadows.depthRenders;
+    stats.shadowDraws = shadows.draws;
+    stats.shadowMapsRendered = shadows.mapsRendered;
+    stats.shadowMapsReused = shadows.mapsReused;
+    stats.programSwitches = shadows.programSwitches;
 
-    std::vector<GpuLight> gpuLights;
-    for (size_t i = 0; i < lights.size(); ++i)
-        gpuLights.push_back(packLight(lights[i], shadows.shadows[i], frame, settings.shadows));
+    // The order phong.frag reads: 2D map slot i at i, cube slot i after the 2D maps, then the
+    // unshadowed lights in scene order.
+    mGpuLights.resize(mLights.size());
+    size_t nextUnshadowed = shadows.maps2D.size() + shadows.cubes.size();
+    for (size_t i = 0; i < mLights.size(); ++i) {
+        const LightShadow& shadow = shadows.shadows[i];
+        const size_t at = shadow.slot < 0 ? nextUnshadowed++
+                          : shadow.cube   ? shadows.maps2D.size() + size_t(shadow.slot)
+                                          : size_t(shadow.slot);
+        mGpuLights[at] = packLight(mLights[i], shadow, frame, settings.shadows);
+    }
 
     mTimer.begin("main");
-    mForwardPass->execute({*mGpuScene, draws, frame, settings, gpuLights, shadows, mTargets});
+    const ForwardPhongPass::Counts main =
+        mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets});
     mTimer.end();
+    stats.passes.main = 1;
+    stats.mainDraws = main.draws;
+    stats.programSwitches += main.programSwitches;
 
+    // No pixel moves when the camera and (for object velocities) every drawn node stand
+    // still: every velocity is below the blur's half-pixel threshold, where the blur returns
+    // the pixel untouched, so the display may read the unblurred colour instead.
+    const bool cameraMoved = frame.view != frame.previousView;
+    const bool anyMotion =
+        cameraMoved || (settings.motionBlur.source == VelocitySource::Object && draws.anyNodeMoved);
     GLuint finalHdr = mTargets.hdrColor.id();
-    mLastFrameBlurred = settings.motionBlur.enabled;
-    if (settings.motionBlur.enabled) {
+    mLastFrameBlurred = settings.motionBlur.enabled && (anyMotion || !skip);
+    if (mLastFrameBlurred) {
         mTimer.begin("motion-blur");
         mMotionBlurPass->execute({mTargets, frame, settings.motionBlur});
         mTimer.end();
         finalHdr = mTargets.blurredColor.id();
+        stats.passes.blur = 1;
+        stats.blurRan = true;
+        ++stats.programSwitches;
     }
 
     mTimer.begin("display");
     mDisplayPass->execute(mTargets, finalHdr, settings);
     mTimer.end();
+    stats.passes.display = 1;
+    ++stats.programSwitches;
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     stats.gpuTimes = mTimer.collect();
+    stats.targetBytes = mTargets.bytes();
+    stats.shadowMapBytes = mShadowPass->allocatedBytes();
     return stats;
 }
 

@@ -10,34 +10,53 @@
 //     writeImage("out.png", renderer.readDisplay(), renderer.readHdr());
 
 #include "render/FrameTimer.h"
+#include "render/GpuLight.h"
 #include "render/Image.h"
 #include "render/RenderTargets.h"
 #include "render/core/CameraView.h"
 #include "render/core/RenderSettings.h"
 #include "render/gl/ShaderLibrary.h"
 
+#include "scenegraph/PhongMapping.h"
+
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace penumbra {
 
 class GpuScene;
+struct DrawList;
 class ShadowPass;
 class ForwardPhongPass;
 class MotionBlurPass;
 class DisplayPass;
 
 struct FrameStats {
-    std::vector<PassTime> gpuTimes; // "shadow", "main", "motion-blur", "display"
+    PassTimes gpuTimes; // "shadow", "main", "motion-blur", "display" (the passes that ran)
     size_t drawCount = 0;
     size_t lightCount = 0;
-    size_t shadowMaps = 0;          // 2D maps plus cube maps rendered
+    size_t shadowMaps = 0;          // 2D maps plus cube maps in use (rendered or reused)
     size_t droppedShadowLights = 0; // casters beyond the texture slots (lit unshadowed)
     size_t skippedPrimitives = 0;   // points/lines primitives, not drawn
 
-    double gpuMilliseconds(const std::string& pass) const;
+    // The work done (docs/rendering.md, "Work skipping"). A pass counts once per run; the
+    // shadow pass once per depth render (a 2D map, or one face of a cube map).
+    struct Passes {
+        size_t shadow = 0, main = 0, blur = 0, display = 0;
+    } passes;
+    size_t shadowDraws = 0, mainDraws = 0; // draw calls per pass
+    size_t shadowMapsRendered = 0;         // maps drawn this frame (a cube map counts once)
+    size_t shadowMapsReused = 0;           // maps kept from an earlier frame unchanged
+    size_t culledShadowLights = 0;         // casting lights that light nothing visible
+    size_t programSwitches = 0;            // glUseProgram calls over all passes
+    bool blurRan = false;                  // false: motion blur off, or no pixel moved
+    size_t targetBytes = 0;                // GPU memory of the frame's render targets
+    size_t shadowMapBytes = 0;             // GPU memory of the shadow maps allocated
+
+    double gpuMilliseconds(std::string_view pass) const;
 };
 
 class Renderer {
@@ -77,6 +96,11 @@ private:
     std::unique_ptr<MotionBlurPass> mMotionBlurPass;
     std::unique_ptr<DisplayPass> mDisplayPass;
     bool mLastFrameBlurred = false;
+    // Per-frame storage, kept for its capacity: a steady frame allocates nothing.
+    std::unique_ptr<DrawList> mDraws;
+    std::vector<PhongLight> mLights;
+    std::vector<LightId> mLightIds;
+    std::vector<GpuLight> mGpuLights;
 };
 
 } // namespace penumbra

@@ -7,25 +7,35 @@
 //
 // As in OpenGL's fixed pipeline the specular term is zero where N.L <= 0 (a surface facing
 // away from a light gets no highlight from it).
+//
+// Variant defines (render/passes/PhongVariant.h builds them from what a draw and a frame use,
+// so a variant declares and reads only what it needs): BASE_COLOR_TEXTURE, EMISSIVE_TEXTURE,
+// NORMAL_MAP (texture and tangents), VERTEX_COLORS, ALPHA_MASK, ALPHA_BLEND, UNLIT,
+// DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
+// SHADOW_CUBES per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
+// 2D map i, the next SHADOW_CUBES lights cube map i, and the rest cast no shadow.
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
 #include "common/shadow.glsl"
 
 in vec3 vPosition;
 in vec3 vNormal;
-in vec4 vTangent;
 in vec2 vTexcoord0;
 in vec2 vTexcoord1;
-in vec4 vColor;
 in vec4 vClip;
 in vec4 vPreviousClip;
+#ifdef NORMAL_MAP
+in vec4 vTangent;
+#endif
+#ifdef VERTEX_COLORS
+in vec4 vColor;
+#endif
 
 layout(location = OUTPUT_COLOR) out vec4 outColor;
 layout(location = OUTPUT_VELOCITY) out vec2 outVelocity;
 
 struct TextureSlot {
-    bool enabled;
-    int texcoord; // 0 or 1
+    int texcoord;   // 0 or 1
     mat3 transform; // KHR_texture_transform
 };
 
@@ -34,62 +44,118 @@ uniform vec4 uMaterialDiffuse;
 uniform vec4 uMaterialSpecular;
 uniform vec4 uMaterialEmission;
 uniform float uShininess;
+#ifdef ALPHA_MASK
+uniform float uAlphaCutoff;
+#endif
+#ifdef BASE_COLOR_TEXTURE
 uniform TextureSlot uBaseColorSlot;
+layout(binding = TEXTURE_BASE_COLOR) uniform sampler2D uBaseColorTexture;
+#endif
+#ifdef EMISSIVE_TEXTURE
 uniform TextureSlot uEmissiveSlot;
+layout(binding = TEXTURE_EMISSIVE) uniform sampler2D uEmissiveTexture;
+#endif
+#ifdef NORMAL_MAP
 uniform TextureSlot uNormalSlot;
 uniform float uNormalScale;
-uniform int uAlphaMode; // 0 opaque, 1 mask, 2 blend
-uniform float uAlphaCutoff;
-uniform bool uDoubleSided;
-uniform bool uUnlit;
+layout(binding = TEXTURE_NORMAL) uniform sampler2D uNormalTexture;
+#endif
 
 uniform vec3 uSceneAmbient;
 uniform int uLightCount;
+#ifdef SPOT_LIGHTS
 uniform bool uLinearSpotRamp;
-
-layout(binding = TEXTURE_BASE_COLOR) uniform sampler2D uBaseColorTexture;
-layout(binding = TEXTURE_EMISSIVE) uniform sampler2D uEmissiveTexture;
-layout(binding = TEXTURE_NORMAL) uniform sampler2D uNormalTexture;
+#endif
 
 vec2 slotTexcoord(TextureSlot slot) {
     vec2 uv = slot.texcoord == 1 ? vTexcoord1 : vTexcoord0;
     return (slot.transform * vec3(uv, 1.0)).xy;
 }
 
-void main() {
-    vec4 base = vColor;
-    if (uBaseColorSlot.enabled)
-        base *= texture(uBaseColorTexture, slotTexcoord(uBaseColorSlot));
-    float alpha = uMaterialDiffuse.a * base.a;
-    if (uAlphaMode == 1 && alpha < uAlphaCutoff)
-        discard;
+// The direction L towards `light` and its distance and cone attenuation at vPosition; false
+// when the light adds nothing there.
+bool incidence(Light light, out vec3 L, out float attenuation) {
+    attenuation = 1.0;
+#if defined(POINT_LIGHTS) || defined(SPOT_LIGHTS)
+#ifdef DIRECTIONAL_LIGHTS
+    if (light.position.w == 0.0) {
+        L = light.position.xyz;
+        return true;
+    }
+#endif
+    vec3 toLight = light.position.xyz - vPosition;
+    float d = length(toLight);
+    L = toLight / max(d, 1e-20);
+    attenuation = distanceAttenuation(light, d);
+#ifdef SPOT_LIGHTS
+    if (int(light.cone.w) == LIGHT_SPOT)
+        attenuation *= spotFactor(light, dot(-L, light.spotDirection.xyz), uLinearSpotRamp);
+#endif
+#else
+    L = light.position.xyz;
+#endif
+    return attenuation > 0.0;
+}
 
-    vec3 emission = uMaterialEmission.rgb;
-    if (uEmissiveSlot.enabled)
-        emission *= texture(uEmissiveTexture, slotTexcoord(uEmissiveSlot)).rgb;
+// One light's term of the sum, given its shadow factor.
+vec3 lightTerm(Light light, vec3 L, float attenuation, float shadow, vec3 N, vec3 V, vec3 ma,
+               vec3 md, vec3 ms) {
+    float NdotL = dot(N, L);
+    vec3 diffuse = md * light.diffuse.rgb * max(NdotL, 0.0); // eq. 2.1
+    vec3 specular = vec3(0.0);
+    if (NdotL > 0.0) {
+        vec3 R = reflect(-L, N);
+        specular = ms * light.specular.rgb * pow(max(dot(R, V), 0.0), uShininess); // 2.2
+    }
+    return attenuation * (ma * light.ambient.rgb + shadow * (diffuse + specular));
+}
+
+void main() {
+#ifdef VERTEX_COLORS
+    vec4 base = vColor;
+#else
+    vec4 base = vec4(1.0);
+#endif
+#ifdef BASE_COLOR_TEXTURE
+    base *= texture(uBaseColorTexture, slotTexcoord(uBaseColorSlot));
+#endif
+    float alpha = uMaterialDiffuse.a * base.a;
+#ifdef ALPHA_MASK
+    if (alpha < uAlphaCutoff)
+        discard;
+#endif
+#ifndef ALPHA_BLEND
+    alpha = 1.0;
+#endif
 
     // Velocity in texture units, digest eq. 3.3: (H - H_prev) / 2 with both in NDC.
     outVelocity = (vClip.xy / vClip.w - vPreviousClip.xy / vPreviousClip.w) * 0.5;
 
-    if (uUnlit) {
-        // KHR_materials_unlit: PhongMapping puts the base colour factor in m_e; the texture and
-        // vertex colour multiply it as they would the diffuse colour.
-        outColor = vec4(uMaterialEmission.rgb * base.rgb, uAlphaMode == 2 ? alpha : 1.0);
-        return;
-    }
+#ifdef UNLIT
+    // KHR_materials_unlit: PhongMapping puts the base colour factor in m_e; the texture and
+    // vertex colour multiply it as they would the diffuse colour.
+    outColor = vec4(uMaterialEmission.rgb * base.rgb, alpha);
+#else
+    vec3 emission = uMaterialEmission.rgb;
+#ifdef EMISSIVE_TEXTURE
+    emission *= texture(uEmissiveTexture, slotTexcoord(uEmissiveSlot)).rgb;
+#endif
 
     vec3 geometricNormal = normalize(vNormal);
-    if (uDoubleSided && !gl_FrontFacing)
+#ifdef DOUBLE_SIDED
+    if (!gl_FrontFacing)
         geometricNormal = -geometricNormal;
+#endif
     vec3 N = geometricNormal;
-    if (uNormalSlot.enabled && vTangent.w != 0.0) {
+#ifdef NORMAL_MAP
+    if (vTangent.w != 0.0) {
         vec3 T = normalize(vTangent.xyz - N * dot(N, vTangent.xyz));
         vec3 B = cross(N, T) * sign(vTangent.w);
         vec3 n = texture(uNormalTexture, slotTexcoord(uNormalSlot)).xyz * 2.0 - 1.0;
         n.xy *= uNormalScale;
-        N = normalize(mat3(T, B, (uDoubleSided && !gl_FrontFacing) ? -normalize(vNormal)
-                                                                   : normalize(vNormal)) * n);
+        N = normalize(mat3(T, B, geometricNormal) * n);
     }
+#endif
     vec3 V = normalize(-vPosition); // the camera sits at the origin of camera-relative space
 
     vec3 ma = uMaterialAmbient.rgb * base.rgb;  // m_a (GL_AMBIENT_AND_DIFFUSE: textured too)
@@ -97,32 +163,33 @@ void main() {
     vec3 ms = uMaterialSpecular.rgb;            // m_s
     vec3 color = emission + ma * uSceneAmbient; // m_e + m_a a_scene (eq. 2.0, counted once)
 
-    for (int i = 0; i < uLightCount; ++i) {
+    vec3 L;
+    float attenuation;
+#if SHADOW_MAPS_2D > 0
+    for (int i = 0; i < SHADOW_MAPS_2D; ++i) {
         Light light = lights[i];
-        vec3 L;
-        float attenuation = 1.0;
-        if (light.position.w == 0.0) {
-            L = light.position.xyz;
-        } else {
-            vec3 toLight = light.position.xyz - vPosition;
-            float d = length(toLight);
-            L = toLight / max(d, 1e-20);
-            attenuation = distanceAttenuation(light, d);
-        }
-        if (int(light.cone.w) == LIGHT_SPOT)
-            attenuation *= spotFactor(light, dot(-L, light.spotDirection.xyz), uLinearSpotRamp);
-        if (attenuation <= 0.0)
+        if (!incidence(light, L, attenuation))
             continue;
-
-        float NdotL = dot(N, L);
-        vec3 diffuse = md * light.diffuse.rgb * max(NdotL, 0.0); // eq. 2.1
-        vec3 specular = vec3(0.0);
-        if (NdotL > 0.0) {
-            vec3 R = reflect(-L, N);
-            specular = ms * light.specular.rgb * pow(max(dot(R, V), 0.0), uShininess); // 2.2
-        }
-        float shadow = (NdotL > 0.0) ? shadowFactor(light, vPosition, geometricNormal) : 1.0;
-        color += attenuation * (ma * light.ambient.rgb + shadow * (diffuse + specular));
+        float shadow =
+            dot(N, L) > 0.0 ? shadowFactor2D(light, i, vPosition, geometricNormal) : 1.0;
+        color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms);
     }
-    outColor = vec4(color, uAlphaMode == 2 ? alpha : 1.0);
+#endif
+#if SHADOW_CUBES > 0
+    for (int i = 0; i < SHADOW_CUBES; ++i) {
+        Light light = lights[SHADOW_MAPS_2D + i];
+        if (!incidence(light, L, attenuation))
+            continue;
+        float shadow =
+            dot(N, L) > 0.0 ? shadowFactorCube(light, i, vPosition, geometricNormal) : 1.0;
+        color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms);
+    }
+#endif
+    for (int i = SHADOW_MAPS_2D + SHADOW_CUBES; i < uLightCount; ++i) {
+        Light light = lights[i];
+        if (incidence(light, L, attenuation))
+            color += lightTerm(light, L, attenuation, 1.0, N, V, ma, md, ms);
+    }
+    outColor = vec4(color, alpha);
+#endif
 }

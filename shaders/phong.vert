@@ -1,27 +1,30 @@
 // Main pass vertex stage: camera-relative world position and normal for per-fragment Phong,
-// and this frame's and last frame's clip positions for the velocity target.
+// and this frame's and last frame's clip positions for the velocity target. Variant defines
+// (render/passes/PhongVariant.h): NORMAL_MAP passes the tangent, VERTEX_COLORS the colour.
 #include "common/bindings.glsl"
 
 layout(location = ATTRIBUTE_POSITION) in vec3 aPosition;
 layout(location = ATTRIBUTE_NORMAL) in vec3 aNormal;
-layout(location = ATTRIBUTE_TANGENT) in vec4 aTangent;
 layout(location = ATTRIBUTE_TEXCOORD0) in vec2 aTexcoord0;
 layout(location = ATTRIBUTE_TEXCOORD1) in vec2 aTexcoord1;
+#ifdef NORMAL_MAP
+layout(location = ATTRIBUTE_TANGENT) in vec4 aTangent;
+out vec4 vTangent;
+#endif
+#ifdef VERTEX_COLORS
 layout(location = ATTRIBUTE_COLOR) in vec4 aColor;
+out vec4 vColor;
+#endif
 
 uniform mat4 uModel;        // model -> camera-relative world
 uniform mat3 uNormalMatrix; // inverse transpose of uModel's 3x3
 uniform mat4 uViewProjection;
 uniform mat4 uPreviousModelViewProjection; // last frame's model, view and projection
-uniform bool uHasTangents;
-uniform bool uHasColors;
 
 out vec3 vPosition;
 out vec3 vNormal;
-out vec4 vTangent;
 out vec2 vTexcoord0;
 out vec2 vTexcoord1;
-out vec4 vColor;
 out vec4 vClip;
 out vec4 vPreviousClip;
 
@@ -29,10 +32,14 @@ void main() {
     vec4 world = uModel * vec4(aPosition, 1.0);
     vPosition = world.xyz;
     vNormal = uNormalMatrix * aNormal;
-    vTangent = uHasTangents ? vec4(mat3(uModel) * aTangent.xyz, aTangent.w) : vec4(0.0);
+#ifdef NORMAL_MAP
+    vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w);
+#endif
+#ifdef VERTEX_COLORS
+    vColor = aColor;
+#endif
     vTexcoord0 = aTexcoord0;
     vTexcoord1 = aTexcoord1;
-    vColor = uHasColors ? aColor : vec4(1.0);
     vClip = uViewProjection * world;
     vPreviousClip = uPreviousModelViewProjection * vec4(aPosition, 1.0);
     gl_Position = vClip;

@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     std::string output = "penumbra.png";
     int cameraIndex = 0;
     double time = 0.0, fps = 30.0;
-    bool stats = false, noShadows = false, noBlur = false;
+    bool stats = false, noShadows = false, noBlur = false, still = false, noSkip = false;
     int device = 0;
     std::string shaderDir;
     RenderSettings settings;
@@ -79,6 +79,10 @@ int main(int argc, char** argv) {
                    "velocity source: object (per-node, default) or camera (depth reconstruction)")
         ->transform(CLI::CheckedTransformer(velocitySourceNames(), CLI::ignore_case));
     app.add_flag("--no-blur", noBlur, "turn motion blur off");
+    app.add_flag("--still", still,
+                 "no motion: the previous frame is the scene at --time too (nothing blurs)");
+    app.add_flag("--no-skip", noSkip,
+                 "run every pass every frame (no shadow-map reuse, no skipped blur); same image");
     app.add_flag("--no-shadows", noShadows, "turn shadow mapping off");
     app.add_option("--shadow-size", settings.shadows.mapSize,
                    "shadow map resolution per light (cube maps: per face)")
@@ -166,6 +170,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     settings.motionBlur.enabled = !noBlur;
+    settings.skipUnneededWork = !noSkip;
     if (ambient.size() == 1)
         settings.ambient = glm::vec3(ambient[0]);
     else if (ambient.size() == 3)
@@ -238,7 +243,7 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    scene->update(time - 1.0 / fps);
+    scene->update(still ? time : time - 1.0 / fps);
     scene->update(time);
     const CameraView camera =
         cameraIndex >= 0 ? CameraView::fromNode(*scene, cameras[size_t(cameraIndex)])
@@ -266,9 +271,19 @@ int main(int argc, char** argv) {
             if (frame.droppedShadowLights)
                 std::cout << " (" << frame.droppedShadowLights << " casters unshadowed)";
             std::cout << "\n";
+            std::cout << "passes: shadow " << frame.passes.shadow << " (maps rendered "
+                      << frame.shadowMapsRendered << ", reused " << frame.shadowMapsReused
+                      << ", lights culled " << frame.culledShadowLights << "), main "
+                      << frame.passes.main << ", blur " << frame.passes.blur << ", display "
+                      << frame.passes.display << "\n";
+            std::cout << "draw calls: shadow " << frame.shadowDraws << ", main " << frame.mainDraws
+                      << "; program switches " << frame.programSwitches << "\n";
+            std::printf("gpu memory: render targets %.2f MiB, shadow maps %.2f MiB\n",
+                        double(frame.targetBytes) / (1024.0 * 1024.0),
+                        double(frame.shadowMapBytes) / (1024.0 * 1024.0));
             double total = 0.0;
             for (const auto& pass : frame.gpuTimes) {
-                std::printf("gpu %-12s %8.3f ms\n", pass.pass.c_str(), pass.milliseconds);
+                std::printf("gpu %-12s %8.3f ms\n", pass.pass, pass.milliseconds);
                 total += pass.milliseconds;
             }
             std::printf("gpu %-12s %8.3f ms\n", "total", total);

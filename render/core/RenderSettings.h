@@ -85,6 +85,11 @@ struct RenderSettings {
     // A scene without lights gets one directional light (3 lux, white, casting shadows) shining
     // from above the camera's left shoulder, fixed to the camera, as glTF viewers do.
     bool defaultLight = true;
+    // Skip work that cannot change the image: shadow maps of lights that light nothing visible,
+    // re-renders of maps whose light and casters did not move, the blur pass when no pixel
+    // moves (docs/rendering.md, "Work skipping"). Off: every pass runs every frame, giving the
+    // same image bit for bit (tests and the benchmark compare the two).
+    bool skipUnneededWork = true;
 
     // Empty when every value is in range, else e.g. "shadows.mapSize = 50 is outside 128..8192".
     std::string validate() const;

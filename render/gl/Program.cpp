@@ -1,5 +1,7 @@
 #include "render/gl/Program.h"
 
+#include <algorithm>
+
 #include <glm/gtc/type_ptr.hpp>
 
 namespace penumbra {
@@ -77,6 +79,23 @@ Program Program::link(const std::string& name, const std::vector<ShaderStageSour
     for (const auto& shader : shaders)
         glDetachShader(program.mProgram.id(), shader.id());
     return program;
+}
+
+std::vector<ActiveUniform> Program::activeUniforms() const {
+    GLint count = 0, longest = 0;
+    glGetProgramiv(id(), GL_ACTIVE_UNIFORMS, &count);
+    glGetProgramiv(id(), GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
+    std::vector<ActiveUniform> uniforms;
+    std::vector<char> name(size_t(std::max(longest, 1)));
+    for (GLint i = 0; i < count; ++i) {
+        GLsizei length = 0;
+        ActiveUniform uniform{{}, 0, 0};
+        glGetActiveUniform(id(), GLuint(i), GLsizei(name.size()), &length, &uniform.size,
+                           &uniform.type, name.data());
+        uniform.name.assign(name.data(), size_t(length));
+        uniforms.push_back(std::move(uniform));
+    }
+    return uniforms;
 }
 
 void Program::set(const char* name, int value) const {

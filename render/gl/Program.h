@@ -24,6 +24,13 @@ struct ShaderStageSource {
     ShaderSource source;
 };
 
+// One active uniform as the driver reports it after linking (glGetActiveUniform).
+struct ActiveUniform {
+    std::string name; // arrays end in "[0]"
+    GLenum type;      // GL_FLOAT_MAT4, GL_SAMPLER_2D_SHADOW, ...
+    GLint size;       // array length, 1 otherwise
+};
+
 class Program {
 public:
     Program() = default;
@@ -35,6 +42,9 @@ public:
 
     // Uniform setters by name (-1 locations, i.e. uniforms the compiler removed, are ignored).
     GLint location(const char* name) const { return glGetUniformLocation(mProgram.id(), name); }
+    // The uniforms the linked program really reads (the compiler drops unused ones).
+    std::vector<ActiveUniform> activeUniforms() const;
+
     void set(const char* name, int value) const;
     void set(const char* name, float value) const;
     void set(const char* name, const glm::vec2& value) const;

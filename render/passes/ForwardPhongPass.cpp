@@ -6,37 +6,101 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include <string>
+#include <algorithm>
+#include <cstdint>
 
 namespace penumbra {
 
 namespace {
 
-void setSlot(const Program& program, const char* name, const TextureRef& ref, bool enabled) {
-    const std::string prefix(name);
-    program.set((prefix + ".enabled").c_str(), enabled ? 1 : 0);
-    program.set((prefix + ".texcoord").c_str(), int(ref.texCoord));
-    program.set((prefix + ".transform").c_str(), ref.transform.matrix());
+void setSlot(GLuint program, GLint texcoord, GLint transform, const TextureRef& ref) {
+    glProgramUniform1i(program, texcoord, int(ref.texCoord));
+    glProgramUniformMatrix3fv(program, transform, 1, GL_FALSE,
+                              glm::value_ptr(ref.transform.matrix()));
 }
 
-int alphaModeIndex(AlphaMode mode) {
-    switch (mode) {
-    case AlphaMode::Mask:
-        return 1;
-    case AlphaMode::Blend:
-        return 2;
-    case AlphaMode::Opaque:
-        break;
-    }
-    return 0;
+// The GL texture of a slot, 0 when the material has none or its image was not decoded.
+GLuint slotTexture(GpuScene& gpuScene, const TextureRef& ref, bool srgb) {
+    return ref.valid() ? gpuScene.texture(ref.texture, srgb) : 0;
 }
 
 } // namespace
 
-void ForwardPhongPass::execute(const Inputs& in) {
+PhongVariant ForwardPhongPass::frameVariant(const Inputs& in) {
+    PhongVariant frame;
+    for (const GpuLight& light : in.lights) {
+        const int type = int(light.cone.w);
+        frame.flags |= type == 0   ? PhongVariant::DirectionalLights
+                       : type == 1 ? PhongVariant::PointLights
+                                   : PhongVariant::SpotLights;
+    }
+    frame.shadowMaps2D = int(in.shadows.maps2D.size());
+    frame.shadowCubes = int(in.shadows.cubes.size());
+    frame.pcf = in.settings.shadows.pcf;
+    return frame;
+}
+
+PhongVariant ForwardPhongPass::variantFor(GpuScene& gpuScene, const GpuPrimitive& primitive,
+                                          const PhongVariant& frame) {
+    const Material& material = gpuScene.material(primitive.material);
+    PhongVariant variant = frame;
+    if (slotTexture(gpuScene, material.baseColorTexture, true))
+        variant.flags |= PhongVariant::BaseColorTexture;
+    if (slotTexture(gpuScene, material.emissiveTexture, true))
+        variant.flags |= PhongVariant::EmissiveTexture;
+    // Normal maps need tangents; without them the interpolated normal is used.
+    if (primitive.hasTangents && slotTexture(gpuScene, material.normalTexture, false))
+        variant.flags |= PhongVariant::NormalMap;
+    if (primitive.hasColors)
+        variant.flags |= PhongVariant::VertexColors;
+    if (material.alphaMode == AlphaMode::Mask)
+        variant.flags |= PhongVariant::AlphaMask;
+    if (material.alphaMode == AlphaMode::Blend)
+        variant.flags |= PhongVariant::AlphaBlend;
+    if (material.unlit)
+        variant.flags |= PhongVariant::Unlit;
+    if (material.doubleSided)
+        variant.flags |= PhongVariant::DoubleSided;
+    return variant.normalized();
+}
+
+const ForwardPhongPass::VariantProgram&
+ForwardPhongPass::variantProgram(const PhongVariant& variant) {
+    const uint64_t key = variant.key();
+    if (auto found = mPrograms.find(key); found != mPrograms.end())
+        return found->second;
+    VariantProgram entry;
+    entry.program = &mShaders.get("phong.vert", "phong.frag", variant.defines());
+    const Program& p = *entry.program;
+    entry.model = p.location("uModel");
+    entry.normalMatrix = p.location("uNormalMatrix");
+    entry.previousModelViewProjection = p.location("uPreviousModelViewProjection");
+    entry.viewProjection = p.location("uViewProjection");
+    entry.ambient = p.location("uMaterialAmbient");
+    entry.diffuse = p.location("uMaterialDiffuse");
+    entry.specular = p.location("uMaterialSpecular");
+    entry.emission = p.location("uMaterialEmission");
+    entry.shininess = p.location("uShininess");
+    entry.alphaCutoff = p.location("uAlphaCutoff");
+    entry.baseTexcoord = p.location("uBaseColorSlot.texcoord");
+    entry.baseTransform = p.location("uBaseColorSlot.transform");
+    entry.emissiveTexcoord = p.location("uEmissiveSlot.texcoord");
+    entry.emissiveTransform = p.location("uEmissiveSlot.transform");
+    entry.normalTexcoord = p.location("uNormalSlot.texcoord");
+    entry.normalTransform = p.location("uNormalSlot.transform");
+    entry.normalScale = p.location("uNormalScale");
+    entry.sceneAmbient = p.location("uSceneAmbient");
+    entry.lightCount = p.location("uLightCount");
+    entry.linearSpotRamp = p.location("uLinearSpotRamp");
+    entry.poissonRadius = p.location("uPoissonRadius");
+    return mPrograms.emplace(key, entry).first->second;
+}
+
+ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     DebugGroup group("Forward Phong Pass");
     RenderTargets& targets = in.targets;
     const RenderSettings& settings = in.settings;
+    Counts counts;
 
     // Light array, grown to the scene (std430 arrays may be of any length).
     const size_t lightCount = in.lights.size();
@@ -51,14 +115,6 @@ void ForwardPhongPass::execute(const Inputs& in) {
         glNamedBufferSubData(mLightBuffer.id(), 0, GLsizeiptr(lightCount * sizeof(GpuLight)),
                              in.lights.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHTS, mLightBuffer.id());
-
-    const Program& program = mShaders.get(
-        "phong.vert", "phong.frag", {{"PCF_MODE", std::to_string(int(settings.shadows.pcf))}});
-    program.use();
-    program.set("uSceneAmbient", settings.ambient);
-    program.set("uLightCount", int(lightCount));
-    program.set("uLinearSpotRamp", settings.spotFalloff == SpotFalloff::Linear ? 1 : 0);
-    program.set("uPoissonRadius", settings.shadows.poissonRadius);
 
     for (size_t i = 0; i < in.shadows.maps2D.size(); ++i) {
         glBindTextureUnit(GLuint(TEXTURE_SHADOW_2D_FIRST + i), in.shadows.maps2D[i]);
@@ -84,13 +140,36 @@ void ForwardPhongPass::execute(const Inputs& in) {
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
 
+    // Each draw's variant; opaque and mask draws sorted by variant and material (blended ones
+    // keep their back-to-front order).
+    const PhongVariant frameFeatures = frameVariant(in);
+    mPrepared.clear();
+    for (size_t index = 0; index < in.draws.items.size(); ++index) {
+        const DrawItem& item = in.draws.items[index];
+        const PhongVariant variant = variantFor(in.gpuScene, *item.primitive, frameFeatures);
+        const MaterialId material = item.primitive->material;
+        mPrepared.push_back({&item, &variantProgram(variant), variant.key(),
+                             material.valid() ? uint32_t(material.index()) : UINT32_MAX,
+                             uint32_t(index)});
+    }
+    const auto opaqueEnd = mPrepared.begin() + std::ptrdiff_t(in.draws.firstBlended);
+    std::sort(mPrepared.begin(), opaqueEnd, [](const PreparedDraw& a, const PreparedDraw& b) {
+        if (a.variantKey != b.variantKey)
+            return a.variantKey < b.variantKey;
+        if (a.material != b.material)
+            return a.material < b.material;
+        return a.order < b.order;
+    });
+
     const glm::dmat4 toRelative = in.frame.toCameraRelative();
     const glm::mat4 viewProjection(in.frame.viewProjection() * in.frame.fromCameraRelative());
     const glm::dmat4 previousViewProjection = in.frame.previousViewProjection();
-    program.set("uViewProjection", viewProjection);
 
-    for (size_t index = 0; index < in.draws.items.size(); ++index) {
-        const DrawItem& item = in.draws.items[index];
+    const VariantProgram* current = nullptr;
+    uint32_t currentMaterial = 0;
+    for (size_t index = 0; index < mPrepared.size(); ++index) {
+        const PreparedDraw& draw = mPrepared[index];
+        const DrawItem& item = *draw.item;
         if (index == in.draws.firstBlended) {
             // Blended primitives: colour blends over, depth and velocity stay the opaque ones'.
             glEnablei(GL_BLEND, 0);
@@ -99,58 +178,68 @@ void ForwardPhongPass::execute(const Inputs& in) {
             glDepthMask(GL_FALSE);
             glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         }
+        const VariantProgram& vp = *draw.program;
+        const GLuint id = vp.program->id();
+        const bool switched = &vp != current;
+        if (switched) {
+            vp.program->use();
+            ++counts.programSwitches;
+            glProgramUniform3fv(id, vp.sceneAmbient, 1, glm::value_ptr(settings.ambient));
+            glProgramUniform1i(id, vp.lightCount, int(lightCount));
+            glProgramUniform1i(id, vp.linearSpotRamp,
+                               settings.spotFalloff == SpotFalloff::Linear ? 1 : 0);
+            glProgramUniform1f(id, vp.poissonRadius, settings.shadows.poissonRadius);
+            glProgramUniformMatrix4fv(id, vp.viewProjection, 1, GL_FALSE,
+                                      glm::value_ptr(viewProjection));
+            current = &vp;
+        }
+
         const GpuPrimitive& primitive = *item.primitive;
-        const Material& material = in.gpuScene.material(primitive.material);
-        const PhongMaterial& phong = in.gpuScene.phongMaterial(primitive.material);
+        if (switched || draw.material != currentMaterial) {
+            currentMaterial = draw.material;
+            const Material& material = in.gpuScene.material(primitive.material);
+            const PhongMaterial& phong = in.gpuScene.phongMaterial(primitive.material);
+            glProgramUniform4fv(id, vp.ambient, 1, glm::value_ptr(phong.ambient));
+            glProgramUniform4fv(id, vp.diffuse, 1, glm::value_ptr(phong.diffuse));
+            glProgramUniform4fv(id, vp.specular, 1, glm::value_ptr(phong.specular));
+            glProgramUniform4fv(id, vp.emission, 1, glm::value_ptr(phong.emission));
+            glProgramUniform1f(id, vp.shininess, phong.shininess);
+            glProgramUniform1f(id, vp.alphaCutoff, material.alphaCutoff);
+            const PhongVariant variant = variantFor(in.gpuScene, primitive, frameFeatures);
+            if (variant.has(PhongVariant::BaseColorTexture)) {
+                const TextureRef& ref = material.baseColorTexture;
+                setSlot(id, vp.baseTexcoord, vp.baseTransform, ref);
+                glBindTextureUnit(TEXTURE_BASE_COLOR, slotTexture(in.gpuScene, ref, true));
+                glBindSampler(TEXTURE_BASE_COLOR, in.gpuScene.sampler(ref.texture));
+            }
+            if (variant.has(PhongVariant::EmissiveTexture)) {
+                const TextureRef& ref = material.emissiveTexture;
+                setSlot(id, vp.emissiveTexcoord, vp.emissiveTransform, ref);
+                glBindTextureUnit(TEXTURE_EMISSIVE, slotTexture(in.gpuScene, ref, true));
+                glBindSampler(TEXTURE_EMISSIVE, in.gpuScene.sampler(ref.texture));
+            }
+            if (variant.has(PhongVariant::NormalMap)) {
+                const TextureRef& ref = material.normalTexture;
+                setSlot(id, vp.normalTexcoord, vp.normalTransform, ref);
+                glProgramUniform1f(id, vp.normalScale, ref.scale);
+                glBindTextureUnit(TEXTURE_NORMAL, slotTexture(in.gpuScene, ref, false));
+                glBindSampler(TEXTURE_NORMAL, in.gpuScene.sampler(ref.texture));
+            }
+            if (material.doubleSided) {
+                glDisable(GL_CULL_FACE);
+            } else {
+                glEnable(GL_CULL_FACE);
+                glCullFace(GL_BACK);
+            }
+        }
 
         const glm::mat4 model(toRelative * item.world);
-        program.set("uModel", model);
-        program.set("uNormalMatrix",
-                    glm::mat3(glm::transpose(glm::inverse(glm::dmat3(item.world)))));
-        program.set("uPreviousModelViewProjection",
-                    glm::mat4(previousViewProjection * item.previousWorld));
-        program.set("uHasTangents", primitive.hasTangents ? 1 : 0);
-        program.set("uHasColors", primitive.hasColors ? 1 : 0);
-
-        program.set("uMaterialAmbient", phong.ambient);
-        program.set("uMaterialDiffuse", phong.diffuse);
-        program.set("uMaterialSpecular", phong.specular);
-        program.set("uMaterialEmission", phong.emission);
-        program.set("uShininess", phong.shininess);
-        program.set("uAlphaMode", alphaModeIndex(material.alphaMode));
-        program.set("uAlphaCutoff", material.alphaCutoff);
-        program.set("uDoubleSided", material.doubleSided ? 1 : 0);
-        program.set("uUnlit", material.unlit ? 1 : 0);
-        program.set("uNormalScale", material.normalTexture.scale);
-
-        struct Slot {
-            const char* name;
-            const TextureRef& ref;
-            GLuint unit;
-            bool srgb;
-        };
-        const Slot slots[] = {
-            {"uBaseColorSlot", material.baseColorTexture, TEXTURE_BASE_COLOR, true},
-            {"uEmissiveSlot", material.emissiveTexture, TEXTURE_EMISSIVE, true},
-            {"uNormalSlot", material.normalTexture, TEXTURE_NORMAL, false},
-        };
-        for (const Slot& slot : slots) {
-            GLuint texture =
-                slot.ref.valid() ? in.gpuScene.texture(slot.ref.texture, slot.srgb) : 0;
-            // Normal maps need tangents; without them the interpolated normal is used.
-            const bool enabled =
-                texture != 0 && (slot.unit != TEXTURE_NORMAL || primitive.hasTangents);
-            setSlot(program, slot.name, slot.ref, enabled);
-            glBindTextureUnit(slot.unit, texture);
-            glBindSampler(slot.unit, enabled ? in.gpuScene.sampler(slot.ref.texture) : 0);
-        }
-
-        if (material.doubleSided) {
-            glDisable(GL_CULL_FACE);
-        } else {
-            glEnable(GL_CULL_FACE);
-            glCullFace(GL_BACK);
-        }
+        glProgramUniformMatrix4fv(id, vp.model, 1, GL_FALSE, glm::value_ptr(model));
+        const glm::mat3 normalMatrix(glm::transpose(glm::inverse(glm::dmat3(item.world))));
+        glProgramUniformMatrix3fv(id, vp.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+        const glm::mat4 previous(previousViewProjection * item.previousWorld);
+        glProgramUniformMatrix4fv(id, vp.previousModelViewProjection, 1, GL_FALSE,
+                                  glm::value_ptr(previous));
         // A mirroring transform (negative determinant) reverses the winding on screen.
         glFrontFace(glm::determinant(glm::dmat3(item.world)) < 0.0 ? GL_CW : GL_CCW);
 
@@ -159,6 +248,7 @@ void ForwardPhongPass::execute(const Inputs& in) {
             glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
         else
             glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
+        ++counts.draws;
     }
 
     glDisablei(GL_BLEND, 0);
@@ -166,6 +256,7 @@ void ForwardPhongPass::execute(const Inputs& in) {
     glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glFrontFace(GL_CCW);
     glDisable(GL_CULL_FACE);
+    return counts;
 }
 
 } // namespace penumbra

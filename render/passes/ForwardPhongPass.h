@@ -1,8 +1,10 @@
 #pragma once
 // Pass 2: per-fragment Phong (digest eq. 2.0-2.4) with emission over every light of the scene
 // (a shader storage buffer sized to the scene, no fixed cap), shadowed with PCF; writes the HDR
-// colour and velocity targets. Opaque and mask primitives first, then blended ones back to
-// front without writing depth or velocity.
+// colour and velocity targets. Opaque and mask primitives first, sorted by shader variant and
+// material to cut state changes, then blended ones back to front without writing depth or
+// velocity. Each draw uses the phong variant of its features (PhongVariant), built on first
+// use and cached with its uniform locations.
 
 #include "render/DrawList.h"
 #include "render/GpuLight.h"
@@ -10,8 +12,10 @@
 #include "render/core/RenderSettings.h"
 #include "render/gl/GlHandle.h"
 #include "render/gl/ShaderLibrary.h"
+#include "render/passes/PhongVariant.h"
 #include "render/passes/ShadowPass.h"
 
+#include <map>
 #include <vector>
 
 namespace penumbra {
@@ -23,17 +27,50 @@ public:
         const DrawList& draws;
         const FrameContext& frame;
         const RenderSettings& settings;
+        // Ordered as phong.frag reads them: the lights with 2D map slot i at index i, then those
+        // with cube slot i at maps2D.size() + i, then the unshadowed ones.
         const std::vector<GpuLight>& lights;
         const ShadowPass::Outputs& shadows;
         RenderTargets& targets;
     };
+    struct Counts {
+        size_t draws = 0;
+        size_t programSwitches = 0;
+    };
 
     explicit ForwardPhongPass(ShaderLibrary& shaders) : mShaders(shaders) {}
     // Writes targets.hdrColor, targets.velocity and targets.depth.
-    void execute(const Inputs& inputs);
+    Counts execute(const Inputs& inputs);
+
+    // The frame's part of the variant: light types present, shadow map counts, PCF mode.
+    static PhongVariant frameVariant(const Inputs& inputs);
+    // The variant of one primitive in a frame (material and primitive flags added).
+    static PhongVariant variantFor(GpuScene& gpuScene, const GpuPrimitive& primitive,
+                                   const PhongVariant& frame);
+    // The program of a variant (built on first use); for tests that inspect variants.
+    const Program& program(const PhongVariant& variant) { return *variantProgram(variant).program; }
 
 private:
+    struct VariantProgram {
+        const Program* program = nullptr;
+        GLint model, normalMatrix, previousModelViewProjection, viewProjection;
+        GLint ambient, diffuse, specular, emission, shininess, alphaCutoff;
+        GLint baseTexcoord, baseTransform, emissiveTexcoord, emissiveTransform;
+        GLint normalTexcoord, normalTransform, normalScale;
+        GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius;
+    };
+    struct PreparedDraw {
+        const DrawItem* item;
+        const VariantProgram* program;
+        uint64_t variantKey;
+        uint32_t material;
+        uint32_t order; // position in the draw list: ties keep it
+    };
+    const VariantProgram& variantProgram(const PhongVariant& variant);
+
     ShaderLibrary& mShaders;
+    std::map<uint64_t, VariantProgram> mPrograms;
+    std::vector<PreparedDraw> mPrepared; // reused every frame
     GlBuffer mLightBuffer;
     size_t mLightCapacity = 0;
 };

@@ -2,6 +2,7 @@
 
 #include "render/core/ShadowFrustum.h"
 #include "render/gl/DebugGroup.h"
+#include "render/gl/TextureBytes.h"
 
 #include "shaders/common/bindings.glsl"
 
@@ -54,6 +55,13 @@ double filterReach(const ShadowSettings& settings) {
     return 1.0;
 }
 
+// Does a sphere touch a box? (Distance from the centre to the box's nearest point.)
+bool sphereTouchesBox(const glm::dvec3& centre, double radius, const Aabb& box) {
+    const glm::dvec3 nearest = glm::clamp(centre, box.min, box.max);
+    const glm::dvec3 d = centre - nearest;
+    return glm::dot(d, d) <= radius * radius;
+}
+
 } // namespace
 
 ShadowPass::ShadowPass(ShaderLibrary& shaders)
@@ -67,11 +75,13 @@ ShadowPass::DepthMap& ShadowPass::map(std::vector<DepthMap>& maps, size_t slot, 
     DepthMap& depthMap = maps[slot];
     if (depthMap.size == size && depthMap.texture)
         return depthMap;
+    const GLenum format = GL_DEPTH_COMPONENT24;
     depthMap = DepthMap{};
     depthMap.size = size;
+    depthMap.bytes = size_t(size) * size_t(size) * (cube ? 6 : 1) * bytesPerTexel(format);
     depthMap.texture = GlTexture::create(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
     depthMap.texture.label(cube ? "shadow-cube" : "shadow-2d");
-    glTextureStorage2D(depthMap.texture.id(), 1, GL_DEPTH_COMPONENT24, size, size);
+    glTextureStorage2D(depthMap.texture.id(), 1, format, size, size);
     for (int face = 0; face < (cube ? 6 : 1); ++face) {
         GlFramebuffer fbo = GlFramebuffer::create();
         if (cube)
@@ -88,9 +98,10 @@ ShadowPass::DepthMap& ShadowPass::map(std::vector<DepthMap>& maps, size_t slot, 
 
 void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
                              const glm::dmat4& lightViewProjection, GLuint fbo, int size) {
-    const Program& opaque = mShaders.get("shadow_depth.vert", "shadow_depth.frag");
+    const Program& opaque = mShaders.get("shadow_depth.vert", "shadow_depth.frag", {});
     const Program& cutout =
         mShaders.get("shadow_depth.vert", "shadow_depth.frag", {{"ALPHA_TEST", ""}});
+    ++mOut.depthRenders;
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, size, size);
     const float one = 1.0f;
@@ -100,7 +111,11 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
         const Material& material = gpuScene.material(primitive.material);
         const bool alphaTested = material.alphaMode != AlphaMode::Opaque;
         const Program& program = alphaTested ? cutout : opaque;
-        program.use();
+        if (&program != mCurrentProgram) {
+            program.use();
+            mCurrentProgram = &program;
+            ++mOut.programSwitches;
+        }
         program.set("uLightModelViewProjection", toFloat(lightViewProjection * item.world));
         if (alphaTested) {
             const TextureRef& base = material.baseColorTexture;
@@ -121,13 +136,48 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
             glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
         else
             glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
+        ++mOut.draws;
     }
 }
 
-ShadowPass::Outputs ShadowPass::execute(const Inputs& in) {
+size_t ShadowPass::allocatedBytes() const {
+    size_t bytes = 0;
+    for (const auto* maps : {&m2D, &mCubes}) {
+        for (const DepthMap& depthMap : *maps)
+            bytes += depthMap.texture ? depthMap.bytes : 0;
+    }
+    return bytes;
+}
+
+void ShadowPass::updateCasters(const DrawList& draws) {
+    bool same = mCasters.size() == draws.items.size();
+    for (size_t i = 0; same && i < draws.items.size(); ++i)
+        same = mCasters[i] == CasterState{draws.items[i].primitive, draws.items[i].world};
+    if (same)
+        return;
+    ++mCasterGeneration;
+    mCasters.clear();
+    for (const DrawItem& item : draws.items)
+        mCasters.push_back({item.primitive, item.world});
+}
+
+bool ShadowPass::needsRender(DepthMap& depthMap, const MapKey& key, bool skipUnneededWork) {
+    const bool reuse = skipUnneededWork && depthMap.rendered && depthMap.key == key;
+    depthMap.rendered = true;
+    depthMap.key = key;
+    ++(reuse ? mOut.mapsReused : mOut.mapsRendered);
+    return !reuse;
+}
+
+const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     DebugGroup group("Shadow Pass");
-    Outputs out;
-    out.shadows.resize(in.lights.size());
+    Outputs& out = mOut;
+    out.shadows.assign(in.lights.size(), LightShadow{});
+    out.maps2D.clear();
+    out.cubes.clear();
+    out.droppedLights = out.culledLights = 0;
+    out.mapsRendered = out.mapsReused = out.depthRenders = out.draws = out.programSwitches = 0;
+    mCurrentProgram = nullptr;
     out.sampler = in.settings.pcf == PcfMode::Hardware2x2 || in.settings.pcf == PcfMode::Poisson
                       ? mLinearSampler.id()
                       : mNearestSampler.id();
@@ -152,6 +202,10 @@ ShadowPass::Outputs ShadowPass::execute(const Inputs& in) {
     const glm::dmat4 fromRelative = in.frame.fromCameraRelative();
     const auto viewCorners = viewFrustumCorners(glm::inverse(in.frame.view), in.frame.projection,
                                                 in.frame.nearPlane, in.frame.farPlane);
+    Aabb viewBounds;
+    for (const glm::dvec3& corner : viewCorners)
+        viewBounds.extend(corner);
+    updateCasters(in.draws);
     size_t next2D = 0, nextCube = 0;
     for (size_t i = 0; i < in.lights.size(); ++i) {
         // An invalid id is the renderer's default light, which always casts.
@@ -159,6 +213,15 @@ ShadowPass::Outputs ShadowPass::execute(const Inputs& in) {
         if (id.valid() && !in.scene.lights[id.index()].castsShadows)
             continue;
         const PhongLight& phong = in.lights[i];
+        // Beyond its range a light adds exactly nothing (the range window is 0 there), so one
+        // whose range sphere misses the view frustum's bounds shadows no visible pixel. The
+        // sphere grows by 1% so float rounding in the shader cannot light a pixel the test
+        // called unlit.
+        if (in.skipUnneededWork && phong.type != LightType::Directional && phong.range > 0.0f &&
+            !sphereTouchesBox(glm::dvec3(phong.position), double(phong.range) * 1.01, viewBounds)) {
+            ++out.culledLights;
+            continue;
+        }
         const int size =
             std::clamp(in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX), 128, 8192);
         LightShadow& shadow = out.shadows[i];
@@ -178,9 +241,14 @@ ShadowPass::Outputs ShadowPass::execute(const Inputs& in) {
             range.x = std::min(range.x, range.y * 0.5);
             const auto faces = cubeShadowFaces(position, range.x, range.y, size);
             DepthMap& depthMap = map(mCubes, nextCube, size, true);
-            for (size_t face = 0; face < 6; ++face)
-                renderDepth(in.gpuScene, in.draws, faces[face].viewProjection(),
-                            depthMap.framebuffers[face].id(), size);
+            const MapKey key{
+                faces[0].viewProjection(),  range.x,          range.y, in.settings.slopeBias,
+                in.settings.slopeBiasUnits, mCasterGeneration};
+            if (needsRender(depthMap, key, in.skipUnneededWork)) {
+                for (size_t face = 0; face < 6; ++face)
+                    renderDepth(in.gpuScene, in.draws, faces[face].viewProjection(),
+                                depthMap.framebuffers[face].id(), size);
+            }
             shadow.slot = int(nextCube++);
             shadow.cube = true;
             shadow.normalOffset = float(texelOffset * faces[0].texelWorldSize);
@@ -208,8 +276,12 @@ ShadowPass::Outputs ShadowPass::execute(const Inputs& in) {
                               range.x, range.y, size);
         }
         DepthMap& depthMap = map(m2D, next2D, size, false);
-        renderDepth(in.gpuScene, in.draws, projection.viewProjection(),
-                    depthMap.framebuffers[0].id(), size);
+        const MapKey key{projection.viewProjection(), projection.nearPlane,
+                         projection.farPlane,         in.settings.slopeBias,
+                         in.settings.slopeBiasUnits,  mCasterGeneration};
+        if (needsRender(depthMap, key, in.skipUnneededWork))
+            renderDepth(in.gpuScene, in.draws, projection.viewProjection(),
+                        depthMap.framebuffers[0].id(), size);
         shadow.slot = int(next2D++);
         shadow.matrix = toFloat(projection.viewProjection() * fromRelative);
         shadow.normalOffset = float(texelOffset * projection.texelWorldSize);

@@ -2,6 +2,12 @@
 // Pass 1: depth-only renders from each shadow-casting light into depth textures sampled with
 // hardware comparison. Directional and spot lights get a 2D map, point lights a cube map (six
 // faces). Maps are kept between frames and reallocated only when their size changes.
+//
+// Work skipping (Inputs::skipUnneededWork): a point or spot light whose range sphere misses
+// the camera's view frustum lights no visible pixel, so it gets no map (its shadow cannot fall
+// on anything visible); a map whose light projection, size, bias state and casters are all
+// the same as when it was last rendered is reused as it is (the render would write the same
+// depths). Both leave the image bit for bit what a full shadow pass gives.
 
 #include "render/DrawList.h"
 #include "render/core/FrameContext.h"
@@ -11,6 +17,7 @@
 
 #include "scenegraph/PhongMapping.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace penumbra {
@@ -35,31 +42,65 @@ public:
         // The scene's lights in lightNodes() order, already mapped to Phong state (world).
         const std::vector<PhongLight>& lights;
         const std::vector<LightId>& lightIds;
+        bool skipUnneededWork = true;
     };
     struct Outputs {
-        std::vector<LightShadow> shadows; // parallel to Inputs::lights
-        std::vector<GLuint> maps2D;       // slot -> depth texture (GL_TEXTURE_2D)
-        std::vector<GLuint> cubes;        // slot -> depth texture (GL_TEXTURE_CUBE_MAP)
-        GLuint sampler = 0;               // comparison sampler for the PCF mode
-        size_t droppedLights = 0;         // shadow casters beyond the slot limits
+        std::vector<LightShadow> shadows;        // parallel to Inputs::lights
+        std::vector<GLuint> maps2D;              // slot -> depth texture (GL_TEXTURE_2D)
+        std::vector<GLuint> cubes;               // slot -> depth texture (GL_TEXTURE_CUBE_MAP)
+        GLuint sampler = 0;                      // comparison sampler for the PCF mode
+        size_t droppedLights = 0;                // shadow casters beyond the slot limits
+        size_t culledLights = 0;                 // casting lights that light nothing visible
+        size_t mapsRendered = 0, mapsReused = 0; // a cube map counts once
+        size_t depthRenders = 0;                 // 2D maps plus cube faces rendered
+        size_t draws = 0;
+        size_t programSwitches = 0;
     };
 
     explicit ShadowPass(ShaderLibrary& shaders);
-    Outputs execute(const Inputs& inputs);
+    // The outputs live in the pass (storage reused every frame) until the next execute().
+    const Outputs& execute(const Inputs& inputs);
+    // Forget what the kept maps hold (a new scene upload): the next frame renders them all.
+    void invalidate() { ++mCasterGeneration; }
+    // GPU memory of the depth maps currently allocated.
+    size_t allocatedBytes() const;
 
 private:
+    // What a map's depths depend on; equal keys render equal maps.
+    struct MapKey {
+        glm::dmat4 viewProjection{0.0}; // a cube map's first face (the rest follow from it)
+        double nearPlane = 0.0, farPlane = 0.0;
+        float slopeBias = 0.0f, slopeBiasUnits = 0.0f;
+        uint64_t casterGeneration = 0;
+        bool operator==(const MapKey&) const = default;
+    };
     struct DepthMap {
         GlTexture texture;
         std::vector<GlFramebuffer> framebuffers; // one, or six for a cube map
         int size = 0;
+        size_t bytes = 0;
+        bool rendered = false; // `key` describes what it holds
+        MapKey key;
+    };
+    struct CasterState {
+        const GpuPrimitive* primitive;
+        glm::dmat4 world;
+        bool operator==(const CasterState&) const = default;
     };
     DepthMap& map(std::vector<DepthMap>& maps, size_t slot, int size, bool cube);
+    // True when the map must be (re)rendered for `key`; records the key.
+    bool needsRender(DepthMap& depthMap, const MapKey& key, bool skipUnneededWork);
+    void updateCasters(const DrawList& draws);
     void renderDepth(GpuScene& gpuScene, const DrawList& draws,
                      const glm::dmat4& lightViewProjection, GLuint fbo, int size);
 
     ShaderLibrary& mShaders;
     std::vector<DepthMap> m2D, mCubes;
     GlSampler mLinearSampler, mNearestSampler;
+    Outputs mOut;
+    std::vector<CasterState> mCasters; // the draw list's casters as of mCasterGeneration
+    uint64_t mCasterGeneration = 1;
+    const Program* mCurrentProgram = nullptr;
 };
 
 } // namespace penumbra

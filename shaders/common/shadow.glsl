@@ -7,8 +7,21 @@
 #define PCF_MODE 2
 #endif
 
-layout(binding = TEXTURE_SHADOW_2D_FIRST) uniform sampler2DShadow uShadowMaps[MAX_SHADOW_MAPS_2D];
-layout(binding = TEXTURE_SHADOW_CUBE_FIRST) uniform samplerCubeShadow uShadowCubes[MAX_SHADOW_CUBES];
+// SHADOW_MAPS_2D / SHADOW_CUBES (variant defines, render/passes/PhongVariant.h): how many 2D and
+// cube maps the frame has; the sampler arrays hold exactly those, and none when 0.
+#ifndef SHADOW_MAPS_2D
+#define SHADOW_MAPS_2D 0
+#endif
+#ifndef SHADOW_CUBES
+#define SHADOW_CUBES 0
+#endif
+
+#if SHADOW_MAPS_2D > 0
+layout(binding = TEXTURE_SHADOW_2D_FIRST) uniform sampler2DShadow uShadowMaps[SHADOW_MAPS_2D];
+#endif
+#if SHADOW_CUBES > 0
+layout(binding = TEXTURE_SHADOW_CUBE_FIRST) uniform samplerCubeShadow uShadowCubes[SHADOW_CUBES];
+#endif
 uniform float uPoissonRadius; // texels
 
 const vec2 kPoisson[16] = vec2[](
@@ -36,6 +49,7 @@ float gridRadius() {
 #endif
 }
 
+#if SHADOW_MAPS_2D > 0
 float shadow2D(int slot, vec3 coord) {
     // Outside the map: nothing was rendered there, so nothing casts a shadow.
     if (any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))))
@@ -67,6 +81,9 @@ float shadow2D(int slot, vec3 coord) {
 #endif
 }
 
+#endif
+
+#if SHADOW_CUBES > 0
 // `toFragment` is the vector from the light to the fragment (world axes), `reference` the
 // depth to compare, in the cube faces' [0, 1] depth.
 float shadowCube(int slot, vec3 toFragment, float reference) {
@@ -105,6 +122,8 @@ float shadowCube(int slot, vec3 toFragment, float reference) {
 #endif
 }
 
+#endif
+
 // The [0, 1] depth a perspective shadow projection (near zn, far zf) stores for a point at view
 // depth z, moved `bias` of the frustum's depth range towards the light. The constant bias is a
 // fraction of (far - near) for every light type: for orthographic maps that is exactly a depth
@@ -115,31 +134,40 @@ float perspectiveReference(float z, float zn, float zf, float bias) {
     return ndc * 0.5 + 0.5;
 }
 
-// Fraction of the light reaching a fragment at camera-relative `position` with geometric
-// normal `normal` (unit).
-float shadowFactor(Light light, vec3 position, vec3 normal) {
-    int slot = light.shadow.x;
-    if (slot < 0)
-        return 1.0;
+// The receiver's lookup point: moved off the surface along its geometric normal (unit) by a
+// number of texels at this distance, so a surface does not compare against its own texels.
+vec3 shadowLookupPoint(Light light, vec3 position, vec3 normal) {
     bool directional = light.position.w == 0.0;
     float distanceToLight = directional ? 1.0 : length(light.position.xyz - position);
-    // Normal offset: move the lookup point off the surface by a number of texels at this
-    // distance, so a surface does not compare against its own texels.
-    vec3 shifted = position + normal * light.shadowParams.y * distanceToLight;
+    return position + normal * light.shadowParams.y * distanceToLight;
+}
+
+// Fraction of the light reaching a fragment at camera-relative `position` with geometric
+// normal `normal` (unit), for a light with 2D map `slot` (directional or spot) ...
+#if SHADOW_MAPS_2D > 0
+float shadowFactor2D(Light light, int slot, vec3 position, vec3 normal) {
+    vec3 shifted = shadowLookupPoint(light, position, normal);
     float bias = light.shadowParams.x;
     float zn = light.shadowParams.z, zf = light.shadowParams.w;
-    if (light.shadow.y == 1) {
-        vec3 toFragment = shifted - light.position.xyz;
-        // A cube face's view depth is the distance along its major axis.
-        float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
-        return shadowCube(slot, toFragment, perspectiveReference(major, zn, zf, bias));
-    }
     vec4 clip = light.shadowMatrix * vec4(shifted, 1.0);
     if (clip.w <= 0.0)
         return 1.0;
     vec3 ndc = clip.xyz / clip.w;
     // Spot maps are perspective: clip.w is the view depth.
-    float reference = directional ? ndc.z * 0.5 + 0.5 - bias
-                                  : perspectiveReference(clip.w, zn, zf, bias);
+    float reference = light.position.w == 0.0 ? ndc.z * 0.5 + 0.5 - bias
+                                              : perspectiveReference(clip.w, zn, zf, bias);
     return shadow2D(slot, vec3(ndc.xy * 0.5 + 0.5, reference));
 }
+#endif
+
+// ... or with cube map `slot` (point).
+#if SHADOW_CUBES > 0
+float shadowFactorCube(Light light, int slot, vec3 position, vec3 normal) {
+    vec3 toFragment = shadowLookupPoint(light, position, normal) - light.position.xyz;
+    // A cube face's view depth is the distance along its major axis.
+    float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
+    return shadowCube(slot, toFragment,
+                      perspectiveReference(major, light.shadowParams.z, light.shadowParams.w,
+                                           light.shadowParams.x));
+}
+#endif

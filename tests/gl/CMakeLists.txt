@@ -13,6 +13,7 @@ add_executable(penumbra-gl-tests
     PhongGLTest.cpp
     RenderSettingsTest.cpp
     ShaderGLTest.cpp
+    ShaderVariantGLTest.cpp
     ShadowFrustumTest.cpp
     ShadowGLTest.cpp
 )

@@ -60,14 +60,15 @@ TEST_SUITE("gl") {
         scene.update(0.0);
         RenderSettings settings;
         settings.width = settings.height = 64;
+        settings.skipUnneededWork = false; // a still frame would skip the blur and its timer
         Renderer renderer;
         for (int frame = 0; frame < 2; ++frame) {
             const FrameStats stats = renderer.render(scene, cameraNode, settings);
             REQUIRE(stats.gpuTimes.size() == 4);
-            CHECK(stats.gpuTimes[0].pass == "shadow");
-            CHECK(stats.gpuTimes[1].pass == "main");
-            CHECK(stats.gpuTimes[2].pass == "motion-blur");
-            CHECK(stats.gpuTimes[3].pass == "display");
+            CHECK(std::string(stats.gpuTimes[0].pass) == "shadow");
+            CHECK(std::string(stats.gpuTimes[1].pass) == "main");
+            CHECK(std::string(stats.gpuTimes[2].pass) == "motion-blur");
+            CHECK(std::string(stats.gpuTimes[3].pass) == "display");
             for (const auto& time : stats.gpuTimes) {
                 CAPTURE(time.pass);
                 CHECK(time.milliseconds >= 0.0);

@@ -1,0 +1,60 @@
+#include "render/passes/PhongVariant.h"
+
+#include <string>
+
+namespace penumbra {
+
+namespace {
+
+struct FlagDefine {
+    PhongVariant::Flag flag;
+    const char* define;
+};
+
+constexpr FlagDefine kFlagDefines[] = {
+    {PhongVariant::BaseColorTexture, "BASE_COLOR_TEXTURE"},
+    {PhongVariant::EmissiveTexture, "EMISSIVE_TEXTURE"},
+    {PhongVariant::NormalMap, "NORMAL_MAP"},
+    {PhongVariant::VertexColors, "VERTEX_COLORS"},
+    {PhongVariant::AlphaMask, "ALPHA_MASK"},
+    {PhongVariant::AlphaBlend, "ALPHA_BLEND"},
+    {PhongVariant::Unlit, "UNLIT"},
+    {PhongVariant::DoubleSided, "DOUBLE_SIDED"},
+    {PhongVariant::DirectionalLights, "DIRECTIONAL_LIGHTS"},
+    {PhongVariant::PointLights, "POINT_LIGHTS"},
+    {PhongVariant::SpotLights, "SPOT_LIGHTS"},
+};
+
+} // namespace
+
+PhongVariant PhongVariant::normalized() const {
+    if (!has(Unlit))
+        return *this;
+    PhongVariant unlit = *this;
+    unlit.flags &= kMaterialFlags;
+    unlit.shadowMaps2D = 0;
+    unlit.shadowCubes = 0;
+    unlit.pcf = PcfMode::Grid16;
+    return unlit;
+}
+
+uint64_t PhongVariant::key() const {
+    return uint64_t(flags) | uint64_t(shadowMaps2D & 0xff) << 32 |
+           uint64_t(shadowCubes & 0xff) << 40 | uint64_t(int(pcf) & 0xff) << 48;
+}
+
+std::vector<ShaderDefine> PhongVariant::defines() const {
+    std::vector<ShaderDefine> defines;
+    for (const FlagDefine& entry : kFlagDefines) {
+        if (has(entry.flag))
+            defines.push_back({entry.define, ""});
+    }
+    if (!has(Unlit)) {
+        defines.push_back({"PCF_MODE", std::to_string(int(pcf))});
+        defines.push_back({"SHADOW_MAPS_2D", std::to_string(shadowMaps2D)});
+        defines.push_back({"SHADOW_CUBES", std::to_string(shadowCubes)});
+    }
+    return defines;
+}
+
+} // namespace penumbra

@@ -1,0 +1,49 @@
+#pragma once
+// Which build of phong.vert/phong.frag a draw needs: the features its material and primitive
+// use and the lights and shadow maps of the frame, as #defines (the shaders' header lists
+// them). A variant declares and reads only what it uses, so an untextured material's program
+// has no texture samplers and a frame without point lights no cube-map code.
+//
+// To add a feature: a Flag bit and its define name in PhongVariant.cpp's table, and the
+// #ifdef in the shaders; the key, the cache and the defines follow from the table.
+
+#include "render/core/RenderSettings.h"
+#include "render/core/ShaderSource.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace penumbra {
+
+struct PhongVariant {
+    enum Flag : uint32_t {
+        // per material and primitive
+        BaseColorTexture = 1u << 0,
+        EmissiveTexture = 1u << 1,
+        NormalMap = 1u << 2, // a normal texture and tangents
+        VertexColors = 1u << 3,
+        AlphaMask = 1u << 4,
+        AlphaBlend = 1u << 5,
+        Unlit = 1u << 6,
+        DoubleSided = 1u << 7,
+        // per frame
+        DirectionalLights = 1u << 8,
+        PointLights = 1u << 9,
+        SpotLights = 1u << 10,
+    };
+    static constexpr uint32_t kMaterialFlags = (1u << 8) - 1;
+
+    uint32_t flags = 0;
+    int shadowMaps2D = 0; // 0..MAX_SHADOW_MAPS_2D
+    int shadowCubes = 0;  // 0..MAX_SHADOW_CUBES
+    PcfMode pcf = PcfMode::Grid16;
+
+    bool has(Flag flag) const { return (flags & flag) != 0; }
+    // Unlit surfaces read no light: their variant drops the frame's light and shadow features.
+    PhongVariant normalized() const;
+    // A unique number per variant (flags, map counts, PCF mode), for caches.
+    uint64_t key() const;
+    std::vector<ShaderDefine> defines() const;
+};
+
+} // namespace penumbra

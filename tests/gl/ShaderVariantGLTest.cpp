@@ -1,0 +1,186 @@
+// Shader variants of the main pass: each variant declares and reads only what its features
+// need (checked against the driver's list of active uniforms), and a draw gets the variant of
+// its material, primitive and frame.
+
+#include "GlTestContext.h"
+#include "TestScenes.h"
+
+#include "render/GpuScene.h"
+#include "render/gl/ShaderLibrary.h"
+#include "render/passes/ForwardPhongPass.h"
+#include "render/passes/PhongVariant.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <string>
+
+using namespace penumbra;
+using namespace penumbra::test;
+
+namespace {
+
+bool isSampler(GLenum type) {
+    switch (type) {
+    case GL_SAMPLER_2D:
+    case GL_SAMPLER_2D_SHADOW:
+    case GL_SAMPLER_CUBE:
+    case GL_SAMPLER_CUBE_SHADOW:
+        return true;
+    default:
+        return false;
+    }
+}
+
+std::string names(const std::vector<ActiveUniform>& uniforms) {
+    std::string text;
+    for (const auto& uniform : uniforms)
+        text += uniform.name + " ";
+    return text;
+}
+
+const ActiveUniform* find(const std::vector<ActiveUniform>& uniforms, const std::string& name) {
+    auto it = std::find_if(uniforms.begin(), uniforms.end(),
+                           [&](const ActiveUniform& u) { return u.name == name; });
+    return it == uniforms.end() ? nullptr : &*it;
+}
+
+size_t samplerCount(const std::vector<ActiveUniform>& uniforms) {
+    return size_t(std::count_if(uniforms.begin(), uniforms.end(),
+                                [](const ActiveUniform& u) { return isSampler(u.type); }));
+}
+
+std::vector<ActiveUniform> uniformsOf(ShaderLibrary& library, const PhongVariant& variant) {
+    return library.get("phong.vert", "phong.frag", variant.defines()).activeUniforms();
+}
+
+} // namespace
+
+TEST_SUITE("gl") {
+
+    TEST_CASE("phong variant: an untextured material lit by an unshadowed light reads no sampler") {
+        requireGlContext();
+        ShaderLibrary library;
+        PhongVariant variant;
+        variant.flags = PhongVariant::DirectionalLights;
+        const auto uniforms = uniformsOf(library, variant);
+        INFO(names(uniforms));
+        CHECK(samplerCount(uniforms) == 0);
+        CHECK(find(uniforms, "uBaseColorSlot.transform") == nullptr);
+        CHECK(find(uniforms, "uAlphaCutoff") == nullptr);
+        CHECK(find(uniforms, "uLinearSpotRamp") == nullptr);
+        CHECK(find(uniforms, "uPoissonRadius") == nullptr);
+        // What it does read: the model matrices, the material and the light count.
+        CHECK(find(uniforms, "uModel") != nullptr);
+        CHECK(find(uniforms, "uMaterialDiffuse") != nullptr);
+        CHECK(find(uniforms, "uLightCount") != nullptr);
+    }
+
+    TEST_CASE("phong variant: textures, mask and spot lights add exactly their uniforms") {
+        requireGlContext();
+        ShaderLibrary library;
+        PhongVariant variant;
+        variant.flags =
+            PhongVariant::BaseColorTexture | PhongVariant::AlphaMask | PhongVariant::SpotLights;
+        const auto uniforms = uniformsOf(library, variant);
+        INFO(names(uniforms));
+        CHECK(samplerCount(uniforms) == 1);
+        const ActiveUniform* base = find(uniforms, "uBaseColorTexture");
+        REQUIRE(base != nullptr);
+        CHECK(base->type == GL_SAMPLER_2D);
+        CHECK(find(uniforms, "uBaseColorSlot.transform") != nullptr);
+        CHECK(find(uniforms, "uAlphaCutoff") != nullptr);
+        CHECK(find(uniforms, "uLinearSpotRamp") != nullptr);
+        CHECK(find(uniforms, "uEmissiveTexture") == nullptr);
+        CHECK(find(uniforms, "uNormalTexture") == nullptr);
+
+        PhongVariant mapped;
+        mapped.flags = PhongVariant::NormalMap | PhongVariant::EmissiveTexture |
+                       PhongVariant::DirectionalLights;
+        const auto mappedUniforms = uniformsOf(library, mapped);
+        INFO(names(mappedUniforms));
+        CHECK(samplerCount(mappedUniforms) == 2);
+        CHECK(find(mappedUniforms, "uNormalTexture") != nullptr);
+        CHECK(find(mappedUniforms, "uNormalScale") != nullptr);
+        CHECK(find(mappedUniforms, "uEmissiveTexture") != nullptr);
+        CHECK(find(mappedUniforms, "uBaseColorTexture") == nullptr);
+    }
+
+    TEST_CASE("phong variant: the shadow sampler arrays hold exactly the frame's maps") {
+        requireGlContext();
+        ShaderLibrary library;
+        PhongVariant variant;
+        variant.flags = PhongVariant::DirectionalLights | PhongVariant::PointLights;
+        variant.shadowMaps2D = 2;
+        variant.shadowCubes = 1;
+        variant.pcf = PcfMode::Poisson;
+        const auto uniforms = uniformsOf(library, variant);
+        INFO(names(uniforms));
+        const ActiveUniform* maps = find(uniforms, "uShadowMaps[0]");
+        REQUIRE(maps != nullptr);
+        CHECK(maps->type == GL_SAMPLER_2D_SHADOW);
+        CHECK(maps->size == 2);
+        const ActiveUniform* cubes = find(uniforms, "uShadowCubes[0]");
+        REQUIRE(cubes != nullptr);
+        CHECK(cubes->type == GL_SAMPLER_CUBE_SHADOW);
+        CHECK(cubes->size == 1);
+        CHECK(samplerCount(uniforms) == 2);
+        CHECK(find(uniforms, "uPoissonRadius") != nullptr);
+
+        // Grid PCF reads no Poisson radius; no cube maps, no cube samplers.
+        variant.shadowCubes = 0;
+        variant.pcf = PcfMode::Grid16;
+        const auto grid = uniformsOf(library, variant);
+        INFO(names(grid));
+        CHECK(find(grid, "uShadowCubes[0]") == nullptr);
+        CHECK(find(grid, "uPoissonRadius") == nullptr);
+        CHECK(find(grid, "uShadowMaps[0]") != nullptr);
+    }
+
+    TEST_CASE("phong variant: an unlit material drops the frame's lights and shadows") {
+        requireGlContext();
+        PhongVariant variant;
+        variant.flags = PhongVariant::Unlit | PhongVariant::SpotLights | PhongVariant::VertexColors;
+        variant.shadowMaps2D = 3;
+        const PhongVariant unlit = variant.normalized();
+        CHECK(unlit.flags == (PhongVariant::Unlit | PhongVariant::VertexColors));
+        CHECK(unlit.shadowMaps2D == 0);
+        ShaderLibrary library;
+        const auto uniforms = uniformsOf(library, unlit);
+        INFO(names(uniforms));
+        CHECK(samplerCount(uniforms) == 0);
+        CHECK(find(uniforms, "uLightCount") == nullptr);
+        CHECK(find(uniforms, "uMaterialEmission") != nullptr);
+    }
+
+    TEST_CASE("phong variant: a draw gets the flags of its material and primitive") {
+        requireGlContext();
+        SceneBuilder builder;
+        Material mask = matteMaterial(glm::vec3(0.5f));
+        mask.alphaMode = AlphaMode::Mask;
+        mask.doubleSided = true;
+        Primitive colored = makeBox(glm::vec3(0.5f));
+        colored.colors.assign(colored.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+        builder.addMesh(colored, builder.addMaterial(mask), glm::dvec3(0.0));
+        builder.addMesh(makePlane(2.0f), builder.addMaterial(matteMaterial(glm::vec3(1.0f))),
+                        glm::dvec3(0.0));
+        Scene scene = builder.finish();
+        GpuScene gpuScene(scene);
+        PhongVariant frame;
+        frame.flags = PhongVariant::PointLights;
+        frame.shadowCubes = 1;
+
+        const auto& boxNode = scene.node(scene.meshNodes()[0]);
+        const auto& planeNode = scene.node(scene.meshNodes()[1]);
+        const PhongVariant box = ForwardPhongPass::variantFor(
+            gpuScene, gpuScene.mesh(boxNode.mesh).primitives[0], frame);
+        CHECK(box.flags == (PhongVariant::PointLights | PhongVariant::VertexColors |
+                            PhongVariant::AlphaMask | PhongVariant::DoubleSided));
+        CHECK(box.shadowCubes == 1);
+        const PhongVariant plane = ForwardPhongPass::variantFor(
+            gpuScene, gpuScene.mesh(planeNode.mesh).primitives[0], frame);
+        CHECK(plane.flags == PhongVariant::PointLights);
+        CHECK(plane.key() != box.key());
+    }
+
+} // TEST_SUITE
