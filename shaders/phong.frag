@@ -78,15 +78,18 @@ bool incidence(Light light, out vec3 L, out float attenuation) {
     attenuation = 1.0;
 #if defined(POINT_LIGHTS) || defined(SPOT_LIGHTS)
 #ifdef DIRECTIONAL_LIGHTS
-    if (light.position.w == 0.0) {
-        L = light.position.xyz;
-        return true;
-    }
+    bool directional = light.position.w == 0.0;
+#else
+    bool directional = false;
 #endif
-    vec3 toLight = light.position.xyz - vPosition;
-    float d = length(toLight);
-    L = toLight / max(d, 1e-20);
-    attenuation = distanceAttenuation(light, d);
+    if (directional) {
+        L = light.position.xyz;
+    } else {
+        vec3 toLight = light.position.xyz - vPosition;
+        float d = length(toLight);
+        L = toLight / max(d, 1e-20);
+        attenuation = distanceAttenuation(light, d);
+    }
 #ifdef SPOT_LIGHTS
     if (int(light.cone.w) == LIGHT_SPOT)
         attenuation *= spotFactor(light, dot(-L, light.spotDirection.xyz), uLinearSpotRamp);
@@ -165,30 +168,17 @@ void main() {
 
     vec3 L;
     float attenuation;
-#if SHADOW_MAPS_2D > 0
-    for (int i = 0; i < SHADOW_MAPS_2D; ++i) {
+    for (int i = 0; i < uLightCount; ++i) {
         Light light = lights[i];
         if (!incidence(light, L, attenuation))
             continue;
-        float shadow =
-            dot(N, L) > 0.0 ? shadowFactor2D(light, i, vPosition, geometricNormal) : 1.0;
-        color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms);
-    }
+        float shadow = 1.0;
+#if SHADOW_MAPS_2D > 0 || SHADOW_CUBES > 0
+        // Only the first SHADOW_MAPS_2D + SHADOW_CUBES lights have a map: the rest look up none.
+        if (i < SHADOW_MAPS_2D + SHADOW_CUBES && dot(N, L) > 0.0)
+            shadow = shadowFactor(light, vPosition, geometricNormal);
 #endif
-#if SHADOW_CUBES > 0
-    for (int i = 0; i < SHADOW_CUBES; ++i) {
-        Light light = lights[SHADOW_MAPS_2D + i];
-        if (!incidence(light, L, attenuation))
-            continue;
-        float shadow =
-            dot(N, L) > 0.0 ? shadowFactorCube(light, i, vPosition, geometricNormal) : 1.0;
         color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms);
-    }
-#endif
-    for (int i = SHADOW_MAPS_2D + SHADOW_CUBES; i < uLightCount; ++i) {
-        Light light = lights[i];
-        if (incidence(light, L, attenuation))
-            color += lightTerm(light, L, attenuation, 1.0, N, V, ma, md, ms);
     }
     outColor = vec4(color, alpha);
 #endif

@@ -134,40 +134,39 @@ float perspectiveReference(float z, float zn, float zf, float bias) {
     return ndc * 0.5 + 0.5;
 }
 
-// The receiver's lookup point: moved off the surface along its geometric normal (unit) by a
-// number of texels at this distance, so a surface does not compare against its own texels.
-vec3 shadowLookupPoint(Light light, vec3 position, vec3 normal) {
+// Fraction of the light reaching a fragment at camera-relative `position` with geometric
+// normal `normal` (unit), from the light's map (light.shadow: slot, 1 for a cube map).
+#if SHADOW_MAPS_2D > 0 || SHADOW_CUBES > 0
+float shadowFactor(Light light, vec3 position, vec3 normal) {
+    int slot = light.shadow.x;
+    if (slot < 0)
+        return 1.0;
     bool directional = light.position.w == 0.0;
     float distanceToLight = directional ? 1.0 : length(light.position.xyz - position);
-    return position + normal * light.shadowParams.y * distanceToLight;
-}
-
-// Fraction of the light reaching a fragment at camera-relative `position` with geometric
-// normal `normal` (unit), for a light with 2D map `slot` (directional or spot) ...
-#if SHADOW_MAPS_2D > 0
-float shadowFactor2D(Light light, int slot, vec3 position, vec3 normal) {
-    vec3 shifted = shadowLookupPoint(light, position, normal);
+    // Normal offset: move the lookup point off the surface by a number of texels at this
+    // distance, so a surface does not compare against its own texels.
+    vec3 shifted = position + normal * light.shadowParams.y * distanceToLight;
     float bias = light.shadowParams.x;
     float zn = light.shadowParams.z, zf = light.shadowParams.w;
+#if SHADOW_CUBES > 0
+    if (light.shadow.y == 1) {
+        vec3 toFragment = shifted - light.position.xyz;
+        // A cube face's view depth is the distance along its major axis.
+        float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
+        return shadowCube(slot, toFragment, perspectiveReference(major, zn, zf, bias));
+    }
+#endif
+#if SHADOW_MAPS_2D > 0
     vec4 clip = light.shadowMatrix * vec4(shifted, 1.0);
     if (clip.w <= 0.0)
         return 1.0;
     vec3 ndc = clip.xyz / clip.w;
     // Spot maps are perspective: clip.w is the view depth.
-    float reference = light.position.w == 0.0 ? ndc.z * 0.5 + 0.5 - bias
-                                              : perspectiveReference(clip.w, zn, zf, bias);
+    float reference = directional ? ndc.z * 0.5 + 0.5 - bias
+                                  : perspectiveReference(clip.w, zn, zf, bias);
     return shadow2D(slot, vec3(ndc.xy * 0.5 + 0.5, reference));
-}
+#else
+    return 1.0;
 #endif
-
-// ... or with cube map `slot` (point).
-#if SHADOW_CUBES > 0
-float shadowFactorCube(Light light, int slot, vec3 position, vec3 normal) {
-    vec3 toFragment = shadowLookupPoint(light, position, normal) - light.position.xyz;
-    // A cube face's view depth is the distance along its major axis.
-    float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
-    return shadowCube(slot, toFragment,
-                      perspectiveReference(major, light.shadowParams.z, light.shadowParams.w,
-                                           light.shadowParams.x));
 }
 #endif

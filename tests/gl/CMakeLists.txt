@@ -16,6 +16,7 @@ add_executable(penumbra-gl-tests
     ShaderVariantGLTest.cpp
     ShadowFrustumTest.cpp
     ShadowGLTest.cpp
+    WorkSkippingGLTest.cpp
 )
 target_link_libraries(penumbra-gl-tests PRIVATE render render_platform scenegraph doctest::doctest)
 target_compile_definitions(penumbra-gl-tests PRIVATE

@@ -27,3 +27,13 @@ add_test(NAME "soak: 600 frames of the bundled scene keep resident memory flat"
 set_tests_properties("soak: 600 frames of the bundled scene keep resident memory flat"
     PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:quarantine_size_mb=0:thread_local_quarantine_size_kb=0")
+
+# Steady-state frames allocate nothing: its own program, since it replaces operator new/delete.
+add_executable(penumbra-steady-state-tests main.cpp GlObjectCensus.cpp RobustnessContext.cpp
+    SteadyStateAllocationTest.cpp)
+target_link_libraries(penumbra-steady-state-tests PRIVATE render render_platform scenegraph
+    doctest::doctest GLEW::GLEW)
+target_compile_definitions(penumbra-steady-state-tests PRIVATE
+    PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"
+    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
+doctest_discover_tests(penumbra-steady-state-tests)
