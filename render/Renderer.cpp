@@ -117,14 +117,31 @@ void Renderer::forgetScene() {
 
 FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
                             const RenderSettings& settings) {
+    return render(scene, camera, settings, nullptr);
+}
+
+FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
+                            const RenderSettings& settings, const ShutterMotion* motion) {
     if (std::string error = settings.validate(); !error.empty())
         throw std::invalid_argument("Renderer::render(): " + error);
+    const bool shutterVelocity =
+        settings.motionBlur.source == VelocitySource::Shutter && settings.motionBlur.enabled;
+    if (shutterVelocity && !motion)
+        throw std::invalid_argument("Renderer::render(): the velocity source 'shutter' needs the "
+                                    "shutter motion (render(..., const ShutterMotion*))");
+    if (shutterVelocity && (motion->openWorld.size() < scene.nodeCount() ||
+                            motion->closeWorld.size() < scene.nodeCount()))
+        throw std::invalid_argument("Renderer::render(): the shutter motion holds " +
+                                    std::to_string(motion->openWorld.size()) + "/" +
+                                    std::to_string(motion->closeWorld.size()) +
+                                    " node matrices, the scene has " +
+                                    std::to_string(scene.nodeCount()) + " nodes");
     if (mUploadedScene != &scene || !mGpuScene) {
         mGpuScene = std::make_unique<GpuScene>(scene);
         mUploadedScene = &scene;
         mShadowPass->invalidate();
     }
-    mTargets.resize(settings.width, settings.height);
+    mTargets.resize(settings.width, settings.height, settings.shadowFactorOutput);
     mTimer.setEnabled(settings.gpuTimers);
     const bool skip = settings.skipUnneededWork;
 
@@ -183,6 +200,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     // The order phong.frag reads: 2D map slot i at i, cube slot i after the 2D maps, then the
     // unshadowed lights in scene order.
     mGpuLights.resize(mLights.size());
+    mFrameLights.resize(mLights.size());
     size_t nextUnshadowed = shadows.maps2D.size() + shadows.cubes.size();
     for (size_t i = 0; i < mLights.size(); ++i) {
         const LightShadow& shadow = shadows.shadows[i];
@@ -190,11 +208,13 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
                           : shadow.cube   ? shadows.maps2D.size() + size_t(shadow.slot)
                                           : size_t(shadow.slot);
         mGpuLights[at] = packLight(mLights[i], shadow, frame, settings.shadows);
+        mFrameLights[at] = mLights[i];
     }
 
     mTimer.begin("main");
     const ForwardPhongPass::Counts main =
-        mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets});
+        mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
+                               shutterVelocity ? motion : nullptr});
     mTimer.end();
     stats.passes.main = 1;
     stats.mainDraws = main.draws;
@@ -204,8 +224,10 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     // still: every velocity is below the blur's half-pixel threshold, where the blur returns
     // the pixel untouched, so the display may read the unblurred colour instead.
     const bool cameraMoved = frame.view != frame.previousView;
+    // (Shutter velocities come from the open/close matrices: always blurred.)
     const bool anyMotion =
-        cameraMoved || (settings.motionBlur.source == VelocitySource::Object && draws.anyNodeMoved);
+        shutterVelocity || cameraMoved ||
+        (settings.motionBlur.source == VelocitySource::Object && draws.anyNodeMoved);
     GLuint finalHdr = mTargets.hdrColor.id();
     mLastFrameBlurred = settings.motionBlur.enabled && (anyMotion || !skip);
     if (mLastFrameBlurred) {
@@ -254,6 +276,13 @@ RgbaImageF Renderer::readHdr() const {
 
 RgbaImageF Renderer::readUnblurredHdr() const {
     return readFloat(mTargets.hdrColor, mTargets.width(), mTargets.height());
+}
+
+RgbaImageF Renderer::readShadowFactors() const {
+    if (!mTargets.hasShadowFactors())
+        throw std::logic_error("Renderer::readShadowFactors(): the last frame was rendered "
+                               "without RenderSettings::shadowFactorOutput");
+    return readFloat(mTargets.shadowFactors, mTargets.width(), mTargets.height());
 }
 
 RgbaImageF Renderer::readVelocity() const {

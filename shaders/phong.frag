@@ -12,7 +12,8 @@
 // so a variant declares and reads only what it needs): BASE_COLOR_TEXTURE, EMISSIVE_TEXTURE,
 // NORMAL_MAP (texture and tangents), VERTEX_COLORS, ALPHA_MASK, ALPHA_BLEND, UNLIT,
 // DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
-// SHADOW_CUBES per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
+// SHADOW_CUBES, SHUTTER_VELOCITY (velocities between the shutter's open and close matrices)
+// and SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
 // 2D map i, the next SHADOW_CUBES lights cube map i, and the rest cast no shadow.
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
@@ -33,6 +34,13 @@ in vec4 vColor;
 
 layout(location = OUTPUT_COLOR) out vec4 outColor;
 layout(location = OUTPUT_VELOCITY) out vec2 outVelocity;
+#ifdef SHUTTER_VELOCITY
+in vec4 vCloseClip; // the shutter's close time; vPreviousClip is its open time
+#endif
+#ifdef SHADOW_FACTOR_OUTPUT
+// Debug output for the shadow references: lights 0..3's shadow factors (1 lit, 0 shadowed).
+layout(location = OUTPUT_SHADOW_FACTORS) out vec4 outShadowFactors;
+#endif
 
 struct TextureSlot {
     int texcoord;   // 0 or 1
@@ -132,7 +140,14 @@ void main() {
 #endif
 
     // Velocity in texture units, digest eq. 3.3: (H - H_prev) / 2 with both in NDC.
+#ifdef SHUTTER_VELOCITY
+    outVelocity = (vCloseClip.xy / vCloseClip.w - vPreviousClip.xy / vPreviousClip.w) * 0.5;
+#else
     outVelocity = (vClip.xy / vClip.w - vPreviousClip.xy / vPreviousClip.w) * 0.5;
+#endif
+#ifdef SHADOW_FACTOR_OUTPUT
+    outShadowFactors = vec4(1.0);
+#endif
 
 #ifdef UNLIT
     // KHR_materials_unlit: PhongMapping puts the base colour factor in m_e; the texture and
@@ -148,6 +163,11 @@ void main() {
 #ifdef DOUBLE_SIDED
     if (!gl_FrontFacing)
         geometricNormal = -geometricNormal;
+#endif
+#if defined(SHADOW_FACTOR_OUTPUT) && (SHADOW_MAPS_2D > 0 || SHADOW_CUBES > 0)
+    // Every light's factor, also where N.L <= 0 (the comparison leaves those pixels out).
+    for (int i = 0; i < min(uLightCount, 4); ++i)
+        outShadowFactors[i] = shadowFactor(lights[i], vPosition, geometricNormal);
 #endif
     vec3 N = geometricNormal;
 #ifdef NORMAL_MAP

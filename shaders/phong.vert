@@ -1,6 +1,7 @@
 // Main pass vertex stage: camera-relative world position and normal for per-fragment Phong,
 // and this frame's and last frame's clip positions for the velocity target. Variant defines
-// (render/passes/PhongVariant.h): NORMAL_MAP passes the tangent, VERTEX_COLORS the colour.
+// (render/passes/PhongVariant.h): NORMAL_MAP passes the tangent, VERTEX_COLORS the colour,
+// SHUTTER_VELOCITY the shutter's close-time clip position.
 #include "common/bindings.glsl"
 
 layout(location = ATTRIBUTE_POSITION) in vec3 aPosition;
@@ -20,6 +21,12 @@ uniform mat4 uModel;        // model -> camera-relative world
 uniform mat3 uNormalMatrix; // inverse transpose of uModel's 3x3
 uniform mat4 uViewProjection;
 uniform mat4 uPreviousModelViewProjection; // last frame's model, view and projection
+#ifdef SHUTTER_VELOCITY
+// Velocity source `shutter`: uPreviousModelViewProjection holds the shutter's open time, this
+// its close time (render/core/ShutterMotion.h).
+uniform mat4 uCloseModelViewProjection;
+out vec4 vCloseClip;
+#endif
 
 out vec3 vPosition;
 out vec3 vNormal;
@@ -42,5 +49,8 @@ void main() {
     vTexcoord1 = aTexcoord1;
     vClip = uViewProjection * world;
     vPreviousClip = uPreviousModelViewProjection * vec4(aPosition, 1.0);
+#ifdef SHUTTER_VELOCITY
+    vCloseClip = uCloseModelViewProjection * vec4(aPosition, 1.0);
+#endif
     gl_Position = vClip;
 }

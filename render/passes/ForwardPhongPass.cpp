@@ -37,6 +37,10 @@ PhongVariant ForwardPhongPass::frameVariant(const Inputs& in) {
     frame.shadowMaps2D = int(in.shadows.maps2D.size());
     frame.shadowCubes = int(in.shadows.cubes.size());
     frame.pcf = in.settings.shadows.pcf;
+    if (in.shutterMotion)
+        frame.flags |= PhongVariant::ShutterVelocity;
+    if (in.settings.shadowFactorOutput)
+        frame.flags |= PhongVariant::ShadowFactorOutput;
     return frame;
 }
 
@@ -75,6 +79,7 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.model = p.location("uModel");
     entry.normalMatrix = p.location("uNormalMatrix");
     entry.previousModelViewProjection = p.location("uPreviousModelViewProjection");
+    entry.closeModelViewProjection = p.location("uCloseModelViewProjection");
     entry.viewProjection = p.location("uViewProjection");
     entry.ambient = p.location("uMaterialAmbient");
     entry.diffuse = p.location("uMaterialDiffuse");
@@ -132,6 +137,10 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
                               glm::value_ptr(settings.clearColor));
     const float zeroVelocity[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_COLOR, 1, zeroVelocity);
+    if (settings.shadowFactorOutput) {
+        const float noGeometry[4] = {-1.0f, -1.0f, -1.0f, -1.0f};
+        glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_COLOR, 2, noGeometry);
+    }
     const float one = 1.0f;
     glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_DEPTH, 0, &one);
 
@@ -177,6 +186,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
                                  GL_ONE_MINUS_SRC_ALPHA);
             glDepthMask(GL_FALSE);
             glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); // factors of the opaque
         }
         const VariantProgram& vp = *draw.program;
         const GLuint id = vp.program->id();
@@ -237,9 +247,23 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
         glProgramUniformMatrix4fv(id, vp.model, 1, GL_FALSE, glm::value_ptr(model));
         const glm::mat3 normalMatrix(glm::transpose(glm::inverse(glm::dmat3(item.world))));
         glProgramUniformMatrix3fv(id, vp.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
-        const glm::mat4 previous(previousViewProjection * item.previousWorld);
-        glProgramUniformMatrix4fv(id, vp.previousModelViewProjection, 1, GL_FALSE,
-                                  glm::value_ptr(previous));
+        if (in.shutterMotion) {
+            // Open and close in one double-precision product each (as previous/current).
+            const ShutterMotion& motion = *in.shutterMotion;
+            const glm::dmat4& projection = in.frame.projection;
+            const glm::mat4 open(projection * glm::inverse(motion.cameraOpen) *
+                                 motion.openWorld[item.node.index()]);
+            const glm::mat4 close(projection * glm::inverse(motion.cameraClose) *
+                                  motion.closeWorld[item.node.index()]);
+            glProgramUniformMatrix4fv(id, vp.previousModelViewProjection, 1, GL_FALSE,
+                                      glm::value_ptr(open));
+            glProgramUniformMatrix4fv(id, vp.closeModelViewProjection, 1, GL_FALSE,
+                                      glm::value_ptr(close));
+        } else {
+            const glm::mat4 previous(previousViewProjection * item.previousWorld);
+            glProgramUniformMatrix4fv(id, vp.previousModelViewProjection, 1, GL_FALSE,
+                                      glm::value_ptr(previous));
+        }
         // A mirroring transform (negative determinant) reverses the winding on screen.
         glFrontFace(glm::determinant(glm::dmat3(item.world)) < 0.0 ? GL_CW : GL_CCW);
 
@@ -254,6 +278,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     glDisablei(GL_BLEND, 0);
     glDepthMask(GL_TRUE);
     glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glFrontFace(GL_CCW);
     glDisable(GL_CULL_FACE);
     return counts;

@@ -10,6 +10,7 @@
 #include "render/GpuLight.h"
 #include "render/RenderTargets.h"
 #include "render/core/RenderSettings.h"
+#include "render/core/ShutterMotion.h"
 #include "render/gl/GlHandle.h"
 #include "render/gl/ShaderLibrary.h"
 #include "render/passes/PhongVariant.h"
@@ -32,6 +33,9 @@ public:
         const std::vector<GpuLight>& lights;
         const ShadowPass::Outputs& shadows;
         RenderTargets& targets;
+        // Velocity source `shutter`: velocities between these open and close matrices instead
+        // of previous and current. Null: previous/current.
+        const ShutterMotion* shutterMotion = nullptr;
     };
     struct Counts {
         size_t draws = 0;
@@ -39,10 +43,12 @@ public:
     };
 
     explicit ForwardPhongPass(ShaderLibrary& shaders) : mShaders(shaders) {}
-    // Writes targets.hdrColor, targets.velocity and targets.depth.
+    // Writes targets.hdrColor, targets.velocity and targets.depth (and targets.shadowFactors
+    // with settings.shadowFactorOutput).
     Counts execute(const Inputs& inputs);
 
-    // The frame's part of the variant: light types present, shadow map counts, PCF mode.
+    // The frame's part of the variant: light types present, shadow map counts, PCF mode,
+    // shutter velocities and the shadow-factor output.
     static PhongVariant frameVariant(const Inputs& inputs);
     // The variant of one primitive in a frame (material and primitive flags added).
     static PhongVariant variantFor(GpuScene& gpuScene, const GpuPrimitive& primitive,
@@ -53,7 +59,8 @@ public:
 private:
     struct VariantProgram {
         const Program* program = nullptr;
-        GLint model, normalMatrix, previousModelViewProjection, viewProjection;
+        GLint model, normalMatrix, previousModelViewProjection, closeModelViewProjection;
+        GLint viewProjection;
         GLint ambient, diffuse, specular, emission, shininess, alphaCutoff;
         GLint baseTexcoord, baseTransform, emissiveTexcoord, emissiveTransform;
         GLint normalTexcoord, normalTransform, normalScale;

@@ -23,6 +23,8 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::DirectionalLights, "DIRECTIONAL_LIGHTS"},
     {PhongVariant::PointLights, "POINT_LIGHTS"},
     {PhongVariant::SpotLights, "SPOT_LIGHTS"},
+    {PhongVariant::ShutterVelocity, "SHUTTER_VELOCITY"},
+    {PhongVariant::ShadowFactorOutput, "SHADOW_FACTOR_OUTPUT"},
 };
 
 } // namespace
@@ -31,7 +33,7 @@ PhongVariant PhongVariant::normalized() const {
     if (!has(Unlit))
         return *this;
     PhongVariant unlit = *this;
-    unlit.flags &= kMaterialFlags;
+    unlit.flags &= ~kLightFlags;
     unlit.shadowMaps2D = 0;
     unlit.shadowCubes = 0;
     unlit.pcf = PcfMode::Grid16;
@@ -47,7 +49,7 @@ std::vector<ShaderDefine> PhongVariant::defines() const {
     std::vector<ShaderDefine> defines;
     for (const FlagDefine& entry : kFlagDefines) {
         if (has(entry.flag))
-            defines.push_back({entry.define, ""});
+            defines.push_back({entry.define, "1"}); // "1": both #ifdef and #if work
     }
     if (!has(Unlit)) {
         defines.push_back({"PCF_MODE", std::to_string(int(pcf))});

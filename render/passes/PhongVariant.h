@@ -30,8 +30,11 @@ struct PhongVariant {
         DirectionalLights = 1u << 8,
         PointLights = 1u << 9,
         SpotLights = 1u << 10,
+        ShutterVelocity = 1u << 11,    // velocity source `shutter` (open/close matrices)
+        ShadowFactorOutput = 1u << 12, // RenderSettings::shadowFactorOutput
     };
-    static constexpr uint32_t kMaterialFlags = (1u << 8) - 1;
+    // What an unlit variant drops: it reads no light.
+    static constexpr uint32_t kLightFlags = DirectionalLights | PointLights | SpotLights;
 
     uint32_t flags = 0;
     int shadowMaps2D = 0; // 0..MAX_SHADOW_MAPS_2D
