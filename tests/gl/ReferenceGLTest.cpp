@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 using namespace penumbra;
 using namespace penumbra::test;
@@ -86,7 +87,8 @@ struct QuadScene {
     NodeId camera;
 };
 
-QuadScene makeQuadScene() {
+// The quad's centre x over time: linear keys (times, x).
+QuadScene makeQuadScene(std::vector<float> times, std::vector<float> xs) {
     SceneBuilder builder;
     Material white;
     white.unlit = true;
@@ -104,13 +106,18 @@ QuadScene makeQuadScene() {
     QuadScene s{builder.finish(), cameraNode};
     Animation slide;
     AnimationSampler sampler;
-    sampler.times = {0.0f, 2.0f};
-    sampler.values = {float(-kSpeed * kTime),        0.0f, 0.0f,
-                      float(kSpeed * (2.0 - kTime)), 0.0f, 0.0f};
+    sampler.times = times;
+    for (float x : xs)
+        sampler.values.insert(sampler.values.end(), {x, 0.0f, 0.0f});
     slide.samplers.push_back(sampler);
     slide.channels.push_back({0, quad, AnimationPath::Translation});
     s.scene.animations.push_back(slide);
     return s;
+}
+
+// Sliding at kSpeed, centred at x = 0 at kTime.
+QuadScene makeQuadScene() {
+    return makeQuadScene({0.0f, 2.0f}, {float(-kSpeed * kTime), float(kSpeed * (2.0 - kTime))});
 }
 
 RenderSettings quadSettings() {
@@ -296,4 +303,60 @@ TEST_CASE("shutter velocities span the shutter interval and need their motion") 
     CHECK(psnrShutter >= 20.0);
     // Linear motion: previous-frame differencing gives the same velocity, so the same image.
     CHECK(std::abs(psnrShutter - psnrObject) < 0.5);
+}
+
+TEST_CASE("shutter velocities follow a start from rest that previous-frame differencing lags") {
+    requireGlContext();
+    // Still until t = 1, then kSpeed along +X. The frame at t = 1 + 1/120 s has its shutter
+    // (half of 1/30 s) open from exactly t = 1: 0.5 world units = 16 pixels of motion. The
+    // previous frame (t - 1/30) is at rest, so differencing sees 0.25 units (8 pixels) per frame,
+    // blurred over half of it: 4 pixels.
+    QuadScene s = makeQuadScene({0.0f, 1.0f, 2.0f}, {0.0f, 0.0f, float(kSpeed)});
+    const double time = 1.0 + 1.0 / 120.0;
+    s.scene.resetHistory();
+    s.scene.update(time - 1.0 / kFps);
+    s.scene.update(time);
+    Renderer renderer;
+    RenderSettings settings = quadSettings();
+    settings.motionBlur.samples = 32;
+    settings.motionBlur.source = VelocitySource::Shutter;
+    const CameraView view = CameraView::fromNode(s.scene, s.camera);
+    ShutterMotion motion =
+        ShutterMotion::evaluate(s.scene, ShutterInterval::centred(time, 1.0 / kFps, kShutter));
+    motion.cameraOpen = motion.openWorld[s.camera.index()];
+    motion.cameraClose = motion.closeWorld[s.camera.index()];
+    renderer.render(s.scene, view, settings, &motion);
+    const int centre = kSize / 2 + 8; // the quad's centre is at x = 0.25: 8 pixels right
+    const RgbaImageF velocity = renderer.readVelocity();
+    CHECK(velocity.at(centre, kSize / 2)[0] * kSize == doctest::Approx(16.0).epsilon(1e-3));
+    const RgbaImageF shutterBlurred = renderer.readHdr();
+    RenderSettings object = settings;
+    object.motionBlur.source = VelocitySource::Object;
+    renderer.render(s.scene, view, object);
+    CHECK(renderer.readVelocity().at(centre, kSize / 2)[0] * kSize ==
+          doctest::Approx(8.0).epsilon(1e-3));
+    const RgbaImageF objectBlurred = renderer.readHdr();
+    const RgbaImageF truth = renderAccumulationReference(renderer, s.scene, fromNode(s.camera),
+                                                         settings, time, 1.0 / kFps, 64);
+    // Over the pixels the quad covers at `time` (where the gather blur has a velocity), the
+    // shutter blur is the truth's ramp; the lagging one is too short.
+    auto rmseOnQuad = [&](const RgbaImageF& image) {
+        double squares = 0.0;
+        int count = 0;
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x)
+                if (velocity.at(x, y)[0] != 0.0f) {
+                    const double d = double(image.at(x, y)[0]) - double(truth.at(x, y)[0]);
+                    squares += d * d;
+                    ++count;
+                }
+        REQUIRE(count > 500);
+        return std::sqrt(squares / count);
+    };
+    const double shutterRmse = rmseOnQuad(shutterBlurred), objectRmse = rmseOnQuad(objectBlurred);
+    MESSAGE("start from rest, RMSE on the quad against the accumulated reference: shutter ",
+            shutterRmse, ", previous-frame ", objectRmse);
+    CHECK(shutterRmse < 0.02);
+    CHECK(objectRmse > 0.1);
+    CHECK(objectRmse > 4.0 * shutterRmse);
 }
