@@ -287,3 +287,44 @@ TEST_CASE("a path camera takes its previous frame from the path at t - dt") {
     CHECK(view.camera.yfov == doctest::Approx(path->sample(2.0).yfov));
     CHECK(glm::length(view.world[3] - view.previousWorld[3]) > 0.1); // it does move
 }
+
+TEST_CASE("shutter motion: the path's and the nodes' matrices at the centred shutter's ends") {
+    std::string error;
+    auto path = loadCameraPath(PENUMBRA_ASSET_DIR "/paths/demo_orbit.json", error);
+    REQUIRE_MESSAGE(path, error);
+    Scene scene; // no nodes: only the camera moves
+    REQUIRE(scene.finalize() == "");
+    const ShutterMotion motion =
+        CameraSource::fromPath(*path).shutterMotion(scene, 2.0, 0.25, 0.5, 16.0 / 9.0);
+    // Centred on t = 2: open 2 - 0.5 * 0.25 / 2, close 2 + 0.0625.
+    CHECK(motion.interval.open == doctest::Approx(1.9375));
+    CHECK(motion.interval.close == doctest::Approx(2.0625));
+    const glm::dmat4 open = path->sample(1.9375).worldMatrix();
+    const glm::dmat4 close = path->sample(2.0625).worldMatrix();
+    for (int c = 0; c < 4; ++c) {
+        CHECK(glm::length(motion.cameraOpen[c] - open[c]) < 1e-12);
+        CHECK(glm::length(motion.cameraClose[c] - close[c]) < 1e-12);
+    }
+    CHECK(motion.openWorld.empty());
+
+    // A camera node: its own matrices from the evaluated hierarchy.
+    Scene withCamera;
+    Node cameraNode;
+    cameraNode.camera = CameraId{0u};
+    withCamera.cameras.emplace_back();
+    const NodeId id = withCamera.addNode(cameraNode);
+    Animation move;
+    AnimationSampler sampler;
+    sampler.times = {0.0f, 4.0f};
+    sampler.values = {0.0f, 0.0f, 0.0f, 8.0f, 0.0f, 0.0f}; // 2 units per second along +X
+    move.samplers.push_back(sampler);
+    move.channels.push_back({0, id, AnimationPath::Translation});
+    withCamera.animations.push_back(move);
+    REQUIRE(withCamera.finalize() == "");
+    withCamera.update(2.0);
+    const ShutterMotion nodeMotion =
+        CameraSource::fromNode(id).shutterMotion(withCamera, 2.0, 0.25, 0.5, 1.0);
+    CHECK(nodeMotion.cameraOpen[3].x == doctest::Approx(2.0 * 1.9375));
+    CHECK(nodeMotion.cameraClose[3].x == doctest::Approx(2.0 * 2.0625));
+    CHECK(nodeMotion.openWorld.size() == 1);
+}
