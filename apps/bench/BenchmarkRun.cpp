@@ -1,6 +1,7 @@
 #include "BenchmarkRun.h"
 
 #include "BenchConfig.h"
+#include "HeapCounter.h"
 #include "QualityProbe.h"
 
 #include "render/Renderer.h"
@@ -61,7 +62,8 @@ const std::vector<std::string> kColumns = {"scene",
                                            "draws",
                                            "shadow_maps",
                                            "triangles",
-                                           "lights"};
+                                           "lights",
+                                           "allocs_per_frame"};
 
 CameraSource firstCamera(const Scene& scene) {
     const auto cameras = scene.cameraNodes();
@@ -128,6 +130,7 @@ public:
         // Timed frames end at the evaluated frame's time, so both see the same motion.
         m.startTime = mOptions.time;
         m.moving = moving;
+        m.heapAllocations = heapAllocationCount;
         return m;
     }
 
@@ -189,7 +192,8 @@ public:
                        std::to_string(m.lastFrame.drawCount),
                        std::to_string(m.lastFrame.shadowMaps),
                        std::to_string(bench.scene.triangleCount()),
-                       std::to_string(m.lastFrame.lightCount)});
+                       std::to_string(m.lastFrame.lightCount),
+                       formatNumber(m.heapAllocationsPerFrame, 1)});
         std::cout << "  " << bench.name << " " << row.config.group << " " << row.config.label()
                   << ": gpu " << formatNumber(m.gpuTotal.median, 1) << " ms (shadow "
                   << formatNumber(shadowMs(m), 1) << ", main " << ms("main") << ", blur "

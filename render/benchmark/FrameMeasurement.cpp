@@ -21,6 +21,12 @@ Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& 
     const double aspect = double(settings.width) / double(settings.height);
     std::vector<double> passTimes[std::size(kMeasuredPasses)];
     std::vector<double> totals, walls;
+    // Reserved up front so that the loop itself allocates nothing between the counts.
+    for (auto& times : passTimes)
+        times.reserve(size_t(options.frames));
+    totals.reserve(size_t(options.frames));
+    walls.reserve(size_t(options.frames));
+    size_t allocations = 0;
 
     scene.resetHistory();
     scene.update(options.startTime - (options.moving ? dt : 0.0));
@@ -32,6 +38,7 @@ Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& 
         scene.update(time);
         const CameraView view = camera.viewAt(scene, time, options.moving ? dt : 0.0, aspect);
         glFinish();
+        const size_t allocationsBefore = options.heapAllocations ? options.heapAllocations() : 0;
         const auto start = std::chrono::steady_clock::now();
         if (settings.motionBlur.source == VelocitySource::Shutter) {
             // Evaluating the curves at the shutter's ends is part of this source's cost.
@@ -42,11 +49,13 @@ Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& 
             result.lastFrame = renderer.render(scene, view, settings);
         }
         glFinish();
+        const size_t allocationsAfter = options.heapAllocations ? options.heapAllocations() : 0;
         const double wallMs =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count();
         if (frame < options.warmupFrames)
             continue;
+        allocations += allocationsAfter - allocationsBefore;
         double total = 0.0;
         for (size_t p = 0; p < std::size(kMeasuredPasses); ++p) {
             const double ms = result.lastFrame.gpuMilliseconds(kMeasuredPasses[p]);
@@ -60,6 +69,8 @@ Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& 
         result.pass[p] = summarize(passTimes[p]);
     result.gpuTotal = summarize(totals);
     result.wall = summarize(walls);
+    if (options.heapAllocations && options.frames > 0)
+        result.heapAllocationsPerFrame = double(allocations) / double(options.frames);
     return result;
 }
 

@@ -20,6 +20,9 @@ struct MeasureOptions {
     // Moving: frame i is at startTime + i / fps, with the previous frame as history, so the
     // animation plays and caches see motion. Still: every frame at startTime with no motion.
     bool moving = true;
+    // Optional: the program's count of heap allocations so far (penumbra-bench counts its
+    // operator new); the allocations made inside Renderer::render() per timed frame are reported.
+    size_t (*heapAllocations)() = nullptr;
 };
 
 inline constexpr const char* kMeasuredPasses[] = {"shadow", "main", "motion-blur", "display"};
@@ -28,6 +31,7 @@ struct Measurement {
     Spread pass[std::size(kMeasuredPasses)]; // in kMeasuredPasses order (0 when it did not run)
     Spread gpuTotal;                         // per-frame sum of the passes
     Spread wall;                             // milliseconds from render() to glFinish()
+    double heapAllocationsPerFrame = -1.0;   // inside render(), timed frames; -1: not counted
     FrameStats lastFrame;
 
     const Spread& passTime(const std::string& name) const;
