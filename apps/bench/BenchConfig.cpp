@@ -13,7 +13,9 @@ namespace {
 
 void add(std::vector<BenchConfig>& configs, std::string knob, std::string value,
          const RenderSettings& settings) {
-    configs.push_back({"sweep", std::move(knob), std::move(value), settings});
+    BenchConfig config{"sweep", std::move(knob), std::move(value), settings};
+    config.measurePsnr = !config.knob.starts_with("shadows.") && !config.knob.starts_with("depth.");
+    configs.push_back(std::move(config));
 }
 
 } // namespace

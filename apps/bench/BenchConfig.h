@@ -15,6 +15,9 @@ struct BenchConfig {
     RenderSettings settings;
     bool moving = true; // animation plays during the timed frames
     bool measureQuality = true;
+    // The blur's PSNR needs an accumulated reference per shading state (K sub-frames): the
+    // shadow knobs are judged by their shadow figures and skip it.
+    bool measurePsnr = true;
 
     std::string label() const { return knob + "=" + value; }
 };

@@ -154,7 +154,7 @@ public:
         row.measurement = measureFrames(mRenderer, bench.scene, bench.camera, config.settings,
                                         measureOptions(config.moving));
         if (probe && config.measureQuality)
-            row.quality = probe->evaluate(config.settings);
+            row.quality = probe->evaluate(config.settings, config.measurePsnr);
         const double gpu = row.measurement.gpuTotal.median;
         row.ratio = baselineGpu > 0.0 ? gpu / baselineGpu : 1.0;
         record(bench, row);

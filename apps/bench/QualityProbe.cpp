@@ -34,7 +34,7 @@ QualityProbe::QualityProbe(Renderer& renderer, Scene& scene, CameraSource camera
 
 QualityProbe::~QualityProbe() = default;
 
-Quality QualityProbe::evaluate(const RenderSettings& settings) {
+Quality QualityProbe::evaluate(const RenderSettings& settings, bool withPsnr) {
     const double dt = 1.0 / mFrame.fps;
     const double aspect = double(settings.width) / double(settings.height);
     auto showFrame = [&] {
@@ -65,6 +65,10 @@ Quality QualityProbe::evaluate(const RenderSettings& settings) {
         quality.shadowRmse = agreement.rmse;
     }
 
+    if (!withPsnr) {
+        showFrame();
+        return quality;
+    }
     const std::string key = shadingKey(settings);
     auto reference = mReferences->accumulated.find(key);
     if (reference == mReferences->accumulated.end()) {

@@ -33,8 +33,9 @@ public:
     QualityProbe(Renderer& renderer, Scene& scene, CameraSource camera, ProbeFrame frame);
     ~QualityProbe();
 
-    // Renders the frame with `settings` (plus the shadow-factor output) and compares.
-    Quality evaluate(const RenderSettings& settings);
+    // Renders the frame with `settings` (plus the shadow-factor output) and compares; the PSNR
+    // only when `withPsnr` (it may cost an accumulated reference).
+    Quality evaluate(const RenderSettings& settings, bool withPsnr = true);
 
 private:
     struct References;

@@ -18,6 +18,7 @@
 #include "render/ImageIo.h"
 #include "render/Renderer.h"
 #include "render/core/CameraView.h"
+#include "render/core/RenderPresets.h"
 #include "render/core/RenderSettings.h"
 #include "render/gl/Program.h"
 #include "render/platform/EglContext.h"
@@ -71,6 +72,17 @@ int main(int argc, char** argv) {
                    "time - 1/fps")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    // Applied while parsing (trigger_on_parse), before the other options store their values, so
+    // an explicit --pcf or --shadow-size still wins over the preset's.
+    app.add_option_function<std::string>(
+           "--preset",
+           [&settings](const std::string& name) {
+               settings = withPreset(settings, presetNames().at(name));
+           },
+           "a point of the measured speed/accuracy front: fast, balanced, accurate "
+           "(docs/benchmark.md); other flags override its knobs")
+        ->check(CLI::IsMember(presetNames()))
+        ->trigger_on_parse();
     app.add_option("--shutter", settings.motionBlur.shutter,
                    "fraction of the frame interval the shutter is open (blur length scale)")
         ->capture_default_str()
@@ -285,6 +297,10 @@ int main(int argc, char** argv) {
         if (stats) {
             std::cout << "context: " << context->description() << ", " << glVersionDescription()
                       << "\n";
+            std::cout << "settings: shadow map " << settings.shadows.mapSize << ", pcf "
+                      << toString(settings.shadows.pcf) << ", blur samples "
+                      << settings.motionBlur.samples << ", velocity "
+                      << toString(settings.motionBlur.source) << "\n";
             std::cout << "draws " << frame.drawCount << ", lights " << frame.lightCount
                       << ", shadow maps " << frame.shadowMaps;
             if (frame.droppedShadowLights)
