@@ -18,6 +18,7 @@
 #include "render/ImageIo.h"
 #include "render/Renderer.h"
 #include "render/core/CameraView.h"
+#include "render/core/RenderPresets.h"
 #include "render/core/RenderSettings.h"
 #include "render/gl/Program.h"
 #include "render/platform/EglContext.h"
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
     std::string output = "penumbra.png";
     int cameraIndex = 0;
     double time = 0.0, fps = 30.0;
-    bool stats = false, noShadows = false, noBlur = false;
+    bool stats = false, noShadows = false, noBlur = false, still = false, noSkip = false;
     int device = 0;
     std::string shaderDir;
     RenderSettings settings;
@@ -71,6 +72,17 @@ int main(int argc, char** argv) {
                    "time - 1/fps")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    // Applied while parsing (trigger_on_parse), before the other options store their values, so
+    // an explicit --pcf or --shadow-size still wins over the preset's.
+    app.add_option_function<std::string>(
+           "--preset",
+           [&settings](const std::string& name) {
+               settings = withPreset(settings, presetNames().at(name));
+           },
+           "a point of the measured speed/accuracy front: fast, balanced, accurate "
+           "(docs/benchmark.md); other flags override its knobs")
+        ->check(CLI::IsMember(presetNames()))
+        ->trigger_on_parse();
     app.add_option("--shutter", settings.motionBlur.shutter,
                    "fraction of the frame interval the shutter is open (blur length scale)")
         ->capture_default_str()
@@ -86,6 +98,10 @@ int main(int argc, char** argv) {
                    "or shutter (animation curves and camera at the shutter's open and close)")
         ->transform(CLI::CheckedTransformer(velocitySourceNames(), CLI::ignore_case));
     app.add_flag("--no-blur", noBlur, "turn motion blur off");
+    app.add_flag("--still", still,
+                 "no motion: the previous frame is the scene at --time too (nothing blurs)");
+    app.add_flag("--no-skip", noSkip,
+                 "run every pass every frame (no shadow-map reuse, no skipped blur); same image");
     app.add_flag("--no-shadows", noShadows, "turn shadow mapping off");
     app.add_option("--depth", settings.depth.format, "main depth buffer: 16, 24 or 32f (default)")
         ->transform(CLI::CheckedTransformer(depthFormatNames(), CLI::ignore_case));
@@ -181,6 +197,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     settings.motionBlur.enabled = !noBlur;
+    settings.skipUnneededWork = !noSkip;
     if (ambient.size() == 1)
         settings.ambient = glm::vec3(ambient[0]);
     else if (ambient.size() == 3)
@@ -258,7 +275,7 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    scene->update(time - 1.0 / fps);
+    scene->update(still ? time : time - 1.0 / fps);
     scene->update(time);
     const CameraView camera =
         cameraIndex >= 0 ? CameraView::fromNode(*scene, cameras[size_t(cameraIndex)])
@@ -291,14 +308,28 @@ int main(int argc, char** argv) {
         if (stats) {
             std::cout << "context: " << context->description() << ", " << glVersionDescription()
                       << "\n";
+            std::cout << "settings: shadow map " << settings.shadows.mapSize << ", pcf "
+                      << toString(settings.shadows.pcf) << ", blur samples "
+                      << settings.motionBlur.samples << ", velocity "
+                      << toString(settings.motionBlur.source) << "\n";
             std::cout << "draws " << frame.drawCount << ", lights " << frame.lightCount
                       << ", shadow maps " << frame.shadowMaps;
             if (frame.droppedShadowLights)
                 std::cout << " (" << frame.droppedShadowLights << " casters unshadowed)";
             std::cout << "\n";
+            std::cout << "passes: shadow " << frame.passes.shadow << " (maps rendered "
+                      << frame.shadowMapsRendered << ", reused " << frame.shadowMapsReused
+                      << ", lights culled " << frame.culledShadowLights << "), main "
+                      << frame.passes.main << ", blur " << frame.passes.blur << ", display "
+                      << frame.passes.display << "\n";
+            std::cout << "draw calls: shadow " << frame.shadowDraws << ", main " << frame.mainDraws
+                      << "; program switches " << frame.programSwitches << "\n";
+            std::printf("gpu memory: render targets %.2f MiB, shadow maps %.2f MiB\n",
+                        double(frame.targetBytes) / (1024.0 * 1024.0),
+                        double(frame.shadowMapBytes) / (1024.0 * 1024.0));
             double total = 0.0;
             for (const auto& pass : frame.gpuTimes) {
-                std::printf("gpu %-12s %8.3f ms\n", pass.pass.c_str(), pass.milliseconds);
+                std::printf("gpu %-12s %8.3f ms\n", pass.pass, pass.milliseconds);
                 total += pass.milliseconds;
             }
             std::printf("gpu %-12s %8.3f ms\n", "total", total);

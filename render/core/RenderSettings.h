@@ -104,6 +104,11 @@ struct RenderSettings {
     // A scene without lights gets one directional light (3 lux, white, casting shadows) shining
     // from above the camera's left shoulder, fixed to the camera, as glTF viewers do.
     bool defaultLight = true;
+    // Skip work that cannot change the image: shadow maps of lights that light nothing visible,
+    // re-renders of maps whose light and casters did not move, the blur pass when no pixel
+    // moves (docs/rendering.md, "Work skipping"). Off: every pass runs every frame, giving the
+    // same image bit for bit (tests and the benchmark compare the two).
+    bool skipUnneededWork = true;
     // Debug output for the shadow references (docs/references.md): the main pass also writes
     // lights 0..3's shadow factors (1 lit, 0 shadowed, -1 no geometry) into a float target,
     // read with Renderer::readShadowFactors(). Off: no extra target, no extra shader output.

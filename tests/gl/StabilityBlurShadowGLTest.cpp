@@ -319,7 +319,8 @@ TEST_SUITE("gl") {
                 worst = std::max({worst, std::abs(velocity.at(x, y)[0] - (nx - nx * ratio) * 0.5),
                                   std::abs(velocity.at(x, y)[1] - (ny - ny * ratio) * 0.5)});
             }
-        CHECK(worst < 2e-3); // RG16F; measured 2.4e-4
+        MESSAGE("zoom velocity: largest error " << worst << " texture units");
+        CHECK(worst < 2e-3); // RG16F
         CHECK(maxSpeedPixels(velocity) > 2.0f);
 
         // A cut: the camera jumps and zooms back; with resetHistory nothing moves.

@@ -94,8 +94,12 @@ TEST_SUITE("gl") {
             // Equal up to geometry moved by at most one pixel. Measured: 0 without shadows; the
             // shadow map's texel grid is anchored at the world origin, so its phase under the
             // scene (and a soft shadow edge, by under a pixel) changes with the offset.
-            CHECK(maxDifferenceWithinOnePixel(reference, image) < 0.02f);
-            CHECK(maxAbsDifference(reference, image) < 0.3f);
+            const float shifted = maxDifferenceWithinOnePixel(reference, image);
+            const float raw = maxAbsDifference(reference, image);
+            MESSAGE("offset " << distance << ": beyond a 1-px shift " << shifted << ", raw "
+                              << raw);
+            CHECK(shifted < 0.02f);
+            CHECK(raw < 0.3f);
         }
     }
 
@@ -138,6 +142,11 @@ TEST_SUITE("gl") {
         // One pixel is 2 * 5 * tan(0.4) / 64 = 0.066 units: the square moves 1.06 px left.
         const double expectedShift = 0.07 / (2.0 * 5.0 * std::tan(0.4) / 64.0);
         CHECK(atOrigin.front() - atOrigin.back() == doctest::Approx(expectedShift).epsilon(0.15));
+        double jitter = 0.0;
+        for (size_t i = 0; i < far.size(); ++i)
+            jitter = std::max(jitter, std::abs(far[i] - atOrigin[i]));
+        MESSAGE("centroid shift " << atOrigin.front() - atOrigin.back()
+                                  << " px, largest difference from the origin run " << jitter);
         for (size_t i = 0; i < far.size(); ++i) {
             INFO("frame " << i);
             CHECK(std::abs(far[i] - atOrigin[i]) < 0.01);
@@ -211,6 +220,8 @@ TEST_SUITE("gl") {
             double worst = 0.0;
             for (double value : r)
                 worst = std::max(worst, std::abs(value / k - 1.0));
+            MESSAGE("scale " << s.x << " " << s.y << " " << s.z << ": worst " << worst
+                             << " (unit sphere " << unitWorst << ")");
             CHECK(worst < unitWorst + 0.01); // measured: no worse than the unit sphere
         }
     }
