@@ -223,7 +223,8 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     // No pixel moves when the camera and (for object velocities) every drawn node stand
     // still: every velocity is below the blur's half-pixel threshold, where the blur returns
     // the pixel untouched, so the display may read the unblurred colour instead.
-    const bool cameraMoved = frame.view != frame.previousView;
+    // (Whole view-projections, so a projection that changes since the previous frame counts.)
+    const bool cameraMoved = frame.viewProjection() != frame.previousViewProjection();
     // (Shutter velocities come from the open/close matrices: always blurred.)
     const bool anyMotion =
         shutterVelocity || cameraMoved ||
