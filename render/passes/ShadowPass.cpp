@@ -62,6 +62,31 @@ bool sphereTouchesBox(const glm::dvec3& centre, double radius, const Aabb& box) 
     return glm::dot(d, d) <= radius * radius;
 }
 
+// Does a caster (model-space bounds) cover no texel of a light's map? True when its box's eight
+// corners all lie beyond one side plane of the light's clip volume (x > w, x < -w, y > w,
+// y < -w) or behind the light (w < 0): each is a half-space, so the whole box, and the
+// primitive inside it, is clipped away. Depth clamping removes only the near and far planes.
+bool outsideLightClip(const glm::dmat4& modelToClip, const Aabb& bounds) {
+    if (bounds.empty())
+        return false;
+    int outside[5] = {0, 0, 0, 0, 0};
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec4 p = modelToClip * glm::dvec4(c & 1 ? bounds.max.x : bounds.min.x,
+                                                      c & 2 ? bounds.max.y : bounds.min.y,
+                                                      c & 4 ? bounds.max.z : bounds.min.z, 1.0);
+        outside[0] += p.x > p.w;
+        outside[1] += p.x < -p.w;
+        outside[2] += p.y > p.w;
+        outside[3] += p.y < -p.w;
+        outside[4] += p.w < 0.0;
+    }
+    for (int count : outside) {
+        if (count == 8)
+            return true;
+    }
+    return false;
+}
+
 } // namespace
 
 ShadowPass::ShadowPass(ShaderLibrary& shaders)
@@ -97,7 +122,8 @@ ShadowPass::DepthMap& ShadowPass::map(std::vector<DepthMap>& maps, size_t slot, 
 }
 
 void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
-                             const glm::dmat4& lightViewProjection, GLuint fbo, int size) {
+                             const glm::dmat4& lightViewProjection, GLuint fbo, int size,
+                             bool skipUnneededWork) {
     const Program& opaque = mShaders.get("shadow_depth.vert", "shadow_depth.frag", {});
     const Program& cutout =
         mShaders.get("shadow_depth.vert", "shadow_depth.frag", {{"ALPHA_TEST", ""}});
@@ -108,6 +134,9 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
     glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
     for (const DrawItem& item : draws.items) {
         const GpuPrimitive& primitive = *item.primitive;
+        const glm::dmat4 modelToClip = lightViewProjection * item.world;
+        if (skipUnneededWork && outsideLightClip(modelToClip, primitive.bounds))
+            continue;
         const Material& material = gpuScene.material(primitive.material);
         const bool alphaTested = material.alphaMode != AlphaMode::Opaque;
         const Program& program = alphaTested ? cutout : opaque;
@@ -116,7 +145,7 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
             mCurrentProgram = &program;
             ++mOut.programSwitches;
         }
-        program.set("uLightModelViewProjection", toFloat(lightViewProjection * item.world));
+        program.set("uLightModelViewProjection", toFloat(modelToClip));
         if (alphaTested) {
             const TextureRef& base = material.baseColorTexture;
             const GLuint texture = base.valid() ? gpuScene.texture(base.texture, true) : 0;
@@ -247,7 +276,7 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
             if (needsRender(depthMap, key, in.skipUnneededWork)) {
                 for (size_t face = 0; face < 6; ++face)
                     renderDepth(in.gpuScene, in.draws, faces[face].viewProjection(),
-                                depthMap.framebuffers[face].id(), size);
+                                depthMap.framebuffers[face].id(), size, in.skipUnneededWork);
             }
             shadow.slot = int(nextCube++);
             shadow.cube = true;
@@ -281,7 +310,7 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
                          in.settings.slopeBiasUnits,  mCasterGeneration};
         if (needsRender(depthMap, key, in.skipUnneededWork))
             renderDepth(in.gpuScene, in.draws, projection.viewProjection(),
-                        depthMap.framebuffers[0].id(), size);
+                        depthMap.framebuffers[0].id(), size, in.skipUnneededWork);
         shadow.slot = int(next2D++);
         shadow.matrix = toFloat(projection.viewProjection() * fromRelative);
         shadow.normalOffset = float(texelOffset * projection.texelWorldSize);

@@ -7,7 +7,8 @@
 // the camera's view frustum lights no visible pixel, so it gets no map (its shadow cannot fall
 // on anything visible); a map whose light projection, size, bias state and casters are all
 // the same as when it was last rendered is reused as it is (the render would write the same
-// depths). Both leave the image bit for bit what a full shadow pass gives.
+// depths); a caster whose bounds lie outside a map's clip volume is not drawn into it. All
+// three leave the image bit for bit what a full shadow pass gives.
 
 #include "render/DrawList.h"
 #include "render/core/FrameContext.h"
@@ -91,8 +92,11 @@ private:
     // True when the map must be (re)rendered for `key`; records the key.
     bool needsRender(DepthMap& depthMap, const MapKey& key, bool skipUnneededWork);
     void updateCasters(const DrawList& draws);
+    // Draws every caster into one map (or cube face); with skipUnneededWork only those whose
+    // bounds reach the light's clip volume.
     void renderDepth(GpuScene& gpuScene, const DrawList& draws,
-                     const glm::dmat4& lightViewProjection, GLuint fbo, int size);
+                     const glm::dmat4& lightViewProjection, GLuint fbo, int size,
+                     bool skipUnneededWork);
 
     ShaderLibrary& mShaders;
     std::vector<DepthMap> m2D, mCubes;

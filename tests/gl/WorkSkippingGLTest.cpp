@@ -133,7 +133,10 @@ TEST_SUITE("gl") {
         CHECK(first.shadowMapsRendered == 3);
         CHECK(first.shadowMapsReused == 0);
         CHECK(first.passes.shadow == 1 + 1 + 6); // two 2D maps, six cube faces
-        CHECK(first.shadowDraws == 8 * 2);       // both meshes into each
+        // Both meshes into each map, except where a mesh lies wholly behind a cube face (the
+        // point light is at (1.5, 2, 1.5), the box within x, z in [-0.5, 0.5], y in [0, 1], the
+        // floor at y = 0): the box is behind the +X, +Y and +Z faces, the floor behind +Y.
+        CHECK(first.shadowDraws == 8 * 2 - 4);
         CHECK(first.mainDraws == 2);
         // 1024^2 texels of 4 bytes: two 2D maps and six cube faces.
         CHECK(first.shadowMapBytes == size_t(1024) * 1024 * 4 * 8);
@@ -153,7 +156,7 @@ TEST_SUITE("gl") {
         // Skipping off: the same frame runs every pass again.
         const FrameStats full = renderer.render(s.scene, camera, skipSettings(false));
         CHECK(full.shadowMapsRendered == 3);
-        CHECK(full.shadowDraws == 16);
+        CHECK(full.shadowDraws == 16); // no culling either
         CHECK(full.blurRan);
         CHECK(full.passes.blur == 1);
     }
@@ -168,7 +171,7 @@ TEST_SUITE("gl") {
         const FrameStats moved = renderer.render(s.scene, camera, skipSettings(true));
         CHECK(moved.shadowMapsRendered == 3);
         CHECK(moved.shadowMapsReused == 0);
-        CHECK(moved.shadowDraws == 16);
+        CHECK(moved.shadowDraws == 12);
         CHECK(moved.blurRan);
         // The box stops: its previous matrix is the moved one, so the next frame is still.
         s.scene.update(0.0);
