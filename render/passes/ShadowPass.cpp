@@ -132,40 +132,46 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
     glViewport(0, 0, size, size);
     const float one = 1.0f;
     glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
-    for (const DrawItem& item : draws.items) {
-        const GpuPrimitive& primitive = *item.primitive;
-        const glm::dmat4 modelToClip = lightViewProjection * item.world;
-        if (skipUnneededWork && outsideLightClip(modelToClip, primitive.bounds))
-            continue;
-        const Material& material = gpuScene.material(primitive.material);
-        const bool alphaTested = material.alphaMode != AlphaMode::Opaque;
-        const Program& program = alphaTested ? cutout : opaque;
-        if (&program != mCurrentProgram) {
-            program.use();
-            mCurrentProgram = &program;
-            ++mOut.programSwitches;
+    // Opaque casters first, then the alpha-tested ones: one program switch at most. A depth-only
+    // render keeps the nearest depth per texel whatever the draw order, so the map is the same.
+    for (int pass = 0; pass < 2; ++pass) {
+        for (const DrawItem& item : draws.items) {
+            const GpuPrimitive& primitive = *item.primitive;
+            const Material& material = gpuScene.material(primitive.material);
+            const bool alphaTested = material.alphaMode != AlphaMode::Opaque;
+            if (alphaTested != (pass == 1))
+                continue;
+            const glm::dmat4 modelToClip = lightViewProjection * item.world;
+            if (skipUnneededWork && outsideLightClip(modelToClip, primitive.bounds))
+                continue;
+            const Program& program = alphaTested ? cutout : opaque;
+            if (&program != mCurrentProgram) {
+                program.use();
+                mCurrentProgram = &program;
+                ++mOut.programSwitches;
+            }
+            program.set("uLightModelViewProjection", toFloat(modelToClip));
+            if (alphaTested) {
+                const TextureRef& base = material.baseColorTexture;
+                const GLuint texture = base.valid() ? gpuScene.texture(base.texture, true) : 0;
+                program.set("uBaseAlpha", material.baseColorFactor.a);
+                program.set("uHasBaseColorTexture", texture != 0 ? 1 : 0);
+                program.set("uBaseColorTexcoord", int(base.texCoord));
+                program.set("uBaseColorTransform", base.transform.matrix());
+                program.set("uHasColors", primitive.hasColors ? 1 : 0);
+                // Blended surfaces cast where they are at least half opaque.
+                program.set("uAlphaCutoff",
+                            material.alphaMode == AlphaMode::Mask ? material.alphaCutoff : 0.5f);
+                glBindTextureUnit(TEXTURE_BASE_COLOR, texture);
+                glBindSampler(TEXTURE_BASE_COLOR, texture ? gpuScene.sampler(base.texture) : 0);
+            }
+            glBindVertexArray(primitive.vertexArray.id());
+            if (primitive.indexed)
+                glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
+            else
+                glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
+            ++mOut.draws;
         }
-        program.set("uLightModelViewProjection", toFloat(modelToClip));
-        if (alphaTested) {
-            const TextureRef& base = material.baseColorTexture;
-            const GLuint texture = base.valid() ? gpuScene.texture(base.texture, true) : 0;
-            program.set("uBaseAlpha", material.baseColorFactor.a);
-            program.set("uHasBaseColorTexture", texture != 0 ? 1 : 0);
-            program.set("uBaseColorTexcoord", int(base.texCoord));
-            program.set("uBaseColorTransform", base.transform.matrix());
-            program.set("uHasColors", primitive.hasColors ? 1 : 0);
-            // Blended surfaces cast where they are at least half opaque.
-            program.set("uAlphaCutoff",
-                        material.alphaMode == AlphaMode::Mask ? material.alphaCutoff : 0.5f);
-            glBindTextureUnit(TEXTURE_BASE_COLOR, texture);
-            glBindSampler(TEXTURE_BASE_COLOR, texture ? gpuScene.sampler(base.texture) : 0);
-        }
-        glBindVertexArray(primitive.vertexArray.id());
-        if (primitive.indexed)
-            glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
-        else
-            glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
-        ++mOut.draws;
     }
 }
 
