@@ -17,6 +17,7 @@ layout(binding = TEXTURE_POST_DEPTH) uniform sampler2D uDepth;
 uniform int uSamples;          // n, 1..64
 uniform float uShutter;        // fraction of the frame interval
 uniform float uMaxBlurPixels;  // clamp on the blur length
+uniform float uTapsPerPixel;   // > 0: clamp(ceil(length * this) + 1, 2, n) taps; 0: always n
 // Current NDC -> previous NDC: M_prev * M^-1 of eq. 3.1-3.2, multiplied once on the CPU in
 // double precision (the camera-relative inverse alone loses the far plane in float).
 uniform mat4 uReprojection;
@@ -44,11 +45,19 @@ void main() {
     }
     if (len > uMaxBlurPixels)
         blur *= uMaxBlurPixels / len;
+    // Short blurs need fewer taps for the same spacing along the blur; at least two, so that a
+    // blur of half a pixel or more is never a single tap on the pixel itself.
+    int samples = uSamples;
+    if (uTapsPerPixel > 0.0)
+        samples = clamp(int(ceil(min(len, uMaxBlurPixels) * uTapsPerPixel)) + 1, 2, uSamples);
     vec2 step = blur / size;
+    // The pixel centre from gl_FragCoord, not an interpolated varying: the same value whether
+    // the pass draws one full-screen triangle or one quad per moving tile.
+    vec2 uv = gl_FragCoord.xy / size;
     vec4 sum = vec4(0.0);
-    for (int i = 0; i < uSamples; ++i) {
-        float t = (float(i) + 0.5) / float(uSamples) - 0.5; // -0.5..0.5: centred
-        sum += textureLod(uColor, vTexcoord + step * t, 0.0); // eq. 3.4
+    for (int i = 0; i < samples; ++i) {
+        float t = (float(i) + 0.5) / float(samples) - 0.5; // -0.5..0.5: centred
+        sum += textureLod(uColor, uv + step * t, 0.0);     // eq. 3.4
     }
-    outColor = sum / float(uSamples);
+    outColor = sum / float(samples);
 }

@@ -24,6 +24,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -79,6 +80,13 @@ int main(int argc, char** argv) {
                    "velocity source: object (per-node, default) or camera (depth reconstruction)")
         ->transform(CLI::CheckedTransformer(velocitySourceNames(), CLI::ignore_case));
     app.add_flag("--no-blur", noBlur, "turn motion blur off");
+    app.add_option("--blur-taps-per-pixel", settings.motionBlur.tapsPerPixel,
+                   "blur taps per pixel of blur length, at most --blur-samples (0: always "
+                   "--blur-samples)")
+        ->capture_default_str();
+    app.add_option("--blur-tile", settings.motionBlur.tileSize,
+                   "blur only screen tiles of this many pixels where something moves (0: off)")
+        ->capture_default_str();
     app.add_flag("--no-shadows", noShadows, "turn shadow mapping off");
     app.add_option("--shadow-size", settings.shadows.mapSize,
                    "shadow map resolution per light (cube maps: per face)")
@@ -92,6 +100,9 @@ int main(int argc, char** argv) {
                    "shadow filter: hw (2x2 hardware), grid4, grid16, grid64 (the source's 8x8), "
                    "poisson")
         ->transform(CLI::CheckedTransformer(pcfModeNames(), CLI::ignore_case));
+    bool fullPcf = false;
+    app.add_flag("--no-adaptive-pcf", fullPcf,
+                 "read every tap of the PCF kernel (default: gathers, corners first)");
     app.add_option("--poisson-radius", settings.shadows.poissonRadius,
                    "Poisson kernel radius in texels")
         ->capture_default_str()
@@ -132,6 +143,11 @@ int main(int argc, char** argv) {
     app.add_option("--tonemap", settings.toneMapping, "clamp (default), reinhard or aces")
         ->transform(CLI::CheckedTransformer(toneMappingNames(), CLI::ignore_case));
     app.add_flag("--stats", stats, "print per-pass GPU times (of a second, warm frame) and counts");
+    int repeat = 1;
+    app.add_option("--repeat", repeat,
+                   "with --stats: time this many warm frames, print each pass's median and minimum")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 10000));
     app.add_option("--device", device, "EGL device index")->capture_default_str();
     bool glDebug = false;
     app.add_flag("--gl-debug", glDebug, "debug context; print the driver's KHR_debug messages");
@@ -143,6 +159,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     settings.shadows.enabled = !noShadows;
+    settings.shadows.adaptivePcf = !fullPcf;
     settings.defaultLight = !noDefaultLight;
     if (background.size() == 3)
         settings.clearColor = glm::vec4(background[0], background[1], background[2], 1.0f);
@@ -249,8 +266,23 @@ int main(int argc, char** argv) {
         // The first frame compiles the shaders and uploads the scene; --stats times a second,
         // identical frame so the numbers show the passes alone.
         FrameStats frame = renderer.render(*scene, camera, settings);
-        if (stats)
+        // Per pass, in the order the frames ran them, its time in every timed frame.
+        std::vector<std::pair<std::string, std::vector<double>>> passTimes;
+        std::vector<double> totals;
+        for (int i = 0; stats && i < repeat; ++i) {
             frame = renderer.render(*scene, camera, settings);
+            double total = 0.0;
+            for (const auto& pass : frame.gpuTimes) {
+                auto found =
+                    std::find_if(passTimes.begin(), passTimes.end(),
+                                 [&](const auto& entry) { return entry.first == pass.pass; });
+                if (found == passTimes.end())
+                    found = passTimes.insert(passTimes.end(), {pass.pass, {}});
+                found->second.push_back(pass.milliseconds);
+                total += pass.milliseconds;
+            }
+            totals.push_back(total);
+        }
         if (std::string writeError = writeImage(output, renderer.readDisplay(), renderer.readHdr());
             !writeError.empty()) {
             std::cerr << "error: " << writeError << "\n";
@@ -266,12 +298,20 @@ int main(int argc, char** argv) {
             if (frame.droppedShadowLights)
                 std::cout << " (" << frame.droppedShadowLights << " casters unshadowed)";
             std::cout << "\n";
-            double total = 0.0;
-            for (const auto& pass : frame.gpuTimes) {
-                std::printf("gpu %-12s %8.3f ms\n", pass.pass.c_str(), pass.milliseconds);
-                total += pass.milliseconds;
-            }
-            std::printf("gpu %-12s %8.3f ms\n", "total", total);
+            auto print = [repeat](const char* name, std::vector<double> times) {
+                std::sort(times.begin(), times.end());
+                const size_t n = times.size();
+                if (repeat == 1) {
+                    std::printf("gpu %-12s %8.3f ms\n", name, times[0]);
+                    return;
+                }
+                const double median = n % 2 ? times[n / 2] : (times[n / 2 - 1] + times[n / 2]) / 2;
+                std::printf("gpu %-12s %8.3f ms (median of %zu frames, min %.3f)\n", name, median,
+                            n, times[0]);
+            };
+            for (const auto& [pass, times] : passTimes)
+                print(pass.c_str(), times);
+            print("total", totals);
         }
     } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";

@@ -30,7 +30,11 @@ std::string RenderSettings::validate() const {
         outside(e, "shadows.poissonRadius", shadows.poissonRadius, 0.5f, 16.0f) ||
         outside(e, "motionBlur.samples", motionBlur.samples, 1, 64) ||
         outside(e, "motionBlur.shutter", motionBlur.shutter, 0.0f, 1.0f) ||
-        outside(e, "motionBlur.maxBlurPixels", motionBlur.maxBlurPixels, 0.0f, 512.0f))
+        outside(e, "motionBlur.maxBlurPixels", motionBlur.maxBlurPixels, 0.0f, 512.0f) ||
+        (motionBlur.tapsPerPixel != 0.0f &&
+         outside(e, "motionBlur.tapsPerPixel", motionBlur.tapsPerPixel, 0.25f, 16.0f)) ||
+        (motionBlur.tileSize != 0 &&
+         outside(e, "motionBlur.tileSize", motionBlur.tileSize, 4, 256)))
         return e;
     for (int size : shadows.mapSizePerLight) {
         if (size != 0 && outside(e, "shadows.mapSizePerLight[i]", size, 128, 8192))

@@ -55,6 +55,10 @@ struct ShadowSettings {
     // world units of one shadow-map texel at that point. 0..8.
     float normalOffset = 1.0f;
     float poissonRadius = 2.5f; // texels, Poisson kernel radius, 0.5..16
+    // Kernels larger than 2x2 (grid16, grid64, Poisson) first read their footprint's corners and
+    // centre and run the full kernel only where those disagree: the same value in fully lit
+    // and fully shadowed regions. docs/performance.md has the measured speed and error.
+    bool adaptivePcf = true;
 
     int mapSizeFor(size_t lightIndex) const {
         if (lightIndex < mapSizePerLight.size() && mapSizePerLight[lightIndex] > 0)
@@ -69,6 +73,13 @@ struct MotionBlurSettings {
     float shutter = 0.5f;       // fraction of the frame interval the shutter is open, 0..1
     float maxBlurPixels = 32.f; // the blur vector's length is clamped to this, 0..512
     VelocitySource source = VelocitySource::Object;
+    // Taps per pixel of blur length: a pixel takes clamp(ceil(length * tapsPerPixel) + 1, 2,
+    // samples) taps, so short blurs cost few. 0: always `samples` taps. 0 or 0.25..16.
+    float tapsPerPixel = 1.0f;
+    // Side of the screen tiles (pixels) classified by their longest blur: tiles where nothing
+    // moves by half a pixel are copied, not blurred. 0: off; 4..256. Object velocities only
+    // (the camera mode's velocities come from the camera, which moves every tile at once).
+    int tileSize = 16;
 };
 
 struct RenderSettings {

@@ -52,8 +52,10 @@ void ForwardPhongPass::execute(const Inputs& in) {
                              in.lights.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHTS, mLightBuffer.id());
 
-    const Program& program = mShaders.get(
-        "phong.vert", "phong.frag", {{"PCF_MODE", std::to_string(int(settings.shadows.pcf))}});
+    const Program& program =
+        mShaders.get("phong.vert", "phong.frag",
+                     {{"PCF_MODE", std::to_string(int(settings.shadows.pcf))},
+                      {"ADAPTIVE_PCF", settings.shadows.adaptivePcf ? "1" : "0"}});
     program.use();
     program.set("uSceneAmbient", settings.ambient);
     program.set("uLightCount", int(lightCount));

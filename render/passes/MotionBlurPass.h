@@ -1,7 +1,8 @@
 #pragma once
 // Pass 3: full-screen motion blur (digest eq. 3.0-3.4). Reads the HDR colour and either the
 // velocity target (object mode) or depth plus the camera matrices (camera mode) and writes the
-// blurred HDR colour.
+// blurred HDR colour. With settings.tileSize > 0 (object mode) it first finds each screen
+// tile's longest blur at tile resolution, copies the colour, and blurs only the moving tiles.
 
 #include "render/RenderTargets.h"
 #include "render/core/FrameContext.h"
@@ -23,8 +24,15 @@ public:
     void execute(const Inputs& inputs);
 
 private:
+    // Renders the longest blur per tile into mTiles (recreated only when the tile grid's size
+    // changes).
+    void classifyTiles(const Inputs& inputs, int tileSize, int columns, int rows);
+
     ShaderLibrary& mShaders;
     GlVertexArray mEmpty; // the full-screen triangle is generated from gl_VertexID
+    GlTexture mTiles;     // R32F, one texel per tile: the longest blur in pixels
+    GlFramebuffer mTileFramebuffer;
+    int mTileColumns = 0, mTileRows = 0;
 };
 
 } // namespace penumbra

@@ -2,9 +2,17 @@
 // PCF_MODE (a #define set by the renderer): 0 hardware 2x2 (one bilinear tap), 1/2/3 grids of
 // 2x2 / 4x4 / 8x8 nearest taps one texel apart (offsets -0.5..0.5, -1.5..1.5, -3.5..3.5 texels,
 // the source's 4/16/64), 4 a 16-tap Poisson disk rotated per pixel.
+// ADAPTIVE_PCF 1 (ShadowSettings::adaptivePcf): kernels larger than 2x2 first read their
+// footprint's four corners and its centre; where those agree (fully lit or fully shadowed)
+// that is the answer, elsewhere the full kernel runs. The rest of the kernel is a loop whose
+// count is 0 there, not an if: llvmpipe runs both sides of an if for every pixel of its SIMD
+// group, but leaves a loop as soon as every pixel of the group is done.
 
 #ifndef PCF_MODE
 #define PCF_MODE 2
+#endif
+#ifndef ADAPTIVE_PCF
+#define ADAPTIVE_PCF 0
 #endif
 
 layout(binding = TEXTURE_SHADOW_2D_FIRST) uniform sampler2DShadow uShadowMaps[MAX_SHADOW_MAPS_2D];
@@ -36,6 +44,17 @@ float gridRadius() {
 #endif
 }
 
+#if ADAPTIVE_PCF
+// Poisson taps whose directions are about 90 degrees apart, then the one nearest the centre:
+// the footprint read first; the other eleven follow.
+const int kPoissonOrder[16] = int[](0, 8, 7, 12, 15, 1, 2, 3, 4, 5, 6, 9, 10, 11, 13, 14);
+
+// 0 where the `count` taps read so far (summing to `sum`) all agree, else `remaining`.
+int remainingTaps(float sum, float count, int remaining) {
+    return sum == 0.0 || sum == count ? 0 : remaining;
+}
+#endif
+
 float shadow2D(int slot, vec3 coord) {
     // Outside the map: nothing was rendered there, so nothing casts a shadow.
     if (any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))))
@@ -49,12 +68,42 @@ float shadow2D(int slot, vec3 coord) {
     float angle = 6.28318530718 * pixelNoise();
     mat2 rotation = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
     float sum = 0.0;
+#if ADAPTIVE_PCF
+    for (int i = 0; i < 5; ++i) {
+        vec2 offset = rotation * kPoisson[kPoissonOrder[i]] * uPoissonRadius * texel;
+        sum += texture(uShadowMaps[slot], vec3(coord.xy + offset, coord.z));
+    }
+    int taps = 5 + remainingTaps(sum, 5.0, 11);
+    for (int i = 5; i < taps; ++i) {
+        vec2 offset = rotation * kPoisson[kPoissonOrder[i]] * uPoissonRadius * texel;
+        sum += texture(uShadowMaps[slot], vec3(coord.xy + offset, coord.z));
+    }
+    return sum / float(taps);
+#else
     for (int i = 0; i < 16; ++i)
         sum += texture(uShadowMaps[slot],
                        vec3(coord.xy + rotation * kPoisson[i] * uPoissonRadius * texel, coord.z));
     return sum / 16.0;
+#endif
 #else
     float r = gridRadius();
+#if ADAPTIVE_PCF && PCF_MODE != 1
+    float first = texture(uShadowMaps[slot], vec3(coord.xy + vec2(-r, -r) * texel, coord.z)) +
+                  texture(uShadowMaps[slot], vec3(coord.xy + vec2(r, -r) * texel, coord.z)) +
+                  texture(uShadowMaps[slot], vec3(coord.xy + vec2(-r, r) * texel, coord.z)) +
+                  texture(uShadowMaps[slot], vec3(coord.xy + vec2(r, r) * texel, coord.z)) +
+                  texture(uShadowMaps[slot], coord);
+    int side = int(2.0 * r + 1.0);
+    int taps = remainingTaps(first, 5.0, side * side);
+    if (taps == 0)
+        return first / 5.0;
+    float sum = 0.0;
+    for (int i = 0; i < taps; ++i) {
+        vec2 offset = vec2(float(i % side), float(i / side)) - r;
+        sum += texture(uShadowMaps[slot], vec3(coord.xy + offset * texel, coord.z));
+    }
+    return sum / float(taps);
+#else
     float sum = 0.0, count = 0.0;
     for (float y = -r; y <= r; y += 1.0) {
         for (float x = -r; x <= r; x += 1.0) {
@@ -63,6 +112,7 @@ float shadow2D(int slot, vec3 coord) {
         }
     }
     return sum / count;
+#endif
 #endif
 #endif
 }
@@ -86,13 +136,43 @@ float shadowCube(int slot, vec3 toFragment, float reference) {
     float angle = 6.28318530718 * pixelNoise();
     float c = cos(angle), s = sin(angle);
     float sum = 0.0;
+#if ADAPTIVE_PCF
+    for (int i = 0; i < 5; ++i) {
+        vec2 o = mat2(c, s, -s, c) * kPoisson[kPoissonOrder[i]] * uPoissonRadius;
+        sum += texture(uShadowCubes[slot], vec4(toFragment + o.x * u + o.y * v, reference));
+    }
+    int taps = 5 + remainingTaps(sum, 5.0, 11);
+    for (int i = 5; i < taps; ++i) {
+        vec2 o = mat2(c, s, -s, c) * kPoisson[kPoissonOrder[i]] * uPoissonRadius;
+        sum += texture(uShadowCubes[slot], vec4(toFragment + o.x * u + o.y * v, reference));
+    }
+    return sum / float(taps);
+#else
     for (int i = 0; i < 16; ++i) {
         vec2 o = mat2(c, s, -s, c) * kPoisson[i] * uPoissonRadius;
         sum += texture(uShadowCubes[slot], vec4(toFragment + o.x * u + o.y * v, reference));
     }
     return sum / 16.0;
+#endif
 #else
     float r = gridRadius();
+#if ADAPTIVE_PCF && PCF_MODE != 1
+    float first = texture(uShadowCubes[slot], vec4(toFragment - r * u - r * v, reference)) +
+                  texture(uShadowCubes[slot], vec4(toFragment + r * u - r * v, reference)) +
+                  texture(uShadowCubes[slot], vec4(toFragment - r * u + r * v, reference)) +
+                  texture(uShadowCubes[slot], vec4(toFragment + r * u + r * v, reference)) +
+                  texture(uShadowCubes[slot], vec4(toFragment, reference));
+    int side = int(2.0 * r + 1.0);
+    int taps = remainingTaps(first, 5.0, side * side);
+    if (taps == 0)
+        return first / 5.0;
+    float sum = 0.0;
+    for (int i = 0; i < taps; ++i) {
+        vec2 offset = vec2(float(i % side), float(i / side)) - r;
+        sum += texture(uShadowCubes[slot], vec4(toFragment + offset.x * u + offset.y * v, reference));
+    }
+    return sum / float(taps);
+#else
     float sum = 0.0, count = 0.0;
     for (float y = -r; y <= r; y += 1.0) {
         for (float x = -r; x <= r; x += 1.0) {
@@ -101,6 +181,7 @@ float shadowCube(int slot, vec3 toFragment, float reference) {
         }
     }
     return sum / count;
+#endif
 #endif
 #endif
 }

@@ -5,11 +5,13 @@ add_executable(penumbra-gl-tests
     GlTestContext.cpp
     TestScenes.cpp
     PhongReference.cpp
+    AdaptivePcfGLTest.cpp
     ContextGLTest.cpp
     GoldenGLTest.cpp
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp
     MotionBlurGLTest.cpp
+    MotionBlurTilesGLTest.cpp
     PhongGLTest.cpp
     RenderSettingsTest.cpp
     ShaderGLTest.cpp

@@ -61,3 +61,21 @@ TEST_SUITE("gl") {
     }
 
 } // TEST_SUITE
+
+TEST_SUITE("render_core") {
+
+    TEST_CASE("RenderSettings: blur tap density and tile size are 0 (off) or in range") {
+        RenderSettings s;
+        s.motionBlur.tapsPerPixel = 0.0f;
+        s.motionBlur.tileSize = 0;
+        CHECK(s.validate() == "");
+        s.motionBlur.tapsPerPixel = 0.1f;
+        CHECK(s.validate() == "motionBlur.tapsPerPixel = 0.1 is outside 0.25..16");
+        s = {};
+        s.motionBlur.tileSize = 2;
+        CHECK(s.validate() == "motionBlur.tileSize = 2 is outside 4..256");
+        s.motionBlur.tileSize = 257;
+        CHECK(s.validate() == "motionBlur.tileSize = 257 is outside 4..256");
+    }
+
+} // TEST_SUITE

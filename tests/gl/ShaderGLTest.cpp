@@ -114,13 +114,18 @@ TEST_SUITE("gl") {
     TEST_CASE("every shipped shader program compiles and links") {
         requireGlContext();
         ShaderLibrary library;
-        for (int pcf = 0; pcf <= 4; ++pcf)
+        for (int pcf = 0; pcf <= 4; ++pcf) {
             CHECK_NOTHROW(
                 library.get("phong.vert", "phong.frag", {{"PCF_MODE", std::to_string(pcf)}}));
+            CHECK_NOTHROW(library.get("phong.vert", "phong.frag",
+                                      {{"PCF_MODE", std::to_string(pcf)}, {"ADAPTIVE_PCF", "1"}}));
+        }
         CHECK_NOTHROW(library.get("shadow_depth.vert", "shadow_depth.frag"));
         for (const char* source : {"0", "1"})
             CHECK_NOTHROW(
                 library.get("fullscreen.vert", "motion_blur.frag", {{"VELOCITY_SOURCE", source}}));
+        CHECK_NOTHROW(library.get("motion_blur_tiles.vert", "motion_blur.frag"));
+        CHECK_NOTHROW(library.get("fullscreen.vert", "motion_blur_tile_max.frag"));
         for (const char* mapping : {"0", "1", "2"})
             CHECK_NOTHROW(
                 library.get("fullscreen.vert", "display.frag", {{"TONE_MAPPING", mapping}}));

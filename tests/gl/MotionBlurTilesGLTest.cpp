@@ -1,0 +1,148 @@
+// Motion-blur cost controls: per-pixel tap counts (MotionBlurSettings::tapsPerPixel) stay within
+// a measured bound of the fixed count, and tile classification (tileSize) changes no pixel.
+
+#include "GlTestContext.h"
+#include "TestScenes.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace penumbra;
+using namespace penumbra::test;
+
+namespace {
+
+constexpr int kSize = 128;
+
+// A grey box in front of a dark blue wall, seen from +Z; the box moves `shift` along x
+// between the two frames (about 9 pixels of blur per 0.3 with the full shutter).
+Scene makeMovingBoxScene(double shift) {
+    SceneBuilder builder;
+    const MaterialId grey = builder.addMaterial(matteMaterial({0.8f, 0.8f, 0.8f}));
+    const MaterialId blue = builder.addMaterial(matteMaterial({0.05f, 0.1f, 0.4f}));
+    const NodeId box = builder.addMesh(makeBox(glm::vec3(0.5f)), grey, glm::dvec3(0.0));
+    const NodeId wall = builder.addMesh(makePlane(6.0f), blue, glm::dvec3(0.0, 0.0, -2.0));
+    Light light;
+    light.type = LightType::Directional;
+    light.intensity = 2.0f;
+    builder.addLight(light, aimAlong(glm::dvec3(0.0), glm::dvec3(-0.3, -0.4, -1.0)));
+    Camera camera;
+    camera.yfov = 0.8;
+    camera.znear = 0.5;
+    camera.zfar = 30.0;
+    builder.addCamera(camera, glm::dvec3(0.0, 0.0, 5.0), glm::dvec3(0.0));
+    Scene scene = builder.finish();
+    Transform standing; // the plane faces +Y; stand it up to face the camera
+    standing.translation = glm::dvec3(0.0, 0.0, -2.0);
+    standing.rotation = glm::angleAxis(glm::radians(90.0), glm::dvec3(1.0, 0.0, 0.0));
+    scene.setTransform(wall, standing);
+    scene.update(0.0);
+    Transform moved;
+    moved.translation = glm::dvec3(shift, 0.0, 0.0);
+    scene.setTransform(box, moved);
+    scene.update(1.0 / 30.0);
+    return scene;
+}
+
+RenderSettings blurSettings() {
+    RenderSettings settings;
+    settings.width = settings.height = kSize;
+    settings.shadows.enabled = false;
+    settings.motionBlur.shutter = 1.0f;
+    settings.motionBlur.samples = 16;
+    settings.motionBlur.tapsPerPixel = 0.0f;
+    settings.motionBlur.tileSize = 0;
+    return settings;
+}
+
+RgbaImageF render(const Scene& scene, const RenderSettings& settings) {
+    Renderer renderer;
+    renderer.render(scene, CameraView::fromNode(scene, scene.cameraNodes()[0]), settings);
+    return renderer.readHdr();
+}
+
+struct Difference {
+    int changed = 0; // pixels with any channel different
+    double max = 0.0, rms = 0.0;
+};
+
+Difference difference(const RgbaImageF& a, const RgbaImageF& b) {
+    Difference d;
+    double sum = 0.0;
+    for (size_t p = 0; p < a.pixels.size(); p += 4) {
+        double pixel = 0.0;
+        for (size_t k = 0; k < 3; ++k) {
+            const double e = std::abs(double(a.pixels[p + k]) - b.pixels[p + k]);
+            pixel = std::max(pixel, e);
+            sum += e * e;
+        }
+        d.changed += pixel > 0.0 ? 1 : 0;
+        d.max = std::max(d.max, pixel);
+    }
+    d.rms = std::sqrt(sum / double(a.pixels.size() / 4 * 3));
+    return d;
+}
+
+} // namespace
+
+TEST_SUITE("gl") {
+
+    TEST_CASE(
+        "motion blur tiles: every pixel equals the untiled blur, still scenes equal no blur") {
+        requireGlContext();
+        const Scene moving = makeMovingBoxScene(0.3);
+        const RgbaImageF untiled = render(moving, blurSettings());
+        RenderSettings off = blurSettings();
+        off.motionBlur.enabled = false;
+        const Difference blurred = difference(untiled, render(moving, off));
+        REQUIRE(blurred.changed > 200);      // the box's edges blur
+        for (int tile : {16, 7, 128, 256}) { // 7 leaves partial tiles at the right and top
+            CAPTURE(tile);
+            RenderSettings tiled = blurSettings();
+            tiled.motionBlur.tileSize = tile;
+            CHECK(render(moving, tiled).pixels == untiled.pixels);
+            tiled.motionBlur.tapsPerPixel = 1.0f;
+            RenderSettings adaptive = blurSettings();
+            adaptive.motionBlur.tapsPerPixel = 1.0f;
+            CHECK(render(moving, tiled).pixels == render(moving, adaptive).pixels);
+        }
+        const Scene still = makeMovingBoxScene(0.0);
+        RenderSettings tiled = blurSettings();
+        tiled.motionBlur.tileSize = 16;
+        CHECK(render(still, tiled).pixels == render(still, off).pixels);
+    }
+
+    TEST_CASE("adaptive blur taps stay within a measured bound of the fixed count") {
+        requireGlContext();
+        const Scene moving = makeMovingBoxScene(0.3);
+        const RgbaImageF fixed = render(moving, blurSettings());
+        RenderSettings off = blurSettings();
+        off.motionBlur.enabled = false;
+        const RgbaImageF unblurred = render(moving, off);
+        double previousRms = 1e9;
+        for (float taps : {0.25f, 0.5f, 1.0f}) {
+            CAPTURE(taps);
+            RenderSettings adaptive = blurSettings();
+            adaptive.motionBlur.tapsPerPixel = taps;
+            const RgbaImageF image = render(moving, adaptive);
+            const Difference d = difference(image, fixed);
+            MESSAGE(taps << " taps per pixel against 16 taps: " << d.changed
+                         << " pixels differ, max " << d.max << ", rms " << d.rms);
+            // Still pixels (the wall away from the box) are untouched either way.
+            CHECK(image.at(4, 4)[0] == unblurred.at(4, 4)[0]);
+            CHECK(image.at(kSize - 4, kSize / 2)[2] == unblurred.at(kSize - 4, kSize / 2)[2]);
+            // Fewer taps along the same blur: the mean moves by less than the edge contrast.
+            CHECK(d.rms < previousRms); // more taps per pixel, closer to the 16-tap blur
+            previousRms = d.rms;
+            // Measured at 1 tap per pixel (10 taps instead of 16 on a 9-pixel blur): max 0.0032,
+            // rms 0.00022 of a 0.8 grey edge.
+            if (taps >= 1.0f) {
+                CHECK(d.max < 0.01);
+                CHECK(d.rms < 0.001);
+            }
+        }
+    }
+
+} // TEST_SUITE
