@@ -49,9 +49,10 @@ void MotionBlurPass::execute(const Inputs& in) {
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
 
-    // Tiles need the per-pixel velocity ahead of the blur; the camera mode reconstructs it
-    // inside the blur from depth, and a moving camera moves every tile anyway.
-    const int tileSize = in.settings.source == VelocitySource::Object ? in.settings.tileSize : 0;
+    // Tiles need the per-pixel velocity target ahead of the blur (object and shutter modes); the
+    // camera mode reconstructs it inside the blur from depth, and a moving camera moves every
+    // tile anyway.
+    const int tileSize = in.settings.source == VelocitySource::Camera ? 0 : in.settings.tileSize;
     const int columns = tileSize > 0 ? (width + tileSize - 1) / tileSize : 0;
     const int rows = tileSize > 0 ? (height + tileSize - 1) / tileSize : 0;
     if (tileSize > 0) {
@@ -63,13 +64,15 @@ void MotionBlurPass::execute(const Inputs& in) {
     }
 
     const std::vector<ShaderDefine> defines = {
-        {"VELOCITY_SOURCE", in.settings.source == VelocitySource::Object ? "0" : "1"}};
+        {"VELOCITY_SOURCE", in.settings.source == VelocitySource::Camera ? "1" : "0"}};
     const Program& program =
         tileSize > 0 ? mShaders.get("motion_blur_tiles.vert", "motion_blur.frag", defines)
                      : mShaders.get("fullscreen.vert", "motion_blur.frag", defines);
     program.use();
     program.set("uSamples", in.settings.samples);
-    program.set("uShutter", in.settings.shutter);
+    // Shutter velocities already span the open shutter; the others span one frame interval.
+    program.set("uShutter",
+                in.settings.source == VelocitySource::Shutter ? 1.0f : in.settings.shutter);
     program.set("uMaxBlurPixels", in.settings.maxBlurPixels);
     program.set("uTapsPerPixel", in.settings.tapsPerPixel);
     // NDC now -> NDC one frame ago, through world space (eq. 3.1 and 3.2 in one matrix).
