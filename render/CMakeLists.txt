@@ -4,6 +4,7 @@
 #   render           GL objects, passes and the Renderer; depends on scenegraph and render_core
 add_library(render_core
     core/CameraView.cpp
+    core/RenderPresets.cpp
     core/RenderSettings.cpp
     core/ShaderSource.cpp
     core/ShadowFrustum.cpp
@@ -27,6 +28,7 @@ add_library(render
     gl/ShaderLibrary.cpp
     passes/DisplayPass.cpp
     passes/ForwardPhongPass.cpp
+    passes/PhongVariant.cpp
     passes/MotionBlurPass.cpp
     passes/ShadowPass.cpp
     FrameTimer.cpp

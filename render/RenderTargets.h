@@ -5,6 +5,8 @@
 
 #include "render/gl/GlHandle.h"
 
+#include <cstddef>
+
 namespace penumbra {
 
 class RenderTargets {
@@ -15,6 +17,8 @@ public:
     bool hasShadowFactors() const { return bool(shadowFactors); }
     int width() const { return mWidth; }
     int height() const { return mHeight; }
+    // GPU memory of the textures above (0 before the first resize()).
+    size_t bytes() const { return mBytes; }
 
     GlTexture hdrColor, velocity, depth, blurredColor, display;
     GlTexture shadowFactors; // RGBA16F, lights 0..3; empty unless asked for
@@ -22,6 +26,7 @@ public:
 
 private:
     int mWidth = 0, mHeight = 0;
+    size_t mBytes = 0;
 };
 
 } // namespace penumbra

@@ -15,8 +15,21 @@
 #define ADAPTIVE_PCF 0
 #endif
 
-layout(binding = TEXTURE_SHADOW_2D_FIRST) uniform sampler2DShadow uShadowMaps[MAX_SHADOW_MAPS_2D];
-layout(binding = TEXTURE_SHADOW_CUBE_FIRST) uniform samplerCubeShadow uShadowCubes[MAX_SHADOW_CUBES];
+// SHADOW_MAPS_2D / SHADOW_CUBES (variant defines, render/passes/PhongVariant.h): how many 2D and
+// cube maps the frame has; the sampler arrays hold exactly those, and none when 0.
+#ifndef SHADOW_MAPS_2D
+#define SHADOW_MAPS_2D 0
+#endif
+#ifndef SHADOW_CUBES
+#define SHADOW_CUBES 0
+#endif
+
+#if SHADOW_MAPS_2D > 0
+layout(binding = TEXTURE_SHADOW_2D_FIRST) uniform sampler2DShadow uShadowMaps[SHADOW_MAPS_2D];
+#endif
+#if SHADOW_CUBES > 0
+layout(binding = TEXTURE_SHADOW_CUBE_FIRST) uniform samplerCubeShadow uShadowCubes[SHADOW_CUBES];
+#endif
 uniform float uPoissonRadius; // texels
 
 const vec2 kPoisson[16] = vec2[](
@@ -55,6 +68,7 @@ int remainingTaps(float sum, float count, int remaining) {
 }
 #endif
 
+#if SHADOW_MAPS_2D > 0
 float shadow2D(int slot, vec3 coord) {
     // Outside the map: nothing was rendered there, so nothing casts a shadow.
     if (any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))))
@@ -117,6 +131,9 @@ float shadow2D(int slot, vec3 coord) {
 #endif
 }
 
+#endif
+
+#if SHADOW_CUBES > 0
 // `toFragment` is the vector from the light to the fragment (world axes), `reference` the
 // depth to compare, in the cube faces' [0, 1] depth.
 float shadowCube(int slot, vec3 toFragment, float reference) {
@@ -186,6 +203,8 @@ float shadowCube(int slot, vec3 toFragment, float reference) {
 #endif
 }
 
+#endif
+
 // The [0, 1] depth a perspective shadow projection (near zn, far zf) stores for a point at view
 // depth z, moved `bias` of the frustum's depth range towards the light. The constant bias is a
 // fraction of (far - near) for every light type: for orthographic maps that is exactly a depth
@@ -197,7 +216,8 @@ float perspectiveReference(float z, float zn, float zf, float bias) {
 }
 
 // Fraction of the light reaching a fragment at camera-relative `position` with geometric
-// normal `normal` (unit).
+// normal `normal` (unit), from the light's map (light.shadow: slot, 1 for a cube map).
+#if SHADOW_MAPS_2D > 0 || SHADOW_CUBES > 0
 float shadowFactor(Light light, vec3 position, vec3 normal) {
     int slot = light.shadow.x;
     if (slot < 0)
@@ -209,12 +229,15 @@ float shadowFactor(Light light, vec3 position, vec3 normal) {
     vec3 shifted = position + normal * light.shadowParams.y * distanceToLight;
     float bias = light.shadowParams.x;
     float zn = light.shadowParams.z, zf = light.shadowParams.w;
+#if SHADOW_CUBES > 0
     if (light.shadow.y == 1) {
         vec3 toFragment = shifted - light.position.xyz;
         // A cube face's view depth is the distance along its major axis.
         float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
         return shadowCube(slot, toFragment, perspectiveReference(major, zn, zf, bias));
     }
+#endif
+#if SHADOW_MAPS_2D > 0
     vec4 clip = light.shadowMatrix * vec4(shifted, 1.0);
     if (clip.w <= 0.0)
         return 1.0;
@@ -223,4 +246,8 @@ float shadowFactor(Light light, vec3 position, vec3 normal) {
     float reference = directional ? ndc.z * 0.5 + 0.5 - bias
                                   : perspectiveReference(clip.w, zn, zf, bias);
     return shadow2D(slot, vec3(ndc.xy * 0.5 + 0.5, reference));
+#else
+    return 1.0;
+#endif
 }
+#endif

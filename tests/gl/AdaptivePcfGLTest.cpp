@@ -124,6 +124,10 @@ TEST_SUITE("gl") {
                     CHECK(c.changed * 8 <= c.penumbra);
                     CHECK(c.maxDifference < 0.4);
                     CHECK(c.flipped == 0);
+                    // The early-out is really taken: the pole's shadow sits inside grid64's
+                    // and Poisson's footprints (measured 12-48 pixels change).
+                    if (pcf == PcfMode::Grid64 || pcf == PcfMode::Poisson)
+                        CHECK(c.changed > 5);
                 }
             }
         }

@@ -16,8 +16,10 @@ add_executable(penumbra-gl-tests
     PhongGLTest.cpp
     RenderSettingsTest.cpp
     ShaderGLTest.cpp
+    ShaderVariantGLTest.cpp
     ShadowFrustumTest.cpp
     ShadowGLTest.cpp
+    WorkSkippingGLTest.cpp
 )
 target_link_libraries(penumbra-gl-tests PRIVATE render render_reference render_platform scenegraph
     doctest::doctest)
