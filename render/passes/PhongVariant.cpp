@@ -25,6 +25,7 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::SpotLights, "SPOT_LIGHTS"},
     {PhongVariant::ShutterVelocity, "SHUTTER_VELOCITY"},
     {PhongVariant::ShadowFactorOutput, "SHADOW_FACTOR_OUTPUT"},
+    {PhongVariant::AdaptivePcf, "ADAPTIVE_PCF"},
 };
 
 } // namespace
