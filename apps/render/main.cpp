@@ -30,6 +30,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -98,6 +99,13 @@ int main(int argc, char** argv) {
                    "or shutter (animation curves and camera at the shutter's open and close)")
         ->transform(CLI::CheckedTransformer(velocitySourceNames(), CLI::ignore_case));
     app.add_flag("--no-blur", noBlur, "turn motion blur off");
+    app.add_option("--blur-taps-per-pixel", settings.motionBlur.tapsPerPixel,
+                   "blur taps per pixel of blur length, at most --blur-samples (0: always "
+                   "--blur-samples)")
+        ->capture_default_str();
+    app.add_option("--blur-tile", settings.motionBlur.tileSize,
+                   "blur only screen tiles of this many pixels where something moves (0: off)")
+        ->capture_default_str();
     app.add_flag("--still", still,
                  "no motion: the previous frame is the scene at --time too (nothing blurs)");
     app.add_flag("--no-skip", noSkip,
@@ -120,6 +128,9 @@ int main(int argc, char** argv) {
                    "shadow filter: hw (2x2 hardware), grid4, grid16, grid64 (the source's 8x8), "
                    "poisson")
         ->transform(CLI::CheckedTransformer(pcfModeNames(), CLI::ignore_case));
+    bool fullPcf = false;
+    app.add_flag("--no-adaptive-pcf", fullPcf,
+                 "read every tap of the PCF kernel (default: gathers, corners first)");
     app.add_option("--poisson-radius", settings.shadows.poissonRadius,
                    "Poisson kernel radius in texels")
         ->capture_default_str()
@@ -160,6 +171,11 @@ int main(int argc, char** argv) {
     app.add_option("--tonemap", settings.toneMapping, "clamp (default), reinhard or aces")
         ->transform(CLI::CheckedTransformer(toneMappingNames(), CLI::ignore_case));
     app.add_flag("--stats", stats, "print per-pass GPU times (of a second, warm frame) and counts");
+    int repeat = 1;
+    app.add_option("--repeat", repeat,
+                   "with --stats: time this many warm frames, print each pass's median and minimum")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 10000));
     app.add_option("--device", device, "EGL device index")->capture_default_str();
     bool glDebug = false;
     app.add_flag("--gl-debug", glDebug, "debug context; print the driver's KHR_debug messages");
@@ -174,6 +190,7 @@ int main(int argc, char** argv) {
 
     settings.shadows.enabled = !noShadows;
     settings.depth.reversedZ = !noReversedZ;
+    settings.shadows.adaptivePcf = !fullPcf;
     settings.defaultLight = !noDefaultLight;
     if (background.size() == 3)
         settings.clearColor = glm::vec4(background[0], background[1], background[2], 1.0f);
@@ -296,8 +313,23 @@ int main(int argc, char** argv) {
         // The first frame compiles the shaders and uploads the scene; --stats times a second,
         // identical frame so the numbers show the passes alone.
         FrameStats frame = renderer.render(*scene, camera, settings, shutterMotion);
-        if (stats)
+        // Per pass, in the order the frames ran them, its time in every timed frame.
+        std::vector<std::pair<std::string, std::vector<double>>> passTimes;
+        std::vector<double> totals;
+        for (int i = 0; stats && i < repeat; ++i) {
             frame = renderer.render(*scene, camera, settings, shutterMotion);
+            double total = 0.0;
+            for (const auto& pass : frame.gpuTimes) {
+                auto found =
+                    std::find_if(passTimes.begin(), passTimes.end(),
+                                 [&](const auto& entry) { return entry.first == pass.pass; });
+                if (found == passTimes.end())
+                    found = passTimes.insert(passTimes.end(), {pass.pass, {}});
+                found->second.push_back(pass.milliseconds);
+                total += pass.milliseconds;
+            }
+            totals.push_back(total);
+        }
         if (std::string writeError = writeImage(output, renderer.readDisplay(), renderer.readHdr());
             !writeError.empty()) {
             std::cerr << "error: " << writeError << "\n";
@@ -327,12 +359,20 @@ int main(int argc, char** argv) {
             std::printf("gpu memory: render targets %.2f MiB, shadow maps %.2f MiB\n",
                         double(frame.targetBytes) / (1024.0 * 1024.0),
                         double(frame.shadowMapBytes) / (1024.0 * 1024.0));
-            double total = 0.0;
-            for (const auto& pass : frame.gpuTimes) {
-                std::printf("gpu %-12s %8.3f ms\n", pass.pass, pass.milliseconds);
-                total += pass.milliseconds;
-            }
-            std::printf("gpu %-12s %8.3f ms\n", "total", total);
+            auto print = [repeat](const char* name, std::vector<double> times) {
+                std::sort(times.begin(), times.end());
+                const size_t n = times.size();
+                if (repeat == 1) {
+                    std::printf("gpu %-12s %8.3f ms\n", name, times[0]);
+                    return;
+                }
+                const double median = n % 2 ? times[n / 2] : (times[n / 2 - 1] + times[n / 2]) / 2;
+                std::printf("gpu %-12s %8.3f ms (median of %zu frames, min %.3f)\n", name, median,
+                            n, times[0]);
+            };
+            for (const auto& [pass, times] : passTimes)
+                print(pass.c_str(), times);
+            print("total", totals);
         }
     } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";

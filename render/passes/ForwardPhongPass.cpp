@@ -54,6 +54,8 @@ PhongVariant ForwardPhongPass::frameVariant(const Inputs& in) {
         frame.flags |= PhongVariant::ShutterVelocity;
     if (in.settings.shadowFactorOutput)
         frame.flags |= PhongVariant::ShadowFactorOutput;
+    if (in.settings.shadows.adaptivePcf)
+        frame.flags |= PhongVariant::AdaptivePcf;
     return frame;
 }
 

@@ -6,6 +6,7 @@ add_executable(penumbra-gl-tests
     TestScenes.cpp
     PhongReference.cpp
     StabilityHelpers.cpp
+    AdaptivePcfGLTest.cpp
     ReferenceGLTest.cpp
     ContextGLTest.cpp
     DepthPrecisionGLTest.cpp
@@ -15,6 +16,7 @@ add_executable(penumbra-gl-tests
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp
     MotionBlurGLTest.cpp
+    MotionBlurTilesGLTest.cpp
     PhongGLTest.cpp
     RenderSettingsTest.cpp
     ShaderGLTest.cpp
