@@ -10,7 +10,8 @@
 #
 # Each argument is "label|penumbra-render flags"; the bare frame is always measured first.
 # Environment: RUNS (3), FRAMES (9), BIN (build/bin/penumbra-render), SCENE (the bundled scene), WIDTH,
-# HEIGHT (1280x720), TIME (1).
+# HEIGHT (1280x720), TIME (1), EXTRA (--no-skip: every pass runs every frame, as in a scene
+# where something moves, instead of reusing the shadow maps of the identical warm frames).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS=${RUNS:-3}
@@ -19,6 +20,7 @@ BIN=${BIN:-build/bin/penumbra-render}
 WIDTH=${WIDTH:-1280}
 HEIGHT=${HEIGHT:-720}
 TIME=${TIME:-1}
+read -r -a EXTRA <<<"${EXTRA---no-skip}"
 SCENE_ARGS=()
 [[ -n "${SCENE:-}" ]] && SCENE_ARGS=("$SCENE")
 OUT=$(mktemp -d)
@@ -38,7 +40,7 @@ run() {
     local label=$1; shift
     for ((i = 0; i < RUNS; ++i)); do
         "$BIN" "${SCENE_ARGS[@]}" --width "$WIDTH" --height "$HEIGHT" --time "$TIME" --stats \
-            --repeat "$FRAMES" -o "$OUT/frame.png" "$@" |
+            --repeat "$FRAMES" -o "$OUT/frame.png" "${EXTRA[@]}" "$@" |
             awk '/^gpu /{m = $3; if (match($0, /min [0-9.]+/)) m2 = substr($0, RSTART + 4, RLENGTH - 4); else m2 = m; print $2, m, m2}' >"$OUT/$label.$i"
     done
 }
