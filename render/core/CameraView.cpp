@@ -31,7 +31,11 @@ CameraView CameraView::framing(const Scene& scene, double aspect, glm::dvec3 dir
     const double halfX = std::atan(std::tan(halfY) * std::max(aspect, 1e-6));
     const double distance = radius / std::sin(std::min(halfX, halfY)) * 1.05;
     const glm::dvec3 eye = center + glm::normalize(direction) * distance;
-    view.world = glm::inverse(glm::lookAt(eye, center, glm::dvec3(0.0, 1.0, 0.0)));
+    // Looking straight down or up: +Y cannot be the up vector (lookAt's cross product is zero).
+    const glm::dvec3 forward = glm::normalize(direction);
+    const glm::dvec3 up =
+        std::abs(forward.y) > 0.999 ? glm::dvec3(0.0, 0.0, -1.0) : glm::dvec3(0.0, 1.0, 0.0);
+    view.world = glm::inverse(glm::lookAt(eye, center, up));
     view.camera.znear = std::max(distance - radius * 1.5, distance * 1e-3);
     view.camera.zfar = distance + radius * 1.5;
     view.clearHistory();

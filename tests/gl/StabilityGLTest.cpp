@@ -475,3 +475,28 @@ TEST_SUITE("gl") {
     }
 
 } // TEST_SUITE
+
+TEST_SUITE("render_core") {
+
+    TEST_CASE("stability: framing looks straight down and up without a degenerate look-at") {
+        // lookAt with the view direction along its up vector divides by zero; framing from
+        // above or below must still give a finite, orthonormal camera looking at the centre.
+        SceneBuilder builder;
+        builder.addMesh(makeBox({1.0f, 1.0f, 1.0f}), builder.addMaterial(Material{}), {});
+        Scene scene = builder.finish();
+        scene.update(0.0);
+        for (double y : {1.0, -1.0}) {
+            const CameraView view = CameraView::framing(scene, 1.0, glm::dvec3(0.0, y, 0.0));
+            INFO("direction y " << y);
+            bool finite = true;
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r)
+                    finite = finite && std::isfinite(view.world[c][r]);
+            REQUIRE(finite);
+            const glm::dvec3 forward = -glm::dvec3(view.world[2]);
+            CHECK(glm::dot(forward, glm::dvec3(0.0, -y, 0.0)) == doctest::Approx(1.0));
+            CHECK(glm::length(glm::dvec3(view.world[0])) == doctest::Approx(1.0));
+        }
+    }
+
+} // TEST_SUITE
