@@ -63,7 +63,13 @@ const std::vector<std::string> kColumns = {"scene",
                                            "shadow_maps",
                                            "triangles",
                                            "lights",
-                                           "allocs_per_frame"};
+                                           "allocs_per_frame",
+                                           "targets_mb",
+                                           "shadow_maps_mb",
+                                           "shadow_maps_rendered",
+                                           "shadow_maps_reused",
+                                           "blur_ran",
+                                           "frame_over_main"};
 
 CameraSource firstCamera(const Scene& scene) {
     const auto cameras = scene.cameraNodes();
@@ -193,7 +199,16 @@ public:
                        std::to_string(m.lastFrame.shadowMaps),
                        std::to_string(bench.scene.triangleCount()),
                        std::to_string(m.lastFrame.lightCount),
-                       formatNumber(m.heapAllocationsPerFrame, 1)});
+                       formatNumber(m.heapAllocationsPerFrame, 1),
+                       formatNumber(double(m.lastFrame.targetBytes) / 1048576.0, 1),
+                       formatNumber(double(m.lastFrame.shadowMapBytes) / 1048576.0, 1),
+                       std::to_string(m.lastFrame.shadowMapsRendered),
+                       std::to_string(m.lastFrame.shadowMapsReused),
+                       m.lastFrame.blurRan ? "yes" : "no",
+                       formatNumber(m.passTime("main").median > 0.0
+                                        ? m.gpuTotal.median / m.passTime("main").median
+                                        : std::nan(""),
+                                    3)});
         std::cout << "  " << bench.name << " " << row.config.group << " " << row.config.label()
                   << ": gpu " << formatNumber(m.gpuTotal.median, 1) << " ms (shadow "
                   << formatNumber(shadowMs(m), 1) << ", main " << ms("main") << ", blur "
@@ -371,18 +386,42 @@ int runBenchmark(const BenchOptions& options) {
                  options.output / "pareto-candidates-blur.png");
         }
         if (wants(options.sections, "skipping")) {
+            // Ratios here are to the bare main pass on a still frame (the first row).
             rows.clear();
-            BenchConfig bare{"skipping", "main pass alone", "still", baselineSettings(base)};
-            bare.moving = false;
-            bare.measureQuality = false;
-            rows.push_back(run.measure(*bench, bare, nullptr, baselineGpu));
-            BenchConfig still{"skipping", "all effects on", "still", base};
-            still.moving = false;
-            still.measureQuality = false;
-            rows.push_back(run.measure(*bench, still, nullptr, baselineGpu));
-            writeSection(
-                "Work skipping", rows,
-                {"knob", "value", "shadow_ms", "main_ms", "blur_ms", "gpu_ms", "wall_ms", "ratio"});
+            auto still = [&](std::string knob, std::string value, RenderSettings settings,
+                             double reference) {
+                BenchConfig config{"skipping", std::move(knob), std::move(value), settings};
+                config.moving = false;
+                config.measureQuality = false;
+                rows.push_back(run.measure(*bench, config, nullptr, reference));
+                return rows.back().measurement.gpuTotal.median;
+            };
+            RenderSettings noSkipping = base;
+            noSkipping.skipUnneededWork = false;
+            const double bare = still("main pass alone", "still frame", baselineSettings(base), 0);
+            still("all effects, skipping on", "still frame", base, bare);
+            still("all effects, skipping off", "still frame", noSkipping, bare);
+            std::vector<bool> casts;
+            for (Light& light : bench->scene.lights) {
+                casts.push_back(light.castsShadows);
+                light.castsShadows = false;
+            }
+            RenderSettings noDefaultLight = base;
+            noDefaultLight.defaultLight = false; // a scene without lights stays without
+            renderer.forgetScene();
+            still("all effects, skipping on", "no casting light, still", noDefaultLight, bare);
+            RenderSettings noDefaultLightNoSkipping = noDefaultLight;
+            noDefaultLightNoSkipping.skipUnneededWork = false;
+            still("all effects, skipping off", "no casting light, still", noDefaultLightNoSkipping,
+                  bare);
+            for (size_t i = 0; i < casts.size(); ++i)
+                bench->scene.lights[i].castsShadows = casts[i];
+            renderer.forgetScene();
+            writeSection("Work skipping (ratio: to the bare main pass on the same still frame)",
+                         rows,
+                         {"knob", "value", "shadow_ms", "main_ms", "blur_ms", "display_ms",
+                          "gpu_ms", "wall_ms", "ratio", "frame_over_main", "shadow_maps_rendered",
+                          "blur_ran", "allocs_per_frame"});
         }
     }
 
