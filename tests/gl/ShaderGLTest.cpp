@@ -117,8 +117,15 @@ TEST_SUITE("gl") {
         for (int pcf = 0; pcf <= 4; ++pcf) {
             CHECK_NOTHROW(
                 library.get("phong.vert", "phong.frag", {{"PCF_MODE", std::to_string(pcf)}}));
+            // The early-out's code is compiled only where the variant has shadow maps.
             CHECK_NOTHROW(library.get("phong.vert", "phong.frag",
-                                      {{"PCF_MODE", std::to_string(pcf)}, {"ADAPTIVE_PCF", "1"}}));
+                                      {{"DIRECTIONAL_LIGHTS", "1"},
+                                       {"POINT_LIGHTS", "1"},
+                                       {"SPOT_LIGHTS", "1"},
+                                       {"PCF_MODE", std::to_string(pcf)},
+                                       {"SHADOW_MAPS_2D", "2"},
+                                       {"SHADOW_CUBES", "1"},
+                                       {"ADAPTIVE_PCF", "1"}}));
         }
         CHECK_NOTHROW(library.get("shadow_depth.vert", "shadow_depth.frag"));
         for (const char* source : {"0", "1"})
