@@ -1,8 +1,9 @@
 #pragma once
 // What a frame draws: one item per (mesh node, triangle primitive) of the active scene, with
-// the node's world matrix now and one frame ago. Opaque and mask items come first; blended
-// items follow, sorted back to front by their bounds' centre in view space. rebuild() reuses
-// the list's storage, so a steady frame allocates nothing here.
+// the node's world matrix now and one frame ago; nodes with a singular world matrix (a zero
+// scale) are left out. Opaque and mask items come first; blended items follow, sorted back to
+// front by their bounds' centre in view space. rebuild() reuses the list's storage, so a steady
+// frame allocates nothing here.
 
 #include "render/GpuScene.h"
 #include "render/core/FrameContext.h"

@@ -46,17 +46,23 @@ GpuLight packLight(const PhongLight& light, const LightShadow& shadow, const Fra
     return gpu;
 }
 
-FrameContext makeFrame(const Scene& scene, const CameraView& camera, int width, int height) {
+FrameContext makeFrame(const Scene& scene, const CameraView& camera, int width, int height,
+                       bool reversedZ) {
     FrameContext frame;
     frame.width = width;
     frame.height = height;
     frame.cameraPosition = camera.position();
     frame.view = camera.view();
     frame.previousView = camera.previousView();
+    frame.reversedZ = reversedZ;
     // The image's own aspect wins over the file's aspectRatio, so nothing is stretched.
-    Camera projection = camera.camera;
-    projection.aspectRatio = 0.0;
-    frame.projection = projection.projection(double(width) / double(height));
+    const double aspect = double(width) / double(height);
+    auto projectionOf = [&](Camera projection) {
+        projection.aspectRatio = 0.0;
+        return reversedZ ? projection.reversedZProjection(aspect) : projection.projection(aspect);
+    };
+    frame.projection = projectionOf(camera.camera);
+    frame.previousProjection = projectionOf(camera.previousCamera.value_or(camera.camera));
     frame.nearPlane = camera.camera.znear;
     // The visible slice ends at the scene's far side (infinite projections included).
     double far = camera.camera.zfar;
@@ -141,11 +147,13 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         mUploadedScene = &scene;
         mShadowPass->invalidate();
     }
-    mTargets.resize(settings.width, settings.height, settings.shadowFactorOutput);
+    mTargets.resize(settings.width, settings.height, settings.depth.format,
+                    settings.shadowFactorOutput);
     mTimer.setEnabled(settings.gpuTimers);
     const bool skip = settings.skipUnneededWork;
 
-    const FrameContext frame = makeFrame(scene, camera, settings.width, settings.height);
+    const FrameContext frame =
+        makeFrame(scene, camera, settings.width, settings.height, settings.depth.reversedZ);
     DrawList& draws = *mDraws;
     draws.rebuild(*mGpuScene, frame);
 
@@ -212,9 +220,15 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     }
 
     mTimer.begin("main");
+    // Reversed-Z needs a 0..1 clip depth; only the main pass uses it (the shadow maps keep GL's
+    // -1..1), so it is restored right after.
+    if (frame.reversedZ)
+        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     const ForwardPhongPass::Counts main =
         mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
                                shutterVelocity ? motion : nullptr});
+    if (frame.reversedZ)
+        glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     mTimer.end();
     stats.passes.main = 1;
     stats.mainDraws = main.draws;

@@ -7,6 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace penumbra {
@@ -17,6 +18,18 @@ void setSlot(GLuint program, GLint texcoord, GLint transform, const TextureRef& 
     glProgramUniform1i(program, texcoord, int(ref.texCoord));
     glProgramUniformMatrix3fv(program, transform, 1, GL_FALSE,
                               glm::value_ptr(ref.transform.matrix()));
+}
+
+// The inverse transpose of the model's 3x3 (normals stay perpendicular under shear and
+// non-uniform scale), divided by its largest entry: the shader normalises anyway, and scales of
+// 1e-6 or 1e6 would otherwise push the squared length past float's range.
+glm::mat3 normalMatrix(const glm::dmat4& world) {
+    const glm::dmat3 m = glm::transpose(glm::inverse(glm::dmat3(world)));
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            largest = std::max(largest, std::abs(m[c][r]));
+    return glm::mat3(largest > 0.0 ? m / largest : m);
 }
 
 // The GL texture of a slot, 0 when the material has none or its image was not decoded.
@@ -143,11 +156,12 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
         const float noGeometry[4] = {-1.0f, -1.0f, -1.0f, -1.0f};
         glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_COLOR, 2, noGeometry);
     }
-    const float one = 1.0f;
-    glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_DEPTH, 0, &one);
+    // Reversed-Z: the far plane (or infinity) is depth 0 and nearer is greater.
+    const float farDepth = in.frame.reversedZ ? 0.0f : 1.0f;
+    glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_DEPTH, 0, &farDepth);
 
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(in.frame.reversedZ ? GL_GREATER : GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
 
@@ -247,8 +261,8 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
 
         const glm::mat4 model(toRelative * item.world);
         glProgramUniformMatrix4fv(id, vp.model, 1, GL_FALSE, glm::value_ptr(model));
-        const glm::mat3 normalMatrix(glm::transpose(glm::inverse(glm::dmat3(item.world))));
-        glProgramUniformMatrix3fv(id, vp.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+        const glm::mat3 normals = normalMatrix(item.world);
+        glProgramUniformMatrix3fv(id, vp.normalMatrix, 1, GL_FALSE, glm::value_ptr(normals));
         if (in.shutterMotion) {
             // Open and close in one double-precision product each (as previous/current).
             const ShutterMotion& motion = *in.shutterMotion;

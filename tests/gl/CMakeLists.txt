@@ -5,9 +5,13 @@ add_executable(penumbra-gl-tests
     GlTestContext.cpp
     TestScenes.cpp
     PhongReference.cpp
+    StabilityHelpers.cpp
     AdaptivePcfGLTest.cpp
     ReferenceGLTest.cpp
     ContextGLTest.cpp
+    DepthPrecisionGLTest.cpp
+    StabilityGLTest.cpp
+    StabilityBlurShadowGLTest.cpp
     GoldenGLTest.cpp
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp
