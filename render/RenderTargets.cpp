@@ -29,18 +29,31 @@ void checkComplete(const GlFramebuffer& framebuffer, const char* name) {
                                  "' is incomplete (status " + std::to_string(status) + ")");
 }
 
+GLenum depthInternalFormat(DepthFormat format) {
+    switch (format) {
+    case DepthFormat::Fixed16:
+        return GL_DEPTH_COMPONENT16;
+    case DepthFormat::Fixed24:
+        return GL_DEPTH_COMPONENT24;
+    case DepthFormat::Float32:
+        break;
+    }
+    return GL_DEPTH_COMPONENT32F;
+}
+
 } // namespace
 
-void RenderTargets::resize(int width, int height, bool withShadowFactors) {
-    if (width == mWidth && height == mHeight && mainFramebuffer &&
+void RenderTargets::resize(int width, int height, DepthFormat depthFormat, bool withShadowFactors) {
+    if (width == mWidth && height == mHeight && depthFormat == mDepthFormat && mainFramebuffer &&
         withShadowFactors == hasShadowFactors())
         return;
     mWidth = width;
     mHeight = height;
+    mDepthFormat = depthFormat;
     mBytes = 0;
     hdrColor = makeTarget(GL_RGBA16F, width, height, "hdr-color", mBytes);
     velocity = makeTarget(GL_RG16F, width, height, "velocity", mBytes);
-    depth = makeTarget(GL_DEPTH_COMPONENT32F, width, height, "depth", mBytes);
+    depth = makeTarget(depthInternalFormat(depthFormat), width, height, "depth", mBytes);
     glTextureParameteri(depth.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(depth.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     blurredColor = makeTarget(GL_RGBA16F, width, height, "blurred-color", mBytes);

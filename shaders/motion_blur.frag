@@ -17,9 +17,11 @@ layout(binding = TEXTURE_POST_DEPTH) uniform sampler2D uDepth;
 uniform int uSamples;          // n, 1..64
 uniform float uShutter;        // fraction of the frame interval
 uniform float uMaxBlurPixels;  // clamp on the blur length
+uniform float uTapsPerPixel;   // > 0: clamp(ceil(length * this) + 1, 2, n) taps; 0: always n
 // Current NDC -> previous NDC: M_prev * M^-1 of eq. 3.1-3.2, multiplied once on the CPU in
 // double precision (the camera-relative inverse alone loses the far plane in float).
 uniform mat4 uReprojection;
+uniform bool uReversedZ; // depth is already NDC z (0..1, glClipControl zero-to-one)
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -29,7 +31,7 @@ void main() {
 #else
     float depth = texelFetch(uDepth, pixel, 0).r;
     // GL's texture origin is bottom-left, so y needs no flip (the source's (1 - y) is D3D's).
-    vec4 H = vec4(vTexcoord * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0); // eq. 3.0
+    vec4 H = vec4(vTexcoord * 2.0 - 1.0, uReversedZ ? depth : depth * 2.0 - 1.0, 1.0); // eq. 3.0
     vec4 previous = uReprojection * H;                              // eq. 3.1, 3.2
     vec2 velocity = (H.xy - previous.xy / previous.w) * 0.5;         // eq. 3.3
 #endif
@@ -38,17 +40,26 @@ void main() {
     float len = length(blur);
     // Below half a pixel every tap lands on this pixel: return it untouched, so still pixels
     // equal the unblurred image exactly.
-    if (!(len >= 0.5) || uSamples <= 1) {
+    // Not finite (a point at infinity or behind the previous camera): no usable velocity.
+    if (!(len >= 0.5) || isinf(len) || uSamples <= 1) {
         outColor = center;
         return;
     }
     if (len > uMaxBlurPixels)
         blur *= uMaxBlurPixels / len;
+    // Short blurs need fewer taps for the same spacing along the blur; at least two, so that a
+    // blur of half a pixel or more is never a single tap on the pixel itself.
+    int samples = uSamples;
+    if (uTapsPerPixel > 0.0)
+        samples = clamp(int(ceil(min(len, uMaxBlurPixels) * uTapsPerPixel)) + 1, 2, uSamples);
     vec2 step = blur / size;
+    // The pixel centre from gl_FragCoord, not an interpolated varying: the same value whether
+    // the pass draws one full-screen triangle or one quad per moving tile.
+    vec2 uv = gl_FragCoord.xy / size;
     vec4 sum = vec4(0.0);
-    for (int i = 0; i < uSamples; ++i) {
-        float t = (float(i) + 0.5) / float(uSamples) - 0.5; // -0.5..0.5: centred
-        sum += textureLod(uColor, vTexcoord + step * t, 0.0); // eq. 3.4
+    for (int i = 0; i < samples; ++i) {
+        float t = (float(i) + 0.5) / float(samples) - 0.5; // -0.5..0.5: centred
+        sum += textureLod(uColor, uv + step * t, 0.0);     // eq. 3.4
     }
-    outColor = sum / float(uSamples);
+    outColor = sum / float(samples);
 }

@@ -33,6 +33,7 @@ in vec4 vColor;
 #endif
 
 layout(location = OUTPUT_COLOR) out vec4 outColor;
+const float kMaxHdr = 65504.0; // the largest 16-bit float
 layout(location = OUTPUT_VELOCITY) out vec2 outVelocity;
 #ifdef SHUTTER_VELOCITY
 in vec4 vCloseClip; // the shutter's close time; vPreviousClip is its open time
@@ -116,7 +117,10 @@ vec3 lightTerm(Light light, vec3 L, float attenuation, float shadow, vec3 N, vec
     vec3 specular = vec3(0.0);
     if (NdotL > 0.0) {
         vec3 R = reflect(-L, N);
-        specular = ms * light.specular.rgb * pow(max(dot(R, V), 0.0), uShininess); // 2.2
+        // pow(0, 0) is undefined in GLSL; GL's fixed pipeline defines the limit 1.
+        float RdotV = max(dot(R, V), 0.0);
+        float lobe = uShininess > 0.0 ? pow(RdotV, uShininess) : 1.0;
+        specular = ms * light.specular.rgb * lobe; // 2.2
     }
     return attenuation * (ma * light.ambient.rgb + shadow * (diffuse + specular));
 }
@@ -152,14 +156,18 @@ void main() {
 #ifdef UNLIT
     // KHR_materials_unlit: PhongMapping puts the base colour factor in m_e; the texture and
     // vertex colour multiply it as they would the diffuse colour.
-    outColor = vec4(uMaterialEmission.rgb * base.rgb, alpha);
+    outColor = vec4(min(uMaterialEmission.rgb * base.rgb, vec3(kMaxHdr)), alpha);
 #else
     vec3 emission = uMaterialEmission.rgb;
 #ifdef EMISSIVE_TEXTURE
     emission *= texture(uEmissiveTexture, slotTexcoord(uEmissiveSlot)).rgb;
 #endif
 
-    vec3 geometricNormal = normalize(vNormal);
+    // Zero-length or NaN normals in the data: the triangle's own normal (facing the viewer).
+    vec3 interpolated = vNormal;
+    if (!(dot(interpolated, interpolated) > 1e-30) || any(isinf(interpolated)))
+        interpolated = cross(dFdx(vPosition), dFdy(vPosition));
+    vec3 geometricNormal = normalize(interpolated);
 #ifdef DOUBLE_SIDED
     if (!gl_FrontFacing)
         geometricNormal = -geometricNormal;
@@ -171,8 +179,10 @@ void main() {
 #endif
     vec3 N = geometricNormal;
 #ifdef NORMAL_MAP
-    if (vTangent.w != 0.0) {
-        vec3 T = normalize(vTangent.xyz - N * dot(N, vTangent.xyz));
+    // A zero or NaN tangent (or one along the normal) cannot carry a normal map.
+    vec3 tangent = vTangent.xyz - N * dot(N, vTangent.xyz);
+    if (vTangent.w != 0.0 && dot(tangent, tangent) > 1e-20) {
+        vec3 T = normalize(tangent);
         vec3 B = cross(N, T) * sign(vTangent.w);
         vec3 n = texture(uNormalTexture, slotTexcoord(uNormalSlot)).xyz * 2.0 - 1.0;
         n.xy *= uNormalScale;
@@ -200,6 +210,8 @@ void main() {
 #endif
         color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms);
     }
-    outColor = vec4(color, alpha);
+    // RGBA16F holds at most 65504: clamp instead of overflowing to infinity (which motion blur
+    // and tone mapping would spread as NaN).
+    outColor = vec4(min(color, vec3(kMaxHdr)), alpha);
 #endif
 }

@@ -38,9 +38,24 @@ enum class ToneMapping {
     Aces,     // Narkowicz's ACES filmic fit on exposure * c
 };
 
+// The main pass's depth buffer.
+enum class DepthFormat {
+    Fixed16, // GL_DEPTH_COMPONENT16
+    Fixed24, // GL_DEPTH_COMPONENT24
+    Float32, // GL_DEPTH_COMPONENT32F (default)
+};
+
+struct DepthSettings {
+    DepthFormat format = DepthFormat::Float32;
+    // Reversed-Z: clip depth 0..1 (glClipControl), near -> 1 and far (or infinity) -> 0, depth
+    // cleared to 0 and tested with GL_GREATER. With a float buffer the float exponent then
+    // cancels the perspective 1/z, so precision is nearly constant in relative depth.
+    bool reversedZ = true;
+};
+
 struct ShadowSettings {
     bool enabled = true;
-    int mapSize = 1024;               // texels per side, 128..8192 (cube maps: per face)
+    int mapSize = 1024;               // texels per side, 1..8192 (cube maps: per face)
     std::vector<int> mapSizePerLight; // indexed by LightId; 0 or missing: mapSize
     PcfMode pcf = PcfMode::Grid16;
     // The source's constant offset: the compared depth moves this fraction of the shadow
@@ -58,6 +73,10 @@ struct ShadowSettings {
     // world units of one shadow-map texel at that point. 0..8.
     float normalOffset = 1.0f;
     float poissonRadius = 2.5f; // texels, Poisson kernel radius, 0.5..16
+    // Kernels larger than 2x2 (grid16, grid64, Poisson) first read their footprint's corners and
+    // centre and run the full kernel only where those disagree: the same value in fully lit
+    // and fully shadowed regions. docs/performance.md has the measured speed and error.
+    bool adaptivePcf = true;
 
     int mapSizeFor(size_t lightIndex) const {
         if (lightIndex < mapSizePerLight.size() && mapSizePerLight[lightIndex] > 0)
@@ -72,6 +91,13 @@ struct MotionBlurSettings {
     float shutter = 0.5f;       // fraction of the frame interval the shutter is open, 0..1
     float maxBlurPixels = 32.f; // the blur vector's length is clamped to this, 0..512
     VelocitySource source = VelocitySource::Object;
+    // Taps per pixel of blur length: a pixel takes clamp(ceil(length * tapsPerPixel) + 1, 2,
+    // samples) taps, so short blurs cost few. 0: always `samples` taps. 0 or 0.25..16.
+    float tapsPerPixel = 1.0f;
+    // Side of the screen tiles (pixels) classified by their longest blur: tiles where nothing
+    // moves by half a pixel are copied, not blurred. 0: off; 4..256. Object and shutter
+    // velocities (the camera mode's come from the camera, which moves every tile at once).
+    int tileSize = 16;
 };
 
 struct RenderSettings {
@@ -82,6 +108,7 @@ struct RenderSettings {
     SpotFalloff spotFalloff = SpotFalloff::Smooth;
     ToneMapping toneMapping = ToneMapping::Clamp;
     float exposure = 1.0f; // multiplies the HDR colour before tone mapping, 0..1e6
+    DepthSettings depth;
     ShadowSettings shadows;
     MotionBlurSettings motionBlur;
     bool gpuTimers = true; // GPU timer queries per pass
@@ -98,7 +125,7 @@ struct RenderSettings {
     // read with Renderer::readShadowFactors(). Off: no extra target, no extra shader output.
     bool shadowFactorOutput = false;
 
-    // Empty when every value is in range, else e.g. "shadows.mapSize = 50 is outside 128..8192".
+    // Empty when every value is in range, else e.g. "shadows.mapSize = 0 is outside 1..8192".
     std::string validate() const;
 };
 
@@ -107,9 +134,11 @@ struct RenderSettings {
 const std::map<std::string, PcfMode>& pcfModeNames(); // hw grid4 grid16 grid64 poisson
 const std::map<std::string, VelocitySource>& velocitySourceNames(); // object camera shutter
 const std::map<std::string, ToneMapping>& toneMappingNames();       // clamp reinhard aces
+const std::map<std::string, DepthFormat>& depthFormatNames();       // 16 24 32f
 
 const char* toString(PcfMode mode);
 const char* toString(VelocitySource source);
 const char* toString(ToneMapping mapping);
+const char* toString(DepthFormat format);
 
 } // namespace penumbra

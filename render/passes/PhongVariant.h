@@ -32,6 +32,7 @@ struct PhongVariant {
         SpotLights = 1u << 10,
         ShutterVelocity = 1u << 11,    // velocity source `shutter` (open/close matrices)
         ShadowFactorOutput = 1u << 12, // RenderSettings::shadowFactorOutput
+        AdaptivePcf = 1u << 13,        // ShadowSettings::adaptivePcf
     };
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags = DirectionalLights | PointLights | SpotLights;

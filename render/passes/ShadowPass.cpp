@@ -62,6 +62,31 @@ bool sphereTouchesBox(const glm::dvec3& centre, double radius, const Aabb& box) 
     return glm::dot(d, d) <= radius * radius;
 }
 
+// Does a caster (model-space bounds) cover no texel of a light's map? True when its box's eight
+// corners all lie beyond one side plane of the light's clip volume (x > w, x < -w, y > w,
+// y < -w) or behind the light (w < 0): each is a half-space, so the whole box, and the
+// primitive inside it, is clipped away. Depth clamping removes only the near and far planes.
+bool outsideLightClip(const glm::dmat4& modelToClip, const Aabb& bounds) {
+    if (bounds.empty())
+        return false;
+    int outside[5] = {0, 0, 0, 0, 0};
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec4 p = modelToClip * glm::dvec4(c & 1 ? bounds.max.x : bounds.min.x,
+                                                      c & 2 ? bounds.max.y : bounds.min.y,
+                                                      c & 4 ? bounds.max.z : bounds.min.z, 1.0);
+        outside[0] += p.x > p.w;
+        outside[1] += p.x < -p.w;
+        outside[2] += p.y > p.w;
+        outside[3] += p.y < -p.w;
+        outside[4] += p.w < 0.0;
+    }
+    for (int count : outside) {
+        if (count == 8)
+            return true;
+    }
+    return false;
+}
+
 } // namespace
 
 ShadowPass::ShadowPass(ShaderLibrary& shaders)
@@ -97,7 +122,8 @@ ShadowPass::DepthMap& ShadowPass::map(std::vector<DepthMap>& maps, size_t slot, 
 }
 
 void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
-                             const glm::dmat4& lightViewProjection, GLuint fbo, int size) {
+                             const glm::dmat4& lightViewProjection, GLuint fbo, int size,
+                             bool skipUnneededWork) {
     const Program& opaque = mShaders.get("shadow_depth.vert", "shadow_depth.frag", {});
     const Program& cutout =
         mShaders.get("shadow_depth.vert", "shadow_depth.frag", {{"ALPHA_TEST", ""}});
@@ -106,37 +132,46 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
     glViewport(0, 0, size, size);
     const float one = 1.0f;
     glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
-    for (const DrawItem& item : draws.items) {
-        const GpuPrimitive& primitive = *item.primitive;
-        const Material& material = gpuScene.material(primitive.material);
-        const bool alphaTested = material.alphaMode != AlphaMode::Opaque;
-        const Program& program = alphaTested ? cutout : opaque;
-        if (&program != mCurrentProgram) {
-            program.use();
-            mCurrentProgram = &program;
-            ++mOut.programSwitches;
+    // Opaque casters first, then the alpha-tested ones: one program switch at most. A depth-only
+    // render keeps the nearest depth per texel whatever the draw order, so the map is the same.
+    for (int pass = 0; pass < 2; ++pass) {
+        for (const DrawItem& item : draws.items) {
+            const GpuPrimitive& primitive = *item.primitive;
+            const Material& material = gpuScene.material(primitive.material);
+            const bool alphaTested = material.alphaMode != AlphaMode::Opaque;
+            if (alphaTested != (pass == 1))
+                continue;
+            const glm::dmat4 modelToClip = lightViewProjection * item.world;
+            if (skipUnneededWork && outsideLightClip(modelToClip, primitive.bounds))
+                continue;
+            const Program& program = alphaTested ? cutout : opaque;
+            if (&program != mCurrentProgram) {
+                program.use();
+                mCurrentProgram = &program;
+                ++mOut.programSwitches;
+            }
+            program.set("uLightModelViewProjection", toFloat(modelToClip));
+            if (alphaTested) {
+                const TextureRef& base = material.baseColorTexture;
+                const GLuint texture = base.valid() ? gpuScene.texture(base.texture, true) : 0;
+                program.set("uBaseAlpha", material.baseColorFactor.a);
+                program.set("uHasBaseColorTexture", texture != 0 ? 1 : 0);
+                program.set("uBaseColorTexcoord", int(base.texCoord));
+                program.set("uBaseColorTransform", base.transform.matrix());
+                program.set("uHasColors", primitive.hasColors ? 1 : 0);
+                // Blended surfaces cast where they are at least half opaque.
+                program.set("uAlphaCutoff",
+                            material.alphaMode == AlphaMode::Mask ? material.alphaCutoff : 0.5f);
+                glBindTextureUnit(TEXTURE_BASE_COLOR, texture);
+                glBindSampler(TEXTURE_BASE_COLOR, texture ? gpuScene.sampler(base.texture) : 0);
+            }
+            glBindVertexArray(primitive.vertexArray.id());
+            if (primitive.indexed)
+                glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
+            else
+                glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
+            ++mOut.draws;
         }
-        program.set("uLightModelViewProjection", toFloat(lightViewProjection * item.world));
-        if (alphaTested) {
-            const TextureRef& base = material.baseColorTexture;
-            const GLuint texture = base.valid() ? gpuScene.texture(base.texture, true) : 0;
-            program.set("uBaseAlpha", material.baseColorFactor.a);
-            program.set("uHasBaseColorTexture", texture != 0 ? 1 : 0);
-            program.set("uBaseColorTexcoord", int(base.texCoord));
-            program.set("uBaseColorTransform", base.transform.matrix());
-            program.set("uHasColors", primitive.hasColors ? 1 : 0);
-            // Blended surfaces cast where they are at least half opaque.
-            program.set("uAlphaCutoff",
-                        material.alphaMode == AlphaMode::Mask ? material.alphaCutoff : 0.5f);
-            glBindTextureUnit(TEXTURE_BASE_COLOR, texture);
-            glBindSampler(TEXTURE_BASE_COLOR, texture ? gpuScene.sampler(base.texture) : 0);
-        }
-        glBindVertexArray(primitive.vertexArray.id());
-        if (primitive.indexed)
-            glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
-        else
-            glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
-        ++mOut.draws;
     }
 }
 
@@ -223,7 +258,7 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
             continue;
         }
         const int size =
-            std::clamp(in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX), 128, 8192);
+            std::clamp(in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX), 1, 8192);
         LightShadow& shadow = out.shadows[i];
         // A tap `reach` texels away reads a surface point up to reach * sin(angle) texels closer
         // to the light on a slope; lifting the receiver by normalOffset * reach texels along its
@@ -247,7 +282,7 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
             if (needsRender(depthMap, key, in.skipUnneededWork)) {
                 for (size_t face = 0; face < 6; ++face)
                     renderDepth(in.gpuScene, in.draws, faces[face].viewProjection(),
-                                depthMap.framebuffers[face].id(), size);
+                                depthMap.framebuffers[face].id(), size, in.skipUnneededWork);
             }
             shadow.slot = int(nextCube++);
             shadow.cube = true;
@@ -281,7 +316,7 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
                          in.settings.slopeBiasUnits,  mCasterGeneration};
         if (needsRender(depthMap, key, in.skipUnneededWork))
             renderDepth(in.gpuScene, in.draws, projection.viewProjection(),
-                        depthMap.framebuffers[0].id(), size);
+                        depthMap.framebuffers[0].id(), size, in.skipUnneededWork);
         shadow.slot = int(next2D++);
         shadow.matrix = toFloat(projection.viewProjection() * fromRelative);
         shadow.normalOffset = float(texelOffset * projection.texelWorldSize);

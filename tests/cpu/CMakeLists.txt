@@ -8,6 +8,7 @@ add_executable(penumbra-cpu-tests
     PhongMappingTest.cpp
     SceneAssemblyTest.cpp
     SceneTest.cpp
+    StabilityTest.cpp
     TransformTest.cpp
 )
 target_link_libraries(penumbra-cpu-tests PRIVATE scenegraph doctest::doctest)

@@ -5,12 +5,18 @@ add_executable(penumbra-gl-tests
     GlTestContext.cpp
     TestScenes.cpp
     PhongReference.cpp
+    StabilityHelpers.cpp
+    AdaptivePcfGLTest.cpp
     ReferenceGLTest.cpp
     ContextGLTest.cpp
+    DepthPrecisionGLTest.cpp
+    StabilityGLTest.cpp
+    StabilityBlurShadowGLTest.cpp
     GoldenGLTest.cpp
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp
     MotionBlurGLTest.cpp
+    MotionBlurTilesGLTest.cpp
     PhongGLTest.cpp
     RenderSettingsTest.cpp
     ShaderGLTest.cpp
