@@ -11,10 +11,20 @@ RenderSettings baselineSettings(const RenderSettings& base) {
 
 namespace {
 
+std::string formatTaps(float taps) {
+    std::string text = std::to_string(taps);
+    text.erase(text.find_last_not_of('0') + 1);
+    if (text.back() == '.')
+        text.pop_back();
+    return text;
+}
+
 void add(std::vector<BenchConfig>& configs, std::string knob, std::string value,
          const RenderSettings& settings) {
     BenchConfig config{"sweep", std::move(knob), std::move(value), settings};
-    config.measurePsnr = !config.knob.starts_with("shadows.") && !config.knob.starts_with("depth.");
+    // Depth knobs keep PSNR: their reference is rendered with the default depth (QualityProbe),
+    // so z-fighting of a coarse depth buffer shows as error.
+    config.measurePsnr = !config.knob.starts_with("shadows.");
     configs.push_back(std::move(config));
 }
 
@@ -51,15 +61,47 @@ std::vector<BenchConfig> knobSweep(const RenderSettings& base) {
         normal.shadows.normalOffset = base.shadows.normalOffset;
         add(configs, "shadows.bias", "normal-only", normal);
     }
+    {
+        RenderSettings s = base;
+        s.shadows.adaptivePcf = !base.shadows.adaptivePcf;
+        add(configs, "shadows.adaptivePcf", s.shadows.adaptivePcf ? "on" : "off", s);
+        RenderSettings g64 = base;
+        g64.shadows.pcf = PcfMode::Grid64;
+        g64.shadows.adaptivePcf = !base.shadows.adaptivePcf;
+        add(configs, "shadows.pcf+adaptivePcf",
+            std::string("grid64 adaptive ") + (g64.shadows.adaptivePcf ? "on" : "off"), g64);
+    }
     for (int samples : {4, 8, 16, 32}) {
         RenderSettings s = base;
         s.motionBlur.samples = samples;
         add(configs, "motionBlur.samples", std::to_string(samples), s);
     }
+    for (float taps : {0.0f, 0.5f, 2.0f}) { // the default is 1 tap per pixel of blur
+        RenderSettings s = base;
+        s.motionBlur.tapsPerPixel = taps;
+        add(configs, "motionBlur.tapsPerPixel", taps == 0.0f ? "off" : formatTaps(taps), s);
+    }
+    for (int tile : {0, 32}) { // the default is 16
+        RenderSettings s = base;
+        s.motionBlur.tileSize = tile;
+        add(configs, "motionBlur.tileSize", tile == 0 ? "off" : std::to_string(tile), s);
+    }
     for (const auto& [name, source] : velocitySourceNames()) {
         RenderSettings s = base;
         s.motionBlur.source = source;
         add(configs, "motionBlur.source", name, s);
+    }
+    for (const auto& [name, format] : depthFormatNames()) {
+        RenderSettings s = base;
+        s.depth.format = format;
+        add(configs, "depth.format", name + " reversed", s);
+    }
+    {
+        RenderSettings s = base;
+        s.depth.reversedZ = false;
+        add(configs, "depth.reversedZ", "off (32f)", s);
+        s.depth.format = DepthFormat::Fixed24;
+        add(configs, "depth.reversedZ", "off (24)", s);
     }
     return configs;
 }
@@ -67,8 +109,8 @@ std::vector<BenchConfig> knobSweep(const RenderSettings& base) {
 std::vector<BenchConfig> presetCandidates(const RenderSettings& base) {
     std::vector<BenchConfig> configs;
     for (int size : {512, 1024, 2048}) {
-        for (const char* pcf : {"hw", "grid4", "grid16", "poisson"}) {
-            for (int samples : {4, 8, 16}) {
+        for (const char* pcf : {"hw", "grid4", "grid16"}) {
+            for (int samples : {4, 8}) {
                 RenderSettings s = base;
                 s.shadows.mapSize = size;
                 s.shadows.pcf = pcfModeNames().at(pcf);
@@ -79,6 +121,13 @@ std::vector<BenchConfig> presetCandidates(const RenderSettings& base) {
             }
         }
     }
+    return configs;
+}
+
+std::vector<BenchConfig> namedPresets(const RenderSettings& base) {
+    std::vector<BenchConfig> configs;
+    for (Preset preset : {Preset::Fast, Preset::Balanced, Preset::Accurate})
+        configs.push_back({"preset", "preset", toString(preset), withPreset(base, preset)});
     return configs;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // One measured configuration: which knob it turns, to what, and the full settings that result.
 
+#include "render/core/RenderPresets.h"
 #include "render/core/RenderSettings.h"
 
 #include <string>
@@ -31,5 +32,8 @@ std::vector<BenchConfig> knobSweep(const RenderSettings& base);
 
 // Combinations the presets are chosen from (map size x PCF x blur samples).
 std::vector<BenchConfig> presetCandidates(const RenderSettings& base);
+
+// fast, balanced and accurate as render/core/RenderPresets.cpp defines them.
+std::vector<BenchConfig> namedPresets(const RenderSettings& base);
 
 } // namespace penumbra::bench

@@ -374,16 +374,37 @@ int runBenchmark(const BenchOptions& options) {
                              psnr, true, {"motionBlur"}),
                  options.output / ("pareto-blur-" + name + ".png"));
         }
-        if (wants(options.sections, "presets") && name == "demo") {
+        if (wants(options.sections, "presets")) {
+            if (name == "demo") {
+                rows.clear();
+                for (const BenchConfig& config : presetCandidates(base))
+                    rows.push_back(run.measure(*bench, config, &probe, baselineGpu));
+                writeSection("Preset candidates (map size / PCF / blur samples)", rows,
+                             summaryColumns);
+                plot(paretoChart("Preset candidates (bundled scene): shadows",
+                                 "misclassified pixels (%)", rows, misclassified, false, {}),
+                     options.output / "pareto-candidates-shadows.png");
+                plot(paretoChart("Preset candidates (bundled scene): blur", "PSNR (dB)", rows, psnr,
+                                 true, {}),
+                     options.output / "pareto-candidates-blur.png");
+            }
             rows.clear();
-            for (const BenchConfig& config : presetCandidates(base))
+            for (const BenchConfig& config : namedPresets(base))
                 rows.push_back(run.measure(*bench, config, &probe, baselineGpu));
-            writeSection("Preset candidates (map size / PCF / blur samples)", rows, summaryColumns);
-            plot(paretoChart("Preset candidates: shadows", "misclassified pixels (%)", rows,
-                             misclassified, false, {}),
-                 options.output / "pareto-candidates-shadows.png");
-            plot(paretoChart("Preset candidates: blur", "PSNR (dB)", rows, psnr, true, {}),
-                 options.output / "pareto-candidates-blur.png");
+            writeSection("Presets", rows, summaryColumns);
+            if (name == "demo") {
+                // The target for the balanced preset on the bundled scene.
+                const Run::Row& balanced = rows[1];
+                const bool met = balanced.ratio <= 1.5 &&
+                                 balanced.quality.misclassifiedPercent <= 0.5 &&
+                                 balanced.quality.psnrDb >= 38.0;
+                markdown << "\nBalanced-preset target (frame <= 1.5x plain Phong, <= 0.5% "
+                            "misclassified, >= 38 dB): **"
+                         << (met ? "met" : "not met") << "** (x" << formatNumber(balanced.ratio, 2)
+                         << ", " << formatNumber(balanced.quality.misclassifiedPercent, 3) << "%, "
+                         << formatNumber(balanced.quality.psnrDb, 1) << " dB).\n";
+                std::cout << "balanced target " << (met ? "met" : "not met") << "\n";
+            }
         }
         if (wants(options.sections, "skipping")) {
             // Ratios here are to the bare main pass on a still frame (the first row).

@@ -17,7 +17,7 @@ std::string shadingKey(const RenderSettings& s) {
     const ShadowSettings& sh = s.shadows;
     key << s.width << "x" << s.height << " shadows " << sh.enabled << " " << sh.mapSize << " "
         << int(sh.pcf) << " " << sh.constantBias << " " << sh.slopeBias << " " << sh.slopeBiasUnits
-        << " " << sh.normalOffset << " " << sh.poissonRadius;
+        << " " << sh.normalOffset << " " << sh.poissonRadius << " " << sh.adaptivePcf;
     return key.str();
 }
 
@@ -75,8 +75,11 @@ Quality QualityProbe::evaluate(const RenderSettings& settings, bool withPsnr) {
         const CameraAtTime cameraAt = [&](const Scene& scene, double time) {
             return mCamera.viewAt(scene, time, dt, aspect);
         };
+        // The reference always has the default (most precise) depth buffer.
+        RenderSettings subFrames = settings;
+        subFrames.depth = DepthSettings{};
         RgbaImageF accumulated = renderAccumulationReference(
-            mRenderer, mScene, cameraAt, settings, mFrame.time, dt, mFrame.accumulationFrames);
+            mRenderer, mScene, cameraAt, subFrames, mFrame.time, dt, mFrame.accumulationFrames);
         reference = mReferences->accumulated.emplace(key, std::move(accumulated)).first;
     }
     quality.psnrDb = displayPsnr(image, reference->second, settings.exposure, settings.toneMapping);
