@@ -63,11 +63,14 @@ void MotionBlurPass::execute(const Inputs& in) {
                            1);
     }
 
-    const std::vector<ShaderDefine> defines = {
-        {"VELOCITY_SOURCE", in.settings.source == VelocitySource::Camera ? "1" : "0"}};
-    const Program& program =
-        tileSize > 0 ? mShaders.get("motion_blur_tiles.vert", "motion_blur.frag", defines)
-                     : mShaders.get("fullscreen.vert", "motion_blur.frag", defines);
+    // The string-view overload: a cached lookup allocates nothing (the steady-state test counts).
+    const std::string_view velocitySource =
+        in.settings.source == VelocitySource::Camera ? "1" : "0";
+    const Program& program = tileSize > 0
+                                 ? mShaders.get("motion_blur_tiles.vert", "motion_blur.frag",
+                                                {{"VELOCITY_SOURCE", velocitySource}})
+                                 : mShaders.get("fullscreen.vert", "motion_blur.frag",
+                                                {{"VELOCITY_SOURCE", velocitySource}});
     program.use();
     program.set("uSamples", in.settings.samples);
     // Shutter velocities already span the open shutter; the others span one frame interval.
