@@ -288,6 +288,13 @@ double psnr(const Quality& q) {
 }
 
 void plot(const Chart& chart, const std::filesystem::path& png) {
+    const bool empty = std::all_of(chart.series.begin(), chart.series.end(),
+                                   [](const ChartSeries& series) { return series.points.empty(); });
+    if (empty) {
+        // e.g. a still scene's blur chart: every PSNR is infinite (the blur never runs).
+        std::cout << "no finite points for " << png.filename().string() << ": not drawn\n";
+        return;
+    }
     if (std::string problem = plotPng(chart, png); !problem.empty())
         std::cerr << "penumbra-bench: " << problem << "\n";
     else
@@ -388,13 +395,20 @@ int runBenchmark(const BenchOptions& options) {
                                  true, {}),
                      options.output / "pareto-candidates-blur.png");
             }
+            // llvmpipe's speed drifts by 10-20% over a long run: the presets are read against a
+            // baseline measured again right before them.
             rows.clear();
+            rows.push_back(run.measure(
+                *bench, {"preset", "effects", "off (plain Phong, again)", baselineSettings(base)},
+                &probe, 0.0));
+            const double presetBaseline = rows.front().measurement.gpuTotal.median;
             for (const BenchConfig& config : namedPresets(base))
-                rows.push_back(run.measure(*bench, config, &probe, baselineGpu));
-            writeSection("Presets", rows, summaryColumns);
+                rows.push_back(run.measure(*bench, config, &probe, presetBaseline));
+            writeSection("Presets (ratio: to the plain Phong frame measured just before)", rows,
+                         summaryColumns);
             if (name == "demo") {
                 // The target for the balanced preset on the bundled scene.
-                const Run::Row& balanced = rows[1];
+                const Run::Row& balanced = rows[2];
                 const bool met = balanced.ratio <= 1.5 &&
                                  balanced.quality.misclassifiedPercent <= 0.5 &&
                                  balanced.quality.psnrDb >= 38.0;

@@ -10,6 +10,8 @@
 #include "ViewerApp.h"
 #include "ViewerOptions.h"
 
+#include "render/core/RenderPresets.h"
+
 #include <CLI/CLI.hpp>
 
 #include <map>
@@ -63,6 +65,15 @@ int main(int argc, char** argv) {
 
     app.add_flag("--no-shadows", noShadows, "start with shadow mapping off");
     app.add_flag("--no-blur", noBlur, "start with motion blur off");
+    // Applied while parsing, so the flags below still override the preset's knobs.
+    app.add_option_function<std::string>(
+           "--preset",
+           [&settings](const std::string& name) {
+               settings = withPreset(settings, presetNames().at(name));
+           },
+           "fast, balanced or accurate (docs/benchmark.md); later flags override its knobs")
+        ->check(CLI::IsMember(presetNames()))
+        ->trigger_on_parse();
     app.add_option("--shadow-size", settings.shadows.mapSize, "shadow map resolution")
         ->capture_default_str()
         ->check(CLI::Range(1, 8192));

@@ -21,23 +21,24 @@ const char* toString(Preset preset) {
 }
 
 RenderSettings withPreset(RenderSettings base, Preset preset) {
+    // Measured on the bundled scene at 1280x720 (docs/benchmark.md, "Presets"): the one-tap
+    // hardware-filtered lookup is both the cheapest and, against ray-cast hard shadows, the
+    // least misclassified filter, so the presets differ in map size and blur taps.
     ShadowSettings& shadows = base.shadows;
     MotionBlurSettings& blur = base.motionBlur;
+    shadows.pcf = PcfMode::Hardware2x2;
     switch (preset) {
     case Preset::Fast:
         shadows.mapSize = 512;
-        shadows.pcf = PcfMode::Hardware2x2;
         blur.samples = 4;
         break;
     case Preset::Balanced:
         shadows.mapSize = 1024;
-        shadows.pcf = PcfMode::Grid4;
         blur.samples = 8;
         break;
     case Preset::Accurate:
         shadows.mapSize = 4096;
-        shadows.pcf = PcfMode::Grid64;
-        blur.samples = 32;
+        blur.samples = 16;
         break;
     }
     return base;

@@ -23,10 +23,14 @@ add_test(NAME "penumbra-bench refuses a sample folder that does not exist"
 
 # Presets: the named knobs are set, and a flag given explicitly overrides the preset's value.
 add_test(NAME "penumbra-render --preset sets its knobs and explicit flags win"
-    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;accurate;--pcf;hw;--width;32;--height;18;--stats;-o;${CMAKE_CURRENT_BINARY_DIR}/preset.png"
-            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 4096, pcf hw, blur samples 32, velocity object"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;accurate;--pcf;grid64;--width;32;--height;18;--stats;-o;${CMAKE_CURRENT_BINARY_DIR}/preset.png"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 4096, pcf grid64, blur samples 16, velocity object"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 add_test(NAME "penumbra-render refuses an unknown preset"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;bogus"
+            -DEXPECT_EXIT=105 "-DEXPECT_OUTPUT=--preset: bogus not in \\{accurate,balanced,fast\\}"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+add_test(NAME "penumbra-view refuses an unknown preset before opening a window"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-view>;--preset;bogus"
             -DEXPECT_EXIT=105 "-DEXPECT_OUTPUT=--preset: bogus not in \\{accurate,balanced,fast\\}"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)

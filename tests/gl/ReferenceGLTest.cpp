@@ -8,6 +8,7 @@
 #include "TestScenes.h"
 
 #include "render/AccumulationReference.h"
+#include "render/core/RenderPresets.h"
 #include "render/reference/ErrorMetrics.h"
 #include "render/reference/ShadowReference.h"
 
@@ -66,12 +67,9 @@ RenderSettings shadowSettings() {
     return settings;
 }
 
-// The `accurate` end of the trade: 4096 maps, 8x8 PCF.
+// The `accurate` preset (render/core/RenderPresets.cpp), the end of the measured trade.
 RenderSettings accurateShadowSettings() {
-    RenderSettings settings = shadowSettings();
-    settings.shadows.mapSize = 4096;
-    settings.shadows.pcf = PcfMode::Grid64;
-    return settings;
+    return withPreset(shadowSettings(), Preset::Accurate);
 }
 
 // --- Motion blur: a white unlit quad sliding along +X under an orthographic camera -----------
@@ -211,10 +209,10 @@ TEST_CASE("renderer at the accurate shadow settings agrees with the Embree refer
         RenderSettings settings;
         double maxMisclassifiedPercent, maxRmse;
     };
-    // Thresholds: the figures measured on Mesa llvmpipe (docs/references.md: defaults 0.037 % /
-    // 0.018, accurate 0 % / 0.011 at most over both lights) with a margin.
+    // Thresholds: the figures measured on Mesa llvmpipe with a margin: defaults 0.037 % / 0.018
+    // at most over both lights; the accurate preset (4096 map, hw filter) 0 % / 0.0007.
     const Case cases[] = {{"defaults", shadowSettings(), 0.3, 0.03},
-                          {"accurate", accurateShadowSettings(), 0.1, 0.02}};
+                          {"accurate", accurateShadowSettings(), 0.05, 0.005}};
     for (const Case& c : cases) {
         renderer.render(s.scene, view, c.settings);
         const ShadowReference reference =
