@@ -19,13 +19,6 @@ using namespace penumbra::test;
 
 namespace {
 
-Material unlitMaterial(const glm::vec3& color) {
-    Material m;
-    m.baseColorFactor = glm::vec4(color, 1.0f);
-    m.unlit = true;
-    return m;
-}
-
 constexpr float kWallHalf = 0.02f; // the box is a thin wall across the light: x in +-0.02
 
 // A box standing on a plane under a directional light `elevation` radians above the horizon,

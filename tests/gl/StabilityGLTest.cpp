@@ -20,13 +20,6 @@ using namespace penumbra::test;
 
 namespace {
 
-Material unlitMaterial(const glm::vec3& color) {
-    Material m;
-    m.baseColorFactor = glm::vec4(color, 1.0f);
-    m.unlit = true;
-    return m;
-}
-
 RgbaImageF renderHdr(Renderer& renderer, Scene& scene, NodeId camera,
                      const RenderSettings& settings, FrameStats* stats = nullptr) {
     renderer.forgetScene();

@@ -6,6 +6,13 @@
 
 namespace penumbra::test {
 
+Material unlitMaterial(const glm::vec3& color) {
+    Material m;
+    m.baseColorFactor = glm::vec4(color, 1.0f);
+    m.unlit = true;
+    return m;
+}
+
 RenderSettings plainSettings(int width, int height) {
     RenderSettings settings;
     settings.width = width;

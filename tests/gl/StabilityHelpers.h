@@ -4,8 +4,14 @@
 
 #include "render/Image.h"
 #include "render/core/RenderSettings.h"
+#include "scenegraph/Material.h"
+
+#include <glm/glm.hpp>
 
 namespace penumbra::test {
+
+// KHR_materials_unlit in `color`: the pixel shows exactly that colour, whatever the lights.
+Material unlitMaterial(const glm::vec3& color);
 
 // Shadows, motion blur and the default light off, ambient 0, the given size.
 RenderSettings plainSettings(int width, int height);
