@@ -25,6 +25,12 @@ in vec2 vTexcoord0;
 in vec2 vTexcoord1;
 in vec4 vClip;
 in vec4 vPreviousClip;
+#if SHADOW_MAPS_2D > 0
+in vec4 vShadowClip[SHADOW_MAPS_2D]; // phong.vert: light i's map lookup position
+#ifdef DOUBLE_SIDED
+in vec4 vShadowOffset[SHADOW_MAPS_2D];
+#endif
+#endif
 #ifdef NORMAL_MAP
 in vec4 vTangent;
 #endif
@@ -125,6 +131,20 @@ vec3 lightTerm(Light light, vec3 L, float attenuation, float shadow, vec3 N, vec
     return attenuation * (ma * light.ambient.rgb + shadow * (diffuse + specular));
 }
 
+// Light i's shadow factor: 2D maps were read up front (mapShadow), cube maps are read here;
+// lights past the first SHADOW_MAPS_2D + SHADOW_CUBES cast none.
+float shadowOf(int i, vec3 normal, float mapShadow[SHADOW_MAPS_2D + 1]) {
+#if SHADOW_MAPS_2D > 0
+    if (i < SHADOW_MAPS_2D)
+        return mapShadow[i];
+#endif
+#if SHADOW_CUBES > 0
+    if (i >= SHADOW_MAPS_2D && i < SHADOW_MAPS_2D + SHADOW_CUBES)
+        return shadowFromCube(lights[i], vPosition, normal);
+#endif
+    return 1.0;
+}
+
 void main() {
 #ifdef VERTEX_COLORS
     vec4 base = vColor;
@@ -172,10 +192,23 @@ void main() {
     if (!gl_FrontFacing)
         geometricNormal = -geometricNormal;
 #endif
+    // Light i < SHADOW_MAPS_2D's factor from its 2D map: a loop of constant count, unrolled, so
+    // each map is a fixed sampler and a fixed varying.
+    float mapShadow[SHADOW_MAPS_2D + 1]; // + 1: GLSL has no empty arrays
+#if SHADOW_MAPS_2D > 0
+    for (int i = 0; i < SHADOW_MAPS_2D; ++i) {
+#ifdef DOUBLE_SIDED
+        vec4 clip = gl_FrontFacing ? vShadowClip[i] : vShadowClip[i] - 2.0 * vShadowOffset[i];
+#else
+        vec4 clip = vShadowClip[i];
+#endif
+        mapShadow[i] = shadowFromClip(i, clip);
+    }
+#endif
 #if defined(SHADOW_FACTOR_OUTPUT) && (SHADOW_MAPS_2D > 0 || SHADOW_CUBES > 0)
     // Every light's factor, also where N.L <= 0 (the comparison leaves those pixels out).
     for (int i = 0; i < min(uLightCount, 4); ++i)
-        outShadowFactors[i] = shadowFactor(lights[i], vPosition, geometricNormal);
+        outShadowFactors[i] = shadowOf(i, geometricNormal, mapShadow);
 #endif
     vec3 N = geometricNormal;
 #ifdef NORMAL_MAP
@@ -202,12 +235,7 @@ void main() {
         Light light = lights[i];
         if (!incidence(light, L, attenuation))
             continue;
-        float shadow = 1.0;
-#if SHADOW_MAPS_2D > 0 || SHADOW_CUBES > 0
-        // Only the first SHADOW_MAPS_2D + SHADOW_CUBES lights have a map: the rest look up none.
-        if (i < SHADOW_MAPS_2D + SHADOW_CUBES && dot(N, L) > 0.0)
-            shadow = shadowFactor(light, vPosition, geometricNormal);
-#endif
+        float shadow = shadowOf(i, geometricNormal, mapShadow);
         color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms);
     }
     // RGBA16F holds at most 65504: clamp instead of overflowing to infinity (which motion blur

@@ -3,6 +3,8 @@
 // (render/passes/PhongVariant.h): NORMAL_MAP passes the tangent, VERTEX_COLORS the colour,
 // SHUTTER_VELOCITY the shutter's close-time clip position.
 #include "common/bindings.glsl"
+#include "common/lights.glsl"
+#include "common/shadow_coords.glsl"
 
 layout(location = ATTRIBUTE_POSITION) in vec3 aPosition;
 layout(location = ATTRIBUTE_NORMAL) in vec3 aNormal;
@@ -34,6 +36,14 @@ out vec2 vTexcoord0;
 out vec2 vTexcoord1;
 out vec4 vClip;
 out vec4 vPreviousClip;
+#if SHADOW_MAPS_2D > 0
+// Light i's 2D map lookup position with the normal offset for the front face; double-sided
+// surfaces' back faces subtract twice the offset (their normal points the other way).
+out vec4 vShadowClip[SHADOW_MAPS_2D];
+#ifdef DOUBLE_SIDED
+out vec4 vShadowOffset[SHADOW_MAPS_2D];
+#endif
+#endif
 
 void main() {
     vec4 world = uModel * vec4(aPosition, 1.0);
@@ -51,6 +61,18 @@ void main() {
     vPreviousClip = uPreviousModelViewProjection * vec4(aPosition, 1.0);
 #ifdef SHUTTER_VELOCITY
     vCloseClip = uCloseModelViewProjection * vec4(aPosition, 1.0);
+#endif
+#if SHADOW_MAPS_2D > 0
+    // A zero, NaN or infinite normal in the data: no normal offset.
+    bool usable = dot(vNormal, vNormal) > 1e-30 && !any(isinf(vNormal));
+    vec3 normal = usable ? normalize(vNormal) : vec3(0.0);
+    for (int i = 0; i < SHADOW_MAPS_2D; ++i) {
+        vec4 offset = shadowMapOffset(lights[i], world.xyz, normal);
+        vShadowClip[i] = shadowMapClip(lights[i], world.xyz) + offset;
+#ifdef DOUBLE_SIDED
+        vShadowOffset[i] = offset;
+#endif
+    }
 #endif
     gl_Position = vClip;
 }

@@ -113,6 +113,7 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.lightCount = p.location("uLightCount");
     entry.linearSpotRamp = p.location("uLinearSpotRamp");
     entry.poissonRadius = p.location("uPoissonRadius");
+    entry.shadowDepth = p.location("uShadowDepth");
     return mPrograms.emplace(key, entry).first->second;
 }
 
@@ -145,6 +146,13 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
         glBindSampler(GLuint(TEXTURE_SHADOW_CUBE_FIRST + i), in.shadows.sampler);
     }
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    // Lights [0, maps2D) use 2D map i (Renderer orders them so).
+    const size_t maps2D = std::min<size_t>(in.shadows.maps2D.size(), lightCount);
+    for (size_t i = 0; i < maps2D; ++i) {
+        const GpuLight& light = in.lights[i];
+        mShadowDepth[i] = {light.shadowParams.x, light.shadowParams.z, light.shadowParams.w,
+                           light.position.w};
+    }
 
     glBindFramebuffer(GL_FRAMEBUFFER, targets.mainFramebuffer.id());
     glViewport(0, 0, targets.width(), targets.height());
@@ -215,6 +223,9 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
             glProgramUniform1i(id, vp.linearSpotRamp,
                                settings.spotFalloff == SpotFalloff::Linear ? 1 : 0);
             glProgramUniform1f(id, vp.poissonRadius, settings.shadows.poissonRadius);
+            if (maps2D > 0)
+                glProgramUniform4fv(id, vp.shadowDepth, GLsizei(maps2D),
+                                    glm::value_ptr(mShadowDepth[0]));
             glProgramUniformMatrix4fv(id, vp.viewProjection, 1, GL_FALSE,
                                       glm::value_ptr(viewProjection));
             current = &vp;

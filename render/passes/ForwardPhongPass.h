@@ -13,8 +13,10 @@
 #include "render/core/ShutterMotion.h"
 #include "render/gl/GlHandle.h"
 #include "render/gl/ShaderLibrary.h"
+
 #include "render/passes/PhongVariant.h"
 #include "render/passes/ShadowPass.h"
+#include "shaders/common/bindings.glsl"
 
 #include <map>
 #include <vector>
@@ -64,7 +66,7 @@ private:
         GLint ambient, diffuse, specular, emission, shininess, alphaCutoff;
         GLint baseTexcoord, baseTransform, emissiveTexcoord, emissiveTransform;
         GLint normalTexcoord, normalTransform, normalScale;
-        GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius;
+        GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth;
     };
     struct PreparedDraw {
         const DrawItem* item;
@@ -80,6 +82,9 @@ private:
     std::vector<PreparedDraw> mPrepared; // reused every frame
     GlBuffer mLightBuffer;
     size_t mLightCapacity = 0;
+    // Per 2D map: constant bias, near, far, 1 for a perspective (spot) map; phong.frag's
+    // uShadowDepth, a uniform (not the light buffer) because the fragment stage reads it per map.
+    glm::vec4 mShadowDepth[MAX_SHADOW_MAPS_2D];
 };
 
 } // namespace penumbra

@@ -1,7 +1,8 @@
 // Shadow-map lookups with hardware depth comparison and percentage-closer filtering.
 // PCF_MODE (a #define set by the renderer): 0 hardware 2x2 (one bilinear tap), 1/2/3 grids of
 // 2x2 / 4x4 / 8x8 nearest taps one texel apart (offsets -0.5..0.5, -1.5..1.5, -3.5..3.5 texels,
-// the source's 4/16/64), 4 a 16-tap Poisson disk rotated per pixel.
+// the source's 4/16/64), 4 a 16-tap Poisson disk rotated per pixel, 5 one nearest tap (as 0:
+// the sampler's filter makes the difference).
 // ADAPTIVE_PCF 1 (ShadowSettings::adaptivePcf): kernels larger than 2x2 first read their
 // footprint's four corners and its centre; where those agree (fully lit or fully shadowed)
 // that is the answer, elsewhere the full kernel runs. The rest of the kernel is a loop whose
@@ -74,7 +75,7 @@ float shadow2D(int slot, vec3 coord) {
     if (any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))))
         return 1.0;
     coord.z = min(coord.z, 1.0);
-#if PCF_MODE == 0
+#if PCF_MODE == 0 || PCF_MODE == 5
     return texture(uShadowMaps[slot], coord);
 #else
     vec2 texel = 1.0 / vec2(textureSize(uShadowMaps[slot], 0));
@@ -138,7 +139,7 @@ float shadow2D(int slot, vec3 coord) {
 // depth to compare, in the cube faces' [0, 1] depth.
 float shadowCube(int slot, vec3 toFragment, float reference) {
     reference = min(reference, 1.0);
-#if PCF_MODE == 0
+#if PCF_MODE == 0 || PCF_MODE == 5
     return texture(uShadowCubes[slot], vec4(toFragment, reference));
 #else
     // Offsets in the plane perpendicular to the lookup direction, one texel of the face apart.
@@ -215,39 +216,35 @@ float perspectiveReference(float z, float zn, float zf, float bias) {
     return ndc * 0.5 + 0.5;
 }
 
-// Fraction of the light reaching a fragment at camera-relative `position` with geometric
-// normal `normal` (unit), from the light's map (light.shadow: slot, 1 for a cube map).
-#if SHADOW_MAPS_2D > 0 || SHADOW_CUBES > 0
-float shadowFactor(Light light, vec3 position, vec3 normal) {
-    int slot = light.shadow.x;
-    if (slot < 0)
-        return 1.0;
-    bool directional = light.position.w == 0.0;
-    float distanceToLight = directional ? 1.0 : length(light.position.xyz - position);
-    // Normal offset: move the lookup point off the surface by a number of texels at this
-    // distance, so a surface does not compare against its own texels.
-    vec3 shifted = position + normal * light.shadowParams.y * distanceToLight;
-    float bias = light.shadowParams.x;
-    float zn = light.shadowParams.z, zf = light.shadowParams.w;
-#if SHADOW_CUBES > 0
-    if (light.shadow.y == 1) {
-        vec3 toFragment = shifted - light.position.xyz;
-        // A cube face's view depth is the distance along its major axis.
-        float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
-        return shadowCube(slot, toFragment, perspectiveReference(major, zn, zf, bias));
-    }
-#endif
 #if SHADOW_MAPS_2D > 0
-    vec4 clip = light.shadowMatrix * vec4(shifted, 1.0);
+// Per 2D map: x constant bias, y near, z far, w 1 for a perspective (spot) map, 0 for an
+// orthographic one (ForwardPhongPass).
+uniform vec4 uShadowDepth[SHADOW_MAPS_2D];
+
+// 2D map `slot`'s factor at light-clip position `clip` (common/shadow_coords.glsl).
+float shadowFromClip(int slot, vec4 clip) {
     if (clip.w <= 0.0)
         return 1.0;
     vec3 ndc = clip.xyz / clip.w;
+    vec4 depth = uShadowDepth[slot];
     // Spot maps are perspective: clip.w is the view depth.
-    float reference = directional ? ndc.z * 0.5 + 0.5 - bias
-                                  : perspectiveReference(clip.w, zn, zf, bias);
+    float reference = depth.w == 0.0 ? ndc.z * 0.5 + 0.5 - depth.x
+                                     : perspectiveReference(clip.w, depth.y, depth.z, depth.x);
     return shadow2D(slot, vec3(ndc.xy * 0.5 + 0.5, reference));
-#else
-    return 1.0;
+}
 #endif
+
+#if SHADOW_CUBES > 0
+// Fraction of light `light` (a cube map) reaching a fragment at camera-relative `position` with
+// unit normal `normal`.
+float shadowFromCube(Light light, vec3 position, vec3 normal) {
+    vec3 fromLight = position - light.position.xyz;
+    // The normal offset, as for 2D maps (shadowMapClip()), along the normal the viewer sees.
+    vec3 toFragment = fromLight + normal * light.shadowParams.y * length(fromLight);
+    // A cube face's view depth is the distance along its major axis.
+    float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
+    return shadowCube(light.shadow.x, toFragment,
+                      perspectiveReference(major, light.shadowParams.z, light.shadowParams.w,
+                                           light.shadowParams.x));
 }
 #endif
