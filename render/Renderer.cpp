@@ -243,21 +243,33 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     const bool anyMotion =
         shutterVelocity || cameraMoved ||
         (settings.motionBlur.source == VelocitySource::Object && draws.anyNodeMoved);
-    GLuint finalHdr = mTargets.hdrColor.id();
     mLastFrameBlurred = settings.motionBlur.enabled && (anyMotion || !skip);
+    mBlurredColorReady = false;
     if (mLastFrameBlurred) {
-        mTimer.begin("motion-blur");
-        mMotionBlurPass->execute({mTargets, frame, settings.motionBlur});
-        mTimer.end();
-        finalHdr = mTargets.blurredColor.id();
+        mBlurFrame = frame;
+        mBlurSettings = settings.motionBlur;
         stats.passes.blur = 1;
         stats.blurRan = true;
         ++stats.programSwitches;
     }
-
-    mTimer.begin("display");
-    mDisplayPass->execute(mTargets, finalHdr, settings);
-    mTimer.end();
+    if (mLastFrameBlurred && settings.motionBlur.fuseWithDisplay) {
+        // One pass: blurred on the way to the display target; readHdr() blurs on demand.
+        mTimer.begin("display");
+        mMotionBlurPass->executeIntoDisplay({mTargets, frame, settings.motionBlur}, settings);
+        mTimer.end();
+    } else {
+        if (mLastFrameBlurred) {
+            mTimer.begin("motion-blur");
+            mMotionBlurPass->execute({mTargets, frame, settings.motionBlur});
+            mTimer.end();
+            mBlurredColorReady = true;
+        }
+        mTimer.begin("display");
+        mDisplayPass->execute(
+            mTargets, mLastFrameBlurred ? mTargets.blurredColor.id() : mTargets.hdrColor.id(),
+            settings);
+        mTimer.end();
+    }
     stats.passes.display = 1;
     ++stats.programSwitches;
 
@@ -284,9 +296,17 @@ RgbaImage8 Renderer::readDisplay() const {
     return image;
 }
 
-RgbaImageF Renderer::readHdr() const {
-    return readFloat(mLastFrameBlurred ? mTargets.blurredColor : mTargets.hdrColor,
-                     mTargets.width(), mTargets.height());
+RgbaImageF Renderer::readHdr() {
+    if (!mLastFrameBlurred)
+        return readFloat(mTargets.hdrColor, mTargets.width(), mTargets.height());
+    if (!mBlurredColorReady) {
+        // The blur went straight into the display target: run it again as its own pass, on
+        // the same inputs (the main pass's targets are untouched until the next frame).
+        mMotionBlurPass->execute({mTargets, mBlurFrame, mBlurSettings});
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        mBlurredColorReady = true;
+    }
+    return readFloat(mTargets.blurredColor, mTargets.width(), mTargets.height());
 }
 
 RgbaImageF Renderer::readUnblurredHdr() const {

@@ -14,6 +14,7 @@
 #include "render/Image.h"
 #include "render/RenderTargets.h"
 #include "render/core/CameraView.h"
+#include "render/core/FrameContext.h"
 #include "render/core/RenderSettings.h"
 #include "render/core/ShutterMotion.h"
 #include "render/gl/ShaderLibrary.h"
@@ -36,7 +37,9 @@ class MotionBlurPass;
 class DisplayPass;
 
 struct FrameStats {
-    PassTimes gpuTimes; // "shadow", "main", "motion-blur", "display" (the passes that ran)
+    // "shadow", "main", "motion-blur", "display" (the passes that ran). A blur gathered inside
+    // the display pass (MotionBlurSettings::fuseWithDisplay) is timed as part of "display".
+    PassTimes gpuTimes;
     size_t drawCount = 0;
     size_t lightCount = 0;
     size_t shadowMaps = 0;          // 2D maps plus cube maps in use (rendered or reused)
@@ -86,7 +89,9 @@ public:
 
     // The last frame's images (rows top to bottom).
     RgbaImage8 readDisplay() const;
-    RgbaImageF readHdr() const;          // after motion blur (what EXR files get)
+    // After motion blur (what EXR files get). When the blur was gathered inside the display pass
+    // (MotionBlurSettings::fuseWithDisplay) the first call runs it as a pass of its own.
+    RgbaImageF readHdr();
     RgbaImageF readUnblurredHdr() const; // the main pass's colour
     RgbaImageF readVelocity() const;     // .r/.g: texture units per frame
     // Lights 0..3's shadow factors (.r = light 0 ...; 1 lit, 0 shadowed, -1 no geometry) of a
@@ -109,6 +114,9 @@ private:
     std::unique_ptr<MotionBlurPass> mMotionBlurPass;
     std::unique_ptr<DisplayPass> mDisplayPass;
     bool mLastFrameBlurred = false;
+    bool mBlurredColorReady = false; // mTargets.blurredColor holds the last frame's blur
+    FrameContext mBlurFrame;         // the last blurred frame's inputs, for readHdr()
+    MotionBlurSettings mBlurSettings;
     // Per-frame storage, kept for its capacity: a steady frame allocates nothing.
     std::unique_ptr<DrawList> mDraws;
     std::vector<PhongLight> mLights;

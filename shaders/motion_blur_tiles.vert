@@ -1,6 +1,7 @@
-// Motion blur over the moving tiles only: instance i draws screen tile i (row-major) as two
-// triangles; a tile whose longest blur is under half a pixel (motion_blur_tile_max.frag)
-// collapses to a point outside the view, so its pixels keep the copy of the unblurred colour.
+// One set of screen tiles, moving or still: instance i draws screen tile i (row-major) as two
+// triangles, or collapses to a point outside the view when it is not of the set. A tile moves
+// when its longest blur (motion_blur_tile_max.frag) reaches half a pixel. The blur draws the
+// moving tiles; still ones get the unblurred colour (a copy, or the plain display program).
 #include "common/bindings.glsl"
 
 layout(binding = TEXTURE_POST_TILES) uniform sampler2D uTileLongestBlur;
@@ -8,6 +9,7 @@ layout(binding = TEXTURE_POST_TILES) uniform sampler2D uTileLongestBlur;
 uniform int uTileColumns;
 uniform int uTileSize;
 uniform vec2 uImageSize; // pixels
+uniform bool uMovingTiles; // the set drawn: true the moving tiles, false the still ones
 
 out vec2 vTexcoord;
 
@@ -21,5 +23,5 @@ void main() {
     // motion_blur.frag returns the pixel itself below 0.5 pixels; the margin keeps a tile whose
     // longest blur rounds differently here on the blurred side.
     bool moving = !(texelFetch(uTileLongestBlur, tile, 0).r < 0.49);
-    gl_Position = moving ? vec4(vTexcoord * 2.0 - 1.0, 0.0, 1.0) : vec4(2.0, 2.0, 0.0, 1.0);
+    gl_Position = moving == uMovingTiles ? vec4(vTexcoord * 2.0 - 1.0, 0.0, 1.0) : vec4(2.0, 2.0, 0.0, 1.0);
 }

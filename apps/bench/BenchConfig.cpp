@@ -86,6 +86,14 @@ std::vector<BenchConfig> knobSweep(const RenderSettings& base) {
         s.motionBlur.tileSize = tile;
         add(configs, "motionBlur.tileSize", tile == 0 ? "off" : std::to_string(tile), s);
     }
+    {
+        RenderSettings s = base;
+        s.motionBlur.fuseWithDisplay = !base.motionBlur.fuseWithDisplay;
+        add(configs, "motionBlur.fuseWithDisplay", s.motionBlur.fuseWithDisplay ? "on" : "off", s);
+        s = base;
+        s.motionBlur.bilinearTaps = !base.motionBlur.bilinearTaps;
+        add(configs, "motionBlur.bilinearTaps", s.motionBlur.bilinearTaps ? "on" : "off", s);
+    }
     for (const auto& [name, source] : velocitySourceNames()) {
         RenderSettings s = base;
         s.motionBlur.source = source;
@@ -109,15 +117,16 @@ std::vector<BenchConfig> knobSweep(const RenderSettings& base) {
 std::vector<BenchConfig> presetCandidates(const RenderSettings& base) {
     std::vector<BenchConfig> configs;
     for (int size : {512, 1024, 2048}) {
-        for (const char* pcf : {"hw", "grid4", "grid16"}) {
-            for (int samples : {4, 8}) {
+        for (const char* pcf : {"nearest", "hw", "grid4"}) {
+            // Blur samples, with bilinear taps or ("n") nearest-texel ones.
+            for (const char* blur : {"4", "8", "4n", "8n"}) {
                 RenderSettings s = base;
                 s.shadows.mapSize = size;
                 s.shadows.pcf = pcfModeNames().at(pcf);
-                s.motionBlur.samples = samples;
+                s.motionBlur.samples = blur[0] - '0';
+                s.motionBlur.bilinearTaps = blur[1] != 'n';
                 configs.push_back({"candidate", "map/pcf/blur",
-                                   std::to_string(size) + "/" + pcf + "/" + std::to_string(samples),
-                                   s});
+                                   std::to_string(size) + "/" + pcf + "/" + blur, s});
             }
         }
     }

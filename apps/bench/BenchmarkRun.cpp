@@ -212,7 +212,8 @@ public:
         std::cout << "  " << bench.name << " " << row.config.group << " " << row.config.label()
                   << ": gpu " << formatNumber(m.gpuTotal.median, 1) << " ms (shadow "
                   << formatNumber(shadowMs(m), 1) << ", main " << ms("main") << ", blur "
-                  << ms("motion-blur") << ") x" << formatNumber(row.ratio, 2);
+                  << ms("motion-blur") << ", display " << ms("display") << ") x"
+                  << formatNumber(row.ratio, 2);
         if (!std::isnan(row.quality.misclassifiedPercent))
             std::cout << ", misclassified " << formatNumber(row.quality.misclassifiedPercent, 3)
                       << "%";
@@ -469,8 +470,10 @@ int runBenchmark(const BenchOptions& options) {
             chart.xLabel = xLabel;
             chart.yLabel = "GPU ms per frame (median)";
             chart.logX = chart.logY = true;
-            for (const char* pass : {"shadow", "main", "motion-blur"}) {
-                ChartSeries series{pass, {}, true, false};
+            // The blur is gathered inside the display pass (MotionBlurSettings::fuseWithDisplay).
+            for (const char* pass : {"shadow", "main", "display"}) {
+                ChartSeries series{
+                    std::string(pass) == "display" ? "display + blur" : pass, {}, true, false};
                 for (const auto& [x, m] : points) {
                     if (m.passTime(pass).median > 0.0)
                         series.points.push_back({x, m.passTime(pass).median, ""});

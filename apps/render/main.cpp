@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
     std::string output = "penumbra.png";
     int cameraIndex = 0;
     double time = 0.0, fps = 30.0;
-    bool stats = false, noShadows = false, noBlur = false, still = false, noSkip = false;
+    bool stats = false, noShadows = false, noBlur = false, still = false, noSkip = false,
+         separateBlur = false;
     int device = 0;
     std::string shaderDir;
     RenderSettings settings;
@@ -106,6 +107,11 @@ int main(int argc, char** argv) {
     app.add_option("--blur-tile", settings.motionBlur.tileSize,
                    "blur only screen tiles of this many pixels where something moves (0: off)")
         ->capture_default_str();
+    bool nearestTaps = false;
+    app.add_flag("--blur-nearest-taps", nearestTaps,
+                 "motion-blur taps read the nearest texel instead of a bilinear sample");
+    app.add_flag("--blur-separate", separateBlur,
+                 "motion blur as a pass of its own instead of inside the display pass; same image");
     app.add_flag("--still", still,
                  "no motion: the previous frame is the scene at --time too (nothing blurs)");
     app.add_flag("--no-skip", noSkip,
@@ -125,8 +131,8 @@ int main(int argc, char** argv) {
                    "shadow map size for one light, LIGHT=SIZE with LIGHT the glTF light index "
                    "(repeatable)");
     app.add_option("--pcf", settings.shadows.pcf,
-                   "shadow filter: hw (2x2 hardware), grid4, grid16, grid64 (the source's 8x8), "
-                   "poisson")
+                   "shadow filter: nearest (1 tap), hw (2x2 hardware), grid4, grid16, grid64 (the "
+                   "source's 8x8), poisson")
         ->transform(CLI::CheckedTransformer(pcfModeNames(), CLI::ignore_case));
     bool fullPcf = false;
     app.add_flag("--no-adaptive-pcf", fullPcf,
@@ -215,6 +221,9 @@ int main(int argc, char** argv) {
     }
     settings.motionBlur.enabled = !noBlur;
     settings.skipUnneededWork = !noSkip;
+    settings.motionBlur.fuseWithDisplay = !separateBlur;
+    if (nearestTaps)
+        settings.motionBlur.bilinearTaps = false;
     if (ambient.size() == 1)
         settings.ambient = glm::vec3(ambient[0]);
     else if (ambient.size() == 3)
@@ -342,8 +351,9 @@ int main(int argc, char** argv) {
                       << "\n";
             std::cout << "settings: shadow map " << settings.shadows.mapSize << ", pcf "
                       << toString(settings.shadows.pcf) << ", blur samples "
-                      << settings.motionBlur.samples << ", velocity "
-                      << toString(settings.motionBlur.source) << "\n";
+                      << settings.motionBlur.samples
+                      << (settings.motionBlur.bilinearTaps ? " bilinear" : " nearest")
+                      << ", velocity " << toString(settings.motionBlur.source) << "\n";
             std::cout << "draws " << frame.drawCount << ", lights " << frame.lightCount
                       << ", shadow maps " << frame.shadowMaps;
             if (frame.droppedShadowLights)

@@ -147,7 +147,8 @@ void shadowSection(ViewerState& state) {
     ShadowSettings& s = state.settings.shadows;
     ImGui::Checkbox("shadows", &s.enabled);
     mapSizeCombo("map size", s.mapSize, false);
-    enumCombo("PCF", s.pcf, std::array{"hw 2x2", "grid 4", "grid 16", "grid 64", "poisson"});
+    enumCombo("PCF", s.pcf,
+              std::array{"hw 2x2", "grid 4", "grid 16", "grid 64", "poisson", "nearest"});
     if (s.pcf == PcfMode::Poisson)
         ImGui::SliderFloat("poisson radius", &s.poissonRadius, 0.5f, 16.0f, "%.2f texels");
     ImGui::SliderFloat("constant bias", &s.constantBias, 0.0f, 0.1f, "%.5f",

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::Range(1, 8192));
     app.add_option("--pcf", settings.shadows.pcf,
-                   "shadow filter: hw, grid4, grid16, grid64, poisson")
+                   "shadow filter: nearest, hw, grid4, grid16, grid64, poisson")
         ->transform(CLI::CheckedTransformer(pcfModeNames(), CLI::ignore_case));
     app.add_option("--blur-samples", settings.motionBlur.samples, "motion-blur taps per pixel")
         ->capture_default_str()

@@ -46,11 +46,9 @@ std::string RenderSettings::validate() const {
 }
 
 const std::map<std::string, PcfMode>& pcfModeNames() {
-    static const std::map<std::string, PcfMode> names = {{"hw", PcfMode::Hardware2x2},
-                                                         {"grid4", PcfMode::Grid4},
-                                                         {"grid16", PcfMode::Grid16},
-                                                         {"grid64", PcfMode::Grid64},
-                                                         {"poisson", PcfMode::Poisson}};
+    static const std::map<std::string, PcfMode> names = {
+        {"nearest", PcfMode::Nearest}, {"hw", PcfMode::Hardware2x2}, {"grid4", PcfMode::Grid4},
+        {"grid16", PcfMode::Grid16},   {"grid64", PcfMode::Grid64},  {"poisson", PcfMode::Poisson}};
     return names;
 }
 

@@ -20,6 +20,7 @@ enum class PcfMode {
     Grid16,      // 4x4 nearest taps, offsets -1.5..1.5 texels
     Grid64,      // 8x8 nearest taps, offsets -3.5..3.5 texels (the source's PCF)
     Poisson,     // 16 bilinear taps on a Poisson disk, rotated per pixel
+    Nearest,     // one nearest hardware-compared tap: hard shadows, the cheapest lookup
 };
 
 // Where the motion-blur pass takes its per-pixel velocity from.
@@ -95,9 +96,19 @@ struct MotionBlurSettings {
     // samples) taps, so short blurs cost few. 0: always `samples` taps. 0 or 0.25..16.
     float tapsPerPixel = 1.0f;
     // Side of the screen tiles (pixels) classified by their longest blur: tiles where nothing
-    // moves by half a pixel are copied, not blurred. 0: off; 4..256. Object and shutter
-    // velocities (the camera mode's come from the camera, which moves every tile at once).
+    // moves by half a pixel are not blurred. 0: off; 4..256. Object and shutter velocities
+    // while the camera stands still (a moving camera moves every tile at once, and the camera
+    // mode's velocities are the camera's).
     int tileSize = 16;
+    // Gather the blur inside the display pass, straight into the 8-bit display target: one
+    // full-screen pass and one HDR target write fewer. Renderer::readHdr() then runs the blur
+    // as a pass of its own when asked. Off: always a pass of its own. The same image either way,
+    // up to the 16-bit float rounding of the blurred colour the separate pass stores.
+    bool fuseWithDisplay = true;
+    // Bilinear taps along the blur (smooth at any spacing). Off: each tap reads the nearest
+    // texel, a quarter of the texture reads (the cheaper choice on a software rasteriser), for
+    // about 0.3 dB less PSNR against the accumulated reference on the bundled scene.
+    bool bilinearTaps = true;
 };
 
 struct RenderSettings {

@@ -37,10 +37,13 @@ glm::mat4 toFloat(const glm::dmat4& m) {
     return glm::mat4(m);
 }
 
-// How far from the lookup point (in texels) the filter reads depth: hardware 2x2 reaches one
-// texel, an NxN nearest grid N/2, Poisson its radius plus the bilinear texel.
+// How far from the lookup point (in texels) the filter reads depth: one nearest tap half a
+// texel, hardware 2x2 one texel, an NxN nearest grid N/2, Poisson its radius plus the bilinear
+// texel.
 double filterReach(const ShadowSettings& settings) {
     switch (settings.pcf) {
+    case PcfMode::Nearest:
+        return 0.5;
     case PcfMode::Hardware2x2:
         return 1.0;
     case PcfMode::Grid4:

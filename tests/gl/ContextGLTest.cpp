@@ -62,13 +62,19 @@ TEST_SUITE("gl") {
         settings.width = settings.height = 64;
         settings.skipUnneededWork = false; // a still frame would skip the blur and its timer
         Renderer renderer;
-        for (int frame = 0; frame < 2; ++frame) {
+        for (int frame = 0; frame < 4; ++frame) {
+            // Frames 2 and 3: the blur as its own pass, with a timer of its own; before, it is
+            // gathered inside the display pass and timed with it.
+            const bool separateBlur = frame >= 2;
+            settings.motionBlur.fuseWithDisplay = !separateBlur;
             const FrameStats stats = renderer.render(scene, cameraNode, settings);
-            REQUIRE(stats.gpuTimes.size() == 4);
+            CAPTURE(frame);
+            REQUIRE(stats.gpuTimes.size() == (separateBlur ? 4u : 3u));
             CHECK(std::string(stats.gpuTimes[0].pass) == "shadow");
             CHECK(std::string(stats.gpuTimes[1].pass) == "main");
-            CHECK(std::string(stats.gpuTimes[2].pass) == "motion-blur");
-            CHECK(std::string(stats.gpuTimes[3].pass) == "display");
+            if (separateBlur)
+                CHECK(std::string(stats.gpuTimes[2].pass) == "motion-blur");
+            CHECK(std::string(stats.gpuTimes[stats.gpuTimes.size() - 1].pass) == "display");
             for (const auto& time : stats.gpuTimes) {
                 CAPTURE(time.pass);
                 CHECK(time.milliseconds >= 0.0);

@@ -1,5 +1,6 @@
 // Motion-blur cost controls: per-pixel tap counts (MotionBlurSettings::tapsPerPixel) stay within
-// a measured bound of the fixed count, and tile classification (tileSize) changes no pixel.
+// a measured bound of the fixed count, and neither tile classification (tileSize) nor the blur
+// gathered inside the display pass (fuseWithDisplay) changes a pixel.
 
 #include "GlTestContext.h"
 #include "TestScenes.h"
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 using namespace penumbra;
 using namespace penumbra::test;
@@ -46,6 +48,17 @@ Scene makeMovingBoxScene(double shift) {
     return scene;
 }
 
+// The same scene with the box still and the camera moving `shift` along x instead.
+Scene makeMovingCameraScene(double shift) {
+    Scene scene = makeMovingBoxScene(0.0);
+    const NodeId camera = scene.cameraNodes()[0];
+    Transform moved;
+    moved.translation = glm::dvec3(shift, 0.0, 5.0);
+    scene.setTransform(camera, moved);
+    scene.update(2.0 / 30.0);
+    return scene;
+}
+
 RenderSettings blurSettings() {
     RenderSettings settings;
     settings.width = settings.height = kSize;
@@ -61,6 +74,20 @@ RgbaImageF render(const Scene& scene, const RenderSettings& settings) {
     Renderer renderer;
     renderer.render(scene, CameraView::fromNode(scene, scene.cameraNodes()[0]), settings);
     return renderer.readHdr();
+}
+
+struct Frame {
+    RgbaImage8 display;
+    RgbaImageF hdr;
+};
+
+Frame renderFrame(const Scene& scene, const RenderSettings& settings) {
+    Renderer renderer;
+    renderer.render(scene, CameraView::fromNode(scene, scene.cameraNodes()[0]), settings);
+    Frame frame;
+    frame.display = renderer.readDisplay();
+    frame.hdr = renderer.readHdr(); // after readDisplay: the fused frame blurs on demand here
+    return frame;
 }
 
 struct Difference {
@@ -112,6 +139,65 @@ TEST_SUITE("gl") {
         RenderSettings tiled = blurSettings();
         tiled.motionBlur.tileSize = 16;
         CHECK(render(still, tiled).pixels == render(still, off).pixels);
+    }
+
+    TEST_CASE("the blur gathered inside the display pass gives the separate pass's image") {
+        requireGlContext();
+        RenderSettings off = blurSettings();
+        off.motionBlur.enabled = false;
+        struct Case {
+            std::string name;
+            Scene scene;
+        };
+        Case cases[] = {{"moving box", makeMovingBoxScene(0.3)},
+                        {"moving camera", makeMovingCameraScene(0.2)}};
+        for (Case& c : cases) {
+            for (int tile : {0, 16, 7}) {
+                CAPTURE(c.name);
+                CAPTURE(tile);
+                RenderSettings separate = blurSettings();
+                separate.motionBlur.tileSize = tile;
+                separate.motionBlur.fuseWithDisplay = false;
+                RenderSettings fused = separate;
+                fused.motionBlur.fuseWithDisplay = true;
+                const Frame a = renderFrame(c.scene, separate);
+                const Frame b = renderFrame(c.scene, fused);
+                // readHdr() after a fused frame runs the separate pass: bit for bit the same.
+                CHECK(b.hdr.pixels == a.hdr.pixels);
+                // The display: the separate pass rounds the blurred colour to 16-bit float
+                // before tone mapping, the fused one does not, so 8-bit values may differ by 1.
+                // A blur over a flat region returns its colour up to float rounding, which the
+                // separate pass's 16-bit target absorbs and the fused pass may not.
+                int largest = 0, differing = 0, blurred = 0;
+                const RgbaImage8 unblurred = renderFrame(c.scene, off).display;
+                for (size_t i = 0; i < a.display.pixels.size(); ++i) {
+                    const int delta = std::abs(int(a.display.pixels[i]) - b.display.pixels[i]);
+                    largest = std::max(largest, delta);
+                    differing += delta > 0 ? 1 : 0;
+                    blurred += b.display.pixels[i] != unblurred.pixels[i] ? 1 : 0;
+                }
+                MESSAGE(c.name << ", tiles " << tile << ": " << differing
+                               << " display channels differ by at most " << largest << "; "
+                               << blurred << " channels differ from the unblurred display");
+                CHECK(largest <= 1);
+                CHECK(blurred > 300); // the scene does blur
+            }
+        }
+    }
+
+    TEST_CASE("the fused blur leaves a still frame's display exactly unblurred") {
+        requireGlContext();
+        const Scene still = makeMovingBoxScene(0.0);
+        RenderSettings off = blurSettings();
+        off.motionBlur.enabled = false;
+        for (int tile : {0, 16}) {
+            CAPTURE(tile);
+            RenderSettings fused = blurSettings();
+            fused.skipUnneededWork = false; // run the blur although nothing moves
+            fused.motionBlur.tileSize = tile;
+            CHECK(renderFrame(still, fused).display.pixels ==
+                  renderFrame(still, off).display.pixels);
+        }
     }
 
     TEST_CASE("adaptive blur taps stay within a measured bound of the fixed count") {

@@ -183,7 +183,7 @@ TEST_CASE("suite errors name the file, the case and the field") {
     CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
                      R"(, "settings": {"pcf": "grid5"}}]})") ==
           "/suites/s.json: case 0 (x): settings: field 'pcf': expected one of \"grid16\", "
-          "\"grid4\", \"grid64\", \"hw\", \"poisson\", got \"grid5\"");
+          "\"grid4\", \"grid64\", \"hw\", \"nearest\", \"poisson\", got \"grid5\"");
     CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
                      R"(, "tolerances": {"maxRmse": 3}}]})") ==
           "/suites/s.json: case 0 (x): tolerances: field 'maxRmse': 3 is outside 0..1");
