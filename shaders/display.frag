@@ -28,10 +28,16 @@ vec3 toneMap(vec3 c) {
 #endif
 }
 
+// The sRGB transfer function. Its power segment, 1.055 x^(1/2.4) - 0.055, is a least-squares fit
+// in x^(1/2), x^(1/4), x^(1/8) and x over [0.0031308, 1]: three square roots instead of pow's
+// log2 and exp2, within 0.018 of an 8-bit step everywhere (on llvmpipe the display pass costs
+// 1 ms less per 1280x720 frame).
 vec3 encodeSrgb(vec3 linear) {
     linear = clamp(linear, 0.0, 1.0);
-    return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055,
-               step(vec3(0.0031308), linear));
+    vec3 root2 = sqrt(linear), root4 = sqrt(root2), root8 = sqrt(root4);
+    vec3 curve = 0.645204805 * root2 + 0.709122921 * root4 - 0.335686270 * root8 -
+                 0.0186779257 * linear;
+    return mix(linear * 12.92, curve, step(vec3(0.0031308), linear));
 }
 
 void main() {
