@@ -168,6 +168,8 @@ void motionBlurSection(ViewerState& state) {
     ImGui::SliderFloat("shutter", &m.shutter, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("max blur", &m.maxBlurPixels, 0.0f, 512.0f, "%.0f px");
     enumCombo("velocity", m.source, std::array{"object", "camera"});
+    ImGui::Checkbox("bilinear taps", &m.bilinearTaps);
+    ImGui::Checkbox("inside the display pass", &m.fuseWithDisplay);
 }
 
 void displaySection(ViewerState& state, PanelActions& actions) {
@@ -233,7 +235,7 @@ void timingSection(ViewerState& state, const TimingHistory& timings) {
     timingGraph(timings, TimingSeries::Main, "main");
     ImGui::PopID();
     ImGui::PushID("blur");
-    timingGraph(timings, TimingSeries::MotionBlur, "blur");
+    timingGraph(timings, TimingSeries::MotionBlur, "blur + display");
     ImGui::PopID();
 }
 

@@ -396,7 +396,9 @@ bool ViewerApp::renderScene(glm::ivec2 framebufferSize) {
     const double shadow = mState.stats.gpuMilliseconds("shadow");
     mTimings.push(TimingSeries::Shadow, float(shadow));
     mTimings.push(TimingSeries::Main, float(mState.stats.gpuMilliseconds("main")));
-    mTimings.push(TimingSeries::MotionBlur, float(mState.stats.gpuMilliseconds("motion-blur")));
+    // The blur is usually gathered inside the display pass, so the graph shows the two together.
+    mTimings.push(TimingSeries::MotionBlur, float(mState.stats.gpuMilliseconds("motion-blur") +
+                                                  mState.stats.gpuMilliseconds("display")));
     mTimings.push(TimingSeries::Display, float(mState.stats.gpuMilliseconds("display")));
     return true;
 }
