@@ -445,15 +445,21 @@ int runBenchmark(const BenchOptions& options) {
             RenderSettings noDefaultLight = base;
             noDefaultLight.defaultLight = false; // a scene without lights stays without
             renderer.forgetScene();
-            still("all effects, skipping on", "no casting light, still", noDefaultLight, bare);
+            // The no-caster frame runs exactly the bare frame's passes, so its ratio is all
+            // drift unless the bare frame is measured again right before it (llvmpipe's speed
+            // drifts by 10-20% over a run).
+            const double bareAgain =
+                still("main pass alone, again", "still frame", baselineSettings(base), 0);
+            still("all effects, skipping on", "no casting light, still", noDefaultLight, bareAgain);
             RenderSettings noDefaultLightNoSkipping = noDefaultLight;
             noDefaultLightNoSkipping.skipUnneededWork = false;
             still("all effects, skipping off", "no casting light, still", noDefaultLightNoSkipping,
-                  bare);
+                  bareAgain);
             for (size_t i = 0; i < casts.size(); ++i)
                 bench->scene.lights[i].castsShadows = casts[i];
             renderer.forgetScene();
-            writeSection("Work skipping (ratio: to the bare main pass on the same still frame)",
+            writeSection("Work skipping (ratio: to the bare main pass on the same still frame, "
+                         "measured again before the no-caster rows)",
                          rows,
                          {"knob", "value", "shadow_ms", "main_ms", "blur_ms", "display_ms",
                           "gpu_ms", "wall_ms", "ratio", "frame_over_main", "shadow_maps_rendered",
