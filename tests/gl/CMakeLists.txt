@@ -15,6 +15,7 @@ add_executable(penumbra-gl-tests
     GoldenGLTest.cpp
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp
+    BlurTestScene.cpp
     MotionBlurGLTest.cpp
     MotionBlurTilesGLTest.cpp
     PhongGLTest.cpp

@@ -1,5 +1,6 @@
 // Motion blur: what is blurred, along which direction, and what must stay bit-identical.
 
+#include "BlurTestScene.h"
 #include "GlTestContext.h"
 #include "TestScenes.h"
 
@@ -15,39 +16,6 @@ namespace {
 
 constexpr int kSize = 128;
 
-// A grey box in front of a dark blue wall, seen from +Z.
-struct BlurScene {
-    Scene scene;
-    NodeId box, camera;
-};
-
-BlurScene makeBlurScene() {
-    BlurScene s;
-    SceneBuilder builder;
-    const MaterialId grey = builder.addMaterial(matteMaterial({0.8f, 0.8f, 0.8f}));
-    const MaterialId blue = builder.addMaterial(matteMaterial({0.05f, 0.1f, 0.4f}));
-    s.box = builder.addMesh(makeBox(glm::vec3(0.5f)), grey, glm::dvec3(0.0));
-    Node wall;
-    Primitive plane = makePlane(6.0f);
-    const NodeId wallNode = builder.addMesh(plane, blue, glm::dvec3(0.0, 0.0, -2.0));
-    Light light;
-    light.type = LightType::Directional;
-    light.intensity = 2.0f;
-    builder.addLight(light, aimAlong(glm::dvec3(0.0), glm::dvec3(-0.3, -0.4, -1.0)));
-    Camera camera;
-    camera.yfov = 0.8;
-    camera.znear = 0.5;
-    camera.zfar = 30.0;
-    s.camera = builder.addCamera(camera, glm::dvec3(0.0, 0.0, 5.0), glm::dvec3(0.0));
-    s.scene = builder.finish();
-    // The plane faces +Y; stand it up to face the camera.
-    Transform standing;
-    standing.translation = glm::dvec3(0.0, 0.0, -2.0);
-    standing.rotation = glm::angleAxis(glm::radians(90.0), glm::dvec3(1.0, 0.0, 0.0));
-    s.scene.setTransform(wallNode, standing);
-    return s;
-}
-
 RenderSettings blurSettings(bool enabled, VelocitySource source) {
     RenderSettings settings;
     settings.width = settings.height = kSize;
@@ -59,17 +27,7 @@ RenderSettings blurSettings(bool enabled, VelocitySource source) {
     return settings;
 }
 
-struct Frame {
-    RgbaImage8 display;
-    RgbaImageF hdr;
-};
-
-Frame renderFrame(Renderer& renderer, const BlurScene& s, const RenderSettings& settings) {
-    renderer.render(s.scene, CameraView::fromNode(s.scene, s.camera), settings);
-    return {renderer.readDisplay(), renderer.readHdr()};
-}
-
-bool identical(const Frame& a, const Frame& b) {
+bool identical(const BlurFrame& a, const BlurFrame& b) {
     return a.display.pixels == b.display.pixels && a.hdr.pixels == b.hdr.pixels;
 }
 
@@ -132,9 +90,12 @@ TEST_SUITE("gl") {
         s.scene.update(0.0);
         s.scene.update(1.0 / 30.0);
         Renderer renderer;
-        const Frame off = renderFrame(renderer, s, blurSettings(false, VelocitySource::Object));
-        CHECK(identical(off, renderFrame(renderer, s, blurSettings(true, VelocitySource::Object))));
-        CHECK(identical(off, renderFrame(renderer, s, blurSettings(true, VelocitySource::Camera))));
+        const BlurFrame off =
+            renderBlurFrame(renderer, s, blurSettings(false, VelocitySource::Object));
+        CHECK(identical(off,
+                        renderBlurFrame(renderer, s, blurSettings(true, VelocitySource::Object))));
+        CHECK(identical(off,
+                        renderBlurFrame(renderer, s, blurSettings(true, VelocitySource::Camera))));
     }
 
     TEST_CASE("motion blur: a translating object blurs along its motion in object mode only") {
@@ -145,7 +106,8 @@ TEST_SUITE("gl") {
         moveBox(s, 0.3);
         s.scene.update(1.0 / 30.0);
         Renderer renderer;
-        const Frame off = renderFrame(renderer, s, blurSettings(false, VelocitySource::Object));
+        const BlurFrame off =
+            renderBlurFrame(renderer, s, blurSettings(false, VelocitySource::Object));
 
         // The velocity target holds the box's exact screen motion: (NDC now - NDC before) / 2.
         const CameraView view = CameraView::fromNode(s.scene, s.camera);
@@ -160,7 +122,8 @@ TEST_SUITE("gl") {
         CHECK(std::abs(centre[1]) < 1e-4);
         CHECK(velocity.at(2, 2)[0] == 0.0f); // the wall does not move
 
-        const Frame object = renderFrame(renderer, s, blurSettings(true, VelocitySource::Object));
+        const BlurFrame object =
+            renderBlurFrame(renderer, s, blurSettings(true, VelocitySource::Object));
         const EdgeChanges objectChanges = edgeChanges(off.display, object.display, s);
         MESSAGE("object mode: " << objectChanges.vertical
                                 << " changed pixels at the vertical edges, "
@@ -169,7 +132,8 @@ TEST_SUITE("gl") {
         CHECK(objectChanges.horizontal == 0);
 
         // The source's depth reconstruction sees a still camera: no blur at all.
-        const Frame camera = renderFrame(renderer, s, blurSettings(true, VelocitySource::Camera));
+        const BlurFrame camera =
+            renderBlurFrame(renderer, s, blurSettings(true, VelocitySource::Camera));
         CHECK(identical(off, camera));
     }
 
@@ -181,10 +145,11 @@ TEST_SUITE("gl") {
         moveCamera(s, -0.3);
         s.scene.update(1.0 / 30.0);
         Renderer renderer;
-        const Frame off = renderFrame(renderer, s, blurSettings(false, VelocitySource::Object));
+        const BlurFrame off =
+            renderBlurFrame(renderer, s, blurSettings(false, VelocitySource::Object));
         for (VelocitySource source : {VelocitySource::Object, VelocitySource::Camera}) {
             CAPTURE(std::string(toString(source)));
-            const Frame blurred = renderFrame(renderer, s, blurSettings(true, source));
+            const BlurFrame blurred = renderBlurFrame(renderer, s, blurSettings(true, source));
             const EdgeChanges changes = edgeChanges(off.display, blurred.display, s);
             MESSAGE(std::string(toString(source)) << " mode: " << changes.vertical << " vertical, "
                                                   << changes.horizontal << " horizontal");
@@ -199,17 +164,20 @@ TEST_SUITE("gl") {
         moveBox(s, 0.3);
         s.scene.update(0.0); // first update: previous = current
         Renderer renderer;
-        const Frame off = renderFrame(renderer, s, blurSettings(false, VelocitySource::Object));
-        CHECK(identical(off, renderFrame(renderer, s, blurSettings(true, VelocitySource::Object))));
+        const BlurFrame off =
+            renderBlurFrame(renderer, s, blurSettings(false, VelocitySource::Object));
+        CHECK(identical(off,
+                        renderBlurFrame(renderer, s, blurSettings(true, VelocitySource::Object))));
 
         // Move, then reset the history as a camera cut would: again nothing blurs.
         moveBox(s, 0.0);
         moveCamera(s, 0.5);
         s.scene.resetHistory();
         s.scene.update(1.0 / 30.0);
-        const Frame cutOff = renderFrame(renderer, s, blurSettings(false, VelocitySource::Object));
+        const BlurFrame cutOff =
+            renderBlurFrame(renderer, s, blurSettings(false, VelocitySource::Object));
         for (VelocitySource source : {VelocitySource::Object, VelocitySource::Camera})
-            CHECK(identical(cutOff, renderFrame(renderer, s, blurSettings(true, source))));
+            CHECK(identical(cutOff, renderBlurFrame(renderer, s, blurSettings(true, source))));
     }
 
     TEST_CASE("motion blur: the blur length is clamped to the maximum in pixels") {
@@ -220,13 +188,14 @@ TEST_SUITE("gl") {
         moveBox(s, 0.3);
         s.scene.update(1.0 / 30.0);
         Renderer renderer;
-        const Frame off = renderFrame(renderer, s, blurSettings(false, VelocitySource::Object));
+        const BlurFrame off =
+            renderBlurFrame(renderer, s, blurSettings(false, VelocitySource::Object));
         RenderSettings clamped = blurSettings(true, VelocitySource::Object);
         clamped.motionBlur.maxBlurPixels = 1.0f; // every tap within half a pixel of the centre
-        const Frame blurred = renderFrame(renderer, s, clamped);
+        const BlurFrame blurred = renderBlurFrame(renderer, s, clamped);
         const EdgeChanges full = edgeChanges(
             off.display,
-            renderFrame(renderer, s, blurSettings(true, VelocitySource::Object)).display, s);
+            renderBlurFrame(renderer, s, blurSettings(true, VelocitySource::Object)).display, s);
         const EdgeChanges limited = edgeChanges(off.display, blurred.display, s);
         // Full blur: about 4.5 pixels inside each edge change; clamped to 1 pixel: one column.
         CHECK(limited.vertical > 0);

@@ -2,6 +2,7 @@
 // a measured bound of the fixed count, and neither tile classification (tileSize) nor the blur
 // gathered inside the display pass (fuseWithDisplay) changes a pixel.
 
+#include "BlurTestScene.h"
 #include "GlTestContext.h"
 #include "TestScenes.h"
 
@@ -18,45 +19,26 @@ namespace {
 
 constexpr int kSize = 128;
 
-// A grey box in front of a dark blue wall, seen from +Z; the box moves `shift` along x
-// between the two frames (about 9 pixels of blur per 0.3 with the full shutter).
-Scene makeMovingBoxScene(double shift) {
-    SceneBuilder builder;
-    const MaterialId grey = builder.addMaterial(matteMaterial({0.8f, 0.8f, 0.8f}));
-    const MaterialId blue = builder.addMaterial(matteMaterial({0.05f, 0.1f, 0.4f}));
-    const NodeId box = builder.addMesh(makeBox(glm::vec3(0.5f)), grey, glm::dvec3(0.0));
-    const NodeId wall = builder.addMesh(makePlane(6.0f), blue, glm::dvec3(0.0, 0.0, -2.0));
-    Light light;
-    light.type = LightType::Directional;
-    light.intensity = 2.0f;
-    builder.addLight(light, aimAlong(glm::dvec3(0.0), glm::dvec3(-0.3, -0.4, -1.0)));
-    Camera camera;
-    camera.yfov = 0.8;
-    camera.znear = 0.5;
-    camera.zfar = 30.0;
-    builder.addCamera(camera, glm::dvec3(0.0, 0.0, 5.0), glm::dvec3(0.0));
-    Scene scene = builder.finish();
-    Transform standing; // the plane faces +Y; stand it up to face the camera
-    standing.translation = glm::dvec3(0.0, 0.0, -2.0);
-    standing.rotation = glm::angleAxis(glm::radians(90.0), glm::dvec3(1.0, 0.0, 0.0));
-    scene.setTransform(wall, standing);
-    scene.update(0.0);
+// makeBlurScene() with the box moving `shift` along x between the two frames (about 9 pixels
+// of blur per 0.3 with the full shutter).
+BlurScene makeMovingBoxScene(double shift) {
+    BlurScene s = makeBlurScene();
+    s.scene.update(0.0);
     Transform moved;
     moved.translation = glm::dvec3(shift, 0.0, 0.0);
-    scene.setTransform(box, moved);
-    scene.update(1.0 / 30.0);
-    return scene;
+    s.scene.setTransform(s.box, moved);
+    s.scene.update(1.0 / 30.0);
+    return s;
 }
 
 // The same scene with the box still and the camera moving `shift` along x instead.
-Scene makeMovingCameraScene(double shift) {
-    Scene scene = makeMovingBoxScene(0.0);
-    const NodeId camera = scene.cameraNodes()[0];
+BlurScene makeMovingCameraScene(double shift) {
+    BlurScene s = makeMovingBoxScene(0.0);
     Transform moved;
     moved.translation = glm::dvec3(shift, 0.0, 5.0);
-    scene.setTransform(camera, moved);
-    scene.update(2.0 / 30.0);
-    return scene;
+    s.scene.setTransform(s.camera, moved);
+    s.scene.update(2.0 / 30.0);
+    return s;
 }
 
 RenderSettings blurSettings() {
@@ -70,24 +52,14 @@ RenderSettings blurSettings() {
     return settings;
 }
 
-RgbaImageF render(const Scene& scene, const RenderSettings& settings) {
+// A fresh renderer per frame: no history or cached state carries over between settings.
+BlurFrame renderFrame(const BlurScene& s, const RenderSettings& settings) {
     Renderer renderer;
-    renderer.render(scene, CameraView::fromNode(scene, scene.cameraNodes()[0]), settings);
-    return renderer.readHdr();
+    return renderBlurFrame(renderer, s, settings);
 }
 
-struct Frame {
-    RgbaImage8 display;
-    RgbaImageF hdr;
-};
-
-Frame renderFrame(const Scene& scene, const RenderSettings& settings) {
-    Renderer renderer;
-    renderer.render(scene, CameraView::fromNode(scene, scene.cameraNodes()[0]), settings);
-    Frame frame;
-    frame.display = renderer.readDisplay();
-    frame.hdr = renderer.readHdr(); // after readDisplay: the fused frame blurs on demand here
-    return frame;
+RgbaImageF render(const BlurScene& s, const RenderSettings& settings) {
+    return renderFrame(s, settings).hdr;
 }
 
 struct Difference {
@@ -119,7 +91,7 @@ TEST_SUITE("gl") {
     TEST_CASE(
         "motion blur tiles: every pixel equals the untiled blur, still scenes equal no blur") {
         requireGlContext();
-        const Scene moving = makeMovingBoxScene(0.3);
+        const BlurScene moving = makeMovingBoxScene(0.3);
         const RgbaImageF untiled = render(moving, blurSettings());
         RenderSettings off = blurSettings();
         off.motionBlur.enabled = false;
@@ -135,7 +107,7 @@ TEST_SUITE("gl") {
             adaptive.motionBlur.tapsPerPixel = 1.0f;
             CHECK(render(moving, tiled).pixels == render(moving, adaptive).pixels);
         }
-        const Scene still = makeMovingBoxScene(0.0);
+        const BlurScene still = makeMovingBoxScene(0.0);
         RenderSettings tiled = blurSettings();
         tiled.motionBlur.tileSize = 16;
         CHECK(render(still, tiled).pixels == render(still, off).pixels);
@@ -147,7 +119,7 @@ TEST_SUITE("gl") {
         off.motionBlur.enabled = false;
         struct Case {
             std::string name;
-            Scene scene;
+            BlurScene scene;
         };
         Case cases[] = {{"moving box", makeMovingBoxScene(0.3)},
                         {"moving camera", makeMovingCameraScene(0.2)}};
@@ -160,8 +132,8 @@ TEST_SUITE("gl") {
                 separate.motionBlur.fuseWithDisplay = false;
                 RenderSettings fused = separate;
                 fused.motionBlur.fuseWithDisplay = true;
-                const Frame a = renderFrame(c.scene, separate);
-                const Frame b = renderFrame(c.scene, fused);
+                const BlurFrame a = renderFrame(c.scene, separate);
+                const BlurFrame b = renderFrame(c.scene, fused);
                 // readHdr() after a fused frame runs the separate pass: bit for bit the same.
                 CHECK(b.hdr.pixels == a.hdr.pixels);
                 // The display: the separate pass rounds the blurred colour to 16-bit float
@@ -187,7 +159,7 @@ TEST_SUITE("gl") {
 
     TEST_CASE("the fused blur leaves a still frame's display exactly unblurred") {
         requireGlContext();
-        const Scene still = makeMovingBoxScene(0.0);
+        const BlurScene still = makeMovingBoxScene(0.0);
         RenderSettings off = blurSettings();
         off.motionBlur.enabled = false;
         for (int tile : {0, 16}) {
@@ -202,7 +174,7 @@ TEST_SUITE("gl") {
 
     TEST_CASE("adaptive blur taps stay within a measured bound of the fixed count") {
         requireGlContext();
-        const Scene moving = makeMovingBoxScene(0.3);
+        const BlurScene moving = makeMovingBoxScene(0.3);
         const RgbaImageF fixed = render(moving, blurSettings());
         RenderSettings off = blurSettings();
         off.motionBlur.enabled = false;
