@@ -20,33 +20,40 @@ const char* toString(Preset preset) {
     return "?";
 }
 
-RenderSettings withPreset(RenderSettings base, Preset preset) {
-    // Measured on the bundled scene at 1280x720 (docs/benchmark.md, "Presets"): against
-    // ray-cast hard shadows the one-tap lookups are both the cheapest and the least
-    // misclassified filters (nearest more so, the bilinear hw tap smoother to look at), and
-    // nearest-texel blur taps cost a quarter of the reads for about 0.3 dB.
-    ShadowSettings& shadows = base.shadows;
-    MotionBlurSettings& blur = base.motionBlur;
+namespace {
+
+// What a preset sets.
+struct PresetKnobs {
+    int mapSize;
+    PcfMode pcf;
+    int blurSamples;
+    bool bilinearTaps;
+};
+
+// Measured on the bundled scene at 1280x720 (docs/benchmark.md, "Presets"): against ray-cast
+// hard shadows the one-tap lookups are both the cheapest and the least misclassified filters
+// (nearest more so, the bilinear hw tap smoother to look at), and nearest-texel blur taps cost
+// a quarter of the reads for about 0.3 dB.
+PresetKnobs knobsOf(Preset preset) {
     switch (preset) {
     case Preset::Fast:
-        shadows.mapSize = 512;
-        shadows.pcf = PcfMode::Nearest;
-        blur.samples = 4;
-        blur.bilinearTaps = false;
-        break;
+        return {512, PcfMode::Nearest, 4, false};
     case Preset::Balanced:
-        shadows.mapSize = 1024;
-        shadows.pcf = PcfMode::Nearest;
-        blur.samples = 8;
-        blur.bilinearTaps = false;
-        break;
+        return {1024, PcfMode::Nearest, 8, false};
     case Preset::Accurate:
-        shadows.mapSize = 4096;
-        shadows.pcf = PcfMode::Hardware2x2;
-        blur.samples = 16;
-        blur.bilinearTaps = true;
-        break;
+        return {4096, PcfMode::Hardware2x2, 16, true};
     }
+    return knobsOf(Preset::Balanced);
+}
+
+} // namespace
+
+RenderSettings withPreset(RenderSettings base, Preset preset) {
+    const PresetKnobs knobs = knobsOf(preset);
+    base.shadows.mapSize = knobs.mapSize;
+    base.shadows.pcf = knobs.pcf;
+    base.motionBlur.samples = knobs.blurSamples;
+    base.motionBlur.bilinearTaps = knobs.bilinearTaps;
     return base;
 }
 
