@@ -19,23 +19,14 @@ using json_fields::fail;
 using json_fields::rejectUnknownFields;
 using json_fields::shown;
 
+// Readers of a field that must be present (the callers check optional ones first).
 double number(const json& object, const char* field, const std::string& where) {
-    const json& value = object.at(field);
-    if (!value.is_number())
-        fail(where, std::string("field '") + field + "': expected a number, got " + shown(value));
-    return value.get<double>();
+    return json_fields::asNumber(object.at(field), field, where);
 }
 
 std::vector<double> numbers(const json& object, const char* field, size_t count,
                             const std::string& where) {
-    const json& value = object.at(field);
-    bool ok = value.is_array() && value.size() == count;
-    for (size_t i = 0; ok && i < count; ++i)
-        ok = value[i].is_number();
-    if (!ok)
-        fail(where, std::string("field '") + field + "': expected an array of " +
-                        std::to_string(count) + " numbers, got " + shown(value));
-    return value.get<std::vector<double>>();
+    return json_fields::asNumbers(object.at(field), field, count, where);
 }
 
 glm::dvec3 vec3(const json& object, const char* field, const std::string& where) {
@@ -46,15 +37,7 @@ glm::dvec3 vec3(const json& object, const char* field, const std::string& where)
 template <typename Enum>
 Enum choice(const json& object, const char* field, const std::map<std::string, Enum>& names,
             const std::string& where) {
-    const json& value = object.at(field);
-    if (value.is_string())
-        if (auto it = names.find(value.get<std::string>()); it != names.end())
-            return it->second;
-    std::string allowed;
-    for (const auto& [name, e] : names)
-        allowed += (allowed.empty() ? "" : ", ") + ("\"" + name + "\"");
-    fail(where, std::string("field '") + field + "': expected one of " + allowed + ", got " +
-                    shown(value));
+    return json_fields::asChoice(object.at(field), field, names, where);
 }
 
 const std::map<std::string, OrientationBlend> kOrientationNames{

@@ -20,43 +20,14 @@ using json_fields::fail;
 using json_fields::rejectUnknownFields;
 using json_fields::shown;
 
-double number(const json& value, const std::string& field, const std::string& where) {
-    if (!value.is_number())
-        fail(where, "field '" + field + "': expected a number, got " + shown(value));
-    return value.get<double>();
-}
-
-bool boolean(const json& value, const std::string& field, const std::string& where) {
-    if (!value.is_boolean())
-        fail(where, "field '" + field + "': expected true or false, got " + shown(value));
-    return value.get<bool>();
-}
-
-std::string text(const json& value, const std::string& field, const std::string& where) {
-    if (!value.is_string() || value.get<std::string>().empty())
-        fail(where, "field '" + field + "': expected a non-empty string, got " + shown(value));
-    return value.get<std::string>();
-}
+using json_fields::asBoolean;
+using json_fields::asChoice;
+using json_fields::asNumber;
+using json_fields::asText;
 
 glm::vec3 colour(const json& value, const std::string& field, const std::string& where) {
-    bool ok = value.is_array() && value.size() == 3;
-    for (size_t i = 0; ok && i < 3; ++i)
-        ok = value[i].is_number();
-    if (!ok)
-        fail(where, "field '" + field + "': expected [r, g, b], got " + shown(value));
-    return {value[0].get<float>(), value[1].get<float>(), value[2].get<float>()};
-}
-
-template <typename Enum>
-Enum choice(const json& value, const std::string& field, const std::map<std::string, Enum>& names,
-            const std::string& where) {
-    if (value.is_string())
-        if (auto it = names.find(value.get<std::string>()); it != names.end())
-            return it->second;
-    std::string allowed;
-    for (const auto& [name, e] : names)
-        allowed += (allowed.empty() ? "" : ", ") + ("\"" + name + "\"");
-    fail(where, "field '" + field + "': expected one of " + allowed + ", got " + shown(value));
+    const std::vector<double> c = json_fields::asNumbers(value, field, 3, where, "[r, g, b]");
+    return {float(c[0]), float(c[1]), float(c[2])};
 }
 
 // Settings and tolerances of a case: the suite's "defaults" first, then the case's own fields.
@@ -69,35 +40,35 @@ void applySettings(const json& object, RenderSettings& s, const std::string& whe
     const std::string at = where + "settings: ";
     for (const auto& [key, value] : object.items()) {
         if (key == "width")
-            s.width = int(number(value, key, at));
+            s.width = int(asNumber(value, key, at));
         else if (key == "height")
-            s.height = int(number(value, key, at));
+            s.height = int(asNumber(value, key, at));
         else if (key == "shadows")
-            s.shadows.enabled = boolean(value, key, at);
+            s.shadows.enabled = asBoolean(value, key, at);
         else if (key == "shadowSize")
-            s.shadows.mapSize = int(number(value, key, at));
+            s.shadows.mapSize = int(asNumber(value, key, at));
         else if (key == "pcf")
-            s.shadows.pcf = choice(value, key, pcfModeNames(), at);
+            s.shadows.pcf = asChoice(value, key, pcfModeNames(), at);
         else if (key == "motionBlur")
-            s.motionBlur.enabled = boolean(value, key, at);
+            s.motionBlur.enabled = asBoolean(value, key, at);
         else if (key == "shutter")
-            s.motionBlur.shutter = float(number(value, key, at));
+            s.motionBlur.shutter = float(asNumber(value, key, at));
         else if (key == "blurSamples")
-            s.motionBlur.samples = int(number(value, key, at));
+            s.motionBlur.samples = int(asNumber(value, key, at));
         else if (key == "maxBlur")
-            s.motionBlur.maxBlurPixels = float(number(value, key, at));
+            s.motionBlur.maxBlurPixels = float(asNumber(value, key, at));
         else if (key == "velocity")
-            s.motionBlur.source = choice(value, key, velocitySourceNames(), at);
+            s.motionBlur.source = asChoice(value, key, velocitySourceNames(), at);
         else if (key == "exposure")
-            s.exposure = float(number(value, key, at));
+            s.exposure = float(asNumber(value, key, at));
         else if (key == "toneMapping")
-            s.toneMapping = choice(value, key, toneMappingNames(), at);
+            s.toneMapping = asChoice(value, key, toneMappingNames(), at);
         else if (key == "ambient")
             s.ambient = colour(value, key, at);
         else if (key == "background")
             s.clearColor = glm::vec4(colour(value, key, at), 1.0f);
         else if (key == "defaultLight")
-            s.defaultLight = boolean(value, key, at);
+            s.defaultLight = asBoolean(value, key, at);
     }
 }
 
@@ -106,7 +77,7 @@ void applyTolerances(const json& object, ComparisonTolerances& t, const std::str
     rejectUnknownFields(
         object, {"maxRmse", "minPsnr", "pixelThreshold", "maxOverThreshold", "maxDifference"}, at);
     for (const auto& [key, value] : object.items()) {
-        const double v = number(value, key, at);
+        const double v = asNumber(value, key, at);
         if (key != "minPsnr" && (v < 0.0 || v > 1.0))
             fail(at, "field '" + key + "': " + shown(value) + " is outside 0..1");
         if (key == "maxRmse")
@@ -126,13 +97,13 @@ void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem
                      const std::string& where) {
     for (const auto& [key, value] : object.items()) {
         if (key == "name") {
-            c.name = text(value, key, where);
+            c.name = asText(value, key, where);
             if (!std::regex_match(c.name, std::regex("[A-Za-z0-9_.-]+")))
                 fail(where,
                      "field 'name': '" + c.name +
                          "' may only use letters, digits, '_', '.' and '-' (it names files)");
         } else if (key == "scene") {
-            c.scene = folder / text(value, key, where);
+            c.scene = folder / asText(value, key, where);
         } else if (key == "camera") {
             if (!value.is_number_integer() || value.get<int>() < -1)
                 fail(where, "field 'camera': expected a camera index >= 0 or -1 (frame the "
@@ -141,20 +112,20 @@ void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem
             c.camera = value.get<int>();
             c.cameraPath.clear(); // a case's camera overrides a path from the defaults
         } else if (key == "path") {
-            c.cameraPath = folder / text(value, key, where);
+            c.cameraPath = folder / asText(value, key, where);
         } else if (key == "times") {
             if (!value.is_array() || value.empty())
                 fail(where,
                      "field 'times': expected a non-empty array of seconds, got " + shown(value));
             c.times.clear();
             for (const json& t : value)
-                c.times.push_back(number(t, "times", where));
+                c.times.push_back(asNumber(t, "times", where));
         } else if (key == "fps") {
-            c.fps = number(value, key, where);
+            c.fps = asNumber(value, key, where);
             if (!(c.fps > 0.0))
                 fail(where, "field 'fps': " + shown(value) + " is not positive");
         } else if (key == "reference") {
-            c.reference = folder / text(value, key, where);
+            c.reference = folder / asText(value, key, where);
         } else if (key == "settings") {
             if (!value.is_object())
                 fail(where, "field 'settings': expected an object, got " + shown(value));
@@ -207,7 +178,7 @@ std::optional<SceneTestSuite> parseSceneTestSuite(const std::string& text,
         SceneTestSuite suite;
         suite.file = file;
         suite.name =
-            root.contains("name") ? penumbra::text(root["name"], "name", "") : file.stem().string();
+            root.contains("name") ? asText(root["name"], "name", "") : file.stem().string();
         const std::filesystem::path folder = file.parent_path();
         SceneTestCase defaults;
         if (root.contains("defaults")) {
