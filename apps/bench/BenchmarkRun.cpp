@@ -1,10 +1,10 @@
 #include "BenchmarkRun.h"
 
 #include "BenchConfig.h"
-#include "HeapCounter.h"
 #include "QualityProbe.h"
 
 #include "render/Renderer.h"
+#include "render/benchmark/AllocationCounter.h"
 #include "render/benchmark/BenchmarkScenes.h"
 #include "render/benchmark/FrameMeasurement.h"
 #include "render/benchmark/GnuplotChart.h"
@@ -14,6 +14,7 @@
 #include "render/platform/GlLoader.h"
 #include "render/sequence/CameraSource.h"
 
+#include "scenegraph/DataFolders.h"
 #include "scenegraph/GltfLoader.h"
 
 #include <GL/glew.h>
@@ -82,7 +83,7 @@ std::optional<BenchScene> loadScene(const std::string& name, const BenchOptions&
     bench.name = name;
     std::filesystem::path file;
     if (name == "demo") {
-        file = PENUMBRA_DEFAULT_SCENE;
+        file = bundledScene(PENUMBRA_DEFAULT_SCENE);
         bench.description = "the bundled scene (assets/demo): 2 lights, orbiting camera";
     } else if (name == "lamp") {
         if (options.samples.empty()) {
@@ -136,7 +137,7 @@ public:
         // Timed frames end at the evaluated frame's time, so both see the same motion.
         m.startTime = mOptions.time;
         m.moving = moving;
-        m.heapAllocations = heapAllocationCount;
+        m.heapAllocations = penumbra::heapAllocationCount;
         return m;
     }
 

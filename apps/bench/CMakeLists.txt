@@ -4,10 +4,9 @@ add_executable(penumbra-bench
     main.cpp
     BenchConfig.cpp
     BenchmarkRun.cpp
-    HeapCounter.cpp
     QualityProbe.cpp
 )
 target_link_libraries(penumbra-bench PRIVATE render_benchmark render_reference render
-    render_platform render_sequence scenegraph CLI11::CLI11)
+    render_platform render_sequence scenegraph CLI11::CLI11 allocation_counter)
 target_compile_definitions(penumbra-bench PRIVATE
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")

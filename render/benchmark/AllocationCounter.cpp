@@ -1,4 +1,4 @@
-#include "HeapCounter.h"
+#include "render/benchmark/AllocationCounter.h"
 
 #include <atomic>
 #include <cstdlib>
@@ -90,10 +90,10 @@ void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcep
     std::free(p);
 }
 
-namespace penumbra::bench {
+namespace penumbra {
 
 size_t heapAllocationCount() {
     return gAllocations.load(std::memory_order_relaxed);
 }
 
-} // namespace penumbra::bench
+} // namespace penumbra

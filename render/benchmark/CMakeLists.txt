@@ -10,3 +10,8 @@ add_library(render_benchmark
 )
 target_include_directories(render_benchmark PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(render_benchmark PUBLIC render render_sequence scenegraph)
+
+# The counting operator new/delete, as objects (not an archive member the linker might skip):
+# a program that links it counts its allocations (AllocationCounter.h).
+add_library(allocation_counter OBJECT AllocationCounter.cpp)
+target_include_directories(allocation_counter PUBLIC "${PROJECT_SOURCE_DIR}")

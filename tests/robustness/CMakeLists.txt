@@ -32,7 +32,7 @@ set_tests_properties("soak: 600 frames of the bundled scene keep resident memory
 add_executable(penumbra-steady-state-tests main.cpp GlObjectCensus.cpp RobustnessContext.cpp
     SteadyStateAllocationTest.cpp)
 target_link_libraries(penumbra-steady-state-tests PRIVATE render render_platform scenegraph
-    doctest::doctest GLEW::GLEW)
+    allocation_counter doctest::doctest GLEW::GLEW)
 target_compile_definitions(penumbra-steady-state-tests PRIVATE
     PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")

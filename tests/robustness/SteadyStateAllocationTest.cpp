@@ -1,98 +1,18 @@
 // Steady state: once a scene is uploaded and its shader variants are built, a frame allocates
-// no heap memory and creates no GL object. This executable replaces the global operator
-// new/delete with counting versions (hence its own program, apart from the other robustness
-// tests), renders warm-up frames of the bundled animated scene, then counts over the next
-// frames: allocations inside Renderer::render() only (the scene's own update is not the
+// no heap memory and creates no GL object. This executable links the counting operator
+// new/delete (render/benchmark/AllocationCounter.h, hence its own program, apart from the other
+// robustness tests), renders warm-up frames of the bundled animated scene, then counts over the
+// next frames: allocations inside Renderer::render() only (the scene's own update is not the
 // renderer's), and GL objects by asking the driver (GlObjectCensus).
 
 #include "GlObjectCensus.h"
 #include "RobustnessContext.h"
 
 #include "render/Renderer.h"
+#include "render/benchmark/AllocationCounter.h"
 #include "scenegraph/GltfLoader.h"
 
 #include <doctest/doctest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-namespace {
-
-std::atomic<bool> gCounting{false};
-std::atomic<size_t> gAllocations{0};
-
-void* allocate(std::size_t size, std::size_t alignment = 0) {
-    if (gCounting.load(std::memory_order_relaxed))
-        gAllocations.fetch_add(1, std::memory_order_relaxed);
-    if (size == 0)
-        size = 1;
-    void* p = alignment > alignof(std::max_align_t)
-                  ? std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment)
-                  : std::malloc(size);
-    return p;
-}
-
-void* allocateOrThrow(std::size_t size, std::size_t alignment = 0) {
-    if (void* p = allocate(size, alignment))
-        return p;
-    throw std::bad_alloc();
-}
-
-// Counts allocations while alive.
-struct AllocationCounter {
-    AllocationCounter() {
-        gAllocations = 0;
-        gCounting = true;
-    }
-    ~AllocationCounter() { gCounting = false; }
-    size_t count() const { return gAllocations.load(); }
-};
-
-} // namespace
-
-void* operator new(std::size_t size) {
-    return allocateOrThrow(size);
-}
-void* operator new[](std::size_t size) {
-    return allocateOrThrow(size);
-}
-void* operator new(std::size_t size, std::align_val_t a) {
-    return allocateOrThrow(size, std::size_t(a));
-}
-void* operator new[](std::size_t size, std::align_val_t a) {
-    return allocateOrThrow(size, std::size_t(a));
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-    return allocate(size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-    return allocate(size);
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-    std::free(p);
-}
 
 using namespace penumbra;
 
