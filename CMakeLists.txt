@@ -24,6 +24,10 @@ if(PENUMBRA_WERROR)
     add_compile_options(-Werror)
 endif()
 
+include(GNUInstallDirs)
+# Where `cmake --install` puts the headers; the libraries' INSTALL_INTERFACE include folder.
+set(PENUMBRA_INSTALL_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}/penumbra")
+
 include(cmake/Dependencies.cmake)
 
 # Where the programs find their data when run from the build tree; installed copies look next
@@ -46,3 +50,5 @@ add_subdirectory(tools)
 if(PENUMBRA_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
+
+include(cmake/Install.cmake) # install rules, the exported CMake package, CPack

@@ -1,4 +1,5 @@
-# Thin programs built from the libraries. Each lives in its own folder.
+# Thin programs built from the libraries. Each lives in its own folder; common/ is what they share.
+add_subdirectory(common)
 set(apps info)
 if(PENUMBRA_BUILD_RENDERER)
     list(APPEND apps render view bench)

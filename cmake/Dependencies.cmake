@@ -20,10 +20,13 @@ if(PENUMBRA_BUILD_TESTS)
     find_package(doctest REQUIRED)    # doctest-dev
 endif()
 
-# GL side, used by render/ and apps/ only (scenegraph/ must never link these).
-set(OpenGL_GL_PREFERENCE GLVND)
-find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)  # libegl-dev, libgl-dev (GLVND)
-find_package(GLEW REQUIRED)           # libglew-dev
-find_package(glfw3 REQUIRED)          # libglfw3-dev
-# The ray-cast shadow reference (render/reference, GL-free but only built with the renderer).
-find_package(embree 3 REQUIRED)       # libembree-dev (target `embree`)
+# GL side, used by render/ and apps/ only (scenegraph/ must never link these). Without the
+# renderer (PENUMBRA_BUILD_RENDERER=OFF) none of these packages is needed.
+if(PENUMBRA_BUILD_RENDERER)
+    set(OpenGL_GL_PREFERENCE GLVND)
+    find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)  # libegl-dev, libgl-dev (GLVND)
+    find_package(GLEW REQUIRED)           # libglew-dev
+    find_package(glfw3 REQUIRED)          # libglfw3-dev
+    # The ray-cast shadow reference (render/reference, GL-free but built with the renderer).
+    find_package(embree 3 REQUIRED)       # libembree-dev (target `embree`)
+endif()

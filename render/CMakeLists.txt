@@ -9,7 +9,8 @@ add_library(render_core
     core/ShaderSource.cpp
     core/ShadowFrustum.cpp
 )
-target_include_directories(render_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_include_directories(render_core PUBLIC
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>" "$<INSTALL_INTERFACE:${PENUMBRA_INSTALL_INCLUDEDIR}>")
 target_link_libraries(render_core PUBLIC scenegraph)
 
 add_library(render_platform
@@ -18,7 +19,8 @@ add_library(render_platform
     platform/GlDebugLog.cpp
     platform/GlLoader.cpp
 )
-target_include_directories(render_platform PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_include_directories(render_platform PUBLIC
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>" "$<INSTALL_INTERFACE:${PENUMBRA_INSTALL_INCLUDEDIR}>")
 target_link_libraries(render_platform
     PUBLIC GLEW::GLEW OpenGL::OpenGL glm::glm
     PRIVATE OpenGL::EGL glfw)
@@ -39,7 +41,8 @@ add_library(render
     Renderer.cpp
     RenderTargets.cpp
 )
-target_include_directories(render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_include_directories(render PUBLIC
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>" "$<INSTALL_INTERFACE:${PENUMBRA_INSTALL_INCLUDEDIR}>")
 target_link_libraries(render
     PUBLIC render_core render_platform scenegraph GLEW::GLEW OpenGL::OpenGL
     PRIVATE OpenImageIO::OpenImageIO)

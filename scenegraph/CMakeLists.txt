@@ -6,6 +6,7 @@ add_library(scenegraph
     Camera.cpp
     CameraPath.cpp
     CameraPathJson.cpp
+    DataFolders.cpp
     CatmullRomSpline.cpp
     AccessorReader.cpp
     AssetPath.cpp
@@ -19,7 +20,8 @@ add_library(scenegraph
     SceneSummary.cpp
     Transform.cpp
 )
-target_include_directories(scenegraph PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_include_directories(scenegraph PUBLIC
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>" "$<INSTALL_INTERFACE:${PENUMBRA_INSTALL_INCLUDEDIR}>")
 target_link_libraries(scenegraph
     PUBLIC glm::glm
     PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

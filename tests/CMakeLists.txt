@@ -24,4 +24,5 @@ endif()
 if(PENUMBRA_BUILD_RENDERER AND PENUMBRA_BUILD_GL_TESTS)
     add_subdirectory(scenetests)
     add_subdirectory(benchmark)
+    add_subdirectory(install) # the installed package, used by a consumer project
 endif()

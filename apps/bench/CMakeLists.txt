@@ -7,6 +7,6 @@ add_executable(penumbra-bench
     QualityProbe.cpp
 )
 target_link_libraries(penumbra-bench PRIVATE render_benchmark render_reference render
-    render_platform render_sequence scenegraph CLI11::CLI11 allocation_counter)
+    render_platform render_sequence scenegraph penumbra_cli allocation_counter)
 target_compile_definitions(penumbra-bench PRIVATE
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")

@@ -7,6 +7,8 @@
 
 #include "BenchmarkRun.h"
 
+#include "common/CommandLine.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
@@ -55,7 +57,8 @@ int main(int argc, char** argv) {
     app.add_flag("--smoke", smoke,
                  "one tiny run for CI: the bundled scene at 160x90, the defaults and the shutter "
                  "velocity source, 1+2 frames, K=8");
-    CLI11_PARSE(app, argc, argv);
+    if (std::optional<int> exitCode = penumbra::parseCommandLine(app, argc, argv))
+        return *exitCode;
     if (smoke) {
         options.smoke = true;
         options.scenes = {"demo"};

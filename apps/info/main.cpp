@@ -1,7 +1,10 @@
 // penumbra-info: loads a glTF scene and prints what it holds (the project's first main job).
 
+#include "scenegraph/DataFolders.h"
 #include "scenegraph/GltfLoader.h"
 #include "scenegraph/SceneSummary.h"
+
+#include "common/CommandLine.h"
 
 #include <CLI/CLI.hpp>
 
@@ -10,13 +13,16 @@
 int main(int argc, char** argv) {
     CLI::App app{"Print a summary of a glTF 2.0 scene: nodes, triangles, materials, lights, "
                  "cameras, animations and bounds."};
-    std::string scenePath = PENUMBRA_DEFAULT_SCENE;
+    std::string scenePath = penumbra::bundledScene(PENUMBRA_DEFAULT_SCENE).string();
     bool decodeImages = false;
     double time = 0.0;
     app.add_option("scene", scenePath, "a .gltf or .glb file (default: the bundled demo scene)");
     app.add_flag("--decode-images", decodeImages, "decode every image (slower; checks them)");
     app.add_option("--time", time, "evaluate the animations at this time (seconds)");
-    CLI11_PARSE(app, argc, argv);
+    app.set_version_flag("--version", std::string("penumbra-info ") + PENUMBRA_VERSION +
+                                          "\nbundled scene: " + scenePath + "\n");
+    if (std::optional<int> exitCode = penumbra::parseCommandLine(app, argc, argv))
+        return *exitCode;
 
     penumbra::LoadReport report;
     penumbra::LoadOptions options;

@@ -11,6 +11,7 @@ add_executable(penumbra-render
 )
 target_link_libraries(penumbra-render PRIVATE render render_platform render_sequence render_reference
     scenegraph
-    CLI11::CLI11)
+    penumbra_cli)
 target_compile_definitions(penumbra-render PRIVATE
-    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
+    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}"
+    PENUMBRA_VERSION="${PROJECT_VERSION}")

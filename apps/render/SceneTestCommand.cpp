@@ -7,6 +7,7 @@
 #include "render/sequence/SceneTestSuite.h"
 #include "scenegraph/GltfLoader.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -22,6 +23,8 @@ void addSceneTestOptions(CLI::App& app, SceneTestOptions& options) {
     app.add_option("--diff", options.diff,
                    "difference heat map to write (default: the output's name + .diff.png)");
     app.add_option("--suite", options.suite, "run the scene-test suite in this JSON file");
+    app.add_option("--case", options.cases,
+                   "run only the suite case of this name (repeat for several)");
     app.add_option("--junit", options.junit, "write a JUnit XML report of the suite");
     app.add_option("--output-dir", options.outputDir, "folder for a suite's renders and heat maps")
         ->capture_default_str();
@@ -125,6 +128,23 @@ int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
     if (!suite) {
         std::cerr << "error: " << error << "\n";
         return 2;
+    }
+    if (!options.cases.empty()) {
+        std::vector<SceneTestCase> chosen;
+        for (const std::string& name : options.cases) {
+            const auto found = std::find_if(suite->cases.begin(), suite->cases.end(),
+                                            [&](const SceneTestCase& c) { return c.name == name; });
+            if (found == suite->cases.end()) {
+                std::string names;
+                for (const SceneTestCase& c : suite->cases)
+                    names += (names.empty() ? "" : ", ") + c.name;
+                std::cerr << "error: " << options.suite << ": no case named '" << name
+                          << "' (the suite has: " << names << ")\n";
+                return 2;
+            }
+            chosen.push_back(*found);
+        }
+        suite->cases = std::move(chosen);
     }
     Renderer renderer(shaderDir);
     std::map<std::string, std::unique_ptr<Scene>> scenes; // each file loaded once

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace penumbra {
 
@@ -17,6 +18,7 @@ struct SceneTestOptions {
     std::string compare;                         // reference image for the one-frame render
     std::string diff;                            // heat map file; default: <output stem>.diff.png
     std::string suite;                           // suite JSON
+    std::vector<std::string> cases;              // run only these cases of the suite (by name)
     std::string junit;                           // JUnit XML report (suites)
     std::string outputDir = "scene-test-output"; // renders and heat maps of a suite
     bool update = false;                         // rewrite the references instead of comparing

@@ -26,7 +26,10 @@
 #include "render/platform/GlLoader.h"
 #include "render/sequence/CameraSource.h"
 
+#include "scenegraph/DataFolders.h"
 #include "scenegraph/GltfLoader.h"
+
+#include "common/CommandLine.h"
 
 #include <CLI/CLI.hpp>
 
@@ -42,7 +45,7 @@ using namespace penumbra;
 int main(int argc, char** argv) {
     CLI::App app{"Render one frame of a glTF 2.0 scene headlessly: shadow maps, Phong shading "
                  "and motion blur"};
-    std::string scenePath = PENUMBRA_DEFAULT_SCENE;
+    std::string scenePath = bundledScene(PENUMBRA_DEFAULT_SCENE).string();
     std::string output = "penumbra.png";
     int cameraIndex = 0;
     double time = 0.0, fps = 30.0;
@@ -185,14 +188,20 @@ int main(int argc, char** argv) {
     app.add_option("--device", device, "EGL device index")->capture_default_str();
     bool glDebug = false;
     app.add_flag("--gl-debug", glDebug, "debug context; print the driver's KHR_debug messages");
-    app.add_option("--shaders", shaderDir, "shader folder (default: the source tree's shaders/)");
+    app.add_option("--shaders", shaderDir,
+                   "shader folder (default: an installed program's share/penumbra/shaders, else "
+                   "the source tree's shaders/)");
+    app.set_version_flag("--version", std::string("penumbra-render ") + PENUMBRA_VERSION +
+                                          "\nshaders: " + ShaderLibrary::defaultFolder().string() +
+                                          "\nbundled scene: " + scenePath + "\n");
     SequenceOptions sequence;
     addSequenceOptions(app, sequence);
     SceneTestOptions sceneTests;
     addSceneTestOptions(app, sceneTests);
     ReferenceOptions referenceOptions;
     addReferenceOptions(app, referenceOptions);
-    CLI11_PARSE(app, argc, argv);
+    if (std::optional<int> exitCode = parseCommandLine(app, argc, argv))
+        return *exitCode;
 
     settings.shadows.enabled = !noShadows;
     settings.depth.reversedZ = !noReversedZ;
@@ -212,12 +221,12 @@ int main(int argc, char** argv) {
             settings.shadows.mapSizePerLight[light] = size;
         } catch (const std::exception&) {
             std::cerr << "error: --light-shadow-size " << entry << ": expected LIGHT=SIZE\n";
-            return 1;
+            return kUsageErrorExitCode;
         }
     }
     if (std::string error = settings.validate(); !error.empty()) {
         std::cerr << "error: " << error << "\n";
-        return 1;
+        return kUsageErrorExitCode;
     }
     settings.motionBlur.enabled = !noBlur;
     settings.skipUnneededWork = !noSkip;
@@ -231,18 +240,18 @@ int main(int argc, char** argv) {
 
     if (sequence.path.empty() && (!sequence.frames.empty() || !sequence.video.empty())) {
         std::cerr << "error: --frames and --video go with --path\n";
-        return 1;
+        return kUsageErrorExitCode;
     }
     if (sceneTests.update && sceneTests.compare.empty() && sceneTests.suite.empty()) {
         std::cerr << "error: --update goes with --compare or --suite\n";
-        return 2;
+        return kUsageErrorExitCode;
     }
     // Refuse an unknown image format before spending time on loading and rendering.
     if (std::string ext = std::filesystem::path(output).extension().string();
         ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".exr") {
         std::cerr << "error: cannot write " << output << ": unknown extension '" << ext
                   << "' (use .png, .jpg or .exr)\n";
-        return 1;
+        return kUsageErrorExitCode;
     }
 
     LoadReport report;

@@ -49,6 +49,6 @@ add_executable(penumbra-view
     ViewerApp.cpp
 )
 target_link_libraries(penumbra-view PRIVATE
-    render render_platform scenegraph imgui_backends glfw CLI11::CLI11)
+    render render_platform scenegraph imgui_backends glfw penumbra_cli)
 target_compile_definitions(penumbra-view PRIVATE
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")

@@ -11,6 +11,9 @@
 #include "ViewerOptions.h"
 
 #include "render/core/RenderPresets.h"
+#include "scenegraph/DataFolders.h"
+
+#include "common/CommandLine.h"
 
 #include <CLI/CLI.hpp>
 
@@ -21,7 +24,7 @@ using namespace penumbra;
 int main(int argc, char** argv) {
     CLI::App app{"Interactive viewer for glTF 2.0 scenes: shadows, Phong shading, motion blur"};
     ViewerOptions options;
-    options.scenePath = PENUMBRA_DEFAULT_SCENE;
+    options.scenePath = bundledScene(PENUMBRA_DEFAULT_SCENE).string();
     RenderSettings& settings = options.settings;
     bool noVsync = false, noPanel = false, noShadows = false, noBlur = false;
 
@@ -86,7 +89,8 @@ int main(int argc, char** argv) {
     app.add_option("--shutter", settings.motionBlur.shutter, "fraction of the frame interval")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1.0));
-    CLI11_PARSE(app, argc, argv);
+    if (std::optional<int> exitCode = parseCommandLine(app, argc, argv))
+        return *exitCode;
 
     if (options.frames > 0 && options.screenshotPath.empty() &&
         options.windowScreenshotPath.empty()) {

@@ -1,5 +1,7 @@
 #include "render/gl/ShaderLibrary.h"
 
+#include "scenegraph/DataFolders.h"
+
 #include <cstdlib>
 
 namespace penumbra {
@@ -7,7 +9,7 @@ namespace penumbra {
 std::filesystem::path ShaderLibrary::defaultFolder() {
     if (const char* fromEnvironment = std::getenv("PENUMBRA_SHADER_DIR"))
         return fromEnvironment;
-    return PENUMBRA_SHADER_DIR;
+    return dataFolder("shaders", PENUMBRA_SHADER_DIR);
 }
 
 ShaderLibrary::ShaderLibrary(std::filesystem::path folder)

@@ -24,7 +24,8 @@ struct ShaderDefineView {
 
 class ShaderLibrary {
 public:
-    // Empty folder: the build tree's shaders/ (PENUMBRA_SHADER_DIR), or $PENUMBRA_SHADER_DIR.
+    // Empty folder: $PENUMBRA_SHADER_DIR, else an installed program's <prefix>/share/penumbra/
+    // shaders, else the source tree's shaders/ (PENUMBRA_SHADER_DIR; scenegraph/DataFolders.h).
     explicit ShaderLibrary(std::filesystem::path folder = {});
 
     // Throws ShaderError (file, line, driver log) when a file is missing or does not compile.

@@ -32,9 +32,22 @@ add_test(NAME "penumbra-render --preset balanced: 1024 map, one nearest tap, 8 n
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 add_test(NAME "penumbra-render refuses an unknown preset"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;bogus"
-            -DEXPECT_EXIT=105 "-DEXPECT_OUTPUT=--preset: bogus not in \\{accurate,balanced,fast\\}"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=--preset: bogus not in \\{accurate,balanced,fast\\}"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 add_test(NAME "penumbra-view refuses an unknown preset before opening a window"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-view>;--preset;bogus"
-            -DEXPECT_EXIT=105 "-DEXPECT_OUTPUT=--preset: bogus not in \\{accurate,balanced,fast\\}"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=--preset: bogus not in \\{accurate,balanced,fast\\}"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+# Usage errors: CLI11's message and exit code 2 in every program (apps/common/CommandLine.h).
+add_test(NAME "penumbra-render: a usage error exits 2 with CLI11's message"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--time;abc"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=Could not convert: --time = abc"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+add_test(NAME "penumbra-info: an unknown flag exits 2 with CLI11's message"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-info>;--bogus"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=The following argument was not expected: --bogus"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+add_test(NAME "penumbra-bench: --help exits 0"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-bench>;--help"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=Usage: .*penumbra-bench"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)

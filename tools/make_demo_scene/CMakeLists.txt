@@ -1,7 +1,7 @@
 # Generator of the bundled demo scene in assets/demo/ (see assets/demo/README.md).
 add_executable(penumbra-make-demo-scene main.cpp)
 target_link_libraries(penumbra-make-demo-scene PRIVATE
-    nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO CLI11::CLI11)
+    nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO penumbra_cli)
 
 if(PENUMBRA_BUILD_TESTS)
     # The committed assets must be exactly what the generator writes.

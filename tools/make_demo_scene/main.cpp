@@ -3,6 +3,8 @@
 // along an arc. The output is deterministic so that the committed copy can be checked against
 // a fresh run (CTest: demo_scene_is_generated).
 
+#include "common/CommandLine.h"
+
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
@@ -576,7 +578,8 @@ int main(int argc, char** argv) {
     CLI::App app{"Writes Penumbra's demo scene (demo.gltf, demo.bin, checker.png)"};
     std::filesystem::path outputFolder;
     app.add_option("output-folder", outputFolder, "Folder to write the scene into")->required();
-    CLI11_PARSE(app, argc, argv);
+    if (std::optional<int> exitCode = penumbra::parseCommandLine(app, argc, argv))
+        return *exitCode;
 
     try {
         std::filesystem::create_directories(outputFolder);

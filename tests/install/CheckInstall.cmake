@@ -1,0 +1,52 @@
+# cmake -DBUILD_DIR=... -DWORK=... -DCONSUMER_SOURCE=... [-DCXX_FLAGS=...] -P CheckInstall.cmake
+function(run)
+    cmake_parse_arguments(PARSE_ARGV 0 arg "" "EXPECT" "COMMAND")
+    execute_process(COMMAND ${arg_COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out
+        ERROR_VARIABLE err)
+    if(NOT code EQUAL 0)
+        message(FATAL_ERROR "failed (${code}): ${arg_COMMAND}\n${out}\n${err}")
+    endif()
+    if(arg_EXPECT AND NOT out MATCHES "${arg_EXPECT}")
+        message(FATAL_ERROR "${arg_COMMAND}: output does not match '${arg_EXPECT}':\n${out}")
+    endif()
+    set(output "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE "${WORK}")
+set(staged "${WORK}/staged")
+set(prefix "${WORK}/prefix")
+run(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${staged}")
+# Moved after installing: nothing may point back at the install location or the source tree.
+file(RENAME "${staged}" "${prefix}")
+
+run(COMMAND "${prefix}/bin/penumbra-render" --version
+    EXPECT "shaders: ${prefix}/share/penumbra/shaders\nbundled scene: ${prefix}/share/penumbra/assets/demo/demo.gltf")
+run(COMMAND "${prefix}/bin/penumbra-info" --version
+    EXPECT "bundled scene: ${prefix}/share/penumbra/assets/demo/demo.gltf")
+run(COMMAND "${prefix}/bin/penumbra-render" --width 64 --height 36 -o "${WORK}/installed.png"
+    EXPECT "wrote ${WORK}/installed.png")
+if(NOT EXISTS "${WORK}/installed.png")
+    message(FATAL_ERROR "the installed penumbra-render wrote no image")
+endif()
+
+set(consumer "${WORK}/consumer-build")
+run(COMMAND ${CMAKE_COMMAND} -S "${CONSUMER_SOURCE}" -B "${consumer}"
+    "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}"
+    "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}")
+run(COMMAND ${CMAKE_COMMAND} --build "${consumer}" -j 2)
+run(COMMAND "${consumer}/consumer" "${prefix}/share/penumbra/assets/demo/demo.gltf"
+    EXPECT "consumer: [1-9][0-9]* draws, 64x36 image")
+# The consumer's suite: one case that matches its reference, one that must fail by a tolerance.
+run(COMMAND ${CMAKE_CTEST_COMMAND} --test-dir "${consumer}" --output-on-failure
+    EXPECT "demo/framed [.]+ +Passed.*demo/file-camera [.]+ +Passed.*100% tests passed, 0 tests failed out of 2")
+foreach(report framed file-camera)
+    set(file "${consumer}/demo-scene-tests/${report}.junit.xml")
+    if(NOT EXISTS "${file}")
+        message(FATAL_ERROR "penumbra_add_scene_suite wrote no JUnit report ${file}")
+    endif()
+endforeach()
+file(READ "${consumer}/demo-scene-tests/file-camera.junit.xml" junit)
+if(NOT junit MATCHES "<failure")
+    message(FATAL_ERROR "the file-camera report records no failure:\n${junit}")
+endif()
+message(STATUS "installed into ${prefix}, consumer built and its two scene tests behaved")
