@@ -14,6 +14,10 @@ if(NOT TARGET OpenImageIO::OpenImageIO)
 endif()
 find_package(CLI11 REQUIRED)          # libcli11-dev
 find_package(nlohmann_json REQUIRED)  # nlohmann-json3-dev
+# Compressed meshes (scenegraph/MeshDecompression.cpp): KHR_draco_mesh_compression and
+# EXT/KHR_meshopt_compression.
+find_package(draco REQUIRED)          # libdraco-dev (target draco::draco)
+find_package(meshoptimizer REQUIRED)  # libmeshoptimizer-dev
 find_package(Threads REQUIRED)
 
 if(PENUMBRA_BUILD_TESTS)

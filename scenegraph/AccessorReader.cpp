@@ -111,6 +111,9 @@ const uint8_t* AccessorReader::viewData(int viewIndex, size_t byteOffset, size_t
     if (view.buffer < 0 || size_t(view.buffer) >= mModel.buffers.size())
         throw LoadError(viewName + ": buffer " + std::to_string(view.buffer) + " does not exist");
     const auto& data = mModel.buffers[size_t(view.buffer)].data;
+    if (data.empty() && view.byteLength > 0)
+        throw LoadError(what + ": " + viewName + ": buffer " + std::to_string(view.buffer) +
+                        " has no data (no uri, and it is not the GLB BIN chunk)");
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
         throw LoadError(viewName + ": byteOffset+byteLength (" +
                         std::to_string(view.byteOffset + view.byteLength) + ") exceeds buffer " +

@@ -9,19 +9,24 @@ add_library(scenegraph
     CatmullRomSpline.cpp
     AccessorReader.cpp
     AssetPath.cpp
+    DataUri.cpp
+    GlbContainer.cpp
     GltfLoader.cpp
     GltfPrecheck.cpp
     ImageDecoder.cpp
     Material.cpp
+    MeshDecompression.cpp
     PhongMapping.cpp
     Scene.cpp
     SceneAssembly.cpp
     SceneSummary.cpp
+    TinygltfInput.cpp
     Transform.cpp
 )
 target_include_directories(scenegraph PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(scenegraph
     PUBLIC glm::glm
-    PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+    PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+        draco::draco meshoptimizer::meshoptimizer)
 # GLM_FORCE_CTOR_INIT would zero-initialise silently; we initialise explicitly instead.
 target_compile_definitions(scenegraph PUBLIC GLM_ENABLE_EXPERIMENTAL)

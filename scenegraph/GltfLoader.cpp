@@ -2,9 +2,12 @@
 
 #include "AccessorReader.h"
 #include "AssetPath.h"
+#include "GlbContainer.h"
 #include "GltfPrecheck.h"
 #include "ImageDecoder.h"
 #include "LoadError.h"
+#include "MeshDecompression.h"
+#include "TinygltfInput.h"
 
 #include <tiny_gltf.h>
 
@@ -20,8 +23,9 @@ namespace penumbra {
 
 const std::vector<std::string>& supportedExtensions() {
     static const std::vector<std::string> list = {
-        "KHR_lights_punctual",   "KHR_materials_emissive_strength", "KHR_materials_unlit",
-        "KHR_mesh_quantization", "KHR_texture_transform",
+        "EXT_meshopt_compression",         "KHR_draco_mesh_compression", "KHR_lights_punctual",
+        "KHR_materials_emissive_strength", "KHR_materials_unlit",        "KHR_mesh_quantization",
+        "KHR_meshopt_compression",         "KHR_texture_transform",
     };
     return list;
 }
@@ -35,7 +39,14 @@ struct CallbackContext {
     fs::path folder;
     const LoadOptions* options = nullptr;
     std::vector<std::string>* warnings = nullptr;
+    TinygltfInput* input = nullptr; // the resources the loader resolved itself
 };
+
+const std::vector<uint8_t>* servedResource(const std::string& path, const CallbackContext& ctx) {
+    const std::string name = resourceName(path, ctx.folder.string());
+    const auto it = name.empty() ? ctx.input->served.end() : ctx.input->served.find(name);
+    return it == ctx.input->served.end() ? nullptr : &it->second;
+}
 
 std::vector<uint8_t> readFile(const fs::path& path, size_t maxBytes) {
     std::error_code ec;
@@ -58,6 +69,8 @@ std::vector<uint8_t> readFile(const fs::path& path, size_t maxBytes) {
 
 bool fileExists(const std::string& path, void* user) {
     const auto* ctx = static_cast<CallbackContext*>(user);
+    if (servedResource(path, *ctx))
+        return true;
     std::error_code ec;
     return fs::is_regular_file(path, ec) && isInsideFolder(path, ctx->folder);
 }
@@ -69,6 +82,10 @@ std::string expandFilePath(const std::string& path, void*) {
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                    void* user) {
     const auto* ctx = static_cast<CallbackContext*>(user);
+    if (const auto* served = servedResource(path, *ctx)) {
+        *out = *served;
+        return true;
+    }
     if (!isInsideFolder(path, ctx->folder)) {
         *err = "refusing to read outside the asset folder " + ctx->folder.string();
         return false;
@@ -93,6 +110,12 @@ bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsi
 bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
                    const unsigned char* bytes, int size, void* user) {
     const auto* ctx = static_cast<CallbackContext*>(user);
+    if (index >= 0 && size_t(index) < ctx->input->imageError.size() &&
+        !ctx->input->imageError[size_t(index)].empty()) {
+        ctx->warnings->push_back("image " + std::to_string(index) + ": " +
+                                 ctx->input->imageError[size_t(index)] + "; drawn without it");
+        return true;
+    }
     const DecodedImage decoded =
         decodeImage(bytes, size_t(std::max(size, 0)), ctx->options->limits.maxImagePixels,
                     !ctx->options->decodeImages);
@@ -827,30 +850,42 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
     const bool isGlb = glbMagic || glbName;
     GlbChunks chunks;
     if (isGlb)
-        chunks = splitGlb(bytes);
+        chunks = splitGlb(bytes, warnings);
     else
         chunks.json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    precheckJson(chunks.json, isGlb ? &chunks : nullptr, options.limits, warnings);
+    if (chunks.json.starts_with("\xEF\xBB\xBF")) {
+        // glTF 2.0, 3.2: "JSON MUST use UTF-8 encoding without BOM", and "client
+        // implementations MAY ignore the presence of a byte order mark". The validator reports
+        // it as an error in a GLB; a .gltf text file commonly gets one from an editor.
+        if (isGlb)
+            throw LoadError("GLB JSON chunk starts with a UTF-8 byte-order mark (glTF forbids it)");
+        warnings.push_back("the JSON starts with a UTF-8 byte-order mark, which glTF forbids; "
+                           "it is ignored");
+        chunks.json.remove_prefix(3);
+    }
+    TinygltfInput input = prepareTinygltfInput(
+        precheckJson(chunks.json, isGlb ? &chunks : nullptr, options.limits, warnings),
+        isGlb ? &chunks : nullptr, options.limits);
 
     CallbackContext ctx;
     std::error_code ec;
     ctx.folder = fs::weakly_canonical(fs::absolute(folder, ec), ec);
     ctx.options = &options;
     ctx.warnings = &warnings;
+    ctx.input = &input;
 
     tinygltf::TinyGLTF gltf;
     gltf.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &ctx});
     gltf.SetImageLoader(&loadImageData, &ctx);
     gltf.SetPreserveImageChannels(false);
 
+    // Always the JSON path: the GLB container was split above and its BIN chunk is served
+    // as a resource (TinygltfInput.h).
     tinygltf::Model model;
     std::string err, warn;
     const std::string baseDir = ctx.folder.string();
-    const bool ok = isGlb ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                                      unsigned(bytes.size()), baseDir)
-                          : gltf.LoadASCIIFromString(&model, &err, &warn,
-                                                     reinterpret_cast<const char*>(bytes.data()),
-                                                     unsigned(bytes.size()), baseDir);
+    const bool ok = gltf.LoadASCIIFromString(&model, &err, &warn, input.json.data(),
+                                             unsigned(input.json.size()), baseDir);
     for (auto& line : splitLines(warn))
         warnings.push_back(line);
     if (!ok) {
@@ -859,6 +894,8 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
             message += (message.empty() ? "" : "; ") + l;
         throw LoadError(message.empty() ? "tinygltf could not parse the file" : message);
     }
+    restoreAfterParse(input, model);
+    decompressMeshes(model, options.limits);
     return Importer(model, options, warnings).run();
 }
 

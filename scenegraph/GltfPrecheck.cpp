@@ -11,16 +11,6 @@
 namespace penumbra {
 namespace {
 
-uint32_t readU32(const std::vector<uint8_t>& bytes, size_t offset) {
-    uint32_t v;
-    std::memcpy(&v, bytes.data() + offset, 4); // GLB is little-endian, as is every target
-    return v;
-}
-
-constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
-constexpr uint32_t kChunkJson = 0x4E4F534A; // "JSON"
-constexpr uint32_t kChunkBin = 0x004E4942;  // "BIN\0"
-
 bool isSupported(const std::string& name) {
     const auto& list = supportedExtensions();
     return std::find(list.begin(), list.end(), name) != list.end();
@@ -42,48 +32,8 @@ uint64_t unsignedMember(const nlohmann::json& object, const char* key, uint64_t 
 
 } // namespace
 
-GlbChunks splitGlb(const std::vector<uint8_t>& bytes) {
-    if (bytes.size() < 12)
-        throw LoadError("GLB header is truncated (" + std::to_string(bytes.size()) +
-                        " bytes, needs 12)");
-    if (readU32(bytes, 0) != kGlbMagic)
-        throw LoadError("not a GLB file (wrong magic)");
-    const uint32_t version = readU32(bytes, 4);
-    if (version != 2)
-        throw LoadError("GLB version " + std::to_string(version) + " is not supported (only 2)");
-    const uint32_t length = readU32(bytes, 8);
-    if (length != bytes.size())
-        throw LoadError("GLB header says " + std::to_string(length) + " bytes but the file has " +
-                        std::to_string(bytes.size()) +
-                        (length > bytes.size() ? " (truncated)" : ""));
-    if (bytes.size() < 20)
-        throw LoadError("GLB JSON chunk header is truncated");
-    const uint32_t jsonLength = readU32(bytes, 12);
-    if (readU32(bytes, 16) != kChunkJson)
-        throw LoadError("GLB first chunk is not JSON");
-    if (jsonLength > bytes.size() - 20)
-        throw LoadError("GLB JSON chunk length " + std::to_string(jsonLength) +
-                        " runs past the end of the file");
-    GlbChunks chunks;
-    chunks.json = std::string_view(reinterpret_cast<const char*>(bytes.data() + 20), jsonLength);
-    size_t offset = 20 + size_t(jsonLength);
-    if (offset < bytes.size()) {
-        if (bytes.size() - offset < 8)
-            throw LoadError("GLB BIN chunk header is truncated");
-        const uint32_t binLength = readU32(bytes, offset);
-        if (readU32(bytes, offset + 4) != kChunkBin)
-            throw LoadError("GLB second chunk is not BIN");
-        if (binLength > bytes.size() - offset - 8)
-            throw LoadError("GLB BIN chunk length " + std::to_string(binLength) +
-                            " runs past the end of the file");
-        chunks.hasBin = true;
-        chunks.binSize = binLength;
-    }
-    return chunks;
-}
-
-void precheckJson(std::string_view text, const GlbChunks* glb, const LoadLimits& limits,
-                  std::vector<std::string>& warnings) {
+nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const LoadLimits& limits,
+                            std::vector<std::string>& warnings) {
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(text.begin(), text.end());
@@ -154,13 +104,13 @@ void precheckJson(std::string_view text, const GlbChunks* glb, const LoadLimits&
         } else if (i == 0 && glb) {
             if (!glb->hasBin)
                 throw LoadError(where + " refers to the GLB BIN chunk, but the file has none");
-            if (length > glb->binSize)
+            if (length > glb->bin.size())
                 throw LoadError(where + ": byteLength " + std::to_string(length) +
-                                " exceeds the GLB BIN chunk (" + std::to_string(glb->binSize) +
+                                " exceeds the GLB BIN chunk (" + std::to_string(glb->bin.size()) +
                                 " bytes)");
-        } else {
-            throw LoadError(where + " has no uri");
         }
+        // Any other buffer without a uri has no data (e.g. an EXT_meshopt_compression
+        // fallback); the spec allows it, and it is an error only if something reads it.
         bufferLengths.push_back(length);
     }
 
@@ -182,9 +132,12 @@ void precheckJson(std::string_view text, const GlbChunks* glb, const LoadLimits&
                             ") exceeds buffer " + std::to_string(buffer) + " (" +
                             std::to_string(bufferLengths[buffer]) + " bytes)");
         const uint64_t stride = unsignedMember(v, "byteStride", 0, where);
-        if (stride != 0 && (stride < 4 || stride > 252))
+        if (v.contains("byteStride") && (stride < 4 || stride > 252))
             throw LoadError(where + ": byteStride " + std::to_string(stride) +
                             " is outside 4..252");
+        if (stride % 4 != 0)
+            throw LoadError(where + ": byteStride " + std::to_string(stride) +
+                            " is not a multiple of 4");
     }
 
     const auto& accessors = array("accessors");
@@ -214,6 +167,7 @@ void precheckJson(std::string_view text, const GlbChunks* glb, const LoadLimits&
         if (view != UINT64_MAX && view >= views.size())
             throw LoadError(where + ": bufferView " + std::to_string(view) + " does not exist");
     }
+    return doc;
 }
 
 } // namespace penumbra

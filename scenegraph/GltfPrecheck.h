@@ -4,7 +4,10 @@
 // the GLB container, JSON syntax, the asset version, required extensions, URIs that would
 // read outside the asset's folder, bufferView ranges and declared sizes against the limits.
 
+#include "GlbContainer.h"
 #include "GltfLoader.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <string>
@@ -13,17 +16,9 @@
 
 namespace penumbra {
 
-struct GlbChunks {
-    std::string_view json;
-    size_t binSize = 0;
-    bool hasBin = false;
-};
-
-// Throws LoadError when the GLB header or chunk table is inconsistent with the file size.
-GlbChunks splitGlb(const std::vector<uint8_t>& bytes);
-
 // Throws LoadError for fatal problems; appends warnings (unsupported optional extensions).
-void precheckJson(std::string_view json, const GlbChunks* glb, const LoadLimits& limits,
-                  std::vector<std::string>& warnings);
+// Returns the parsed document.
+nlohmann::json precheckJson(std::string_view json, const GlbChunks* glb, const LoadLimits& limits,
+                            std::vector<std::string>& warnings);
 
 } // namespace penumbra

@@ -4,6 +4,7 @@ add_executable(penumbra-cpu-tests
     AnimationTest.cpp
     AssetPathTest.cpp
     CameraPathTest.cpp
+    CompressedMeshTest.cpp
     LoaderErrorsTest.cpp
     PhongMappingTest.cpp
     SceneAssemblyTest.cpp
@@ -47,7 +48,7 @@ add_test(NAME "penumbra-info reports a bad file and exits 1"
 
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
-foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp LoaderErrorsTest.cpp
+foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp LoaderErrorsTest.cpp
                         CameraPathTest.cpp PhongMappingTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
                         TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")

@@ -92,7 +92,7 @@ TEST_CASE("each bad file gives its own error") {
     const Case cases[] = {
         {"version1.gltf", "asset.version is '1.0': only glTF 2.0 is supported"},
         {"required_extension.gltf",
-         "requires extension KHR_draco_mesh_compression, which Penumbra does not support"},
+         "requires extension EXT_made_up_required_extension, which Penumbra does not support"},
         {"accessor_past_view.gltf", "mesh 0 primitive 0 POSITION: accessor 0: "
                                     "byteOffset+count*stride (48) exceeds bufferView 0 (36 bytes)"},
         {"stride_too_small.gltf",
@@ -112,7 +112,7 @@ TEST_CASE("each bad file gives its own error") {
         {"node_cycle.gltf", "node 0 is part of a parent/child cycle"},
         {"two_parents.gltf", "node 2 has two parents (node 0 and node 1)"},
         {"unsorted_times.gltf", "animation 0 sampler 0: key times are not increasing (key 2"},
-        {"bad_base64.gltf", "Failed to decode 'uri'"},
+        {"bad_base64.gltf", "buffer 0: data URI: invalid base64 character"},
         {"negative_count.gltf", "accessor 1: count is negative (-3)"},
         {"missing_file.gltf", "File not found : no_such_file.bin"},
         {"infinite_translation.gltf", "JSON error: number overflow parsing '1e999'"},

@@ -259,7 +259,7 @@ TEST_CASE("every sample model loads, or is refused for the extension it requires
         }
     }
     MESSAGE(loaded << " files loaded, " << refused << " refused");
-    CHECK(refused == 2); // Box/glTF-Draco and IridescenceSuzanne
+    CHECK(refused == 1); // IridescenceSuzanne
 }
 
 TEST_CASE("InterpolationTest: STEP, LINEAR and CUBICSPLINE through Scene::update") {
@@ -421,4 +421,37 @@ TEST_CASE("specific models: scenes, cameras, sparse data, strips, transforms") {
 
     auto orientation = load(sampleRoot() / "Models/OrientationTest/glTF/OrientationTest.gltf");
     CHECK(orientation->nodeCount() > 10);
+}
+
+TEST_CASE("Box/glTF-Draco decodes to the triangles of Box/glTF, within its quantization") {
+    const fs::path box = fs::path(PENUMBRA_SAMPLE_ASSETS) / "Models/Box";
+    LoadReport plainReport, dracoReport;
+    const auto plain = loadGltf(box / "glTF/Box.gltf", plainReport);
+    const auto draco = loadGltf(box / "glTF-Draco/Box.gltf", dracoReport);
+    REQUIRE_MESSAGE(plain, plainReport.error);
+    REQUIRE_MESSAGE(draco, dracoReport.error);
+    const Primitive& a = plain->meshes[0].primitives[0];
+    const Primitive& b = draco->meshes[0].primitives[0];
+    REQUIRE(a.indices.size() == b.indices.size());
+    // Every Draco triangle matches one plain triangle corner for corner, in the same winding
+    // (any rotation), within the quantization: positions 11 bits over the box (the file's
+    // bounds say 0.50049 for 0.5), normals 7 bits.
+    auto corner = [](const Primitive& p, size_t i) {
+        return std::pair{p.positions[p.indices[i]], p.normals[p.indices[i]]};
+    };
+    auto close = [](const auto& x, const auto& y) {
+        return glm::length(x.first - y.first) < 2e-3f &&
+               glm::length(glm::normalize(x.second) - glm::normalize(y.second)) < 1e-2f;
+    };
+    size_t matched = 0;
+    for (size_t t = 0; t < b.indices.size(); t += 3) {
+        bool found = false;
+        for (size_t u = 0; u < a.indices.size() && !found; u += 3)
+            for (size_t r = 0; r < 3 && !found; ++r)
+                found = close(corner(b, t), corner(a, u + r)) &&
+                        close(corner(b, t + 1), corner(a, u + (r + 1) % 3)) &&
+                        close(corner(b, t + 2), corner(a, u + (r + 2) % 3));
+        matched += found;
+    }
+    CHECK(matched == b.indices.size() / 3);
 }

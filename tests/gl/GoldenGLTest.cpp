@@ -28,6 +28,9 @@ namespace {
 
 constexpr int kMaxThreshold = 80;
 constexpr double kMeanThreshold = 0.3;
+// Box/glTF-Draco against Box/glTF (measured on llvmpipe: see the test).
+constexpr size_t kDracoPixels = 24; // of 96 x 96; measured 12, all single silhouette pixels
+constexpr double kDracoMean = 0.1;  // measured 0.059
 
 struct GoldenCase {
     std::string name; // golden file: tests/gl/golden/<name>.png
@@ -148,6 +151,28 @@ TEST_SUITE("gl") {
                          s.toneMapping = ToneMapping::Aces;
                          s.exposure = 0.1f;
                      }});
+    }
+
+    TEST_CASE("Box/glTF-Draco renders the image of Box/glTF") {
+        const auto models = std::filesystem::path(PENUMBRA_SAMPLE_ASSETS) / "Models/Box";
+        const RgbaImage8 plain =
+            renderCase({"Box", models / "glTF/Box.gltf", 96, 96, 0.0, nullptr});
+        const RgbaImage8 draco =
+            renderCase({"Box-Draco", models / "glTF-Draco/Box.gltf", 96, 96, 0.0, nullptr});
+        const Difference d = compare(plain, draco);
+        size_t differing = 0; // pixels with a channel more than 8 levels apart
+        for (size_t i = 0; i < plain.pixels.size(); i += 4)
+            for (size_t c = 0; c < 3; ++c)
+                if (std::abs(int(plain.pixels[i + c]) - int(draco.pixels[i + c])) > 8) {
+                    ++differing;
+                    break;
+                }
+        MESSAGE("Box vs Box-Draco: max " << d.max << ", mean " << d.mean << ", " << differing
+                                         << " pixels differ by more than 8 levels");
+        // Draco quantized the positions to 11 bits (the box is 0.1% larger: 0.50049 for 0.5)
+        // and the normals to 7: a few silhouette pixels flip, the rest agrees.
+        CHECK(differing <= kDracoPixels);
+        CHECK(d.mean <= kDracoMean);
     }
 #endif
 

@@ -1,0 +1,22 @@
+#pragma once
+// Internal to the loader: decodes RFC 2397 data URIs ("data:[<media type>][;base64],<data>").
+// tinygltf 2.7 only knows seven base64 media types and treats any other data URI as a file
+// name ("File not found"); this accepts every media type, and percent-encoded data as well
+// as base64.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+struct DataUri {
+    std::string mediaType; // "" when the URI gives none (RFC 2397: text/plain)
+    std::vector<uint8_t> bytes;
+    std::string error; // empty on success: what is wrong with the URI
+};
+
+// `uri` must start with "data:". `maxBytes` bounds the decoded size.
+DataUri decodeDataUri(const std::string& uri, size_t maxBytes);
+
+} // namespace penumbra

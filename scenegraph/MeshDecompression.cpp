@@ -1,0 +1,379 @@
+#include "MeshDecompression.h"
+
+#include "LoadError.h"
+
+#include <draco/compression/decode.h>
+#include <meshoptimizer.h>
+
+#include <cstring>
+#include <set>
+#include <span>
+
+namespace penumbra {
+namespace {
+
+constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123,
+              kUnsignedInt = 5125, kFloat = 5126;
+
+const tinygltf::Value* extension(const tinygltf::ExtensionMap& map, const char* name) {
+    const auto it = map.find(name);
+    return it == map.end() ? nullptr : &it->second;
+}
+
+// An integer member of an extension object; `fallback` when absent (-1: required).
+int64_t integer(const tinygltf::Value& object, const char* key, int64_t fallback,
+                const std::string& where) {
+    if (!object.Has(key)) {
+        if (fallback < 0)
+            throw LoadError(where + ": " + key + " is missing");
+        return fallback;
+    }
+    const tinygltf::Value& v = object.Get(key);
+    if (!v.IsInt() && !v.IsNumber())
+        throw LoadError(where + ": " + key + " is not an integer");
+    const double d = v.GetNumberAsDouble();
+    if (!(d >= 0.0 && d <= 9.0e15) || d != double(int64_t(d)))
+        throw LoadError(where + ": " + key + " is not a non-negative integer");
+    return int64_t(d);
+}
+
+std::string text(const tinygltf::Value& object, const char* key, const std::string& fallback) {
+    return object.Has(key) && object.Get(key).IsString() ? object.Get(key).Get<std::string>()
+                                                         : fallback;
+}
+
+// The bytes of `buffer`'s range [offset, offset + length), checked.
+std::span<const uint8_t> bufferRange(const tinygltf::Model& model, int64_t buffer, int64_t offset,
+                                     int64_t length, const std::string& where) {
+    if (buffer < 0 || size_t(buffer) >= model.buffers.size())
+        throw LoadError(where + ": buffer " + std::to_string(buffer) + " does not exist");
+    const auto& data = model.buffers[size_t(buffer)].data;
+    if (size_t(offset) > data.size() || size_t(length) > data.size() - size_t(offset))
+        throw LoadError(where + ": byteOffset+byteLength (" + std::to_string(offset + length) +
+                        ") exceeds buffer " + std::to_string(buffer) + " (" +
+                        std::to_string(data.size()) + " bytes)");
+    return {data.data() + offset, size_t(length)};
+}
+
+class Decompressor {
+public:
+    Decompressor(tinygltf::Model& model, const LoadLimits& limits)
+        : mModel(model), mLimits(limits) {}
+
+    void run() {
+        for (size_t v = 0; v < mModel.bufferViews.size(); ++v)
+            decodeMeshoptView(v);
+        for (size_t m = 0; m < mModel.meshes.size(); ++m)
+            for (size_t p = 0; p < mModel.meshes[m].primitives.size(); ++p)
+                decodeDracoPrimitive(mModel.meshes[m].primitives[p], "mesh " + std::to_string(m) +
+                                                                         " primitive " +
+                                                                         std::to_string(p));
+    }
+
+private:
+    // Every decoded byte counts against one budget, so a small file cannot make the loader
+    // allocate more than the limit on a file.
+    std::vector<uint8_t> allocate(size_t bytes, const std::string& where) {
+        if (bytes > mLimits.maxFileBytes - std::min(mDecodedBytes, mLimits.maxFileBytes))
+            throw LoadError(where + ": decoded data (" + std::to_string(mDecodedBytes + bytes) +
+                            " bytes in all) exceeds the limit of " +
+                            std::to_string(mLimits.maxFileBytes));
+        mDecodedBytes += bytes;
+        return std::vector<uint8_t>(bytes, 0);
+    }
+
+    int addBuffer(std::vector<uint8_t> data) {
+        tinygltf::Buffer buffer;
+        buffer.data = std::move(data);
+        mModel.buffers.push_back(std::move(buffer));
+        return int(mModel.buffers.size() - 1);
+    }
+
+    // --- EXT_meshopt_compression / KHR_meshopt_compression ------------------------------
+
+    void decodeMeshoptView(size_t viewIndex) {
+        auto& view = mModel.bufferViews[viewIndex];
+        const char* name = "KHR_meshopt_compression";
+        const tinygltf::Value* ext = extension(view.extensions, name);
+        if (!ext) {
+            name = "EXT_meshopt_compression";
+            ext = extension(view.extensions, name);
+        }
+        if (!ext)
+            return;
+        const std::string where = "bufferView " + std::to_string(viewIndex) + " " + name;
+        if (!ext->IsObject())
+            throw LoadError(where + ": the extension is not an object");
+        const int64_t buffer = integer(*ext, "buffer", -1, where);
+        const int64_t offset = integer(*ext, "byteOffset", 0, where);
+        const int64_t length = integer(*ext, "byteLength", -1, where);
+        const int64_t stride = integer(*ext, "byteStride", -1, where);
+        const int64_t count = integer(*ext, "count", -1, where);
+        const std::string mode = text(*ext, "mode", "");
+        const std::string filter = text(*ext, "filter", "NONE");
+        const std::span<const uint8_t> source = bufferRange(mModel, buffer, offset, length, where);
+
+        if (size_t(count) > mLimits.maxAccessorElements)
+            throw LoadError(where + ": count " + std::to_string(count) + " exceeds the limit of " +
+                            std::to_string(mLimits.maxAccessorElements));
+        if (mode == "ATTRIBUTES") {
+            if (stride % 4 != 0 || stride < 4 || stride > 256)
+                throw LoadError(where + ": byteStride " + std::to_string(stride) +
+                                " must be a multiple of 4 in 4..256 for ATTRIBUTES");
+        } else if (mode == "TRIANGLES" || mode == "INDICES") {
+            if (stride != 2 && stride != 4)
+                throw LoadError(where + ": byteStride " + std::to_string(stride) +
+                                " must be 2 or 4 for " + mode);
+            if (mode == "TRIANGLES" && count % 3 != 0)
+                throw LoadError(where + ": count " + std::to_string(count) +
+                                " is not a multiple of 3 for TRIANGLES");
+        } else {
+            throw LoadError(where + ": unknown mode '" + mode + "'");
+        }
+        const size_t decodedSize = size_t(count) * size_t(stride);
+        if (decodedSize > view.byteLength)
+            throw LoadError(where + ": count * byteStride (" + std::to_string(decodedSize) +
+                            ") exceeds the bufferView's byteLength " +
+                            std::to_string(view.byteLength));
+        checkFilter(filter, mode, stride, where);
+        // The first byte names the codec and its version (meshoptimizer's format: 0xA0 | v for
+        // vertex data, 0xE0 | v for index buffers, 0xD0 | v for index sequences).
+        if (mode == "ATTRIBUTES" && !source.empty() && (source[0] & 0xF0) == 0xA0 &&
+            (source[0] & 0x0F) != 0)
+            throw LoadError(where + ": vertex codec version " + std::to_string(source[0] & 0x0F) +
+                            " is not supported (the meshoptimizer 0.18 decoder reads version 0; "
+                            "version 1 needs 0.23 or later)");
+
+        // The view's byteLength, zero-padded past count * byteStride, so accessors see the
+        // view exactly as declared.
+        std::vector<uint8_t> decoded = allocate(view.byteLength, where);
+        int status = 0;
+        if (mode == "ATTRIBUTES")
+            status = meshopt_decodeVertexBuffer(decoded.data(), size_t(count), size_t(stride),
+                                                source.data(), source.size());
+        else if (mode == "TRIANGLES")
+            status = meshopt_decodeIndexBuffer(decoded.data(), size_t(count), size_t(stride),
+                                               source.data(), source.size());
+        else
+            status = meshopt_decodeIndexSequence(decoded.data(), size_t(count), size_t(stride),
+                                                 source.data(), source.size());
+        if (status != 0)
+            throw LoadError(where +
+                            ": the compressed stream does not decode (meshoptimizer "
+                            "error " +
+                            std::to_string(status) + ")");
+        if (filter == "OCTAHEDRAL")
+            meshopt_decodeFilterOct(decoded.data(), size_t(count), size_t(stride));
+        else if (filter == "QUATERNION")
+            meshopt_decodeFilterQuat(decoded.data(), size_t(count), size_t(stride));
+        else if (filter == "EXPONENTIAL")
+            meshopt_decodeFilterExp(decoded.data(), size_t(count), size_t(stride));
+        view.buffer = addBuffer(std::move(decoded));
+        view.byteOffset = 0;
+    }
+
+    // The strides meshoptimizer's filters accept (it asserts on others).
+    static void checkFilter(const std::string& filter, const std::string& mode, int64_t stride,
+                            const std::string& where) {
+        if (filter == "NONE")
+            return;
+        if (filter == "COLOR")
+            throw LoadError(where + ": filter COLOR is not supported (the meshoptimizer 0.18 "
+                                    "decoder has no color filter; it needs 0.23 or later)");
+        if (filter != "OCTAHEDRAL" && filter != "QUATERNION" && filter != "EXPONENTIAL")
+            throw LoadError(where + ": unknown filter '" + filter + "'");
+        if (mode != "ATTRIBUTES")
+            throw LoadError(where + ": filter " + filter + " is only allowed with ATTRIBUTES");
+        const bool ok = filter == "OCTAHEDRAL"   ? stride == 4 || stride == 8
+                        : filter == "QUATERNION" ? stride == 8
+                                                 : stride % 4 == 0;
+        if (!ok)
+            throw LoadError(where + ": byteStride " + std::to_string(stride) +
+                            " is not allowed with filter " + filter);
+    }
+
+    // --- KHR_draco_mesh_compression ------------------------------------------------------
+
+    void decodeDracoPrimitive(tinygltf::Primitive& prim, const std::string& primName) {
+        const tinygltf::Value* ext = extension(prim.extensions, "KHR_draco_mesh_compression");
+        if (!ext)
+            return;
+        const std::string where = primName + " KHR_draco_mesh_compression";
+        if (!ext->IsObject() || !ext->Has("attributes") || !ext->Get("attributes").IsObject())
+            throw LoadError(where + ": attributes is missing");
+        const int64_t viewIndex = integer(*ext, "bufferView", -1, where);
+        if (size_t(viewIndex) >= mModel.bufferViews.size())
+            throw LoadError(where + ": bufferView " + std::to_string(viewIndex) +
+                            " does not exist");
+        const auto& view = mModel.bufferViews[size_t(viewIndex)];
+        const std::string viewName = where + " bufferView " + std::to_string(viewIndex);
+        const std::span<const uint8_t> source = bufferRange(
+            mModel, view.buffer, int64_t(view.byteOffset), int64_t(view.byteLength), viewName);
+
+        const bool triangles = prim.mode == TINYGLTF_MODE_TRIANGLES || prim.mode < 0;
+        if (!triangles && prim.mode != TINYGLTF_MODE_POINTS)
+            throw LoadError(where + ": mode " + std::to_string(prim.mode) +
+                            " cannot be Draco-compressed (only triangles and points)");
+        draco::DecoderBuffer buffer;
+        buffer.Init(reinterpret_cast<const char*>(source.data()), source.size());
+        draco::Decoder decoder;
+        std::unique_ptr<draco::PointCloud> cloud;
+        const draco::Mesh* mesh = nullptr;
+        if (triangles) {
+            auto result = decoder.DecodeMeshFromBuffer(&buffer);
+            if (!result.ok())
+                throw LoadError(viewName + ": the Draco stream does not decode (" +
+                                result.status().error_msg_string() + ")");
+            mesh = result.value().get();
+            cloud = std::move(result).value();
+        } else {
+            auto result = decoder.DecodePointCloudFromBuffer(&buffer);
+            if (!result.ok())
+                throw LoadError(viewName + ": the Draco stream does not decode (" +
+                                result.status().error_msg_string() + ")");
+            cloud = std::move(result).value();
+        }
+        const size_t points = cloud->num_points();
+        if (points > mLimits.maxAccessorElements)
+            throw LoadError(viewName + ": " + std::to_string(points) +
+                            " decoded points exceed the limit of " +
+                            std::to_string(mLimits.maxAccessorElements));
+
+        const tinygltf::Value& attributes = ext->Get("attributes");
+        for (const std::string& semantic : attributes.Keys()) {
+            const std::string w = where + " " + semantic;
+            const auto it = prim.attributes.find(semantic);
+            if (it == prim.attributes.end())
+                throw LoadError(w + ": the primitive has no such attribute");
+            const int64_t id = integer(attributes, semantic.c_str(), -1, where + " attributes");
+            const draco::PointAttribute* att = cloud->GetAttributeByUniqueId(uint32_t(id));
+            if (!att)
+                throw LoadError(w + ": the Draco stream has no attribute with id " +
+                                std::to_string(id));
+            writeAttribute(it->second, *att, points, w);
+        }
+        if (prim.indices >= 0) {
+            if (!mesh)
+                throw LoadError(where + ": a point cloud has no indices");
+            writeIndices(prim.indices, *mesh, where + " indices");
+        }
+    }
+
+    tinygltf::Accessor& decodedAccessor(int index, size_t count, const std::string& where) {
+        if (index < 0 || size_t(index) >= mModel.accessors.size())
+            throw LoadError(where + ": accessor " + std::to_string(index) + " does not exist");
+        if (!mDracoAccessors.insert(index).second)
+            throw LoadError(where + ": accessor " + std::to_string(index) +
+                            " is decoded by two Draco primitives");
+        auto& a = mModel.accessors[size_t(index)];
+        if (a.count != count)
+            throw LoadError(where + ": accessor " + std::to_string(index) + " has count " +
+                            std::to_string(a.count) + ", the Draco stream decodes " +
+                            std::to_string(count));
+        a.sparse.isSparse = false; // the decoded data is the whole accessor
+        return a;
+    }
+
+    void attach(tinygltf::Accessor& a, std::vector<uint8_t> data) {
+        tinygltf::BufferView view;
+        view.byteLength = data.size();
+        view.buffer = addBuffer(std::move(data));
+        mModel.bufferViews.push_back(view);
+        a.bufferView = int(mModel.bufferViews.size() - 1);
+        a.byteOffset = 0;
+    }
+
+    template <typename T>
+    void convert(const draco::PointAttribute& att, size_t points, int comps, uint8_t* out,
+                 const std::string& where) {
+        T value[16];
+        for (size_t p = 0; p < points; ++p) {
+            const draco::AttributeValueIndex v = att.mapped_index(draco::PointIndex(uint32_t(p)));
+            if (!att.ConvertValue<T>(v, int8_t(comps), value))
+                throw LoadError(where + ": value " + std::to_string(p) +
+                                " cannot be converted to the accessor's type");
+            std::memcpy(out + p * sizeof(T) * size_t(comps), value, sizeof(T) * size_t(comps));
+        }
+    }
+
+    void writeAttribute(int index, const draco::PointAttribute& att, size_t points,
+                        const std::string& where) {
+        tinygltf::Accessor& a = decodedAccessor(index, points, where);
+        const int comps = tinygltf::GetNumComponentsInType(uint32_t(a.type));
+        const int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
+        if (comps <= 0 || comps > 16 || csize <= 0)
+            throw LoadError(where + ": accessor " + std::to_string(index) +
+                            " has an unknown type or componentType");
+        if (att.num_components() != comps)
+            throw LoadError(where + ": the Draco attribute has " +
+                            std::to_string(int(att.num_components())) + " components, accessor " +
+                            std::to_string(index) + " has " + std::to_string(comps));
+        std::vector<uint8_t> data = allocate(points * size_t(comps) * size_t(csize), where);
+        switch (a.componentType) {
+        case kByte:
+            convert<int8_t>(att, points, comps, data.data(), where);
+            break;
+        case kUnsignedByte:
+            convert<uint8_t>(att, points, comps, data.data(), where);
+            break;
+        case kShort:
+            convert<int16_t>(att, points, comps, data.data(), where);
+            break;
+        case kUnsignedShort:
+            convert<uint16_t>(att, points, comps, data.data(), where);
+            break;
+        case kUnsignedInt:
+            convert<uint32_t>(att, points, comps, data.data(), where);
+            break;
+        case kFloat:
+            convert<float>(att, points, comps, data.data(), where);
+            break;
+        default:
+            throw LoadError(where + ": componentType " + std::to_string(a.componentType) +
+                            " is not a glTF 2.0 type");
+        }
+        attach(a, std::move(data));
+    }
+
+    void writeIndices(int index, const draco::Mesh& mesh, const std::string& where) {
+        const size_t count = size_t(mesh.num_faces()) * 3;
+        if (count > mLimits.maxAccessorElements)
+            throw LoadError(where + ": " + std::to_string(count) +
+                            " decoded indices exceed the limit of " +
+                            std::to_string(mLimits.maxAccessorElements));
+        tinygltf::Accessor& a = decodedAccessor(index, count, where);
+        const int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
+        if (a.componentType != kUnsignedByte && a.componentType != kUnsignedShort &&
+            a.componentType != kUnsignedInt)
+            throw LoadError(where + ": componentType " + std::to_string(a.componentType) +
+                            " is not unsigned byte, short or int");
+        std::vector<uint8_t> data = allocate(count * size_t(csize), where);
+        const uint64_t maxValue = csize == 1 ? 0xFF : csize == 2 ? 0xFFFF : 0xFFFFFFFFu;
+        for (uint32_t f = 0; f < mesh.num_faces(); ++f) {
+            const draco::Mesh::Face& face = mesh.face(draco::FaceIndex(f));
+            for (int c = 0; c < 3; ++c) {
+                const uint32_t value = face[c].value();
+                if (value > maxValue)
+                    throw LoadError(where + ": decoded index " + std::to_string(value) +
+                                    " does not fit componentType " +
+                                    std::to_string(a.componentType));
+                std::memcpy(data.data() + (size_t(f) * 3 + size_t(c)) * size_t(csize), &value,
+                            size_t(csize)); // little-endian: the low bytes come first
+            }
+        }
+        attach(a, std::move(data));
+    }
+
+    tinygltf::Model& mModel;
+    const LoadLimits& mLimits;
+    size_t mDecodedBytes = 0;
+    std::set<int> mDracoAccessors;
+};
+
+} // namespace
+
+void decompressMeshes(tinygltf::Model& model, const LoadLimits& limits) {
+    Decompressor(model, limits).run();
+}
+
+} // namespace penumbra

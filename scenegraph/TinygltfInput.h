@@ -1,0 +1,52 @@
+#pragma once
+// Internal to the loader: what tinygltf is given. tinygltf 2.7 refuses several things the glTF
+// spec allows: a buffer without a uri outside a GLB's first buffer (its data is only needed if
+// something reads it), data URIs other than seven base64 media types, an index accessor without
+// a bufferView (all zeros, or sparse on zeros; also every KHR_draco_mesh_compression primitive).
+// So the loader parses the JSON itself, resolves those buffers and data URIs, and hands
+// tinygltf a rewritten JSON in which they are names that the loader's file callbacks answer
+// (`penumbra:resource/...`, a scheme no real URI may use: uriRefusal() refuses schemes), and
+// the primitives' "indices" are taken out and put back after parsing.
+
+#include "GlbContainer.h"
+#include "GltfLoader.h"
+
+#include <nlohmann/json.hpp>
+#include <tiny_gltf.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace penumbra {
+
+struct TinygltfInput {
+    std::string json; // the JSON tinygltf parses
+    // Bytes the file callbacks answer for each resource name in `json`.
+    std::map<std::string, std::vector<uint8_t>> served;
+
+    // Put back after parsing:
+    std::vector<std::optional<std::vector<uint8_t>>> bufferData; // by buffer; nullopt: tinygltf's
+    std::vector<std::optional<std::string>> imageUri;            // the original data URIs
+    std::vector<std::string> imageError;                         // a data URI that did not decode
+    struct PrimitiveIndices {
+        size_t mesh, primitive;
+        int accessor;
+    };
+    std::vector<PrimitiveIndices> indices;
+};
+
+// The resource name a callback sees for `name` (folder/name), or "" when `path` is no resource.
+std::string resourceName(const std::string& path, const std::string& folder);
+
+// Resolves the GLB BIN chunk, buffers without data and data URIs in `doc` (checked by
+// precheckJson) and rewrites it for tinygltf. Throws LoadError for a buffer whose data URI
+// does not decode or is shorter than its byteLength; an image's is a warning (drawn without it).
+TinygltfInput prepareTinygltfInput(nlohmann::json doc, const GlbChunks* glb,
+                                   const LoadLimits& limits);
+
+// Puts back into the parsed model what prepareTinygltfInput() took out.
+void restoreAfterParse(TinygltfInput& input, tinygltf::Model& model);
+
+} // namespace penumbra
