@@ -3,7 +3,9 @@
 #include "LoadError.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <sstream>
 
 namespace penumbra {
 namespace {
@@ -192,6 +194,36 @@ std::vector<float> AccessorReader::readFloats(int index, int expectedComponents,
         }
     }
     return out;
+}
+
+void AccessorReader::checkDeclaredBounds(int index, std::span<const float> values,
+                                         const std::string& where) const {
+    const auto& a = accessor(index, where);
+    const size_t comps = size_t(tinygltf::GetNumComponentsInType(uint32_t(a.type)));
+    if (a.minValues.size() != comps || a.maxValues.size() != comps)
+        return;
+    auto list = [](const std::vector<double>& v) {
+        std::ostringstream out;
+        for (size_t i = 0; i < v.size(); ++i)
+            out << (i ? ", " : "[") << v[i];
+        out << "]";
+        return out.str();
+    };
+    for (size_t c = 0; c < comps; ++c) {
+        const double lo = a.minValues[c], hi = a.maxValues[c];
+        const double slack = 1e-5 * std::max({std::abs(lo), std::abs(hi), hi - lo});
+        for (size_t e = c; e < values.size(); e += comps) {
+            if (values[e] >= lo - slack && values[e] <= hi + slack)
+                continue;
+            std::ostringstream element;
+            for (size_t k = 0; k < comps; ++k)
+                element << (k ? ", " : "(") << values[e - c + k];
+            throw LoadError(where + ": " + accessorName(index) + ": element " +
+                            std::to_string(e / comps) + " " + element.str() +
+                            ") is outside the declared min " + list(a.minValues) + " / max " +
+                            list(a.maxValues));
+        }
+    }
 }
 
 std::vector<uint32_t> AccessorReader::readIndices(int index, const std::string& where) const {

@@ -7,6 +7,7 @@
 #include <tiny_gltf.h>
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@ public:
     // (normalized: c / max, clamped at -1 for signed types; otherwise the plain value).
     std::vector<float> readFloats(int index, int expectedComponents,
                                   const std::string& where) const;
+    // Throws when an element of `values` (this accessor's elements, as readFloats returned
+    // them) lies outside the accessor's declared min/max, for accessors whose bounds the
+    // loader uses (POSITION: the primitive's bounding box, hence culling, shadow fitting and
+    // framing). The tolerance, 1e-5 of the component's magnitude, absorbs bounds printed
+    // with fewer digits than a float has.
+    void checkDeclaredBounds(int index, std::span<const float> values,
+                             const std::string& where) const;
     // An index accessor (unsigned byte, short or int scalars).
     std::vector<uint32_t> readIndices(int index, const std::string& where) const;
 

@@ -17,6 +17,7 @@ add_library(scenegraph
     Material.cpp
     MeshDecompression.cpp
     PhongMapping.cpp
+    ReferenceCheck.cpp
     Scene.cpp
     SceneAssembly.cpp
     SceneSummary.cpp

@@ -7,6 +7,7 @@
 #include "ImageDecoder.h"
 #include "LoadError.h"
 #include "MeshDecompression.h"
+#include "ReferenceCheck.h"
 #include "TinygltfInput.h"
 
 #include <tiny_gltf.h>
@@ -411,6 +412,8 @@ private:
                 !std::isfinite(p.positions[v].z))
                 throw LoadError(where + " POSITION: vertex " + std::to_string(v) +
                                 " is not finite");
+        mAccessors.checkDeclaredBounds(
+            pos->second, {&p.positions.data()->x, p.positions.size() * 3}, where + " POSITION");
         const size_t n = p.positions.size();
         p.normals = readAttribute<glm::vec3>(src.attributes, "NORMAL", n, where);
         p.tangents = readAttribute<glm::vec4>(src.attributes, "TANGENT", n, where);
@@ -863,9 +866,11 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
                            "it is ignored");
         chunks.json.remove_prefix(3);
     }
-    TinygltfInput input = prepareTinygltfInput(
-        precheckJson(chunks.json, isGlb ? &chunks : nullptr, options.limits, warnings),
-        isGlb ? &chunks : nullptr, options.limits);
+    nlohmann::json doc =
+        precheckJson(chunks.json, isGlb ? &chunks : nullptr, options.limits, warnings);
+    checkReferences(doc);
+    TinygltfInput input =
+        prepareTinygltfInput(std::move(doc), isGlb ? &chunks : nullptr, options.limits);
 
     CallbackContext ctx;
     std::error_code ec;

@@ -5,6 +5,7 @@ add_executable(penumbra-cpu-tests
     AssetPathTest.cpp
     CameraPathTest.cpp
     CompressedMeshTest.cpp
+    LoaderAgreementTest.cpp
     LoaderErrorsTest.cpp
     PhongMappingTest.cpp
     SceneAssemblyTest.cpp
@@ -12,7 +13,8 @@ add_executable(penumbra-cpu-tests
     StabilityTest.cpp
     TransformTest.cpp
 )
-target_link_libraries(penumbra-cpu-tests PRIVATE scenegraph doctest::doctest)
+target_link_libraries(penumbra-cpu-tests PRIVATE scenegraph doctest::doctest
+    nlohmann_json::nlohmann_json)
 target_compile_definitions(penumbra-cpu-tests PRIVATE
     PENUMBRA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
@@ -48,7 +50,7 @@ add_test(NAME "penumbra-info reports a bad file and exits 1"
 
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
-foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp LoaderErrorsTest.cpp
+foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp
                         CameraPathTest.cpp PhongMappingTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
                         TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
