@@ -21,6 +21,7 @@ add_library(scenegraph
     Scene.cpp
     SceneAssembly.cpp
     SceneSummary.cpp
+    TangentGenerator.cpp
     TinygltfInput.cpp
     Transform.cpp
 )

@@ -8,6 +8,7 @@
 #include "LoadError.h"
 #include "MeshDecompression.h"
 #include "ReferenceCheck.h"
+#include "TangentGenerator.h"
 #include "TinygltfInput.h"
 
 #include <tiny_gltf.h>
@@ -475,6 +476,13 @@ private:
         }
         if (p.normals.empty() && p.mode == PrimitiveMode::Triangles)
             generateFlatNormals(p);
+        if (p.tangents.empty() && p.material.valid()) {
+            const TextureRef& normalMap = mScene.materials[p.material.index()].normalTexture;
+            if (normalMap.valid()) {
+                generateTangents(p, normalMap.texCoord);
+                p.tangentsGenerated = !p.tangents.empty();
+            }
+        }
         return p;
     }
 

@@ -31,9 +31,10 @@ struct Primitive {
     std::vector<glm::vec4> colors; // COLOR_0, RGB files get alpha 1
     std::vector<uint32_t> indices; // empty: draw vertices in order
     std::vector<MorphTarget> targets;
-    MaterialId material;           // invalid: the glTF default material
-    Aabb bounds;                   // from the POSITION accessor
-    bool normalsGenerated = false; // flat normals made on load because the file had none
+    MaterialId material;            // invalid: the glTF default material
+    Aabb bounds;                    // from the POSITION accessor
+    bool normalsGenerated = false;  // flat normals made on load because the file had none
+    bool tangentsGenerated = false; // MikkTSpace tangents made on load (normal map, no TANGENT)
 
     size_t vertexCount() const { return positions.size(); }
     size_t elementCount() const { return indices.empty() ? positions.size() : indices.size(); }

@@ -11,6 +11,7 @@ add_executable(penumbra-cpu-tests
     SceneAssemblyTest.cpp
     SceneTest.cpp
     StabilityTest.cpp
+    TangentGeneratorTest.cpp
     TransformTest.cpp
 )
 target_link_libraries(penumbra-cpu-tests PRIVATE scenegraph doctest::doctest
@@ -23,7 +24,7 @@ doctest_discover_tests(penumbra-cpu-tests TEST_PREFIX "cpu: ")
 # Every model of a glTF-Sample-Assets folder. Only built when the folder is given; a folder
 # that is given but missing already failed at configure time (tests/CMakeLists.txt).
 if(PENUMBRA_SAMPLE_ASSETS)
-    add_executable(penumbra-sample-tests main.cpp SampleAssetsTest.cpp)
+    add_executable(penumbra-sample-tests main.cpp SampleAssetsTest.cpp TangentMeasurementTest.cpp)
     target_link_libraries(penumbra-sample-tests PRIVATE scenegraph doctest::doctest
         nlohmann_json::nlohmann_json)
     target_compile_definitions(penumbra-sample-tests PRIVATE
@@ -50,7 +51,7 @@ add_test(NAME "penumbra-info reports a bad file and exits 1"
 
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
-foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp
+foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
                         CameraPathTest.cpp PhongMappingTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
                         TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
