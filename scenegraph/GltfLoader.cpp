@@ -44,7 +44,7 @@ struct CallbackContext {
     TinygltfInput* input = nullptr; // the resources the loader resolved itself
 };
 
-const std::vector<uint8_t>* servedResource(const std::string& path, const CallbackContext& ctx) {
+std::vector<uint8_t>* servedResource(const std::string& path, const CallbackContext& ctx) {
     const std::string name = resourceName(path, ctx.folder.string());
     const auto it = name.empty() ? ctx.input->served.end() : ctx.input->served.find(name);
     return it == ctx.input->served.end() ? nullptr : &it->second;
@@ -84,8 +84,9 @@ std::string expandFilePath(const std::string& path, void*) {
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                    void* user) {
     const auto* ctx = static_cast<CallbackContext*>(user);
-    if (const auto* served = servedResource(path, *ctx)) {
-        *out = *served;
+    if (auto* served = servedResource(path, *ctx)) {
+        // tinygltf reads each resource once: hand the bytes over instead of copying them.
+        *out = std::move(*served);
         return true;
     }
     if (!isInsideFolder(path, ctx->folder)) {
@@ -122,7 +123,10 @@ bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::s
         decodeImage(bytes, size_t(std::max(size, 0)), ctx->options->limits.maxImagePixels,
                     !ctx->options->decodeImages);
     if (!decoded.error.empty()) {
-        const std::string source = image->uri.empty() ? "" : " (" + image->uri + ")";
+        const std::string source = image->uri.empty() ? ""
+                                   : !resourceName(image->uri, "").empty()
+                                       ? " (data URI)"
+                                       : " (" + image->uri + ")";
         ctx->warnings->push_back("image " + std::to_string(index) + source + ": " + decoded.error +
                                  "; drawn without it");
         return true;

@@ -54,11 +54,15 @@ TinygltfInput prepareTinygltfInput(nlohmann::json doc, const GlbChunks* glb,
             const std::string name = kPrefix + std::string("buffer/") + std::to_string(i);
             // tinygltf refuses an empty file and wants exactly byteLength bytes: it gets one
             // byte, and the real data replaces it after parsing.
-            std::vector<uint8_t> served = data.empty() ? std::vector<uint8_t>(1, 0) : data;
-            b["byteLength"] = served.size();
             b["uri"] = name;
-            input.served[name] = std::move(served);
-            input.bufferData[i] = std::move(data);
+            if (data.empty()) {
+                b["byteLength"] = 1;
+                input.served[name] = std::vector<uint8_t>(1, 0);
+                input.bufferData[i] = std::vector<uint8_t>(); // put back: no data
+            } else {
+                b["byteLength"] = data.size();
+                input.served[name] = std::move(data); // tinygltf's buffer gets these bytes
+            }
         }
     }
     if (auto images = doc.find("images"); images != doc.end()) {
@@ -105,10 +109,10 @@ TinygltfInput prepareTinygltfInput(nlohmann::json doc, const GlbChunks* glb,
 
 void restoreAfterParse(TinygltfInput& input, tinygltf::Model& model) {
     for (size_t i = 0; i < input.bufferData.size() && i < model.buffers.size(); ++i) {
-        if (!input.bufferData[i])
-            continue;
-        model.buffers[i].data = std::move(*input.bufferData[i]);
-        model.buffers[i].uri.clear();
+        if (model.buffers[i].uri.rfind(kPrefix, 0) == 0)
+            model.buffers[i].uri.clear(); // a resource name, not the file's uri
+        if (input.bufferData[i])
+            model.buffers[i].data = std::move(*input.bufferData[i]);
     }
     for (size_t i = 0; i < input.imageUri.size() && i < model.images.size(); ++i)
         if (input.imageUri[i])

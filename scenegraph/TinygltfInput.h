@@ -27,9 +27,10 @@ struct TinygltfInput {
     std::map<std::string, std::vector<uint8_t>> served;
 
     // Put back after parsing:
-    std::vector<std::optional<std::vector<uint8_t>>> bufferData; // by buffer; nullopt: tinygltf's
-    std::vector<std::optional<std::string>> imageUri;            // the original data URIs
-    std::vector<std::string> imageError;                         // a data URI that did not decode
+    // By buffer: the data to put back (a buffer without data); nullopt: tinygltf's is right.
+    std::vector<std::optional<std::vector<uint8_t>>> bufferData;
+    std::vector<std::optional<std::string>> imageUri; // the original data URIs
+    std::vector<std::string> imageError;              // a data URI that did not decode
     struct PrimitiveIndices {
         size_t mesh, primitive;
         int accessor;
