@@ -29,6 +29,7 @@ packages=(
     libimgui-dev libstb-dev xvfb xauth xfonts-base xdotool
     libembree-dev # the ray-cast shadow reference (render/reference)
     gnuplot-nox # penumbra-bench draws its charts with it
+    dpkg-dev # dpkg-shlibdeps: cpack -G DEB lists the package's run-time libraries
 )
 missing=()
 for p in "${packages[@]}"; do
