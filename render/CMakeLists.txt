@@ -32,6 +32,7 @@ add_library(render
     passes/MotionBlurPass.cpp
     passes/ShadowPass.cpp
     FrameTimer.cpp
+    DeformationBuffers.cpp
     DrawList.cpp
     GpuScene.cpp
     ImageIo.cpp

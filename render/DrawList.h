@@ -4,6 +4,12 @@
 // scale) are left out. Opaque and mask items come first; blended items follow, sorted back to
 // front by their bounds' centre in view space. rebuild() reuses the list's storage, so a steady
 // frame allocates nothing here.
+//
+// Deformed items (render/DeformationBuffers.h): a skinned primitive's world matrix is a
+// translation to its anchor, the first joint's position, because its joint matrices are
+// relative to that point (the mesh node's own transform is unused, as glTF says); its bounds are
+// the posed joint bounds (scenegraph/PosedBounds.h). Morphed and instanced items keep their node's
+// matrices; their bounds grow by the weighted displacements and cover every instance.
 
 #include "render/GpuScene.h"
 #include "render/core/FrameContext.h"
@@ -19,17 +25,29 @@ struct DrawItem {
     glm::dmat4 previousWorld{1.0};
     double viewDepth = 0.0; // distance along the view axis of the bounds' centre
     bool blended = false;
+    Aabb localBounds; // bounds in the space `world` maps to world (the primitive's, if rigid)
+    // Deformation; all zero for a rigid item. DeformationBuffers::update() fills the offsets.
+    SkinId skin;                            // valid: skinned by this skin
+    bool morphed = false;                   // morph targets with the node's weights
+    uint32_t instanceCount = 0;             // > 0: EXT_mesh_gpu_instancing
+    uint32_t jointBase = 0, jointCount = 0; // into the frame's joint matrices
+    uint32_t morphBase = 0, morphCount = 0; // into the frame's active morph weights
+    uint64_t deformation = 0;               // changes whenever the frame's poses change
+    bool deformed() const { return skin.valid() || morphed || instanceCount > 0; }
 };
 
 struct DrawList {
     std::vector<DrawItem> items;
     size_t firstBlended = 0;   // items[firstBlended..] are blended, back to front
     Aabb casterBounds;         // world bounds of everything drawn (all items cast shadows)
-    bool anyNodeMoved = false; // some item's world matrix differs from the previous frame's
+    bool anyNodeMoved = false; // some item's world matrix (or pose) differs from last frame's
+    bool anyDeformed = false;  // some item is skinned, morphed or instanced
 
     void rebuild(GpuScene& gpuScene, const FrameContext& frame);
 
 private:
+    void addDeformed(GpuScene& gpuScene, const FrameContext& frame, NodeId id);
+
     std::vector<DrawItem> mBlended; // scratch, kept for its capacity
 };
 

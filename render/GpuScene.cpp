@@ -49,6 +49,53 @@ GLint minFilter(const Sampler& s) {
     return linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
 }
 
+GlBuffer storageBuffer(const void* data, size_t bytes, const char* label) {
+    GlBuffer buffer = GlBuffer::create();
+    buffer.label(label);
+    glNamedBufferStorage(buffer.id(), GLsizeiptr(bytes), data, 0);
+    return buffer;
+}
+
+// Skin influences and morph displacements of one primitive (shaders/common/skinning.glsl and
+// morph.glsl read them by gl_VertexID).
+void uploadDeformation(GpuPrimitive& gpu, const Primitive& primitive) {
+    if (primitive.skinned()) {
+        static_assert(sizeof(SkinInfluence) == 32, "std430 layout of SkinInfluence");
+        gpu.influences =
+            storageBuffer(primitive.influences.data(),
+                          primitive.influences.size() * sizeof(SkinInfluence), "skin-influences");
+        gpu.influenceSets = primitive.influenceSets;
+    }
+    if (!primitive.morphed())
+        return;
+    bool normals = false, tangents = false;
+    for (const MorphTarget& target : primitive.targets) {
+        normals = normals || !target.normals.empty();
+        tangents = tangents || !target.tangents.empty();
+    }
+    const size_t n = primitive.positions.size();
+    gpu.vertexCount = uint32_t(n);
+    gpu.morphTargets = uint32_t(primitive.targets.size());
+    gpu.morphSlots = 1 + (normals ? 1 : 0) + (tangents ? 1 : 0);
+    gpu.morphNormalSlot = normals ? 1 : -1;
+    gpu.morphTangentSlot = tangents ? int(gpu.morphSlots) - 1 : -1;
+    std::vector<glm::vec4> data(size_t(gpu.morphTargets) * gpu.morphSlots * n, glm::vec4(0.0f));
+    auto fill = [&](size_t target, int slot, const std::vector<glm::vec3>& values) {
+        if (slot < 0 || values.size() != n)
+            return;
+        glm::vec4* out = &data[(target * gpu.morphSlots + size_t(slot)) * n];
+        for (size_t v = 0; v < n; ++v)
+            out[v] = glm::vec4(values[v], 0.0f);
+    };
+    for (size_t t = 0; t < primitive.targets.size(); ++t) {
+        fill(t, 0, primitive.targets[t].positions);
+        fill(t, gpu.morphNormalSlot, primitive.targets[t].normals);
+        fill(t, gpu.morphTangentSlot, primitive.targets[t].tangents);
+    }
+    gpu.morphDisplacements =
+        storageBuffer(data.data(), data.size() * sizeof(glm::vec4), "morph-displacements");
+}
+
 } // namespace
 
 GpuScene::GpuScene(const Scene& scene) : mScene(&scene) {
@@ -86,8 +133,20 @@ GpuScene::GpuScene(const Scene& scene) : mScene(&scene) {
             gpu.elementCount = GLsizei(primitive.elementCount());
             gpu.material = primitive.material;
             gpu.bounds = primitive.bounds;
+            gpu.source = &primitive;
+            uploadDeformation(gpu, primitive);
             mMeshes[m].primitives.push_back(std::move(gpu));
         }
+    }
+
+    mInstanceBuffers.resize(scene.nodeCount());
+    for (size_t i = 0; i < scene.nodeCount(); ++i) {
+        const std::vector<glm::dmat4>& instances = scene.node(NodeId{i}).instances;
+        if (instances.empty())
+            continue;
+        const std::vector<glm::mat4> matrices(instances.begin(), instances.end());
+        mInstanceBuffers[i] = storageBuffer(matrices.data(), matrices.size() * sizeof(glm::mat4),
+                                            "instance-matrices");
     }
 
     for (const auto& texture : scene.textures) {

@@ -21,7 +21,16 @@ struct GpuPrimitive {
     bool hasTangents = false;
     bool hasColors = false;
     MaterialId material;
-    Aabb bounds; // model space
+    Aabb bounds;                       // model space
+    const Primitive* source = nullptr; // the scene's primitive (deformation bounds)
+    // Deformation data, uploaded only for primitives that have it (shader storage buffers read
+    // by gl_VertexID): skin influences, and morph displacements with their layout
+    // (shaders/common/morph.glsl).
+    GlBuffer influences;
+    uint32_t influenceSets = 0;
+    GlBuffer morphDisplacements;
+    uint32_t morphTargets = 0, morphSlots = 0, vertexCount = 0;
+    int morphNormalSlot = -1, morphTangentSlot = -1;
 };
 
 struct GpuMesh {
@@ -41,6 +50,10 @@ public:
     // 0 when the image was not decoded. Created on first use.
     GLuint texture(TextureId id, bool srgb);
     GLuint sampler(TextureId id) const { return mSamplers[id.index()].id(); }
+    // The instance matrices of an EXT_mesh_gpu_instancing node (0 when it has none).
+    GLuint instanceBuffer(NodeId id) const {
+        return id.index() < mInstanceBuffers.size() ? mInstanceBuffers[id.index()].id() : 0;
+    }
     // Triangles skipped because their mode is points or lines (reported once by the app).
     size_t skippedPrimitives() const { return mSkippedPrimitives; }
 
@@ -51,6 +64,7 @@ private:
     Material mDefaultMaterial;
     PhongMaterial mDefaultPhongMaterial;
     std::vector<GlSampler> mSamplers;
+    std::vector<GlBuffer> mInstanceBuffers; // per node; empty handles for the others
     std::map<std::pair<uint32_t, bool>, GlTexture> mTextures;
     size_t mSkippedPrimitives = 0;
 };

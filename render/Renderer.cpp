@@ -1,5 +1,6 @@
 #include "render/Renderer.h"
 
+#include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
 #include "render/GpuLight.h"
 #include "render/GpuScene.h"
@@ -106,7 +107,8 @@ Renderer::Renderer(std::filesystem::path shaderFolder)
     : mShaders(std::move(shaderFolder)), mShadowPass(std::make_unique<ShadowPass>(mShaders)),
       mForwardPass(std::make_unique<ForwardPhongPass>(mShaders)),
       mMotionBlurPass(std::make_unique<MotionBlurPass>(mShaders)),
-      mDisplayPass(std::make_unique<DisplayPass>(mShaders)), mDraws(std::make_unique<DrawList>()) {}
+      mDisplayPass(std::make_unique<DisplayPass>(mShaders)), mDraws(std::make_unique<DrawList>()),
+      mDeformation(std::make_unique<DeformationBuffers>()) {}
 
 Renderer::~Renderer() {
     // glDeleteProgram only flags the program that is still current; unbind it so every
@@ -156,6 +158,8 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         makeFrame(scene, camera, settings.width, settings.height, settings.depth.reversedZ);
     DrawList& draws = *mDraws;
     draws.rebuild(*mGpuScene, frame);
+    mDeformation->update(scene, draws, shutterVelocity ? motion : nullptr);
+    const DeformationBuffers* deformation = draws.anyDeformed ? mDeformation.get() : nullptr;
 
     mLights.clear();
     mLightIds.clear();
@@ -193,7 +197,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     if (anyCaster || !skip)
         mTimer.begin("shadow");
     const ShadowPass::Outputs& shadows = mShadowPass->execute(
-        {scene, *mGpuScene, draws, frame, settings.shadows, mLights, mLightIds, skip});
+        {scene, *mGpuScene, draws, frame, settings.shadows, mLights, mLightIds, skip, deformation});
     if (anyCaster || !skip)
         mTimer.end();
     stats.shadowMaps = shadows.maps2D.size() + shadows.cubes.size();
@@ -226,12 +230,13 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     const ForwardPhongPass::Counts main =
         mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
-                               shutterVelocity ? motion : nullptr});
+                               shutterVelocity ? motion : nullptr, deformation});
     if (frame.reversedZ)
         glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     mTimer.end();
     stats.passes.main = 1;
     stats.mainDraws = main.draws;
+    stats.instancesDrawn = main.instances;
     stats.programSwitches += main.programSwitches;
 
     // No pixel moves when the camera and (for object velocities) every drawn node stand

@@ -31,6 +31,7 @@ namespace penumbra {
 
 class GpuScene;
 struct DrawList;
+class DeformationBuffers;
 class ShadowPass;
 class ForwardPhongPass;
 class MotionBlurPass;
@@ -52,6 +53,7 @@ struct FrameStats {
         size_t shadow = 0, main = 0, blur = 0, display = 0;
     } passes;
     size_t shadowDraws = 0, mainDraws = 0; // draw calls per pass
+    size_t instancesDrawn = 0;             // main pass: mainDraws with every instance counted
     size_t shadowMapsRendered = 0;         // maps drawn this frame (a cube map counts once)
     size_t shadowMapsReused = 0;           // maps kept from an earlier frame unchanged
     size_t culledShadowLights = 0;         // casting lights that light nothing visible
@@ -119,6 +121,7 @@ private:
     MotionBlurSettings mBlurSettings;
     // Per-frame storage, kept for its capacity: a steady frame allocates nothing.
     std::unique_ptr<DrawList> mDraws;
+    std::unique_ptr<DeformationBuffers> mDeformation;
     std::vector<PhongLight> mLights;
     std::vector<LightId> mLightIds;
     std::vector<GpuLight> mGpuLights;

@@ -12,11 +12,14 @@ add_library(scenegraph
     GltfLoader.cpp
     GltfPrecheck.cpp
     ImageDecoder.cpp
+    InstancingImport.cpp
     Material.cpp
     PhongMapping.cpp
     Scene.cpp
     SceneAssembly.cpp
     SceneSummary.cpp
+    SkinImport.cpp
+    PosedBounds.cpp
     Transform.cpp
 )
 target_include_directories(scenegraph PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")

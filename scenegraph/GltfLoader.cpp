@@ -4,7 +4,10 @@
 #include "AssetPath.h"
 #include "GltfPrecheck.h"
 #include "ImageDecoder.h"
+#include "InstancingImport.h"
 #include "LoadError.h"
+#include "PosedBounds.h"
+#include "SkinImport.h"
 
 #include <tiny_gltf.h>
 
@@ -20,8 +23,8 @@ namespace penumbra {
 
 const std::vector<std::string>& supportedExtensions() {
     static const std::vector<std::string> list = {
-        "KHR_lights_punctual",   "KHR_materials_emissive_strength", "KHR_materials_unlit",
-        "KHR_mesh_quantization", "KHR_texture_transform",
+        "EXT_mesh_gpu_instancing", "KHR_lights_punctual",   "KHR_materials_emissive_strength",
+        "KHR_materials_unlit",     "KHR_mesh_quantization", "KHR_texture_transform",
     };
     return list;
 }
@@ -146,10 +149,8 @@ public:
         importNodes();
         importAnimations();
         importScenes();
-        if (!mModel.skins.empty())
-            mWarnings.push_back(std::to_string(mModel.skins.size()) +
-                                " skin(s) are not supported yet: skinned meshes are drawn in "
-                                "their bind pose");
+        mScene.skins = importSkins(mModel, mAccessors, mScene.nodeCount());
+        checkSkinnedMeshes(mScene);
         const std::string problem = mScene.finalize();
         if (!problem.empty())
             throw LoadError(problem);
@@ -403,6 +404,8 @@ private:
             }
         }
 
+        importSkinAttributes(mModel, src, mAccessors, p, where);
+
         if (src.indices >= 0) {
             p.indices = mAccessors.readIndices(src.indices, where);
             for (size_t i = 0; i < p.indices.size(); ++i)
@@ -449,6 +452,7 @@ private:
         }
         if (p.normals.empty() && p.mode == PrimitiveMode::Triangles)
             generateFlatNormals(p);
+        computeDeformationBounds(p);
         return p;
     }
 
@@ -490,6 +494,14 @@ private:
             expand(p.texcoords[0]);
             expand(p.texcoords[1]);
             expand(p.colors);
+            if (p.influenceSets > 0) { // influenceSets entries per vertex
+                std::vector<SkinInfluence> out;
+                out.reserve(p.indices.size() * p.influenceSets);
+                for (uint32_t i : p.indices)
+                    for (uint32_t s = 0; s < p.influenceSets; ++s)
+                        out.push_back(p.influences[size_t(i) * p.influenceSets + s]);
+                p.influences = std::move(out);
+            }
             for (auto& t : p.targets) {
                 expand(t.positions);
                 expand(t.normals);
@@ -636,6 +648,11 @@ private:
                                     " does not exist (" + std::to_string(size) + ")");
             };
             checkRef(src.mesh, mScene.meshes.size(), "mesh");
+            checkRef(src.skin, mModel.skins.size(), "skin");
+            if (src.skin >= 0)
+                node.skin = SkinId{uint32_t(src.skin)};
+            if (src.mesh >= 0)
+                node.instances = importInstances(src, mAccessors, where);
             checkRef(src.camera, mScene.cameras.size(), "camera");
             if (src.mesh >= 0)
                 node.mesh = MeshId{uint32_t(src.mesh)};

@@ -33,5 +33,6 @@ using ImageId = Id<struct ImageTag>;
 using CameraId = Id<struct CameraTag>;
 using LightId = Id<struct LightTag>;
 using AnimationId = Id<struct AnimationTag>;
+using SkinId = Id<struct SkinTag>;
 
 } // namespace penumbra

@@ -4,6 +4,7 @@
 
 #include "Bounds.h"
 #include "Ids.h"
+#include "Skin.h"
 
 #include <glm/glm.hpp>
 
@@ -31,10 +32,21 @@ struct Primitive {
     std::vector<glm::vec4> colors; // COLOR_0, RGB files get alpha 1
     std::vector<uint32_t> indices; // empty: draw vertices in order
     std::vector<MorphTarget> targets;
+    // Skinning: influenceSets JOINTS_n/WEIGHTS_n pairs per vertex, vertex-major (vertex v's set
+    // s at v * influenceSets + s); empty for a rigid primitive.
+    std::vector<SkinInfluence> influences;
+    uint32_t influenceSets = 0;
+    // Per joint index: the bounds of the vertices it moves with a nonzero weight (model space);
+    // per morph target: the bounds of its POSITION displacements. computeDeformationBounds()
+    // (PosedBounds.h) fills both.
+    std::vector<Aabb> jointBounds;
+    std::vector<Aabb> targetBounds;
     MaterialId material;           // invalid: the glTF default material
     Aabb bounds;                   // from the POSITION accessor
     bool normalsGenerated = false; // flat normals made on load because the file had none
 
+    bool skinned() const { return influenceSets > 0; }
+    bool morphed() const { return !targets.empty(); }
     size_t vertexCount() const { return positions.size(); }
     size_t elementCount() const { return indices.empty() ? positions.size() : indices.size(); }
     size_t triangleCount() const {

@@ -24,7 +24,10 @@ struct Node {
     MeshId mesh;
     CameraId camera;
     LightId light;
-    std::vector<float> weights; // morph target weights (parsed and animated, not yet drawn)
+    SkinId skin;                // with a mesh: the mesh is skinned (its node transform is unused)
+    std::vector<float> weights; // morph target weights (the mesh's unless the node has its own)
+    // EXT_mesh_gpu_instancing: the mesh is drawn once per matrix (instance -> node space).
+    std::vector<glm::dmat4> instances;
 
     glm::dmat4 localMatrix() const { return matrix ? *matrix : trs.toMatrix(); }
 };

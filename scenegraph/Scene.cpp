@@ -1,5 +1,7 @@
 #include "Scene.h"
 
+#include "PosedBounds.h"
+
 #include <algorithm>
 #include <string>
 
@@ -15,7 +17,10 @@ NodeId Scene::addNode(Node node) {
     mFrameWorld.emplace_back(1.0);
     mLocalDirty.push_back(1);
     mChanged.push_back(0);
+    mNewHistory.push_back(1);
     mHasHistory.push_back(0); // its first update is its first frame
+    mPreviousWeights.push_back(mNodes.back().weights);
+    mFrameWeights.push_back(mNodes.back().weights);
     return id;
 }
 
@@ -181,12 +186,22 @@ void Scene::update(double time) {
     // frame: its previous matrix is its current one, not an identity or a stale matrix.
     for (NodeId id : mActiveOrder) {
         const size_t i = id.index();
-        if (!mHasHistory[i] || newHistory) {
+        mNewHistory[i] = !mHasHistory[i] || newHistory;
+        if (mNewHistory[i]) {
             mPreviousWorld[i] = mWorld[i];
             mHasHistory[i] = 1;
         }
     }
     mFrameWorld = mWorld;
+    // Morph weights follow the same rule; copies between equal-sized vectors allocate nothing.
+    for (NodeId id : mActiveOrder) {
+        const size_t i = id.index();
+        const std::vector<float>& weights = mNodes[i].weights;
+        if (weights.empty() && mFrameWeights[i].empty())
+            continue;
+        mPreviousWeights[i] = mNewHistory[i] ? weights : mFrameWeights[i];
+        mFrameWeights[i] = weights;
+    }
     mPreviousCameras = newHistory ? cameras : mCamerasAtUpdate;
     mCamerasAtUpdate = cameras;
     mHistoryValid = true;
@@ -278,11 +293,45 @@ std::vector<NodeId> Scene::meshNodes() const {
     return filterNodes(mActiveOrder, mNodes, [](const Node& n) { return n.mesh.valid(); });
 }
 
+void Scene::evaluateWeights(double time, std::vector<std::vector<float>>& out) const {
+    out.resize(mNodes.size());
+    for (size_t i = 0; i < mNodes.size(); ++i)
+        out[i] = mNodes[i].weights;
+    auto apply = [&](const Animation& animation) {
+        for (const AnimationChannel& channel : animation.channels) {
+            if (channel.path != AnimationPath::Weights)
+                continue;
+            const AnimationSampler& sampler = animation.samplers[channel.sampler];
+            std::vector<float>& weights = out[channel.node.index()];
+            weights.resize(sampler.components);
+            sampler.sample(time, weights);
+        }
+    };
+    if (mPlayingAll) {
+        for (const Animation& a : animations)
+            apply(a);
+    } else {
+        for (AnimationId id : mPlaying)
+            if (id.index() < animations.size())
+                apply(animations[id.index()]);
+    }
+}
+
 Aabb Scene::nodeBounds(NodeId id) const {
     const Node& n = mNodes[id.index()];
     if (!n.mesh.valid())
         return {};
-    return meshes[n.mesh.index()].bounds.transformed(mWorld[id.index()]);
+    if (!drawnDeformed(*this, id))
+        return meshes[n.mesh.index()].bounds.transformed(mWorld[id.index()]);
+    Aabb box;
+    for (const Primitive& p : meshes[n.mesh.index()].primitives) {
+        if (p.skinned() && n.skin.valid())
+            box.extend(skinnedBounds(p, skins[n.skin.index()], mWorld, glm::dmat4(1.0),
+                                     morphGrowth(p, n.weights)));
+        else
+            box.extend(rigidPrimitiveBounds(p, n).transformed(mWorld[id.index()]));
+    }
+    return box;
 }
 
 Aabb Scene::worldBounds() const {

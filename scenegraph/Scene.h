@@ -20,6 +20,7 @@
 #include "Material.h"
 #include "Mesh.h"
 #include "Node.h"
+#include "Skin.h"
 #include "Texture.h"
 
 #include <glm/glm.hpp>
@@ -47,6 +48,7 @@ public:
     std::vector<Camera> cameras;
     std::vector<Light> lights;
     std::vector<Animation> animations;
+    std::vector<Skin> skins;
     std::vector<SceneRoots> sceneRoots;
 
     // --- Node hierarchy -------------------------------------------------------------------
@@ -83,9 +85,20 @@ public:
     // Equals worldMatrix() after update(time); the shutter-exact velocities evaluate the
     // shutter's open and close times with it.
     void evaluateWorldMatrices(double time, std::vector<glm::dmat4>& out) const;
+    // The same for morph weights: out[node] = the weights the playing animations give node at
+    // `time` (its current weights where no channel animates them).
+    void evaluateWeights(double time, std::vector<std::vector<float>>& out) const;
 
     const glm::dmat4& worldMatrix(NodeId id) const { return mWorld[id.index()]; }
     const glm::dmat4& previousWorldMatrix(NodeId id) const { return mPreviousWorld[id.index()]; }
+    // All nodes' matrices, indexed by NodeId::index() (a skin reads its joints' from these).
+    const std::vector<glm::dmat4>& worldMatrices() const { return mWorld; }
+    const std::vector<glm::dmat4>& previousWorldMatrices() const { return mPreviousWorld; }
+    // A mesh node's morph weights at the previous update() under the same history rule as the
+    // world matrices (equal to node(id).weights on a node's first frame and after a reset).
+    const std::vector<float>& previousWeights(NodeId id) const {
+        return mPreviousWeights[id.index()];
+    }
     // cameras[id] as it was at the previous update() (equal to it after a history reset), so a
     // zoom (yfov change) gives the right velocity.
     const Camera& previousCamera(CameraId id) const;
@@ -102,7 +115,8 @@ public:
     std::vector<NodeId> lightNodes() const;
     std::vector<NodeId> meshNodes() const;
 
-    // World-space bounds of a node's own mesh, and of the whole active scene.
+    // World-space bounds of a node's own mesh as drawn now (posed by its skin, grown by its
+    // morph weights, over all its instances), and of the whole active scene.
     Aabb nodeBounds(NodeId id) const;
     Aabb worldBounds() const;
 
@@ -118,9 +132,11 @@ private:
     std::vector<glm::dmat4> mWorld;
     std::vector<glm::dmat4> mPreviousWorld;
     std::vector<glm::dmat4> mFrameWorld; // mWorld as the last update() left it
-    std::vector<uint8_t> mLocalDirty;    // 1: local transform changed since the last update
-    std::vector<uint8_t> mChanged;       // scratch: world matrix recomputed in this update
-    std::vector<uint8_t> mHasHistory;    // 1: mPreviousWorld holds this node's last-frame matrix
+    std::vector<std::vector<float>> mPreviousWeights, mFrameWeights; // as the matrices
+    std::vector<uint8_t> mLocalDirty; // 1: local transform changed since the last update
+    std::vector<uint8_t> mChanged;    // scratch: world matrix recomputed in this update
+    std::vector<uint8_t> mHasHistory; // 1: mPreviousWorld holds this node's last-frame matrix
+    std::vector<uint8_t> mNewHistory; // scratch: 1 where this update() starts a history
     std::vector<Camera> mCamerasAtUpdate, mPreviousCameras; // cameras at the last two updates
     std::vector<NodeId> mActiveOrder;
     std::vector<AnimationId> mPlaying;

@@ -1,10 +1,24 @@
 // Main pass vertex stage: camera-relative world position and normal for per-fragment Phong,
 // and this frame's and last frame's clip positions for the velocity target. Variant defines
 // (render/passes/PhongVariant.h): NORMAL_MAP passes the tangent, VERTEX_COLORS the colour,
-// SHUTTER_VELOCITY the shutter's close-time clip position.
+// SHUTTER_VELOCITY the shutter's close-time clip position; MORPH_TARGETS, SKINNING and
+// INSTANCING deform the vertex (morph, then skin, then the instance matrix) at every time the
+// velocity needs.
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
 #include "common/shadow_coords.glsl"
+#if defined(SKINNING) || defined(INSTANCING)
+#include "common/deform_normal.glsl"
+#endif
+#ifdef SKINNING
+#include "common/skinning.glsl"
+#endif
+#ifdef MORPH_TARGETS
+#include "common/morph.glsl"
+#endif
+#ifdef INSTANCING
+#include "common/instancing.glsl"
+#endif
 
 layout(location = ATTRIBUTE_POSITION) in vec3 aPosition;
 layout(location = ATTRIBUTE_NORMAL) in vec3 aNormal;
@@ -46,11 +60,50 @@ out vec4 vShadowOffset[SHADOW_MAPS_2D];
 #endif
 
 void main() {
-    vec4 world = uModel * vec4(aPosition, 1.0);
-    vPosition = world.xyz;
-    vNormal = uNormalMatrix * aNormal;
+    // The model-space vertex now and at the velocity's other time(s); deformed variants change
+    // them below, the rest draw the attributes as they are.
+    vec4 position = vec4(aPosition, 1.0);
+    vec4 previousPosition = position;
+    vec4 closePosition = position;
+    vec3 modelNormal = aNormal;
+    mat3 normalMatrix = uNormalMatrix;
 #ifdef NORMAL_MAP
-    vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w);
+    vec3 tangent = aTangent.xyz;
+#endif
+#ifdef MORPH_TARGETS
+    morphPositions(position.xyz, previousPosition.xyz, closePosition.xyz);
+    modelNormal = morphAttribute(modelNormal, uMorphSlots.y);
+#ifdef NORMAL_MAP
+    tangent = morphAttribute(tangent, uMorphSlots.z);
+#endif
+#endif
+#ifdef SKINNING
+    mat4 skin = skinMatrix(0);
+    position = skin * position;
+    previousPosition = skinMatrix(1) * previousPosition;
+#ifdef SHUTTER_VELOCITY
+    closePosition = skinMatrix(2) * closePosition;
+#endif
+    modelNormal = cofactorNormalMatrix(mat3(skin)) * modelNormal;
+#ifdef NORMAL_MAP
+    tangent = mat3(skin) * tangent;
+#endif
+#endif
+#ifdef INSTANCING
+    mat4 instance = instanceMatrices[gl_InstanceID];
+    position = instance * position;
+    previousPosition = instance * previousPosition;
+    closePosition = instance * closePosition;
+    normalMatrix = normalMatrix * cofactorNormalMatrix(mat3(instance));
+#ifdef NORMAL_MAP
+    tangent = mat3(instance) * tangent;
+#endif
+#endif
+    vec4 world = uModel * position;
+    vPosition = world.xyz;
+    vNormal = normalMatrix * modelNormal;
+#ifdef NORMAL_MAP
+    vTangent = vec4(mat3(uModel) * tangent, aTangent.w);
 #endif
 #ifdef VERTEX_COLORS
     vColor = aColor;
@@ -58,9 +111,9 @@ void main() {
     vTexcoord0 = aTexcoord0;
     vTexcoord1 = aTexcoord1;
     vClip = uViewProjection * world;
-    vPreviousClip = uPreviousModelViewProjection * vec4(aPosition, 1.0);
+    vPreviousClip = uPreviousModelViewProjection * previousPosition;
 #ifdef SHUTTER_VELOCITY
-    vCloseClip = uCloseModelViewProjection * vec4(aPosition, 1.0);
+    vCloseClip = uCloseModelViewProjection * closePosition;
 #endif
 #if SHADOW_MAPS_2D > 0
     // A zero, NaN or infinite normal in the data: no normal offset.

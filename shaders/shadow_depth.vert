@@ -1,6 +1,17 @@
 // Shadow pass: positions into the light's clip space; depth is all that is written. The
-// ALPHA_TEST variant also passes what the cut-out test needs (base colour uv, vertex alpha).
+// ALPHA_TEST variant also passes what the cut-out test needs (base colour uv, vertex alpha);
+// MORPH_TARGETS, SKINNING and INSTANCING deform the vertex as phong.vert does, so the shadow
+// follows the pose.
 #include "common/bindings.glsl"
+#ifdef SKINNING
+#include "common/skinning.glsl"
+#endif
+#ifdef MORPH_TARGETS
+#include "common/morph.glsl"
+#endif
+#ifdef INSTANCING
+#include "common/instancing.glsl"
+#endif
 
 layout(location = ATTRIBUTE_POSITION) in vec3 aPosition;
 
@@ -23,5 +34,16 @@ void main() {
     vTexcoord = (uBaseColorTransform * vec3(uv, 1.0)).xy;
     vAlpha = uHasColors ? aColor.a : 1.0;
 #endif
-    gl_Position = uLightModelViewProjection * vec4(aPosition, 1.0);
+    vec4 position = vec4(aPosition, 1.0);
+#ifdef MORPH_TARGETS
+    vec3 unusedPrevious = position.xyz, unusedClose = position.xyz;
+    morphPositions(position.xyz, unusedPrevious, unusedClose);
+#endif
+#ifdef SKINNING
+    position = skinMatrix(0) * position;
+#endif
+#ifdef INSTANCING
+    position = instanceMatrices[gl_InstanceID] * position;
+#endif
+    gl_Position = uLightModelViewProjection * position;
 }

@@ -28,7 +28,9 @@ struct ShutterInterval {
 struct ShutterMotion {
     ShutterInterval interval;
     std::vector<glm::dmat4> openWorld, closeWorld; // per node (NodeId::index())
-    glm::dmat4 cameraOpen{1.0}, cameraClose{1.0};  // camera to world
+    // Morph weights per node at open and close (Scene::evaluateWeights); empty: no morphs move.
+    std::vector<std::vector<float>> openWeights, closeWeights;
+    glm::dmat4 cameraOpen{1.0}, cameraClose{1.0}; // camera to world
 
     // The nodes' matrices from Scene::evaluateWorldMatrices at the interval's ends; the camera
     // matrices are left to the caller (a camera node: openWorld[node], a path: its samples).
@@ -37,6 +39,8 @@ struct ShutterMotion {
         motion.interval = interval;
         scene.evaluateWorldMatrices(interval.open, motion.openWorld);
         scene.evaluateWorldMatrices(interval.close, motion.closeWorld);
+        scene.evaluateWeights(interval.open, motion.openWeights);
+        scene.evaluateWeights(interval.close, motion.closeWeights);
         return motion;
     }
 };

@@ -83,6 +83,18 @@ PhongVariant ForwardPhongPass::variantFor(GpuScene& gpuScene, const GpuPrimitive
     return variant.normalized();
 }
 
+PhongVariant ForwardPhongPass::variantFor(GpuScene& gpuScene, const DrawItem& item,
+                                          const PhongVariant& frame) {
+    PhongVariant variant = variantFor(gpuScene, *item.primitive, frame);
+    if (item.skin.valid())
+        variant.flags |= PhongVariant::Skinning;
+    if (item.morphed)
+        variant.flags |= PhongVariant::MorphTargets;
+    if (item.instanceCount > 0)
+        variant.flags |= PhongVariant::Instancing;
+    return variant;
+}
+
 const ForwardPhongPass::VariantProgram&
 ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     const uint64_t key = variant.key();
@@ -114,6 +126,7 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.linearSpotRamp = p.location("uLinearSpotRamp");
     entry.poissonRadius = p.location("uPoissonRadius");
     entry.shadowDepth = p.location("uShadowDepth");
+    entry.deformation.locate(p.id());
     return mPrograms.emplace(key, entry).first->second;
 }
 
@@ -179,7 +192,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     mPrepared.clear();
     for (size_t index = 0; index < in.draws.items.size(); ++index) {
         const DrawItem& item = in.draws.items[index];
-        const PhongVariant variant = variantFor(in.gpuScene, *item.primitive, frameFeatures);
+        const PhongVariant variant = variantFor(in.gpuScene, item, frameFeatures);
         const MaterialId material = item.primitive->material;
         mPrepared.push_back({&item, &variantProgram(variant), variant.key(),
                              material.valid() ? uint32_t(material.index()) : UINT32_MAX,
@@ -197,6 +210,9 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     const glm::dmat4 toRelative = in.frame.toCameraRelative();
     const glm::mat4 viewProjection(in.frame.viewProjection() * in.frame.fromCameraRelative());
     const glm::dmat4 previousViewProjection = in.frame.previousViewProjection();
+
+    if (in.deformation && in.draws.anyDeformed)
+        in.deformation->bindFrame();
 
     const VariantProgram* current = nullptr;
     uint32_t currentMaterial = 0;
@@ -278,10 +294,13 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
             // Open and close in one double-precision product each (as previous/current).
             const ShutterMotion& motion = *in.shutterMotion;
             const glm::dmat4& projection = in.frame.projection;
+            // A skinned item's open and close poses are in its joint matrices, relative to the
+            // anchor it is drawn at.
+            const bool skinned = item.skin.valid();
             const glm::mat4 open(projection * glm::inverse(motion.cameraOpen) *
-                                 motion.openWorld[item.node.index()]);
+                                 (skinned ? item.world : motion.openWorld[item.node.index()]));
             const glm::mat4 close(projection * glm::inverse(motion.cameraClose) *
-                                  motion.closeWorld[item.node.index()]);
+                                  (skinned ? item.world : motion.closeWorld[item.node.index()]));
             glProgramUniformMatrix4fv(id, vp.previousModelViewProjection, 1, GL_FALSE,
                                       glm::value_ptr(open));
             glProgramUniformMatrix4fv(id, vp.closeModelViewProjection, 1, GL_FALSE,
@@ -294,12 +313,20 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
         // A mirroring transform (negative determinant) reverses the winding on screen.
         glFrontFace(glm::determinant(glm::dmat3(item.world)) < 0.0 ? GL_CW : GL_CCW);
 
+        if (item.deformed()) {
+            DeformationBuffers::bindDraw(id, vp.deformation, item, in.gpuScene);
+            DeformationBuffers::draw(item);
+            ++counts.draws;
+            counts.instances += std::max<size_t>(item.instanceCount, 1);
+            continue;
+        }
         glBindVertexArray(primitive.vertexArray.id());
         if (primitive.indexed)
             glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
         else
             glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
         ++counts.draws;
+        ++counts.instances;
     }
 
     glDisablei(GL_BLEND, 0);

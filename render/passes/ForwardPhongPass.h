@@ -6,6 +6,7 @@
 // velocity. Each draw uses the phong variant of its features (PhongVariant), built on first
 // use and cached with its uniform locations.
 
+#include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
 #include "render/GpuLight.h"
 #include "render/RenderTargets.h"
@@ -38,9 +39,12 @@ public:
         // Velocity source `shutter`: velocities between these open and close matrices instead
         // of previous and current. Null: previous/current.
         const ShutterMotion* shutterMotion = nullptr;
+        // The frame's joint matrices and morph weights; null when no item is deformed.
+        const DeformationBuffers* deformation = nullptr;
     };
     struct Counts {
         size_t draws = 0;
+        size_t instances = 0; // primitives drawn, each instance of an instanced draw counted
         size_t programSwitches = 0;
     };
 
@@ -55,6 +59,9 @@ public:
     // The variant of one primitive in a frame (material and primitive flags added).
     static PhongVariant variantFor(GpuScene& gpuScene, const GpuPrimitive& primitive,
                                    const PhongVariant& frame);
+    // The same for a draw: adds the deformation flags of a skinned, morphed or instanced item.
+    static PhongVariant variantFor(GpuScene& gpuScene, const DrawItem& item,
+                                   const PhongVariant& frame);
     // The program of a variant (built on first use); for tests that inspect variants.
     const Program& program(const PhongVariant& variant) { return *variantProgram(variant).program; }
 
@@ -67,6 +74,7 @@ private:
         GLint baseTexcoord, baseTransform, emissiveTexcoord, emissiveTransform;
         GLint normalTexcoord, normalTransform, normalScale;
         GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth;
+        DeformationBuffers::Uniforms deformation;
     };
     struct PreparedDraw {
         const DrawItem* item;

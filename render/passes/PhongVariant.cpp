@@ -26,6 +26,9 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::ShutterVelocity, "SHUTTER_VELOCITY"},
     {PhongVariant::ShadowFactorOutput, "SHADOW_FACTOR_OUTPUT"},
     {PhongVariant::AdaptivePcf, "ADAPTIVE_PCF"},
+    {PhongVariant::Skinning, "SKINNING"},
+    {PhongVariant::MorphTargets, "MORPH_TARGETS"},
+    {PhongVariant::Instancing, "INSTANCING"},
 };
 
 } // namespace

@@ -33,6 +33,10 @@ struct PhongVariant {
         ShutterVelocity = 1u << 11,    // velocity source `shutter` (open/close matrices)
         ShadowFactorOutput = 1u << 12, // RenderSettings::shadowFactorOutput
         AdaptivePcf = 1u << 13,        // ShadowSettings::adaptivePcf
+        // per draw: deformed geometry (render/DeformationBuffers.h)
+        Skinning = 1u << 14,
+        MorphTargets = 1u << 15,
+        Instancing = 1u << 16,
     };
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags = DirectionalLights | PointLights | SpotLights;

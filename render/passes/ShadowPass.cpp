@@ -124,6 +124,27 @@ ShadowPass::DepthMap& ShadowPass::map(std::vector<DepthMap>& maps, size_t slot, 
     return depthMap;
 }
 
+const ShadowPass::DeformedProgram& ShadowPass::deformedProgram(const DrawItem& item,
+                                                               bool alphaTested) {
+    const int index = (item.skin.valid() ? 1 : 0) | (item.morphed ? 2 : 0) |
+                      (item.instanceCount > 0 ? 4 : 0) | (alphaTested ? 8 : 0);
+    DeformedProgram& entry = mDeformedPrograms[index];
+    if (entry.program)
+        return entry;
+    std::vector<ShaderDefine> defines;
+    if (index & 1)
+        defines.push_back({"SKINNING", "1"});
+    if (index & 2)
+        defines.push_back({"MORPH_TARGETS", "1"});
+    if (index & 4)
+        defines.push_back({"INSTANCING", "1"});
+    if (index & 8)
+        defines.push_back({"ALPHA_TEST", ""});
+    entry.program = &mShaders.get("shadow_depth.vert", "shadow_depth.frag", defines);
+    entry.uniforms.locate(entry.program->id());
+    return entry;
+}
+
 void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
                              const glm::dmat4& lightViewProjection, GLuint fbo, int size,
                              bool skipUnneededWork) {
@@ -145,9 +166,11 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
             if (alphaTested != (pass == 1))
                 continue;
             const glm::dmat4 modelToClip = lightViewProjection * item.world;
-            if (skipUnneededWork && outsideLightClip(modelToClip, primitive.bounds))
+            if (skipUnneededWork && outsideLightClip(modelToClip, item.localBounds))
                 continue;
-            const Program& program = alphaTested ? cutout : opaque;
+            const DeformedProgram* deformed =
+                item.deformed() ? &deformedProgram(item, alphaTested) : nullptr;
+            const Program& program = deformed ? *deformed->program : alphaTested ? cutout : opaque;
             if (&program != mCurrentProgram) {
                 program.use();
                 mCurrentProgram = &program;
@@ -167,6 +190,12 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
                             material.alphaMode == AlphaMode::Mask ? material.alphaCutoff : 0.5f);
                 glBindTextureUnit(TEXTURE_BASE_COLOR, texture);
                 glBindSampler(TEXTURE_BASE_COLOR, texture ? gpuScene.sampler(base.texture) : 0);
+            }
+            if (deformed) {
+                DeformationBuffers::bindDraw(program.id(), deformed->uniforms, item, gpuScene);
+                DeformationBuffers::draw(item);
+                ++mOut.draws;
+                continue;
             }
             glBindVertexArray(primitive.vertexArray.id());
             if (primitive.indexed)
@@ -190,13 +219,14 @@ size_t ShadowPass::allocatedBytes() const {
 void ShadowPass::updateCasters(const DrawList& draws) {
     bool same = mCasters.size() == draws.items.size();
     for (size_t i = 0; same && i < draws.items.size(); ++i)
-        same = mCasters[i] == CasterState{draws.items[i].primitive, draws.items[i].world};
+        same = mCasters[i] == CasterState{draws.items[i].primitive, draws.items[i].world,
+                                          draws.items[i].deformation};
     if (same)
         return;
     ++mCasterGeneration;
     mCasters.clear();
     for (const DrawItem& item : draws.items)
-        mCasters.push_back({item.primitive, item.world});
+        mCasters.push_back({item.primitive, item.world, item.deformation});
 }
 
 bool ShadowPass::needsRender(DepthMap& depthMap, const MapKey& key, bool skipUnneededWork) {
@@ -244,6 +274,8 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     for (const glm::dvec3& corner : viewCorners)
         viewBounds.extend(corner);
     updateCasters(in.draws);
+    if (in.deformation && in.draws.anyDeformed)
+        in.deformation->bindFrame();
     size_t next2D = 0, nextCube = 0;
     for (size_t i = 0; i < in.lights.size(); ++i) {
         // An invalid id is the renderer's default light, which always casts.

@@ -10,6 +10,7 @@
 // depths); a caster whose bounds lie outside a map's clip volume is not drawn into it. All
 // three leave the image bit for bit what a full shadow pass gives.
 
+#include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
 #include "render/core/FrameContext.h"
 #include "render/core/RenderSettings.h"
@@ -44,6 +45,8 @@ public:
         const std::vector<PhongLight>& lights;
         const std::vector<LightId>& lightIds;
         bool skipUnneededWork = true;
+        // The frame's joint matrices and morph weights; null when no item is deformed.
+        const DeformationBuffers* deformation = nullptr;
     };
     struct Outputs {
         std::vector<LightShadow> shadows;        // parallel to Inputs::lights
@@ -86,8 +89,16 @@ private:
     struct CasterState {
         const GpuPrimitive* primitive;
         glm::dmat4 world;
+        uint64_t deformation; // DrawItem::deformation: the pose the caster had
         bool operator==(const CasterState&) const = default;
     };
+    // The depth program of a deformed caster (skinning, morph, instancing, alpha test), built on
+    // first use, with its deformation uniforms.
+    struct DeformedProgram {
+        const Program* program = nullptr;
+        DeformationBuffers::Uniforms uniforms;
+    };
+    const DeformedProgram& deformedProgram(const DrawItem& item, bool alphaTested);
     DepthMap& map(std::vector<DepthMap>& maps, size_t slot, int size, bool cube);
     // True when the map must be (re)rendered for `key`; records the key.
     bool needsRender(DepthMap& depthMap, const MapKey& key, bool skipUnneededWork);
@@ -105,6 +116,7 @@ private:
     std::vector<CasterState> mCasters; // the draw list's casters as of mCasterGeneration
     uint64_t mCasterGeneration = 1;
     const Program* mCurrentProgram = nullptr;
+    DeformedProgram mDeformedPrograms[16];
 };
 
 } // namespace penumbra

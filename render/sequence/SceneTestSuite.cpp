@@ -2,6 +2,8 @@
 
 #include "scenegraph/JsonFields.h"
 
+#include <cstdlib>
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -122,6 +124,21 @@ void applyTolerances(const json& object, ComparisonTolerances& t, const std::str
     }
 }
 
+// A scene relative to the suite's folder, or under the Khronos sample models when it starts with
+// "$PENUMBRA_SAMPLE_ASSETS/" (they live outside the repository).
+std::filesystem::path scenePath(const std::string& value, const std::filesystem::path& folder,
+                                const std::string& where) {
+    const std::string prefix = "$PENUMBRA_SAMPLE_ASSETS/";
+    if (value.rfind(prefix, 0) != 0)
+        return folder / value;
+    const char* root = std::getenv("PENUMBRA_SAMPLE_ASSETS");
+    if (!root || !*root)
+        fail(where, "field 'scene': '" + value +
+                        "' needs the environment variable PENUMBRA_SAMPLE_ASSETS (the folder of "
+                        "the glTF sample models), which is not set");
+    return std::filesystem::path(root) / value.substr(prefix.size());
+}
+
 void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem::path& folder,
                      const std::string& where) {
     for (const auto& [key, value] : object.items()) {
@@ -132,7 +149,7 @@ void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem
                      "field 'name': '" + c.name +
                          "' may only use letters, digits, '_', '.' and '-' (it names files)");
         } else if (key == "scene") {
-            c.scene = folder / text(value, key, where);
+            c.scene = scenePath(text(value, key, where), folder, where);
         } else if (key == "camera") {
             if (!value.is_number_integer() || value.get<int>() < -1)
                 fail(where, "field 'camera': expected a camera index >= 0 or -1 (frame the "

@@ -8,6 +8,14 @@
 #define ATTRIBUTE_COLOR 5
 
 #define BUFFER_LIGHTS 0
+// Deformed geometry (render/DeformationBuffers.h): per frame the joint matrices and active morph
+// weights of every draw, per primitive its skin influences and morph displacements, per node
+// its instance matrices.
+#define BUFFER_JOINTS 1
+#define BUFFER_SKIN_INFLUENCES 2
+#define BUFFER_MORPH_TARGETS 3
+#define BUFFER_MORPH_WEIGHTS 4
+#define BUFFER_INSTANCES 5
 
 #define TEXTURE_BASE_COLOR 0
 #define TEXTURE_EMISSIVE 1

@@ -4,6 +4,7 @@ add_executable(penumbra-cpu-tests
     AnimationTest.cpp
     AssetPathTest.cpp
     CameraPathTest.cpp
+    DeformationLoadingTest.cpp
     LoaderErrorsTest.cpp
     PhongMappingTest.cpp
     SceneAssemblyTest.cpp

@@ -183,8 +183,10 @@ TEST_CASE("every sample model loads, or is refused for the extension it requires
         REQUIRE_MESSAGE(scene, report.error);
         ++loaded;
         scene->update(0.0);
-        for (const auto& w : report.warnings)
-            CHECK_MESSAGE(w.find("image") == std::string::npos, w); // every image is readable
+        for (const auto& w : report.warnings) {
+            CHECK_MESSAGE(w.find("image") == std::string::npos, w);     // every image is readable
+            CHECK_MESSAGE(w.find("bind pose") == std::string::npos, w); // skins are drawn posed
+        }
 
         CHECK(scene->nodeCount() == doc.value("nodes", json::array()).size());
         CHECK(scene->meshes.size() == doc.value("meshes", json::array()).size());
@@ -204,7 +206,17 @@ TEST_CASE("every sample model loads, or is refused for the extension it requires
         CHECK(fresh->lightNodes().size() == facts.lightNodes);
         CHECK(fresh->cameraNodes().size() == facts.cameraNodes);
         const Aabb bounds = fresh->worldBounds();
-        if (facts.triangles > 0) {
+        // Skinned, morphed and instanced meshes are bounded as drawn (posed joint bounds, grown
+        // by the morph weights, over all instances), not as the rest pose in the JSON; their
+        // bounds are checked in DeformationLoadingTest.cpp and by the GL deformation tests.
+        bool deformed = doc.contains("skins");
+        for (const auto& node : doc.value("nodes", json::array()))
+            deformed = deformed || (node.contains("extensions") &&
+                                    node["extensions"].contains("EXT_mesh_gpu_instancing"));
+        for (const auto& mesh : doc.value("meshes", json::array()))
+            for (const auto& prim : mesh.value("primitives", json::array()))
+                deformed = deformed || prim.contains("targets");
+        if (facts.triangles > 0 && !deformed) {
             for (int a = 0; a < 3; ++a) {
                 const double tolerance = 1e-6 * std::max(1.0, facts.max[a] - facts.min[a]);
                 CHECK(bounds.min[a] == doctest::Approx(facts.min[a]).epsilon(tolerance));

@@ -6,6 +6,8 @@ add_executable(penumbra-gl-tests
     TestScenes.cpp
     PhongReference.cpp
     StabilityHelpers.cpp
+    DeformationHelpers.cpp
+    DeformationGLTest.cpp
     AdaptivePcfGLTest.cpp
     ReferenceGLTest.cpp
     ContextGLTest.cpp

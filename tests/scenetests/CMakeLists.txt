@@ -75,6 +75,17 @@ add_test(NAME "penumbra-render runs the demo suite and it passes"
             -DMATCH_FILE=${out}/demo-suite/junit.xml
             "-DMATCH_REGEX=<testsuite name=\"demo\" tests=\"4\" failures=\"0\" errors=\"0\""
             -DCLEAN=${out}/demo-suite -P ${run_scene_test})
+# The animation suite: skinned, morphed and instanced sample models (outside the repository,
+# found through PENUMBRA_SAMPLE_ASSETS) against their references.
+if(PENUMBRA_SAMPLE_ASSETS)
+    add_test(NAME "penumbra-render runs the animation suite and it passes"
+        COMMAND ${CMAKE_COMMAND}
+                "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--suite;${PENUMBRA_ASSET_DIR}/suites/animation_suite.json;--output-dir;${out}/animation-suite"
+                -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=suite animation: 7 passed, 0 failed, 0 errors"
+                -DCLEAN=${out}/animation-suite -P ${run_scene_test})
+    set_tests_properties("penumbra-render runs the animation suite and it passes" PROPERTIES
+        ENVIRONMENT "PENUMBRA_SAMPLE_ASSETS=${PENUMBRA_SAMPLE_ASSETS}")
+endif()
 add_test(NAME "penumbra-render suite reports a pass, a failure and an error in JUnit"
     COMMAND ${CMAKE_COMMAND}
             "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--suite;${scenetest_data}/failing_suite.json;--output-dir;${out}/failing-suite;--junit;${out}/failing-suite/junit.xml"
