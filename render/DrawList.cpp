@@ -62,7 +62,8 @@ void DrawList::addDeformed(GpuScene& gpuScene, const FrameContext& frame, NodeId
     const Scene& scene = gpuScene.scene();
     const Node& node = scene.node(id);
     anyDeformed = true;
-    const bool skinned = node.skin.valid() && node.skin.index() < scene.skins.size();
+    const bool skinned = node.skin.valid() && node.skin.index() < scene.skins.size() &&
+                         !scene.skins[node.skin.index()].joints.empty();
     const bool weightsMoved = node.weights != scene.previousWeights(id);
     // Skinned: placed by the first joint (the anchor), moving when any joint moves.
     glm::dmat4 anchor(1.0);

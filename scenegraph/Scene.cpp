@@ -57,9 +57,24 @@ std::string Scene::finalize() {
         if (!inRange(node.camera, cameras.size()))
             return "node " + std::to_string(i) + ": camera " + std::to_string(node.camera.value) +
                    " does not exist";
+        if (!inRange(node.skin, skins.size()))
+            return "node " + std::to_string(i) + ": skin " + std::to_string(node.skin.value) +
+                   " does not exist (" + std::to_string(skins.size()) + " skins)";
         if (!inRange(node.light, lights.size()))
             return "node " + std::to_string(i) + ": light " + std::to_string(node.light.value) +
                    " does not exist";
+    }
+
+    for (size_t s = 0; s < skins.size(); ++s) {
+        if (skins[s].inverseBindMatrices.size() != skins[s].joints.size())
+            return "skin " + std::to_string(s) + ": " +
+                   std::to_string(skins[s].inverseBindMatrices.size()) +
+                   " inverse bind matrices for " + std::to_string(skins[s].joints.size()) +
+                   " joints";
+        for (NodeId joint : skins[s].joints)
+            if (!joint.valid() || joint.index() >= n)
+                return "skin " + std::to_string(s) + ": joint node " + std::to_string(joint.value) +
+                       " does not exist";
     }
 
     // Every node must be reachable from a parentless node; one that is not sits on a cycle.

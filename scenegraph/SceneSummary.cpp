@@ -1,5 +1,6 @@
 #include "SceneSummary.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -91,6 +92,24 @@ std::string describe(const Scene& scene) {
     for (const Animation& a : scene.animations)
         out << "  - " << orUnnamed(a.name) << ": " << a.channels.size() << " channels, "
             << a.startTime() << " .. " << a.endTime() << " s\n";
+    // What moves besides nodes (docs/animation.md), only when the file has it.
+    size_t morphed = 0, maxTargets = 0, instanced = 0, instances = 0;
+    for (const Mesh& mesh : scene.meshes)
+        for (const Primitive& p : mesh.primitives) {
+            morphed += p.morphed() ? 1 : 0;
+            maxTargets = std::max(maxTargets, p.targets.size());
+        }
+    for (const Node& node : scene.nodes()) {
+        instanced += node.instances.empty() ? 0 : 1;
+        instances += node.instances.size();
+    }
+    for (size_t i = 0; i < scene.skins.size(); ++i)
+        out << (i == 0 ? "skins:       " : "             ") << orUnnamed(scene.skins[i].name)
+            << ": " << scene.skins[i].joints.size() << " joints\n";
+    if (morphed > 0)
+        out << "morphs:      " << morphed << " primitives, up to " << maxTargets << " targets\n";
+    if (instanced > 0)
+        out << "instancing:  " << instanced << " nodes, " << instances << " instances\n";
     if (s.bounds.empty())
         out << "bounds:      empty\n";
     else

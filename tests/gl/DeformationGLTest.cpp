@@ -11,6 +11,9 @@
 
 #include "render/Renderer.h"
 #include "render/core/CameraView.h"
+#include "render/passes/ForwardPhongPass.h"
+
+#include "scenegraph/GltfLoader.h"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -445,6 +448,46 @@ TEST_SUITE("deformation") {
             MESSAGE(model << " at 1e7 vs at the origin: largest difference " << difference);
             CHECK(maxChannel(images[0], 0) > 0.05f);
             CHECK(difference < 0.02f);
+        }
+    }
+
+    TEST_CASE("deformation: a still skinned model reuses its shadow map and skips the blur") {
+        requireGlContext();
+        Renderer renderer;
+        RenderSettings settings = plainSettings(64, 64);
+        settings.shadows.enabled = true;
+        settings.motionBlur.enabled = true;
+        StageResult stage = stagedCesiumMan(0.5);
+        stage.scene.update(0.5); // a second update at the same time: nothing moved
+        renderer.render(stage.scene, stage.camera, settings);
+        const FrameStats still = renderer.render(stage.scene, stage.camera, settings);
+        CHECK(still.shadowMapsReused == 1);
+        CHECK(still.shadowMapsRendered == 0);
+        CHECK_FALSE(still.blurRan);
+        stage.scene.update(0.5 + 1.0 / 30.0); // the walk goes on
+        const FrameStats moving = renderer.render(stage.scene, stage.camera, settings);
+        CHECK(moving.shadowMapsRendered == 1);
+        CHECK(moving.blurRan);
+    }
+
+    TEST_CASE("deformation: the bundled scene's draws keep their rigid variants") {
+        requireGlContext();
+        LoadReport report;
+        std::optional<Scene> scene = loadGltf(PENUMBRA_DEFAULT_SCENE, report);
+        REQUIRE_MESSAGE(scene, report.error);
+        scene->update(0.5);
+        GpuScene gpuScene(*scene);
+        const FrameContext frame = frameAround(*scene);
+        PreparedFrame prepared;
+        prepareFrame(gpuScene, frame, prepared);
+        REQUIRE(!prepared.draws.items.empty());
+        CHECK_FALSE(prepared.draws.anyDeformed);
+        CHECK(prepared.deformation.jointMatrices().empty());
+        const PhongVariant frameVariant;
+        for (const DrawItem& item : prepared.draws.items) {
+            CHECK_FALSE(item.deformed());
+            CHECK(ForwardPhongPass::variantFor(gpuScene, item, frameVariant).key() ==
+                  ForwardPhongPass::variantFor(gpuScene, *item.primitive, frameVariant).key());
         }
     }
 

@@ -35,5 +35,9 @@ target_link_libraries(penumbra-steady-state-tests PRIVATE render render_platform
     doctest::doctest GLEW::GLEW)
 target_compile_definitions(penumbra-steady-state-tests PRIVATE
     PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"
-    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
+    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}"
+    PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}")
+if(PENUMBRA_SAMPLE_ASSETS)
+    target_compile_definitions(penumbra-steady-state-tests PRIVATE PENUMBRA_HAVE_SAMPLE_ASSETS)
+endif()
 doctest_discover_tests(penumbra-steady-state-tests)

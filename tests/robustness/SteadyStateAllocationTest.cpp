@@ -9,6 +9,7 @@
 #include "RobustnessContext.h"
 
 #include "render/Renderer.h"
+#include "render/core/CameraView.h"
 #include "scenegraph/GltfLoader.h"
 
 #include <doctest/doctest.h>
@@ -98,14 +99,20 @@ using namespace penumbra;
 
 namespace {
 
-void checkSteadyState(bool skipUnneededWork) {
+// Frames of `path` from its first camera, or (no camera) framing its bounds.
+void checkSteadyState(bool skipUnneededWork, const char* path = PENUMBRA_DEFAULT_SCENE) {
     auto context = test::makeRobustnessContext();
     LoadReport report;
-    auto scene = loadGltf(PENUMBRA_DEFAULT_SCENE, report);
+    auto scene = loadGltf(path, report);
     REQUIRE_MESSAGE(scene, report.error);
     REQUIRE(!scene->animations.empty()); // the frames must differ: an animated scene
-    const std::vector<NodeId> cameras = scene->cameraNodes();
-    REQUIRE(!cameras.empty());
+    std::vector<NodeId> cameras = scene->cameraNodes();
+    scene->update(0.0);
+    const CameraView framing = CameraView::framing(*scene, 64.0 / 36.0);
+    auto render = [&](Renderer& renderer, const RenderSettings& settings) {
+        return cameras.empty() ? renderer.render(*scene, framing, settings)
+                               : renderer.render(*scene, cameras[0], settings);
+    };
 
     Renderer renderer(PENUMBRA_SHADER_DIR);
     RenderSettings settings;
@@ -117,7 +124,7 @@ void checkSteadyState(bool skipUnneededWork) {
     int frame = 0;
     auto renderNext = [&] {
         scene->update(frame++ / fps);
-        return renderer.render(*scene, cameras[0], settings);
+        return render(renderer, settings);
     };
     for (int warmUp = 0; warmUp < 4; ++warmUp)
         renderNext();
@@ -130,7 +137,7 @@ void checkSteadyState(bool skipUnneededWork) {
         FrameStats stats;
         {
             AllocationCounter counter;
-            stats = renderer.render(*scene, cameras[0], settings);
+            stats = render(renderer, settings);
             allocations += counter.count();
         }
         blurred += stats.blurRan ? 1 : 0;
@@ -155,6 +162,15 @@ TEST_CASE("steady state: animated frames allocate no heap memory and no GL objec
 TEST_CASE("steady state: animated frames allocate no heap memory and no GL object (skipping off)") {
     checkSteadyState(false);
 }
+
+#ifdef PENUMBRA_HAVE_SAMPLE_ASSETS
+// Skinned (joint matrices every frame) and morphed (active weights every frame) models.
+TEST_CASE("steady state: a running Fox and a morphing cube allocate nothing per frame") {
+    checkSteadyState(true, PENUMBRA_SAMPLE_ASSETS "/Models/Fox/glTF/Fox.gltf");
+    checkSteadyState(true, PENUMBRA_SAMPLE_ASSETS
+                     "/Models/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf");
+}
+#endif
 
 TEST_CASE("steady state: the allocation counter sees an allocation") {
     static int* volatile sink = nullptr; // volatile: the new cannot be optimised away
