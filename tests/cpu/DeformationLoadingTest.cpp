@@ -59,6 +59,8 @@ struct SkinFile {
     bool weightsPresent = true; // WEIGHTS_0 at all
     std::string instancing;     // EXT_mesh_gpu_instancing attributes of node 0 (JSON)
     std::string extraAccessors; // appended to the accessor list (JSON)
+    std::string targets;        // the primitive's "targets" (JSON), empty for none
+    bool sparseViews = false;   // views 6 and 7 for a sparse target
 };
 
 // A triangle skinned to two joints (nodes 1 and 2, children of node 0's sibling root 3): vertex 0
@@ -92,6 +94,10 @@ std::string skinnedTriangle(const SkinFile& f) {
             ibm[size_t(m * 16 + d * 5)] = 1.0f;
     ibm[16 + 12] = -1.0f; // joint 1: translate(-1, 0, 0)
     const int inverseBinds = b.add(ibm);
+    if (f.sparseViews) {
+        b.add(std::vector<uint8_t>{1});              // view 6: sparse index 1
+        b.add(std::vector<float>{0.0f, 0.0f, 2.0f}); // view 7: its displacement
+    }
 
     auto accessor = [](int view, int type, int count, const char* shape, bool normalized) {
         return "{\"bufferView\":" + std::to_string(view) +
@@ -122,7 +128,8 @@ std::string skinnedTriangle(const SkinFile& f) {
            "{\"children\":[1,2]}],"
            "\"skins\":[{\"joints\":[1,2],\"inverseBindMatrices\":5,\"skeleton\":3}],"
            "\"meshes\":[{\"primitives\":[{\"attributes\":{" +
-           attributes + "}}]}],\"accessors\":" + accessors + ",\"bufferViews\":[" + b.views +
+           attributes + "}" + (f.targets.empty() ? "" : ",\"targets\":" + f.targets) +
+           "}],\"weights\":[0.5]}],\"accessors\":" + accessors + ",\"bufferViews\":[" + b.views +
            "],\"buffers\":[{\"byteLength\":" + std::to_string(b.bytes.size()) +
            ",\"uri\":\"data:application/octet-stream;base64," + base64(b.bytes) + "\"}]}";
 }
@@ -161,7 +168,7 @@ TEST_CASE("a skin with two JOINTS/WEIGHTS sets loads the values written in it") 
     CHECK(p.jointBounds[1].max == glm::dvec3(1.0, 1.0, 0.0));
 }
 
-TEST_CASE("skinned bounds follow the joints, not the mesh node") {
+TEST_CASE("skinned bounds follow the joints and not the mesh node") {
     LoadReport report;
     std::optional<Scene> scene = load(skinnedTriangle({}), report);
     REQUIRE_MESSAGE(scene, report.error);
@@ -212,7 +219,7 @@ TEST_CASE("bad skins give their exact error") {
     }
 }
 
-TEST_CASE("EXT_mesh_gpu_instancing: TRS per instance, and counts that disagree are an error") {
+TEST_CASE("EXT_mesh_gpu_instancing: TRS per instance and counts that disagree are an error") {
     SkinFile f;
     // Accessor 6: two translations; 7: two normalized-short rotations; 8: one scale.
     f.extraAccessors = ",{\"bufferView\":5,\"byteOffset\":0,\"componentType\":5126,\"count\":2,"
@@ -234,6 +241,29 @@ TEST_CASE("EXT_mesh_gpu_instancing: TRS per instance, and counts that disagree a
     CHECK_FALSE(load(skinnedTriangle(f), bad));
     CHECK(bad.error == "skin.gltf: node 0 EXT_mesh_gpu_instancing SCALE: 1 instances, but "
                        "another attribute has 2");
+}
+
+TEST_CASE("a sparse morph target reads its few displaced vertices and the rest stay zero") {
+    SkinFile f;
+    // Accessor 6: three VEC3 displacements without a bufferView (all zero) and one sparse
+    // entry: vertex 1 moves by (0, 0, 2).
+    f.extraAccessors = ",{\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"sparse\":{"
+                       "\"count\":1,\"indices\":{\"bufferView\":6,\"componentType\":5121},"
+                       "\"values\":{\"bufferView\":7}}}";
+    f.targets = "[{\"POSITION\":6}]";
+    f.sparseViews = true;
+    LoadReport report;
+    std::optional<Scene> scene = load(skinnedTriangle(f), report);
+    REQUIRE_MESSAGE(scene, report.error);
+    const Primitive& p = scene->meshes[0].primitives[0];
+    REQUIRE(p.targets.size() == 1);
+    REQUIRE(p.targets[0].positions.size() == 3);
+    CHECK(p.targets[0].positions[0] == glm::vec3(0.0f));
+    CHECK(p.targets[0].positions[1] == glm::vec3(0.0f, 0.0f, 2.0f));
+    CHECK(p.targets[0].positions[2] == glm::vec3(0.0f));
+    CHECK(p.targetBounds[0].max == glm::dvec3(0.0, 0.0, 2.0));
+    // The mesh's weight 0.5 is the node's (it has none of its own).
+    CHECK(scene->node(NodeId{0u}).weights == std::vector<float>{0.5f});
 }
 
 TEST_CASE("previous morph weights follow the history rule of the world matrices") {

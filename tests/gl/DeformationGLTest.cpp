@@ -14,6 +14,7 @@
 #include "render/passes/ForwardPhongPass.h"
 
 #include "scenegraph/GltfLoader.h"
+#include "scenegraph/PosedBounds.h"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -307,7 +308,36 @@ TEST_SUITE("deformation") {
         checkModel("AnimatedMorphCube", 0, 0.3);
     }
 
-    TEST_CASE("deformation: skinned and morphed velocities are the finite difference; a cut is 0") {
+    TEST_CASE("deformation: morph then skin on one primitive matches the reference") {
+        requireGlContext();
+        // SimpleSkin's skinned strip with two morph targets added: the reference morphs each
+        // vertex first and skins the result (glTF's order); skinning first would differ, since
+        // the joints rotate the displacement.
+        Scene scene = loadSample("SimpleSkin");
+        NodeId skinned;
+        for (NodeId id : scene.meshNodes())
+            if (scene.node(id).skin.valid())
+                skinned = id;
+        REQUIRE(skinned.valid());
+        Primitive& p = scene.meshes[scene.node(skinned).mesh.index()].primitives[0];
+        p.targets.resize(2);
+        for (const glm::vec3& v : p.positions) {
+            p.targets[0].positions.emplace_back(0.0f, 0.3f * v.y, 0.2f);
+            p.targets[1].positions.emplace_back(0.1f, 0.0f, 0.0f);
+        }
+        computeDeformationBounds(p);
+        const float weights[] = {0.8f, -0.5f};
+        scene.setWeights(skinned, weights);
+        scene.update(animationTime(scene, 0, 0.5));
+        const ReferenceResult r = compareWithReference(scene);
+        MESSAGE("SimpleSkin morphed and skinned: max error " << r.maxError);
+        CHECK(r.deformedDraws == 1);
+        CHECK(r.maxError < 1e-5);
+        CHECK(r.maxDeformation > 0.1);
+    }
+
+    TEST_CASE("deformation: skinned and morphed velocities are the finite difference and a cut "
+              "gives zero") {
         requireGlContext();
         checkVelocity("CesiumMan", 0);
         checkVelocity("AnimatedMorphCube", 0);
