@@ -343,6 +343,49 @@ TEST_SUITE("deformation") {
         checkVelocity("AnimatedMorphCube", 0);
     }
 
+    TEST_CASE("deformation: shutter velocities of skinned and morphed vertices are exact") {
+        requireGlContext();
+        // The velocity source `shutter`: open and close clip positions from the joint matrices
+        // and weights evaluated at the shutter's ends, against the reference posed there.
+        for (const std::string model : {"CesiumMan", "AnimatedMorphCube"}) {
+            Scene scene = loadSample(model);
+            const double t = animationTime(scene, 0, 0.4);
+            scene.update(t);
+            const FrameContext frame = frameAround(scene);
+            ShutterMotion shutter =
+                ShutterMotion::evaluate(scene, ShutterInterval::centred(t, 1.0 / 30.0, 1.0));
+            shutter.cameraOpen = shutter.cameraClose = glm::inverse(frame.view);
+            GpuScene gpuScene(scene);
+            PreparedFrame prepared;
+            prepareFrame(gpuScene, frame, prepared, &shutter);
+            const DrawItem& item =
+                *std::find_if(prepared.draws.items.begin(), prepared.draws.items.end(),
+                              [](const DrawItem& i) { return i.deformed(); });
+            const CapturedVertices captured =
+                captureVertices(gpuScene, prepared.deformation, item, frame, &shutter);
+            const Primitive& primitive = *item.primitive->source;
+            const glm::dmat4 viewProjection = frame.viewProjection();
+            double maxVelocity = 0.0, maxError = 0.0;
+            for (size_t v = 0; v < primitive.positions.size(); ++v) {
+                const size_t node = item.node.index();
+                const glm::dvec3 open = referencePosition(
+                    scene, item.node, primitive, v, shutter.openWeights[node], shutter.openWorld);
+                const glm::dvec3 close = referencePosition(
+                    scene, item.node, primitive, v, shutter.closeWeights[node], shutter.closeWorld);
+                const glm::dvec2 expected = ndc(viewProjection * glm::dvec4(close, 1.0)) -
+                                            ndc(viewProjection * glm::dvec4(open, 1.0));
+                const glm::dvec2 gpu = ndc(glm::dvec4(captured.closeClip[v])) -
+                                       ndc(glm::dvec4(captured.previousClip[v]));
+                maxVelocity = std::max(maxVelocity, glm::length(expected));
+                maxError = std::max(maxError, glm::length(gpu - expected));
+            }
+            MESSAGE(model << " shutter: max velocity " << maxVelocity << ", max error "
+                          << maxError);
+            CHECK(maxVelocity > 1e-3);
+            CHECK(maxError < 1e-3 * maxVelocity + 1e-5);
+        }
+    }
+
     TEST_CASE("deformation: the shadow of a walking CesiumMan follows its pose") {
         requireGlContext();
         Renderer renderer;

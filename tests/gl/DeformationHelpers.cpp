@@ -55,6 +55,7 @@ glm::dvec3 referencePosition(const Scene& scene, NodeId node, const Primitive& p
 namespace {
 
 GLuint compileCaptureProgram(const PhongVariant& variant) {
+    const bool shutter = variant.has(PhongVariant::ShutterVelocity);
     static std::map<uint64_t, GLuint> programs; // one per variant for the test process
     if (auto found = programs.find(variant.key()); found != programs.end())
         return found->second;
@@ -75,8 +76,8 @@ GLuint compileCaptureProgram(const PhongVariant& variant) {
     REQUIRE(ok == GL_TRUE);
     const GLuint program = glCreateProgram();
     glAttachShader(program, shader);
-    const char* varyings[] = {"vPosition", "vClip", "vPreviousClip"};
-    glTransformFeedbackVaryings(program, 3, varyings, GL_INTERLEAVED_ATTRIBS);
+    const char* varyings[] = {"vPosition", "vClip", "vPreviousClip", "vCloseClip"};
+    glTransformFeedbackVaryings(program, shutter ? 4 : 3, varyings, GL_INTERLEAVED_ATTRIBS);
     glLinkProgram(program);
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     glGetProgramInfoLog(program, sizeof(log), nullptr, log);
@@ -90,8 +91,11 @@ GLuint compileCaptureProgram(const PhongVariant& variant) {
 } // namespace
 
 CapturedVertices captureVertices(GpuScene& gpuScene, const DeformationBuffers& deformation,
-                                 const DrawItem& item, const FrameContext& frame) {
+                                 const DrawItem& item, const FrameContext& frame,
+                                 const ShutterMotion* shutter) {
     PhongVariant variant;
+    if (shutter)
+        variant.flags |= PhongVariant::ShutterVelocity;
     if (item.skin.valid())
         variant.flags |= PhongVariant::Skinning;
     if (item.morphed)
@@ -109,8 +113,20 @@ CapturedVertices captureVertices(GpuScene& gpuScene, const DeformationBuffers& d
     glProgramUniformMatrix3fv(program, glGetUniformLocation(program, "uNormalMatrix"), 1, GL_FALSE,
                               glm::value_ptr(normals));
     setMatrix("uViewProjection", glm::mat4(frame.viewProjection() * frame.fromCameraRelative()));
-    setMatrix("uPreviousModelViewProjection",
-              glm::mat4(frame.previousViewProjection() * item.previousWorld));
+    if (shutter) {
+        // As ForwardPhongPass: a skinned item's open/close poses are in its joint matrices.
+        const bool skinned = item.skin.valid();
+        const size_t node = item.node.index();
+        setMatrix("uPreviousModelViewProjection",
+                  glm::mat4(frame.projection * glm::inverse(shutter->cameraOpen) *
+                            (skinned ? item.world : shutter->openWorld[node])));
+        setMatrix("uCloseModelViewProjection",
+                  glm::mat4(frame.projection * glm::inverse(shutter->cameraClose) *
+                            (skinned ? item.world : shutter->closeWorld[node])));
+    } else {
+        setMatrix("uPreviousModelViewProjection",
+                  glm::mat4(frame.previousViewProjection() * item.previousWorld));
+    }
     DeformationBuffers::Uniforms uniforms;
     uniforms.locate(program);
     deformation.bindFrame();
@@ -118,7 +134,7 @@ CapturedVertices captureVertices(GpuScene& gpuScene, const DeformationBuffers& d
 
     const GLsizei vertices = GLsizei(item.primitive->source->positions.size());
     const GLsizei instances = GLsizei(std::max<uint32_t>(item.instanceCount, 1));
-    const size_t floatsPerVertex = 3 + 4 + 4;
+    const size_t floatsPerVertex = 3 + 4 + 4 + (shutter ? 4 : 0);
     const size_t count = size_t(vertices) * size_t(instances);
     GLuint buffer = 0;
     glCreateBuffers(1, &buffer);
@@ -158,6 +174,8 @@ CapturedVertices captureVertices(GpuScene& gpuScene, const DeformationBuffers& d
         out.position.emplace_back(f[0], f[1], f[2]);
         out.clip.emplace_back(f[3], f[4], f[5], f[6]);
         out.previousClip.emplace_back(f[7], f[8], f[9], f[10]);
+        if (shutter)
+            out.closeClip.emplace_back(f[11], f[12], f[13], f[14]);
     }
     return out;
 }
@@ -173,9 +191,10 @@ FrameContext lookingFrame(const glm::dvec3& eye, const glm::dvec3& target, doubl
     return frame;
 }
 
-void prepareFrame(GpuScene& gpuScene, const FrameContext& frame, PreparedFrame& out) {
+void prepareFrame(GpuScene& gpuScene, const FrameContext& frame, PreparedFrame& out,
+                  const ShutterMotion* shutter) {
     out.draws.rebuild(gpuScene, frame);
-    out.deformation.update(gpuScene.scene(), out.draws, nullptr);
+    out.deformation.update(gpuScene.scene(), out.draws, shutter);
 }
 
 } // namespace penumbra::test

@@ -34,11 +34,14 @@ glm::dvec3 referencePosition(const Scene& scene, NodeId node, const Primitive& p
 struct CapturedVertices {
     std::vector<glm::vec3> position; // camera-relative world
     std::vector<glm::vec4> clip, previousClip;
+    std::vector<glm::vec4> closeClip; // with a shutter motion only
 };
 // Runs the draw's phong.vert variant over its vertices as points into a transform feedback
-// buffer, with the uniforms ForwardPhongPass sets (velocity from previous/current).
+// buffer, with the uniforms ForwardPhongPass sets: velocity from previous/current, or with
+// `shutter` (the deformation buffers updated with it) from its open and close times.
 CapturedVertices captureVertices(GpuScene& gpuScene, const DeformationBuffers& deformation,
-                                 const DrawItem& item, const FrameContext& frame);
+                                 const DrawItem& item, const FrameContext& frame,
+                                 const ShutterMotion* shutter = nullptr);
 
 // A still camera at `eye` looking at `target` (previous == current), 64x64, perspective.
 FrameContext lookingFrame(const glm::dvec3& eye, const glm::dvec3& target, double yfov = 0.8);
@@ -48,6 +51,7 @@ struct PreparedFrame {
     DrawList draws;
     DeformationBuffers deformation;
 };
-void prepareFrame(GpuScene& gpuScene, const FrameContext& frame, PreparedFrame& out);
+void prepareFrame(GpuScene& gpuScene, const FrameContext& frame, PreparedFrame& out,
+                  const ShutterMotion* shutter = nullptr);
 
 } // namespace penumbra::test
