@@ -343,6 +343,52 @@ TEST_SUITE("deformation") {
         checkVelocity("AnimatedMorphCube", 0);
     }
 
+    TEST_CASE("deformation: instanced vertices move by the node's previous world x instance") {
+        requireGlContext();
+        Scene scene = loadSample("SimpleInstancing");
+        const NodeId node = scene.meshNodes().front();
+        scene.update(0.0);
+        const std::vector<glm::dmat4> world0 = scene.worldMatrices();
+        Transform moved = scene.node(node).trs;
+        moved.translation += glm::dvec3(0.4, -0.2, 0.1);
+        moved.rotation = glm::angleAxis(0.2, glm::dvec3(0.0, 1.0, 0.0)) * moved.rotation;
+        scene.setTransform(node, moved);
+        scene.update(1.0 / 30.0);
+        GpuScene gpuScene(scene);
+        const FrameContext frame = frameAround(scene);
+        PreparedFrame prepared;
+        prepareFrame(gpuScene, frame, prepared);
+        REQUIRE(prepared.draws.items.size() == 1);
+        const DrawItem& item = prepared.draws.items[0];
+        REQUIRE(item.instanceCount == scene.node(node).instances.size());
+        const CapturedVertices captured =
+            captureVertices(gpuScene, prepared.deformation, item, frame);
+        const Primitive& primitive = *item.primitive->source;
+        const size_t n = primitive.positions.size();
+        REQUIRE(captured.clip.size() == n * item.instanceCount);
+        const glm::dmat4 viewProjection = frame.viewProjection();
+        double maxVelocity = 0.0, maxError = 0.0;
+        for (size_t i = 0; i < item.instanceCount; ++i) {
+            const glm::dmat4& instance = scene.node(node).instances[i];
+            for (size_t v = 0; v < n; ++v) {
+                const glm::dvec3 p0 =
+                    referencePosition(scene, node, primitive, v, {}, world0, instance);
+                const glm::dvec3 p1 = referencePosition(scene, node, primitive, v, {},
+                                                        scene.worldMatrices(), instance);
+                const glm::dvec2 expected = ndc(viewProjection * glm::dvec4(p1, 1.0)) -
+                                            ndc(viewProjection * glm::dvec4(p0, 1.0));
+                const glm::dvec2 gpu = ndc(glm::dvec4(captured.clip[i * n + v])) -
+                                       ndc(glm::dvec4(captured.previousClip[i * n + v]));
+                maxVelocity = std::max(maxVelocity, glm::length(expected));
+                maxError = std::max(maxError, glm::length(gpu - expected));
+            }
+        }
+        MESSAGE("SimpleInstancing moved: max velocity " << maxVelocity << ", max error "
+                                                        << maxError);
+        CHECK(maxVelocity > 1e-2);
+        CHECK(maxError < 1e-3 * maxVelocity + 1e-5);
+    }
+
     TEST_CASE("deformation: shutter velocities of skinned and morphed vertices are exact") {
         requireGlContext();
         // The velocity source `shutter`: open and close clip positions from the joint matrices
