@@ -14,16 +14,23 @@ if(NOT TARGET OpenImageIO::OpenImageIO)
 endif()
 find_package(CLI11 REQUIRED)          # libcli11-dev
 find_package(nlohmann_json REQUIRED)  # nlohmann-json3-dev
+# Compressed meshes (scenegraph/MeshDecompression.cpp): KHR_draco_mesh_compression and
+# EXT/KHR_meshopt_compression.
+find_package(draco REQUIRED)          # libdraco-dev (target draco::draco)
+find_package(meshoptimizer REQUIRED)  # libmeshoptimizer-dev
 find_package(Threads REQUIRED)
 
 if(PENUMBRA_BUILD_TESTS)
     find_package(doctest REQUIRED)    # doctest-dev
 endif()
 
-# GL side, used by render/ and apps/ only (scenegraph/ must never link these).
-set(OpenGL_GL_PREFERENCE GLVND)
-find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)  # libegl-dev, libgl-dev (GLVND)
-find_package(GLEW REQUIRED)           # libglew-dev
-find_package(glfw3 REQUIRED)          # libglfw3-dev
-# The ray-cast shadow reference (render/reference, GL-free but only built with the renderer).
-find_package(embree 3 REQUIRED)       # libembree-dev (target `embree`)
+# GL side, used by render/ and apps/ only (scenegraph/ must never link these). Without the
+# renderer (PENUMBRA_BUILD_RENDERER=OFF) none of these packages is needed.
+if(PENUMBRA_BUILD_RENDERER)
+    set(OpenGL_GL_PREFERENCE GLVND)
+    find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)  # libegl-dev, libgl-dev (GLVND)
+    find_package(GLEW REQUIRED)           # libglew-dev
+    find_package(glfw3 REQUIRED)          # libglfw3-dev
+    # The ray-cast shadow reference (render/reference, GL-free but built with the renderer).
+    find_package(embree 3 REQUIRED)       # libembree-dev (target `embree`)
+endif()

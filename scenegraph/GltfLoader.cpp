@@ -2,12 +2,17 @@
 
 #include "AccessorReader.h"
 #include "AssetPath.h"
+#include "GlbContainer.h"
 #include "GltfPrecheck.h"
 #include "ImageDecoder.h"
 #include "InstancingImport.h"
 #include "LoadError.h"
+#include "MeshDecompression.h"
 #include "PosedBounds.h"
+#include "ReferenceCheck.h"
 #include "SkinImport.h"
+#include "TangentGenerator.h"
+#include "TinygltfInput.h"
 
 #include <tiny_gltf.h>
 
@@ -23,8 +28,9 @@ namespace penumbra {
 
 const std::vector<std::string>& supportedExtensions() {
     static const std::vector<std::string> list = {
-        "EXT_mesh_gpu_instancing", "KHR_lights_punctual",   "KHR_materials_emissive_strength",
-        "KHR_materials_unlit",     "KHR_mesh_quantization", "KHR_texture_transform",
+        "EXT_mesh_gpu_instancing", "EXT_meshopt_compression",         "KHR_draco_mesh_compression",
+        "KHR_lights_punctual",     "KHR_materials_emissive_strength", "KHR_materials_unlit",
+        "KHR_mesh_quantization",   "KHR_meshopt_compression",         "KHR_texture_transform",
     };
     return list;
 }
@@ -38,7 +44,14 @@ struct CallbackContext {
     fs::path folder;
     const LoadOptions* options = nullptr;
     std::vector<std::string>* warnings = nullptr;
+    TinygltfInput* input = nullptr; // the resources the loader resolved itself
 };
+
+const std::vector<uint8_t>* servedResource(const std::string& path, const CallbackContext& ctx) {
+    const std::string name = resourceName(path, ctx.folder.string());
+    const auto it = name.empty() ? ctx.input->served.end() : ctx.input->served.find(name);
+    return it == ctx.input->served.end() ? nullptr : &it->second;
+}
 
 std::vector<uint8_t> readFile(const fs::path& path, size_t maxBytes) {
     std::error_code ec;
@@ -61,6 +74,8 @@ std::vector<uint8_t> readFile(const fs::path& path, size_t maxBytes) {
 
 bool fileExists(const std::string& path, void* user) {
     const auto* ctx = static_cast<CallbackContext*>(user);
+    if (servedResource(path, *ctx))
+        return true;
     std::error_code ec;
     return fs::is_regular_file(path, ec) && isInsideFolder(path, ctx->folder);
 }
@@ -72,6 +87,10 @@ std::string expandFilePath(const std::string& path, void*) {
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                    void* user) {
     const auto* ctx = static_cast<CallbackContext*>(user);
+    if (const auto* served = servedResource(path, *ctx)) {
+        *out = *served;
+        return true;
+    }
     if (!isInsideFolder(path, ctx->folder)) {
         *err = "refusing to read outside the asset folder " + ctx->folder.string();
         return false;
@@ -96,6 +115,12 @@ bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsi
 bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
                    const unsigned char* bytes, int size, void* user) {
     const auto* ctx = static_cast<CallbackContext*>(user);
+    if (index >= 0 && size_t(index) < ctx->input->imageError.size() &&
+        !ctx->input->imageError[size_t(index)].empty()) {
+        ctx->warnings->push_back("image " + std::to_string(index) + ": " +
+                                 ctx->input->imageError[size_t(index)] + "; drawn without it");
+        return true;
+    }
     const DecodedImage decoded =
         decodeImage(bytes, size_t(std::max(size, 0)), ctx->options->limits.maxImagePixels,
                     !ctx->options->decodeImages);
@@ -389,6 +414,8 @@ private:
                 !std::isfinite(p.positions[v].z))
                 throw LoadError(where + " POSITION: vertex " + std::to_string(v) +
                                 " is not finite");
+        mAccessors.checkDeclaredBounds(
+            pos->second, {&p.positions.data()->x, p.positions.size() * 3}, where + " POSITION");
         const size_t n = p.positions.size();
         p.normals = readAttribute<glm::vec3>(src.attributes, "NORMAL", n, where);
         p.tangents = readAttribute<glm::vec4>(src.attributes, "TANGENT", n, where);
@@ -452,6 +479,13 @@ private:
         }
         if (p.normals.empty() && p.mode == PrimitiveMode::Triangles)
             generateFlatNormals(p);
+        if (p.tangents.empty() && p.material.valid()) {
+            const TextureRef& normalMap = mScene.materials[p.material.index()].normalTexture;
+            if (normalMap.valid()) {
+                generateTangents(p, normalMap.texCoord);
+                p.tangentsGenerated = !p.tangents.empty();
+            }
+        }
         computeDeformationBounds(p);
         return p;
     }
@@ -844,30 +878,44 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
     const bool isGlb = glbMagic || glbName;
     GlbChunks chunks;
     if (isGlb)
-        chunks = splitGlb(bytes);
+        chunks = splitGlb(bytes, warnings);
     else
         chunks.json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    precheckJson(chunks.json, isGlb ? &chunks : nullptr, options.limits, warnings);
+    if (chunks.json.starts_with("\xEF\xBB\xBF")) {
+        // glTF 2.0, 3.2: "JSON MUST use UTF-8 encoding without BOM", and "client
+        // implementations MAY ignore the presence of a byte order mark". The validator reports
+        // it as an error in a GLB; a .gltf text file commonly gets one from an editor.
+        if (isGlb)
+            throw LoadError("GLB JSON chunk starts with a UTF-8 byte-order mark (glTF forbids it)");
+        warnings.push_back("the JSON starts with a UTF-8 byte-order mark, which glTF forbids; "
+                           "it is ignored");
+        chunks.json.remove_prefix(3);
+    }
+    nlohmann::json doc =
+        precheckJson(chunks.json, isGlb ? &chunks : nullptr, options.limits, warnings);
+    checkReferences(doc);
+    TinygltfInput input =
+        prepareTinygltfInput(std::move(doc), isGlb ? &chunks : nullptr, options.limits);
 
     CallbackContext ctx;
     std::error_code ec;
     ctx.folder = fs::weakly_canonical(fs::absolute(folder, ec), ec);
     ctx.options = &options;
     ctx.warnings = &warnings;
+    ctx.input = &input;
 
     tinygltf::TinyGLTF gltf;
     gltf.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &ctx});
     gltf.SetImageLoader(&loadImageData, &ctx);
     gltf.SetPreserveImageChannels(false);
 
+    // Always the JSON path: the GLB container was split above and its BIN chunk is served
+    // as a resource (TinygltfInput.h).
     tinygltf::Model model;
     std::string err, warn;
     const std::string baseDir = ctx.folder.string();
-    const bool ok = isGlb ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                                      unsigned(bytes.size()), baseDir)
-                          : gltf.LoadASCIIFromString(&model, &err, &warn,
-                                                     reinterpret_cast<const char*>(bytes.data()),
-                                                     unsigned(bytes.size()), baseDir);
+    const bool ok = gltf.LoadASCIIFromString(&model, &err, &warn, input.json.data(),
+                                             unsigned(input.json.size()), baseDir);
     for (auto& line : splitLines(warn))
         warnings.push_back(line);
     if (!ok) {
@@ -876,6 +924,8 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
             message += (message.empty() ? "" : "; ") + l;
         throw LoadError(message.empty() ? "tinygltf could not parse the file" : message);
     }
+    restoreAfterParse(input, model);
+    decompressMeshes(model, options.limits);
     return Importer(model, options, warnings).run();
 }
 

@@ -41,9 +41,10 @@ struct Primitive {
     // (PosedBounds.h) fills both.
     std::vector<Aabb> jointBounds;
     std::vector<Aabb> targetBounds;
-    MaterialId material;           // invalid: the glTF default material
-    Aabb bounds;                   // from the POSITION accessor
-    bool normalsGenerated = false; // flat normals made on load because the file had none
+    MaterialId material;            // invalid: the glTF default material
+    Aabb bounds;                    // from the POSITION accessor
+    bool normalsGenerated = false;  // flat normals made on load because the file had none
+    bool tangentsGenerated = false; // MikkTSpace tangents made on load (normal map, no TANGENT)
 
     bool skinned() const { return influenceSets > 0; }
     bool morphed() const { return !targets.empty(); }
