@@ -15,6 +15,7 @@ add_library(scenegraph
     GltfLoader.cpp
     GltfPrecheck.cpp
     ImageDecoder.cpp
+    InstancingImport.cpp
     Material.cpp
     MeshDecompression.cpp
     PhongMapping.cpp
@@ -22,6 +23,8 @@ add_library(scenegraph
     Scene.cpp
     SceneAssembly.cpp
     SceneSummary.cpp
+    SkinImport.cpp
+    PosedBounds.cpp
     TangentGenerator.cpp
     TinygltfInput.cpp
     Transform.cpp
