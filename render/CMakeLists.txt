@@ -4,6 +4,7 @@
 #   render           GL objects, passes and the Renderer; depends on scenegraph and render_core
 add_library(render_core
     core/CameraView.cpp
+    core/PeerComparison.cpp
     core/RenderPresets.cpp
     core/RenderSettings.cpp
     core/ShaderSource.cpp

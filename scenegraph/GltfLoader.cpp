@@ -20,8 +20,10 @@ namespace penumbra {
 
 const std::vector<std::string>& supportedExtensions() {
     static const std::vector<std::string> list = {
-        "KHR_lights_punctual",   "KHR_materials_emissive_strength", "KHR_materials_unlit",
-        "KHR_mesh_quantization", "KHR_texture_transform",
+        "KHR_lights_punctual",   "KHR_materials_emissive_strength",
+        "KHR_materials_ior",     "KHR_materials_specular",
+        "KHR_materials_unlit",   "KHR_mesh_quantization",
+        "KHR_texture_transform",
     };
     return list;
 }
@@ -302,6 +304,7 @@ private:
             if (const auto* e = extensionValue(src.extensions, "KHR_materials_emissive_strength"))
                 m.emissiveStrength = float(numberOr(*e, "emissiveStrength", 1.0));
             m.unlit = extensionValue(src.extensions, "KHR_materials_unlit") != nullptr;
+            importSpecular(src.extensions, m, where);
             if (src.alphaMode == "MASK")
                 m.alphaMode = AlphaMode::Mask;
             else if (src.alphaMode == "BLEND")
@@ -318,6 +321,37 @@ private:
             markColorSpace(m.occlusionTexture, ColorSpace::Linear);
             mScene.materials.push_back(std::move(m));
         }
+    }
+
+    // KHR_materials_ior and KHR_materials_specular's factors (they set the dielectric F0 that
+    // PhongMapping turns into the specular colour). The specular textures are not sampled.
+    void importSpecular(const tinygltf::ExtensionMap& extensions, Material& m,
+                        const std::string& where) {
+        if (const auto* e = extensionValue(extensions, "KHR_materials_ior")) {
+            const double ior = numberOr(*e, "ior", 1.5);
+            // The extension allows 0 (a special "no refraction" value) or ior >= 1.
+            if (!std::isfinite(ior) || (ior != 0.0 && ior < 1.0)) {
+                mWarnings.push_back(where + ": KHR_materials_ior ior " + std::to_string(ior) +
+                                    " is not 0 or >= 1; using 1.5");
+            } else {
+                m.ior = float(ior);
+            }
+        }
+        const auto* e = extensionValue(extensions, "KHR_materials_specular");
+        if (!e)
+            return;
+        m.specularFactor = std::clamp(float(numberOr(*e, "specularFactor", 1.0)), 0.0f, 1.0f);
+        if (e->Has("specularColorFactor") && e->Get("specularColorFactor").ArrayLen() == 3) {
+            const auto& c = e->Get("specularColorFactor");
+            m.specularColorFactor = glm::max(glm::vec3(float(c.Get(0).GetNumberAsDouble()),
+                                                       float(c.Get(1).GetNumberAsDouble()),
+                                                       float(c.Get(2).GetNumberAsDouble())),
+                                             glm::vec3(0.0f));
+        }
+        for (const char* texture : {"specularTexture", "specularColorTexture"})
+            if (e->Has(texture))
+                mWarnings.push_back(where + ": KHR_materials_specular " + texture +
+                                    " is not sampled; its factor is used");
     }
 
     // Base colour and emissive images are sRGB, data images linear (glTF 2.0, 3.9.2); an

@@ -12,10 +12,11 @@ namespace penumbra {
 
 enum class AlphaMode { Opaque, Mask, Blend };
 
-// KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * uv.
+// KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * uv, with R's rows
+// [cos, sin] and [-sin, cos] (uv (1, 0) turned by +90 degrees becomes (0, -1)).
 struct TextureTransform {
     glm::vec2 offset{0.0f};
-    float rotation = 0.0f; // radians, counter-clockwise in UV space
+    float rotation = 0.0f; // radians, counter-clockwise as the image is seen (v points down)
     glm::vec2 scale{1.0f};
 
     bool isIdentity() const {
@@ -46,6 +47,9 @@ struct Material {
     glm::vec3 emissiveFactor{0.0f};
     float emissiveStrength = 1.0f; // KHR_materials_emissive_strength
     TextureRef emissiveTexture;
+    float ior = 1.5f;                    // KHR_materials_ior (1.5: glTF's dielectric F0 0.04)
+    float specularFactor = 1.0f;         // KHR_materials_specular
+    glm::vec3 specularColorFactor{1.0f}; // KHR_materials_specular
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;

@@ -22,6 +22,24 @@ float shininessFromRoughness(float roughness) {
     return std::clamp(blinn / 4.0f, kMinShininess, kMaxShininess);
 }
 
+float specularLobeScale(float shininess) {
+    return (shininess + 2.0f) / 2.0f;
+}
+
+glm::vec3 dielectricSpecular(const Material& material) {
+    const float ior = material.ior;
+    float f0 = kDielectricF0; // ior 1.5 exactly, without the rounding of (0.5 / 2.5)^2
+    if (ior != 1.5f && ior >= 1.0f && std::isfinite(ior)) {
+        const float r = (ior - 1.0f) / (ior + 1.0f);
+        f0 = r * r;
+    }
+    if (material.specularColorFactor == glm::vec3(1.0f) && material.specularFactor == 1.0f)
+        return glm::vec3(f0);
+    const glm::vec3 colored =
+        glm::min(glm::vec3(f0) * material.specularColorFactor, glm::vec3(1.0f));
+    return colored * std::clamp(material.specularFactor, 0.0f, 1.0f);
+}
+
 PhongMaterial toPhongMaterial(const Material& material) {
     PhongMaterial out;
     const glm::vec4 base = material.baseColorFactor;
@@ -33,8 +51,9 @@ PhongMaterial toPhongMaterial(const Material& material) {
     }
     const float metallic = std::clamp(material.metallicFactor, 0.0f, 1.0f);
     out.shininess = shininessFromRoughness(material.roughnessFactor);
-    const glm::vec3 f0 = glm::mix(glm::vec3(kDielectricF0), glm::vec3(base), metallic);
-    const float lobeNormalisation = (out.shininess + 2.0f) / 2.0f;
+    out.dielectricSpecular = dielectricSpecular(material);
+    const glm::vec3 f0 = glm::mix(out.dielectricSpecular, glm::vec3(base), metallic);
+    const float lobeNormalisation = specularLobeScale(out.shininess);
     out.ambient = glm::vec4(glm::vec3(base), base.a);
     out.diffuse = glm::vec4(glm::vec3(base) * (1.0f - metallic), base.a);
     out.specular = glm::vec4(f0 * lobeNormalisation, 1.0f);

@@ -20,6 +20,9 @@ struct PhongMaterial {
     glm::vec4 specular{0.0f}; // m_s
     glm::vec4 emission{0.0f}; // m_e
     float shininess = 1.0f;   // s
+    // F0 of the material's dielectric part (dielectricSpecular()), for the shader's per-texel
+    // form of this mapping when a metallicRoughness texture varies metallic and roughness.
+    glm::vec3 dielectricSpecular{0.04f};
 };
 
 enum class SpotFalloff {
@@ -55,13 +58,21 @@ struct PhongLight {
 // still has a lobe.
 float shininessFromRoughness(float roughness);
 
+// The factor the specular colour carries on top of F0 for exponent s: (s + 2) / 2.
+float specularLobeScale(float shininess);
+
+// F0 of a dielectric: ((ior - 1) / (ior + 1))^2 (KHR_materials_ior; 0.04 at glTF's default
+// 1.5) times KHR_materials_specular's colour factor, at most 1, times its specular factor
+// (the glTF BRDF's dielectric_f0). ior 0 (the extension's "no refraction") counts as 1.5.
+glm::vec3 dielectricSpecular(const Material& material);
+
 // Metallic m splits the base colour c into a diffuse part c (1 - m) and a specular colour
-// F0 = mix(0.04, c, m) (the glTF BRDF's dielectric reflectance 4%). The specular colour is
-// scaled by the Phong lobe's normalisation (s + 2) / 2, so a highlight's energy stays about
-// the same as roughness changes (a sharp lobe is brighter). Ambient = the base colour (the
-// thesis sets GL_AMBIENT_AND_DIFFUSE together). Emission = emissive factor * strength.
-// Unlit materials (KHR_materials_unlit) put the base colour in emission and nothing else.
-// Texture values are not included: the shader multiplies them in per fragment.
+// F0 = mix(dielectricSpecular(), c, m) (the glTF BRDF's dielectric reflectance, 4% by default). The
+// specular colour is scaled by the Phong lobe's normalisation (s + 2) / 2, so a highlight's energy
+// stays about the same as roughness changes (a sharp lobe is brighter). Ambient = the base colour
+// (the thesis sets GL_AMBIENT_AND_DIFFUSE together). Emission = emissive factor * strength. Unlit
+// materials (KHR_materials_unlit) put the base colour in emission and nothing else. Texture values
+// are not included: the shader multiplies them in per fragment.
 PhongMaterial toPhongMaterial(const Material& material);
 
 // Light colours from photometric intensity: l_d = l_s = colour * intensity / pi. A Lambert

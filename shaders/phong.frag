@@ -10,7 +10,8 @@
 //
 // Variant defines (render/passes/PhongVariant.h builds them from what a draw and a frame use,
 // so a variant declares and reads only what it needs): BASE_COLOR_TEXTURE, EMISSIVE_TEXTURE,
-// NORMAL_MAP (texture and tangents), VERTEX_COLORS, ALPHA_MASK, ALPHA_BLEND, UNLIT,
+// NORMAL_MAP (texture and tangents), METALLIC_ROUGHNESS_TEXTURE (per-texel m_d, m_s and s, as
+// common/material_mapping.glsl), OCCLUSION_TEXTURE (the ambient term), VERTEX_COLORS, ALPHA_MASK, ALPHA_BLEND, UNLIT,
 // DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
 // SHADOW_CUBES, SHUTTER_VELOCITY (velocities between the shutter's open and close matrices)
 // and SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
@@ -18,6 +19,9 @@
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
 #include "common/shadow.glsl"
+#ifdef METALLIC_ROUGHNESS_TEXTURE
+#include "common/material_mapping.glsl"
+#endif
 
 in vec3 vPosition;
 in vec3 vNormal;
@@ -76,6 +80,19 @@ uniform float uNormalScale;
 layout(binding = TEXTURE_NORMAL) uniform sampler2D uNormalTexture;
 #endif
 
+#ifdef METALLIC_ROUGHNESS_TEXTURE
+uniform TextureSlot uMetallicRoughnessSlot;
+uniform float uMetallicFactor;
+uniform float uRoughnessFactor;
+uniform vec3 uDielectricSpecular; // F0 of the dielectric part (ior, KHR_materials_specular)
+layout(binding = TEXTURE_METALLIC_ROUGHNESS) uniform sampler2D uMetallicRoughnessTexture;
+#endif
+#ifdef OCCLUSION_TEXTURE
+uniform TextureSlot uOcclusionSlot;
+uniform float uOcclusionStrength;
+layout(binding = TEXTURE_OCCLUSION) uniform sampler2D uOcclusionTexture;
+#endif
+
 uniform vec3 uSceneAmbient;
 uniform int uLightCount;
 #ifdef SPOT_LIGHTS
@@ -117,7 +134,7 @@ bool incidence(Light light, out vec3 L, out float attenuation) {
 
 // One light's term of the sum, given its shadow factor.
 vec3 lightTerm(Light light, vec3 L, float attenuation, float shadow, vec3 N, vec3 V, vec3 ma,
-               vec3 md, vec3 ms) {
+               vec3 md, vec3 ms, float shininess) {
     float NdotL = dot(N, L);
     vec3 diffuse = md * light.diffuse.rgb * max(NdotL, 0.0); // eq. 2.1
     vec3 specular = vec3(0.0);
@@ -125,7 +142,7 @@ vec3 lightTerm(Light light, vec3 L, float attenuation, float shadow, vec3 N, vec
         vec3 R = reflect(-L, N);
         // pow(0, 0) is undefined in GLSL; GL's fixed pipeline defines the limit 1.
         float RdotV = max(dot(R, V), 0.0);
-        float lobe = uShininess > 0.0 ? pow(RdotV, uShininess) : 1.0;
+        float lobe = shininess > 0.0 ? pow(RdotV, shininess) : 1.0;
         specular = ms * light.specular.rgb * lobe; // 2.2
     }
     return attenuation * (ma * light.ambient.rgb + shadow * (diffuse + specular));
@@ -227,7 +244,23 @@ void main() {
     vec3 ma = uMaterialAmbient.rgb * base.rgb;  // m_a (GL_AMBIENT_AND_DIFFUSE: textured too)
     vec3 md = uMaterialDiffuse.rgb * base.rgb;  // m_d
     vec3 ms = uMaterialSpecular.rgb;            // m_s
+    float shininess = uShininess;               // s
+#ifdef METALLIC_ROUGHNESS_TEXTURE
+    // glTF: metallic in B, roughness in G, each times its factor; m_a is the base colour.
+    vec4 metallicRoughness =
+        texture(uMetallicRoughnessTexture, slotTexcoord(uMetallicRoughnessSlot));
+    float metallic = clamp(uMetallicFactor * metallicRoughness.b, 0.0, 1.0);
+    shininess = shininessFromRoughness(uRoughnessFactor * metallicRoughness.g);
+    md = ma * (1.0 - metallic);
+    ms = mix(uDielectricSpecular, ma, metallic) * specularLobeScale(shininess);
+#endif
+#ifdef OCCLUSION_TEXTURE
+    // glTF: occlusion (R) darkens indirect light only, blended in by its strength.
+    float occlusion = texture(uOcclusionTexture, slotTexcoord(uOcclusionSlot)).r;
+    vec3 color = emission + ma * uSceneAmbient * (1.0 + uOcclusionStrength * (occlusion - 1.0));
+#else
     vec3 color = emission + ma * uSceneAmbient; // m_e + m_a a_scene (eq. 2.0, counted once)
+#endif
 
     vec3 L;
     float attenuation;
@@ -236,7 +269,7 @@ void main() {
         if (!incidence(light, L, attenuation))
             continue;
         float shadow = shadowOf(i, geometricNormal, mapShadow);
-        color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms);
+        color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms, shininess);
     }
     // RGBA16F holds at most 65504: clamp instead of overflowing to infinity (which motion blur
     // and tone mapping would spread as NaN).

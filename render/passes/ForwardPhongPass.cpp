@@ -70,6 +70,10 @@ PhongVariant ForwardPhongPass::variantFor(GpuScene& gpuScene, const GpuPrimitive
     // Normal maps need tangents; without them the interpolated normal is used.
     if (primitive.hasTangents && slotTexture(gpuScene, material.normalTexture, false))
         variant.flags |= PhongVariant::NormalMap;
+    if (slotTexture(gpuScene, material.metallicRoughnessTexture, false))
+        variant.flags |= PhongVariant::MetallicRoughnessTexture;
+    if (slotTexture(gpuScene, material.occlusionTexture, false))
+        variant.flags |= PhongVariant::OcclusionTexture;
     if (primitive.hasColors)
         variant.flags |= PhongVariant::VertexColors;
     if (material.alphaMode == AlphaMode::Mask)
@@ -109,6 +113,14 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.normalTexcoord = p.location("uNormalSlot.texcoord");
     entry.normalTransform = p.location("uNormalSlot.transform");
     entry.normalScale = p.location("uNormalScale");
+    entry.metallicRoughnessTexcoord = p.location("uMetallicRoughnessSlot.texcoord");
+    entry.metallicRoughnessTransform = p.location("uMetallicRoughnessSlot.transform");
+    entry.metallicFactor = p.location("uMetallicFactor");
+    entry.roughnessFactor = p.location("uRoughnessFactor");
+    entry.dielectricSpecular = p.location("uDielectricSpecular");
+    entry.occlusionTexcoord = p.location("uOcclusionSlot.texcoord");
+    entry.occlusionTransform = p.location("uOcclusionSlot.transform");
+    entry.occlusionStrength = p.location("uOcclusionStrength");
     entry.sceneAmbient = p.location("uSceneAmbient");
     entry.lightCount = p.location("uLightCount");
     entry.linearSpotRamp = p.location("uLinearSpotRamp");
@@ -261,6 +273,23 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
                 glProgramUniform1f(id, vp.normalScale, ref.scale);
                 glBindTextureUnit(TEXTURE_NORMAL, slotTexture(in.gpuScene, ref, false));
                 glBindSampler(TEXTURE_NORMAL, in.gpuScene.sampler(ref.texture));
+            }
+            if (variant.has(PhongVariant::MetallicRoughnessTexture)) {
+                const TextureRef& ref = material.metallicRoughnessTexture;
+                setSlot(id, vp.metallicRoughnessTexcoord, vp.metallicRoughnessTransform, ref);
+                glProgramUniform1f(id, vp.metallicFactor, material.metallicFactor);
+                glProgramUniform1f(id, vp.roughnessFactor, material.roughnessFactor);
+                glProgramUniform3fv(id, vp.dielectricSpecular, 1,
+                                    glm::value_ptr(phong.dielectricSpecular));
+                glBindTextureUnit(TEXTURE_METALLIC_ROUGHNESS, slotTexture(in.gpuScene, ref, false));
+                glBindSampler(TEXTURE_METALLIC_ROUGHNESS, in.gpuScene.sampler(ref.texture));
+            }
+            if (variant.has(PhongVariant::OcclusionTexture)) {
+                const TextureRef& ref = material.occlusionTexture;
+                setSlot(id, vp.occlusionTexcoord, vp.occlusionTransform, ref);
+                glProgramUniform1f(id, vp.occlusionStrength, std::clamp(ref.scale, 0.0f, 1.0f));
+                glBindTextureUnit(TEXTURE_OCCLUSION, slotTexture(in.gpuScene, ref, false));
+                glBindSampler(TEXTURE_OCCLUSION, in.gpuScene.sampler(ref.texture));
             }
             if (material.doubleSided) {
                 glDisable(GL_CULL_FACE);

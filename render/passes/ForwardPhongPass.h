@@ -66,6 +66,9 @@ private:
         GLint ambient, diffuse, specular, emission, shininess, alphaCutoff;
         GLint baseTexcoord, baseTransform, emissiveTexcoord, emissiveTransform;
         GLint normalTexcoord, normalTransform, normalScale;
+        GLint metallicRoughnessTexcoord, metallicRoughnessTransform, metallicFactor;
+        GLint roughnessFactor, dielectricSpecular;
+        GLint occlusionTexcoord, occlusionTransform, occlusionStrength;
         GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth;
     };
     struct PreparedDraw {

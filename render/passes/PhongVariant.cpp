@@ -26,6 +26,8 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::ShutterVelocity, "SHUTTER_VELOCITY"},
     {PhongVariant::ShadowFactorOutput, "SHADOW_FACTOR_OUTPUT"},
     {PhongVariant::AdaptivePcf, "ADAPTIVE_PCF"},
+    {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
+    {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
 };
 
 } // namespace

@@ -33,6 +33,9 @@ struct PhongVariant {
         ShutterVelocity = 1u << 11,    // velocity source `shutter` (open/close matrices)
         ShadowFactorOutput = 1u << 12, // RenderSettings::shadowFactorOutput
         AdaptivePcf = 1u << 13,        // ShadowSettings::adaptivePcf
+        // per material (high bits, so the per-frame block above can grow)
+        MetallicRoughnessTexture = 1u << 24,
+        OcclusionTexture = 1u << 25,
     };
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags = DirectionalLights | PointLights | SpotLights;

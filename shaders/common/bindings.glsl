@@ -12,10 +12,14 @@
 #define TEXTURE_BASE_COLOR 0
 #define TEXTURE_EMISSIVE 1
 #define TEXTURE_NORMAL 2
+#define TEXTURE_METALLIC_ROUGHNESS 3
 #define TEXTURE_SHADOW_2D_FIRST 4
 #define MAX_SHADOW_MAPS_2D 8
 #define TEXTURE_SHADOW_CUBE_FIRST 12
 #define MAX_SHADOW_CUBES 4
+// Past the shadow units: GL 4.5 promises 16 fragment texture units, desktop drivers and
+// llvmpipe have 32. Only OCCLUSION_TEXTURE variants use it.
+#define TEXTURE_OCCLUSION 16
 
 #define TEXTURE_POST_COLOR 0
 #define TEXTURE_POST_VELOCITY 1

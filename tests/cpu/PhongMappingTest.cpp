@@ -94,3 +94,42 @@ TEST_CASE("spot cones: smooth (KHR) and linear (the source) falloff") {
     CHECK(spotFactor(hard, std::cos(0.39f), SpotFalloff::Smooth) == 1.0f);
     CHECK(spotFactor(hard, std::cos(0.41f), SpotFalloff::Smooth) == 0.0f);
 }
+
+TEST_CASE("KHR_materials_ior and KHR_materials_specular set the dielectric F0") {
+    Material m;
+    CHECK(dielectricSpecular(m) == glm::vec3(0.04f)); // glTF's default ior 1.5
+    m.ior = 2.0f;                                     // ((2 - 1) / (2 + 1))^2 = 1 / 9
+    CHECK(dielectricSpecular(m).r == doctest::Approx(1.0 / 9.0));
+    m.specularColorFactor = {1.0f, 0.5f, 20.0f};
+    m.specularFactor = 0.5f;
+    const glm::vec3 f0 = dielectricSpecular(m);
+    CHECK(f0.r == doctest::Approx(0.5 / 9.0));
+    CHECK(f0.g == doctest::Approx(0.25 / 9.0));
+    CHECK(f0.b == doctest::Approx(0.5)); // 20 / 9 clamps to 1 before the specular factor
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 0.5f;
+    const PhongMaterial p = toPhongMaterial(m);
+    CHECK(p.specular.g == doctest::Approx(0.25 / 9.0 * (7.5 + 2.0) / 2.0));
+    CHECK(p.dielectricSpecular.g == doctest::Approx(0.25 / 9.0));
+    m.ior = 0.0f; // the extension's "no refraction" value keeps the default
+    m.specularColorFactor = glm::vec3(1.0f);
+    m.specularFactor = 1.0f;
+    CHECK(dielectricSpecular(m) == glm::vec3(0.04f));
+}
+
+TEST_CASE("KHR_texture_transform: T * R * S with R's rows [cos, sin], [-sin, cos]") {
+    TextureTransform t;
+    t.rotation = std::numbers::pi_v<float> / 2;
+    // u' = cos u + sin v, v' = -sin u + cos v: (1, 0) -> (0, -1), (0, 1) -> (1, 0).
+    const glm::vec3 u = t.matrix() * glm::vec3(1, 0, 1);
+    CHECK(u.x == doctest::Approx(0.0).epsilon(1e-6));
+    CHECK(u.y == doctest::Approx(-1.0));
+    const glm::vec3 v = t.matrix() * glm::vec3(0, 1, 1);
+    CHECK(v.x == doctest::Approx(1.0));
+    t.offset = {0.25f, 0.5f};
+    t.scale = {2.0f, 3.0f};
+    // Scale first, then rotate, then offset: (1, 1) -> (2, 3) -> (3, -2) -> (3.25, -1.5).
+    const glm::vec3 all = t.matrix() * glm::vec3(1, 1, 1);
+    CHECK(all.x == doctest::Approx(3.25));
+    CHECK(all.y == doctest::Approx(-1.5));
+}

@@ -15,6 +15,8 @@ add_executable(penumbra-gl-tests
     GoldenGLTest.cpp
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp
+    MaterialTexturesGLTest.cpp
+    TextureTransformGLTest.cpp
     BlurTestScene.cpp
     MotionBlurGLTest.cpp
     MotionBlurTilesGLTest.cpp
@@ -32,7 +34,8 @@ target_compile_definitions(penumbra-gl-tests PRIVATE
     PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}"
     PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}"
-    PENUMBRA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+    PENUMBRA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    PENUMBRA_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 if(PENUMBRA_SAMPLE_ASSETS)
     target_compile_definitions(penumbra-gl-tests PRIVATE PENUMBRA_HAVE_SAMPLE_ASSETS)
 endif()

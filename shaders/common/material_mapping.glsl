@@ -1,0 +1,21 @@
+// The per-texel form of scenegraph/PhongMapping.cpp's toPhongMaterial, for variants that sample
+// a metallicRoughness texture: the same constants and formulas, so a texture of one value gives
+// the pixels of the same value as factors (tests/gl/MaterialGLTest.cpp checks it).
+
+const float kMinShininess = 1.0;
+const float kMaxShininess = 8192.0;
+
+// PhongMapping's shininessFromRoughness(): s = (2 / alpha^2 - 2) / 4 with alpha = r^2.
+float shininessFromRoughness(float roughness) {
+    float r = clamp(roughness, 0.0, 1.0);
+    float alpha = r * r;
+    float alpha2 = alpha * alpha;
+    if (alpha2 < 2.0 / (4.0 * kMaxShininess + 2.0))
+        return kMaxShininess;
+    return clamp((2.0 / alpha2 - 2.0) / 4.0, kMinShininess, kMaxShininess);
+}
+
+// PhongMapping's specularLobeScale(): the factor m_s carries on top of F0.
+float specularLobeScale(float shininess) {
+    return (shininess + 2.0) / 2.0;
+}

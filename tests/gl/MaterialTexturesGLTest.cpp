@@ -1,0 +1,190 @@
+// The metallicRoughness and occlusion textures (their own shader variants): a texture of one
+// value must give the pixels PhongMapping gives the same value as factors, the texture's
+// channels are the glTF ones (G roughness, B metallic, R occlusion), and occlusion darkens the
+// ambient term by its strength.
+
+#include "GlTestContext.h"
+#include "TestScenes.h"
+
+#include "render/passes/PhongVariant.h"
+
+#include <doctest/doctest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace penumbra;
+using namespace penumbra::test;
+
+namespace {
+
+constexpr int kSize = 64;
+
+// A quad facing +Z, x and y in [-1, 1], uv over [0, 1].
+Primitive frontQuad() {
+    Primitive p;
+    p.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    p.normals.assign(4, glm::vec3(0, 0, 1));
+    p.texcoords[0] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    p.indices = {0, 1, 2, 0, 2, 3};
+    for (const auto& v : p.positions)
+        p.bounds.extend(glm::dvec3(v));
+    return p;
+}
+
+// A 1x1 linear texture holding one RGBA value.
+TextureId addSolidTexture(SceneBuilder& builder, glm::u8vec4 value) {
+    Image image;
+    image.width = image.height = 1;
+    image.pixels = {value.r, value.g, value.b, value.a};
+    builder.scene.images.push_back(image);
+    Texture texture;
+    texture.image = ImageId{builder.scene.images.size() - 1};
+    builder.scene.textures.push_back(texture);
+    return TextureId{builder.scene.textures.size() - 1};
+}
+
+// The quad under a white point light straight in front, seen by a perspective camera slightly
+// off axis, so the frame holds a highlight, its falloff and the diffuse term.
+RgbaImage8 render(const Material& material, const glm::u8vec4* metallicRoughness,
+                  const glm::u8vec4* occlusion, float ambient, bool light) {
+    requireGlContext();
+    SceneBuilder builder;
+    Material m = material;
+    if (metallicRoughness)
+        m.metallicRoughnessTexture.texture = addSolidTexture(builder, *metallicRoughness);
+    if (occlusion)
+        m.occlusionTexture.texture = addSolidTexture(builder, *occlusion);
+    builder.addMesh(frontQuad(), builder.addMaterial(m), glm::dvec3(0.0));
+    if (light) {
+        Light point;
+        point.type = LightType::Point;
+        point.intensity = 12.0f;
+        builder.addLight(point, glm::translate(glm::dmat4(1.0), glm::dvec3(0.3, 0.2, 2.0)));
+    }
+    Camera camera;
+    camera.yfov = 1.0;
+    camera.znear = 0.1;
+    camera.zfar = 20.0;
+    const NodeId cameraNode =
+        builder.addCamera(camera, glm::dvec3(-0.2, 0.1, 2.2), glm::dvec3(0.0));
+    Scene scene = builder.finish();
+    scene.update(0.0);
+    RenderSettings settings;
+    settings.width = settings.height = kSize;
+    settings.shadows.enabled = false;
+    settings.motionBlur.enabled = false;
+    settings.defaultLight = false;
+    settings.ambient = glm::vec3(ambient);
+    Renderer renderer;
+    renderer.render(scene, CameraView::fromNode(scene, cameraNode), settings);
+    return renderer.readDisplay();
+}
+
+int largestDifference(const RgbaImage8& a, const RgbaImage8& b) {
+    int worst = 0;
+    for (size_t i = 0; i < a.pixels.size(); ++i)
+        worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+    return worst;
+}
+
+double meanLevel(const RgbaImage8& image) {
+    double sum = 0.0;
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        if (i % 4 != 3)
+            sum += image.pixels[i];
+    return sum / (double(image.pixels.size()) * 0.75);
+}
+
+Material baseMaterial(float metallic, float roughness) {
+    Material m;
+    m.baseColorFactor = {0.8f, 0.5f, 0.2f, 1.0f};
+    m.metallicFactor = metallic;
+    m.roughnessFactor = roughness;
+    return m;
+}
+
+} // namespace
+
+TEST_SUITE("gl") {
+
+    TEST_CASE("material textures: a uniform metallicRoughness texture gives the factors' pixels") {
+        // 8-bit values that are exact: 102/255 = 0.4, 153/255 = 0.6, 51/255 = 0.2.
+        struct Case {
+            uint8_t roughness, metallic;
+        };
+        for (const Case c : {Case{102, 153}, Case{51, 255}, Case{255, 0}, Case{153, 51}}) {
+            const float r = c.roughness / 255.0f, m = c.metallic / 255.0f;
+            CAPTURE(r);
+            CAPTURE(m);
+            const RgbaImage8 factors = render(baseMaterial(m, r), nullptr, nullptr, 0.05f, true);
+            // Factors 1: the texture alone decides; the R and A channels must be ignored.
+            const glm::u8vec4 texel(77, c.roughness, c.metallic, 10);
+            const RgbaImage8 textured =
+                render(baseMaterial(1.0f, 1.0f), &texel, nullptr, 0.05f, true);
+            CHECK(largestDifference(factors, textured) <= 1);
+        }
+        // A smooth metal and a rough dielectric differ (the texture is really read).
+        const glm::u8vec4 smoothMetal(0, 51, 255, 255), roughDielectric(0, 255, 0, 255);
+        const RgbaImage8 a = render(baseMaterial(1.0f, 1.0f), &smoothMetal, nullptr, 0.05f, true);
+        const RgbaImage8 b =
+            render(baseMaterial(1.0f, 1.0f), &roughDielectric, nullptr, 0.05f, true);
+        CHECK(largestDifference(a, b) > 40);
+    }
+
+    TEST_CASE("material textures: the factors scale the metallicRoughness texture") {
+        const glm::u8vec4 texel(0, 204, 204, 255); // 0.8 roughness, 0.8 metallic
+        const RgbaImage8 scaled = render(baseMaterial(0.5f, 0.5f), &texel, nullptr, 0.05f, true);
+        const RgbaImage8 factors = render(baseMaterial(0.4f, 0.4f), nullptr, nullptr, 0.05f, true);
+        CHECK(largestDifference(scaled, factors) <= 1);
+    }
+
+    TEST_CASE("material textures: occlusion darkens the ambient term by its strength") {
+        // No light: the frame is m_a a_scene only, m_a the base colour (0.8, 0.5, 0.2).
+        const Material material = baseMaterial(0.0f, 1.0f);
+        const RgbaImage8 open = render(material, nullptr, nullptr, 0.5f, false);
+        const glm::u8vec4 half(128, 0, 0, 255);
+        Material full = material;
+        full.occlusionTexture.scale = 1.0f;
+        const RgbaImage8 occluded = render(full, nullptr, &half, 0.5f, false);
+        Material weak = material;
+        weak.occlusionTexture.scale = 0.5f; // strength: 1 + 0.5 (0.502 - 1) = 0.751
+        const RgbaImage8 partly = render(weak, nullptr, &half, 0.5f, false);
+        // Expected sRGB red levels from linear 0.8 * 0.5 * factor.
+        auto level = [](double linear) {
+            const double s =
+                linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+            return int(std::lround(s * 255.0));
+        };
+        const int centre = kSize / 2;
+        CHECK(std::abs(int(open.at(centre, centre)[0]) - level(0.4)) <= 1);
+        CHECK(std::abs(int(occluded.at(centre, centre)[0]) - level(0.4 * 128 / 255.0)) <= 1);
+        CHECK(std::abs(int(partly.at(centre, centre)[0]) -
+                       level(0.4 * (1 + 0.5 * (128 / 255.0 - 1)))) <= 1);
+        // The occlusion texture does not touch direct light: with a light and no ambient the
+        // frames are the same.
+        const RgbaImage8 litOpen = render(material, nullptr, nullptr, 0.0f, true);
+        const RgbaImage8 litOccluded = render(full, nullptr, &half, 0.0f, true);
+        CHECK(largestDifference(litOpen, litOccluded) == 0);
+        CHECK(meanLevel(litOpen) > 20.0);
+    }
+
+    TEST_CASE("material textures: materials without them keep their variant") {
+        // The variant of a factor-only material has neither define (the demo scene's programs
+        // are unchanged); one with the textures has both.
+        PhongVariant plain;
+        for (const ShaderDefine& d : plain.defines()) {
+            CHECK(d.name != "METALLIC_ROUGHNESS_TEXTURE");
+            CHECK(d.name != "OCCLUSION_TEXTURE");
+        }
+        PhongVariant textured;
+        textured.flags = PhongVariant::MetallicRoughnessTexture | PhongVariant::OcclusionTexture;
+        int found = 0;
+        for (const ShaderDefine& d : textured.defines())
+            found += d.name == "METALLIC_ROUGHNESS_TEXTURE" || d.name == "OCCLUSION_TEXTURE";
+        CHECK(found == 2);
+        CHECK(textured.key() != plain.key());
+    }
+}
