@@ -20,10 +20,9 @@ namespace penumbra {
 
 const std::vector<std::string>& supportedExtensions() {
     static const std::vector<std::string> list = {
-        "KHR_lights_punctual",   "KHR_materials_emissive_strength",
-        "KHR_materials_ior",     "KHR_materials_specular",
-        "KHR_materials_unlit",   "KHR_mesh_quantization",
-        "KHR_texture_transform",
+        "KHR_lights_punctual",    "KHR_materials_emissive_strength", "KHR_materials_ior",
+        "KHR_materials_specular", "KHR_materials_transmission",      "KHR_materials_unlit",
+        "KHR_mesh_quantization",  "KHR_texture_transform",
     };
     return list;
 }
@@ -324,7 +323,8 @@ private:
     }
 
     // KHR_materials_ior and KHR_materials_specular's factors (they set the dielectric F0 that
-    // PhongMapping turns into the specular colour). The specular textures are not sampled.
+    // PhongMapping turns into the specular colour; the specular textures are not sampled) and
+    // KHR_materials_transmission's factor (it weights the diffuse term).
     void importSpecular(const tinygltf::ExtensionMap& extensions, Material& m,
                         const std::string& where) {
         if (const auto* e = extensionValue(extensions, "KHR_materials_ior")) {
@@ -336,6 +336,18 @@ private:
             } else {
                 m.ior = float(ior);
             }
+        }
+        if (const auto* t = extensionValue(extensions, "KHR_materials_transmission")) {
+            m.transmission = std::clamp(float(numberOr(*t, "transmissionFactor", 0.0)), 0.0f, 1.0f);
+            if (m.transmission > 0.0f)
+                mWarnings.push_back(where +
+                                    ": KHR_materials_transmission only removes the diffuse "
+                                    "term (transmitted light is not reflected diffusely); what "
+                                    "lies behind is not seen through it" +
+                                    (t->Has("transmissionTexture")
+                                         ? std::string(", and its transmissionTexture is not "
+                                                       "sampled")
+                                         : std::string()));
         }
         const auto* e = extensionValue(extensions, "KHR_materials_specular");
         if (!e)

@@ -50,6 +50,7 @@ struct Material {
     float ior = 1.5f;                    // KHR_materials_ior (1.5: glTF's dielectric F0 0.04)
     float specularFactor = 1.0f;         // KHR_materials_specular
     glm::vec3 specularColorFactor{1.0f}; // KHR_materials_specular
+    float transmission = 0.0f;           // KHR_materials_transmission's factor
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;

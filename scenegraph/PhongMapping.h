@@ -23,6 +23,8 @@ struct PhongMaterial {
     // F0 of the material's dielectric part (dielectricSpecular()), for the shader's per-texel
     // form of this mapping when a metallicRoughness texture varies metallic and roughness.
     glm::vec3 dielectricSpecular{0.04f};
+    // 1 - KHR_materials_transmission: the share of the dielectric part that reflects diffusely.
+    float diffuseWeight = 1.0f;
 };
 
 enum class SpotFalloff {

@@ -85,6 +85,7 @@ uniform TextureSlot uMetallicRoughnessSlot;
 uniform float uMetallicFactor;
 uniform float uRoughnessFactor;
 uniform vec3 uDielectricSpecular; // F0 of the dielectric part (ior, KHR_materials_specular)
+uniform float uDiffuseWeight;     // 1 - KHR_materials_transmission
 layout(binding = TEXTURE_METALLIC_ROUGHNESS) uniform sampler2D uMetallicRoughnessTexture;
 #endif
 #ifdef OCCLUSION_TEXTURE
@@ -251,7 +252,7 @@ void main() {
         texture(uMetallicRoughnessTexture, slotTexcoord(uMetallicRoughnessSlot));
     float metallic = clamp(uMetallicFactor * metallicRoughness.b, 0.0, 1.0);
     shininess = shininessFromRoughness(uRoughnessFactor * metallicRoughness.g);
-    md = ma * (1.0 - metallic);
+    md = ma * ((1.0 - metallic) * uDiffuseWeight);
     ms = mix(uDielectricSpecular, ma, metallic) * specularLobeScale(shininess);
 #endif
 #ifdef OCCLUSION_TEXTURE

@@ -118,6 +118,7 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.metallicFactor = p.location("uMetallicFactor");
     entry.roughnessFactor = p.location("uRoughnessFactor");
     entry.dielectricSpecular = p.location("uDielectricSpecular");
+    entry.diffuseWeight = p.location("uDiffuseWeight");
     entry.occlusionTexcoord = p.location("uOcclusionSlot.texcoord");
     entry.occlusionTransform = p.location("uOcclusionSlot.transform");
     entry.occlusionStrength = p.location("uOcclusionStrength");
@@ -281,6 +282,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
                 glProgramUniform1f(id, vp.roughnessFactor, material.roughnessFactor);
                 glProgramUniform3fv(id, vp.dielectricSpecular, 1,
                                     glm::value_ptr(phong.dielectricSpecular));
+                glProgramUniform1f(id, vp.diffuseWeight, phong.diffuseWeight);
                 glBindTextureUnit(TEXTURE_METALLIC_ROUGHNESS, slotTexture(in.gpuScene, ref, false));
                 glBindSampler(TEXTURE_METALLIC_ROUGHNESS, in.gpuScene.sampler(ref.texture));
             }

@@ -67,7 +67,7 @@ private:
         GLint baseTexcoord, baseTransform, emissiveTexcoord, emissiveTransform;
         GLint normalTexcoord, normalTransform, normalScale;
         GLint metallicRoughnessTexcoord, metallicRoughnessTransform, metallicFactor;
-        GLint roughnessFactor, dielectricSpecular;
+        GLint roughnessFactor, dielectricSpecular, diffuseWeight;
         GLint occlusionTexcoord, occlusionTransform, occlusionStrength;
         GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth;
     };

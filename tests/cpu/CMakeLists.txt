@@ -6,6 +6,7 @@ add_executable(penumbra-cpu-tests
     CameraPathTest.cpp
     LoaderErrorsTest.cpp
     PhongMappingTest.cpp
+    MaterialExtensionsTest.cpp
     SceneAssemblyTest.cpp
     SceneTest.cpp
     StabilityTest.cpp
@@ -48,7 +49,8 @@ add_test(NAME "penumbra-info reports a bad file and exits 1"
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
 foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp LoaderErrorsTest.cpp
-                        CameraPathTest.cpp PhongMappingTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
+                        CameraPathTest.cpp PhongMappingTest.cpp MaterialExtensionsTest.cpp SampleAssetsTest.cpp
+                        SceneAssemblyTest.cpp SceneTest.cpp
                         TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
     if(bad)

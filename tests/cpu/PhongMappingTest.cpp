@@ -133,3 +133,16 @@ TEST_CASE("KHR_texture_transform: T * R * S with R's rows [cos, sin], [-sin, cos
     CHECK(all.x == doctest::Approx(3.25));
     CHECK(all.y == doctest::Approx(-1.5));
 }
+
+TEST_CASE("KHR_materials_transmission weights the diffuse part by 1 - transmission") {
+    Material m;
+    m.baseColorFactor = {0.8f, 0.6f, 0.4f, 1.0f};
+    m.metallicFactor = 0.5f;
+    m.transmission = 0.75f;
+    const PhongMaterial p = toPhongMaterial(m);
+    CHECK(p.diffuseWeight == doctest::Approx(0.25));
+    CHECK(p.diffuse.r == doctest::Approx(0.8 * 0.5 * 0.25));
+    CHECK(p.ambient.r == doctest::Approx(0.8)); // the ambient term keeps the base colour
+    m.transmission = 0.0f;
+    CHECK(toPhongMaterial(m).diffuse.r == doctest::Approx(0.8 * 0.5));
+}

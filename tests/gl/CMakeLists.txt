@@ -16,6 +16,8 @@ add_executable(penumbra-gl-tests
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp
     MaterialTexturesGLTest.cpp
+    PeerScene.cpp
+    PeerComparisonGLTest.cpp
     TextureTransformGLTest.cpp
     BlurTestScene.cpp
     MotionBlurGLTest.cpp

@@ -1,0 +1,60 @@
+// The material extensions the loader reads into Material (KHR_materials_ior, _specular,
+// _transmission), their limits and their warnings.
+
+#include "scenegraph/GltfLoader.h"
+
+#include <doctest/doctest.h>
+
+#include <string>
+
+using namespace penumbra;
+
+namespace {
+
+std::optional<Scene> loadMaterial(const std::string& extensions, LoadReport& report) {
+    const std::string json = R"({"asset": {"version": "2.0"},
+        "extensionsUsed": ["KHR_materials_ior", "KHR_materials_specular",
+                           "KHR_materials_transmission"],
+        "materials": [{"extensions": {)" +
+                             extensions + R"(}}]})";
+    const std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(json.data()),
+                                         json.size());
+    return loadGltfFromMemory(bytes, ".", "material.gltf", report);
+}
+
+} // namespace
+
+TEST_CASE("material extensions: ior, specular and transmission factors") {
+    LoadReport report;
+    auto scene = loadMaterial(R"("KHR_materials_ior": {"ior": 1.8},
+        "KHR_materials_specular": {"specularFactor": 0.5, "specularColorFactor": [1, 0.5, -2]},
+        "KHR_materials_transmission": {"transmissionFactor": 0.25})",
+                              report);
+    INFO(report.error);
+    REQUIRE(scene);
+    const Material& m = scene->materials.at(0);
+    CHECK(m.ior == doctest::Approx(1.8));
+    CHECK(m.specularFactor == doctest::Approx(0.5));
+    CHECK(m.specularColorFactor == glm::vec3(1.0f, 0.5f, 0.0f)); // negative clamps to 0
+    CHECK(m.transmission == doctest::Approx(0.25));
+    REQUIRE(report.warnings.size() == 1);
+    CHECK(report.warnings[0] ==
+          "material.gltf: material 0: KHR_materials_transmission only removes the diffuse term "
+          "(transmitted light is not reflected diffusely); what lies behind is not seen through "
+          "it");
+}
+
+TEST_CASE("material extensions: an ior below 1 and unsampled textures are warnings") {
+    LoadReport report;
+    auto scene = loadMaterial(R"("KHR_materials_ior": {"ior": 0.5},
+        "KHR_materials_specular": {"specularTexture": {"index": 0}})",
+                              report);
+    INFO(report.error);
+    REQUIRE(scene);
+    CHECK(scene->materials.at(0).ior == doctest::Approx(1.5));
+    REQUIRE(report.warnings.size() >= 2);
+    CHECK(report.warnings[0] ==
+          "material.gltf: material 0: KHR_materials_ior ior 0.500000 is not 0 or >= 1; using 1.5");
+    CHECK(report.warnings[1] == "material.gltf: material 0: KHR_materials_specular "
+                                "specularTexture is not sampled; its factor is used");
+}
