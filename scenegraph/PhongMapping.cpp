@@ -54,9 +54,10 @@ PhongMaterial toPhongMaterial(const Material& material) {
     out.dielectricSpecular = dielectricSpecular(material);
     const glm::vec3 f0 = glm::mix(out.dielectricSpecular, glm::vec3(base), metallic);
     const float lobeNormalisation = specularLobeScale(out.shininess);
-    out.ambient = glm::vec4(glm::vec3(base), base.a);
     out.diffuseWeight = 1.0f - std::clamp(material.transmission, 0.0f, 1.0f);
     out.diffuse = glm::vec4(glm::vec3(base) * ((1.0f - metallic) * out.diffuseWeight), base.a);
+    out.ambient = out.diffuse; // GL_AMBIENT_AND_DIFFUSE
+    out.baseColor = base;
     out.specular = glm::vec4(f0 * lobeNormalisation, 1.0f);
     out.emission = glm::vec4(material.emissiveFactor * material.emissiveStrength, 1.0f);
     return out;

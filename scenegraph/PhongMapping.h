@@ -25,6 +25,8 @@ struct PhongMaterial {
     glm::vec3 dielectricSpecular{0.04f};
     // 1 - KHR_materials_transmission: the share of the dielectric part that reflects diffusely.
     float diffuseWeight = 1.0f;
+    // The base colour factor, for the same per-texel form (m_a and m_d are not it for metals).
+    glm::vec4 baseColor{1.0f};
 };
 
 enum class SpotFalloff {
@@ -55,12 +57,18 @@ struct PhongLight {
 };
 
 // Roughness r becomes a Phong exponent through the Blinn-Phong / Beckmann correspondence
-// s_blinn = 2 / alpha^2 - 2 with alpha = r^2, divided by 4 because the thesis' lobe uses R.V
-// (whose angle is about twice N.H's); clamped to [1, 8192] so r = 0 stays finite and r = 1
-// still has a lobe.
+// s_blinn = 2 / alpha^2 - 2 with alpha = r^2 (the same peak curvature as glTF's GGX lobe),
+// divided by 4 because the thesis' lobe uses R.V, whose angle is about twice N.H's
+// (cos(2x)^(s/4) ~ cos(x)^s near the peak); clamped to [1, 8192] so r = 0 stays finite and
+// r = 1 still has a lobe.
 float shininessFromRoughness(float roughness);
 
-// The factor the specular colour carries on top of F0 for exponent s: (s + 2) / 2.
+// The factor the specular colour carries on top of F0 for exponent s: (s + 2) / 2. With
+// l_s = E / pi (toPhongLight) the specular radiance is F0 E (s + 2) / (2 pi) (R.V)^s: the
+// energy-conserving Phong lobe (Lafortune and Willems), whose peak F0 E (s_blinn + 8) / (8 pi)
+// is the usual normalised Blinn-Phong and meets GGX's peak F0 E / (4 pi alpha^2) =
+// F0 E (s_blinn + 2) / (8 pi) wherever a highlight is visible (s_blinn >> 8). On rough
+// surfaces it is up to 4 (6 with the clamp) times GGX's, at most 0.02 E for a dielectric.
 float specularLobeScale(float shininess);
 
 // F0 of a dielectric: ((ior - 1) / (ior + 1))^2 (KHR_materials_ior; 0.04 at glTF's default
@@ -68,13 +76,19 @@ float specularLobeScale(float shininess);
 // (the glTF BRDF's dielectric_f0). ior 0 (the extension's "no refraction") counts as 1.5.
 glm::vec3 dielectricSpecular(const Material& material);
 
-// Metallic m splits the base colour c into a diffuse part c (1 - m) and a specular colour
-// F0 = mix(dielectricSpecular(), c, m) (the glTF BRDF's dielectric reflectance, 4% by default). The
-// specular colour is scaled by the Phong lobe's normalisation (s + 2) / 2, so a highlight's energy
-// stays about the same as roughness changes (a sharp lobe is brighter). Ambient = the base colour
-// (the thesis sets GL_AMBIENT_AND_DIFFUSE together). Emission = emissive factor * strength. Unlit
-// materials (KHR_materials_unlit) put the base colour in emission and nothing else. Texture values
-// are not included: the shader multiplies them in per fragment.
+// Metallic m splits the base colour c into a diffuse part m_d = c (1 - m) and a specular colour
+// m_s = F0 (s + 2) / 2 with F0 = mix(dielectricSpecular(), c, m) (the glTF BRDF's: 4% for a
+// default dielectric, the base colour for a metal). m_d l_d N.L = c (1 - m) E / pi N.L is the
+// glTF BRDF's Lambert term exactly. KHR_materials_transmission t scales m_d by 1 - t (the BRDF
+// mixes the diffuse lobe with the transmission lobe by t: light that goes through is not
+// reflected diffusely, so a lamp shade lit from inside does not burn white). Ambient = m_d
+// (the thesis' GL_AMBIENT_AND_DIFFUSE): metals take no ambient, as in three.js, whose
+// AmbientLight lights only the diffuse part (docs/threejs-comparison.md measured the
+// alternative, m_a = c, at twice three.js's luminance on DamagedHelmet). Emission = emissive
+// factor * strength. Unlit materials (KHR_materials_unlit) put the base colour in emission and
+// nothing else. Texture values are not included: the shader multiplies them in per fragment,
+// and with a metallicRoughness texture it recomputes m_a, m_d, m_s and s per texel with these
+// formulas (shaders/common/material_mapping.glsl). docs/materials.md has the derivation.
 PhongMaterial toPhongMaterial(const Material& material);
 
 // Light colours from photometric intensity: l_d = l_s = colour * intensity / pi. A Lambert

@@ -86,6 +86,7 @@ uniform float uMetallicFactor;
 uniform float uRoughnessFactor;
 uniform vec3 uDielectricSpecular; // F0 of the dielectric part (ior, KHR_materials_specular)
 uniform float uDiffuseWeight;     // 1 - KHR_materials_transmission
+uniform vec3 uBaseColorFactor;
 layout(binding = TEXTURE_METALLIC_ROUGHNESS) uniform sampler2D uMetallicRoughnessTexture;
 #endif
 #ifdef OCCLUSION_TEXTURE
@@ -242,18 +243,20 @@ void main() {
 #endif
     vec3 V = normalize(-vPosition); // the camera sits at the origin of camera-relative space
 
-    vec3 ma = uMaterialAmbient.rgb * base.rgb;  // m_a (GL_AMBIENT_AND_DIFFUSE: textured too)
+    vec3 ma = uMaterialAmbient.rgb * base.rgb;  // m_a (= m_d, GL_AMBIENT_AND_DIFFUSE: textured too)
     vec3 md = uMaterialDiffuse.rgb * base.rgb;  // m_d
     vec3 ms = uMaterialSpecular.rgb;            // m_s
     float shininess = uShininess;               // s
 #ifdef METALLIC_ROUGHNESS_TEXTURE
-    // glTF: metallic in B, roughness in G, each times its factor; m_a is the base colour.
+    // glTF: metallic in B, roughness in G, each times its factor.
     vec4 metallicRoughness =
         texture(uMetallicRoughnessTexture, slotTexcoord(uMetallicRoughnessSlot));
     float metallic = clamp(uMetallicFactor * metallicRoughness.b, 0.0, 1.0);
     shininess = shininessFromRoughness(uRoughnessFactor * metallicRoughness.g);
-    md = ma * ((1.0 - metallic) * uDiffuseWeight);
-    ms = mix(uDielectricSpecular, ma, metallic) * specularLobeScale(shininess);
+    vec3 baseColor = uBaseColorFactor * base.rgb;
+    md = baseColor * ((1.0 - metallic) * uDiffuseWeight);
+    ma = md; // GL_AMBIENT_AND_DIFFUSE, as PhongMapping sets the factors
+    ms = mix(uDielectricSpecular, baseColor, metallic) * specularLobeScale(shininess);
 #endif
 #ifdef OCCLUSION_TEXTURE
     // glTF: occlusion (R) darkens indirect light only, blended in by its strength.

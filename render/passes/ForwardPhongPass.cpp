@@ -119,6 +119,7 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.roughnessFactor = p.location("uRoughnessFactor");
     entry.dielectricSpecular = p.location("uDielectricSpecular");
     entry.diffuseWeight = p.location("uDiffuseWeight");
+    entry.baseColorFactor = p.location("uBaseColorFactor");
     entry.occlusionTexcoord = p.location("uOcclusionSlot.texcoord");
     entry.occlusionTransform = p.location("uOcclusionSlot.transform");
     entry.occlusionStrength = p.location("uOcclusionStrength");
@@ -283,6 +284,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
                 glProgramUniform3fv(id, vp.dielectricSpecular, 1,
                                     glm::value_ptr(phong.dielectricSpecular));
                 glProgramUniform1f(id, vp.diffuseWeight, phong.diffuseWeight);
+                glProgramUniform3fv(id, vp.baseColorFactor, 1, glm::value_ptr(phong.baseColor));
                 glBindTextureUnit(TEXTURE_METALLIC_ROUGHNESS, slotTexture(in.gpuScene, ref, false));
                 glBindSampler(TEXTURE_METALLIC_ROUGHNESS, in.gpuScene.sampler(ref.texture));
             }

@@ -67,7 +67,7 @@ private:
         GLint baseTexcoord, baseTransform, emissiveTexcoord, emissiveTransform;
         GLint normalTexcoord, normalTransform, normalScale;
         GLint metallicRoughnessTexcoord, metallicRoughnessTransform, metallicFactor;
-        GLint roughnessFactor, dielectricSpecular, diffuseWeight;
+        GLint roughnessFactor, dielectricSpecular, diffuseWeight, baseColorFactor;
         GLint occlusionTexcoord, occlusionTransform, occlusionStrength;
         GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth;
     };

@@ -28,7 +28,8 @@ TEST_CASE("metallic splits diffuse and specular and emission carries the strengt
     CHECK(p.diffuse.r == doctest::Approx(0.8 * 0.75));
     CHECK(p.diffuse.g == doctest::Approx(0.4 * 0.75));
     CHECK(p.diffuse.a == doctest::Approx(0.5));
-    CHECK(p.ambient.r == doctest::Approx(0.8));
+    CHECK(p.ambient.r == doctest::Approx(0.8 * 0.75)); // GL_AMBIENT_AND_DIFFUSE: m_a = m_d
+    CHECK(p.baseColor.r == doctest::Approx(0.8));
     const double lobe = (7.5 + 2.0) / 2.0;
     CHECK(p.specular.r == doctest::Approx((0.04 * 0.75 + 0.8 * 0.25) * lobe));
     CHECK(p.specular.b == doctest::Approx((0.04 * 0.75 + 0.2 * 0.25) * lobe));
@@ -142,7 +143,7 @@ TEST_CASE("KHR_materials_transmission weights the diffuse part by 1 - transmissi
     const PhongMaterial p = toPhongMaterial(m);
     CHECK(p.diffuseWeight == doctest::Approx(0.25));
     CHECK(p.diffuse.r == doctest::Approx(0.8 * 0.5 * 0.25));
-    CHECK(p.ambient.r == doctest::Approx(0.8)); // the ambient term keeps the base colour
+    CHECK(p.ambient.r == doctest::Approx(0.8 * 0.5 * 0.25)); // m_a = m_d
     m.transmission = 0.0f;
     CHECK(toPhongMaterial(m).diffuse.r == doctest::Approx(0.8 * 0.5));
 }
