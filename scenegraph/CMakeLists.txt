@@ -6,22 +6,31 @@ add_library(scenegraph
     Camera.cpp
     CameraPath.cpp
     CameraPathJson.cpp
+    DataFolders.cpp
     CatmullRomSpline.cpp
     AccessorReader.cpp
     AssetPath.cpp
+    DataUri.cpp
+    GlbContainer.cpp
     GltfLoader.cpp
     GltfPrecheck.cpp
     ImageDecoder.cpp
     Material.cpp
+    MeshDecompression.cpp
     PhongMapping.cpp
+    ReferenceCheck.cpp
     Scene.cpp
     SceneAssembly.cpp
     SceneSummary.cpp
+    TangentGenerator.cpp
+    TinygltfInput.cpp
     Transform.cpp
 )
-target_include_directories(scenegraph PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_include_directories(scenegraph PUBLIC
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>" "$<INSTALL_INTERFACE:${PENUMBRA_INSTALL_INCLUDEDIR}>")
 target_link_libraries(scenegraph
     PUBLIC glm::glm
-    PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+    PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+        draco::draco meshoptimizer::meshoptimizer)
 # GLM_FORCE_CTOR_INIT would zero-initialise silently; we initialise explicitly instead.
 target_compile_definitions(scenegraph PUBLIC GLM_ENABLE_EXPERIMENTAL)
