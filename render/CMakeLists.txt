@@ -35,6 +35,7 @@ add_library(render
     passes/MotionBlurPass.cpp
     passes/ShadowPass.cpp
     FrameTimer.cpp
+    DeformationBuffers.cpp
     DrawList.cpp
     GpuScene.cpp
     ImageIo.cpp

@@ -1,5 +1,7 @@
 #include "Scene.h"
 
+#include "PosedBounds.h"
+
 #include <algorithm>
 #include <string>
 
@@ -15,7 +17,10 @@ NodeId Scene::addNode(Node node) {
     mFrameWorld.emplace_back(1.0);
     mLocalDirty.push_back(1);
     mChanged.push_back(0);
+    mNewHistory.push_back(1);
     mHasHistory.push_back(0); // its first update is its first frame
+    mPreviousWeights.push_back(mNodes.back().weights);
+    mFrameWeights.push_back(mNodes.back().weights);
     return id;
 }
 
@@ -52,9 +57,24 @@ std::string Scene::finalize() {
         if (!inRange(node.camera, cameras.size()))
             return "node " + std::to_string(i) + ": camera " + std::to_string(node.camera.value) +
                    " does not exist";
+        if (!inRange(node.skin, skins.size()))
+            return "node " + std::to_string(i) + ": skin " + std::to_string(node.skin.value) +
+                   " does not exist (" + std::to_string(skins.size()) + " skins)";
         if (!inRange(node.light, lights.size()))
             return "node " + std::to_string(i) + ": light " + std::to_string(node.light.value) +
                    " does not exist";
+    }
+
+    for (size_t s = 0; s < skins.size(); ++s) {
+        if (skins[s].inverseBindMatrices.size() != skins[s].joints.size())
+            return "skin " + std::to_string(s) + ": " +
+                   std::to_string(skins[s].inverseBindMatrices.size()) +
+                   " inverse bind matrices for " + std::to_string(skins[s].joints.size()) +
+                   " joints";
+        for (NodeId joint : skins[s].joints)
+            if (!joint.valid() || joint.index() >= n)
+                return "skin " + std::to_string(s) + ": joint node " + std::to_string(joint.value) +
+                       " does not exist";
     }
 
     // Every node must be reachable from a parentless node; one that is not sits on a cycle.
@@ -181,12 +201,22 @@ void Scene::update(double time) {
     // frame: its previous matrix is its current one, not an identity or a stale matrix.
     for (NodeId id : mActiveOrder) {
         const size_t i = id.index();
-        if (!mHasHistory[i] || newHistory) {
+        mNewHistory[i] = !mHasHistory[i] || newHistory;
+        if (mNewHistory[i]) {
             mPreviousWorld[i] = mWorld[i];
             mHasHistory[i] = 1;
         }
     }
     mFrameWorld = mWorld;
+    // Morph weights follow the same rule; copies between equal-sized vectors allocate nothing.
+    for (NodeId id : mActiveOrder) {
+        const size_t i = id.index();
+        const std::vector<float>& weights = mNodes[i].weights;
+        if (weights.empty() && mFrameWeights[i].empty())
+            continue;
+        mPreviousWeights[i] = mNewHistory[i] ? weights : mFrameWeights[i];
+        mFrameWeights[i] = weights;
+    }
     mPreviousCameras = newHistory ? cameras : mCamerasAtUpdate;
     mCamerasAtUpdate = cameras;
     mHistoryValid = true;
@@ -278,11 +308,45 @@ std::vector<NodeId> Scene::meshNodes() const {
     return filterNodes(mActiveOrder, mNodes, [](const Node& n) { return n.mesh.valid(); });
 }
 
+void Scene::evaluateWeights(double time, std::vector<std::vector<float>>& out) const {
+    out.resize(mNodes.size());
+    for (size_t i = 0; i < mNodes.size(); ++i)
+        out[i] = mNodes[i].weights;
+    auto apply = [&](const Animation& animation) {
+        for (const AnimationChannel& channel : animation.channels) {
+            if (channel.path != AnimationPath::Weights)
+                continue;
+            const AnimationSampler& sampler = animation.samplers[channel.sampler];
+            std::vector<float>& weights = out[channel.node.index()];
+            weights.resize(sampler.components);
+            sampler.sample(time, weights);
+        }
+    };
+    if (mPlayingAll) {
+        for (const Animation& a : animations)
+            apply(a);
+    } else {
+        for (AnimationId id : mPlaying)
+            if (id.index() < animations.size())
+                apply(animations[id.index()]);
+    }
+}
+
 Aabb Scene::nodeBounds(NodeId id) const {
     const Node& n = mNodes[id.index()];
     if (!n.mesh.valid())
         return {};
-    return meshes[n.mesh.index()].bounds.transformed(mWorld[id.index()]);
+    if (!drawnDeformed(*this, id))
+        return meshes[n.mesh.index()].bounds.transformed(mWorld[id.index()]);
+    Aabb box;
+    for (const Primitive& p : meshes[n.mesh.index()].primitives) {
+        if (p.skinned() && n.skin.valid())
+            box.extend(skinnedBounds(p, skins[n.skin.index()], mWorld, glm::dmat4(1.0),
+                                     morphGrowth(p, n.weights)));
+        else
+            box.extend(rigidPrimitiveBounds(p, n).transformed(mWorld[id.index()]));
+    }
+    return box;
 }
 
 Aabb Scene::worldBounds() const {

@@ -220,6 +220,14 @@ void assignCornerTangents(Primitive& p, const std::vector<uint32_t>& corners,
         append(target.normals);
         append(target.tangents);
     }
+    // Skin influences: influenceSets entries per vertex (Mesh.h).
+    const size_t sets = p.influenceSets;
+    if (sets > 0 && p.influences.size() == n * sets) {
+        p.influences.reserve((n + sourceOf.size()) * sets);
+        for (uint32_t s : sourceOf)
+            for (size_t k = 0; k < sets; ++k)
+                p.influences.push_back(p.influences[size_t(s) * sets + k]);
+    }
     p.tangents = std::move(vertexTangents);
     if (!p.indices.empty() || !sourceOf.empty())
         p.indices = std::move(indices);

@@ -33,7 +33,11 @@ struct PhongVariant {
         ShutterVelocity = 1u << 11,    // velocity source `shutter` (open/close matrices)
         ShadowFactorOutput = 1u << 12, // RenderSettings::shadowFactorOutput
         AdaptivePcf = 1u << 13,        // ShadowSettings::adaptivePcf
-        // per material (high bits, so the per-frame block above can grow)
+        // per draw: deformed geometry (render/DeformationBuffers.h)
+        Skinning = 1u << 14,
+        MorphTargets = 1u << 15,
+        Instancing = 1u << 16,
+        // per material (high bits, so the blocks above can grow)
         MetallicRoughnessTexture = 1u << 24,
         OcclusionTexture = 1u << 25,
     };

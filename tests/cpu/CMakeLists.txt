@@ -5,6 +5,7 @@ add_executable(penumbra-cpu-tests
     AssetPathTest.cpp
     CameraPathTest.cpp
     CompressedMeshTest.cpp
+    DeformationLoadingTest.cpp
     LoaderAgreementTest.cpp
     LoaderErrorsTest.cpp
     PhongMappingTest.cpp
