@@ -29,6 +29,8 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::Skinning, "SKINNING"},
     {PhongVariant::MorphTargets, "MORPH_TARGETS"},
     {PhongVariant::Instancing, "INSTANCING"},
+    {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
+    {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
 };
 
 } // namespace

@@ -37,6 +37,9 @@ struct PhongVariant {
         Skinning = 1u << 14,
         MorphTargets = 1u << 15,
         Instancing = 1u << 16,
+        // per material (high bits, so the blocks above can grow)
+        MetallicRoughnessTexture = 1u << 24,
+        OcclusionTexture = 1u << 25,
     };
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags = DirectionalLights | PointLights | SpotLights;
