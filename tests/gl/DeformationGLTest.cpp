@@ -489,7 +489,11 @@ TEST_SUITE("deformation") {
         Renderer renderer;
         RenderSettings settings = plainSettings(128, 128);
         settings.defaultLight = true;
-        settings.ambient = glm::vec3(0.3f); // faces turned from the light are not black either
+        // A background no shading gives: geometry is every pixel that differs from it (the
+        // boxes have no material, so the default one, metallic 1: faces turned from the light
+        // are black, as in three.js).
+        const glm::vec4 background(0.25f, 0.5f, 0.75f, 1.0f);
+        settings.clearColor = background;
         const CameraView camera = CameraView::framing(scene, 1.0);
         const FrameStats stats = renderer.render(scene, camera, settings);
         CHECK(stats.mainDraws == primitives);
@@ -531,7 +535,10 @@ TEST_SUITE("deformation") {
                 const glm::dvec2 p = (ndc(clip) * 0.5 + 0.5) * 128.0;
                 const int x = std::clamp(int(p.x), 0, 127), y = std::clamp(127 - int(p.y), 0, 127);
                 const float* pixel = image.at(x, y);
-                onGeometry += pixel[0] + pixel[1] + pixel[2] > 0.0f;
+                onGeometry += std::abs(pixel[0] - background.r) +
+                                  std::abs(pixel[1] - background.g) +
+                                  std::abs(pixel[2] - background.b) >
+                              1e-3f;
             }
         CHECK(onGeometry == instances / primitives);
     }
