@@ -14,7 +14,8 @@
 set -euo pipefail
 
 repo=$(cd "$(dirname "$0")/.." && pwd)
-samples=${PENUMBRA_SAMPLE_ASSETS:-/work/shared/gltf-samples}
+# The Khronos models: a clone of glTF-Sample-Assets, or ../shared/gltf-samples beside the clone.
+samples=${PENUMBRA_SAMPLE_ASSETS:-$repo/../shared/gltf-samples}
 peers=""
 size=640x360
 out=$repo/build/threejs-comparison
