@@ -83,4 +83,21 @@ DataUri decodeDataUri(const std::string& uri, size_t maxBytes) {
     return result;
 }
 
+std::string encodeBase64(std::span<const uint8_t> bytes) {
+    static constexpr char kTable[] =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    for (size_t i = 0; i < bytes.size(); i += 3) {
+        const uint32_t n = uint32_t(bytes[i]) << 16 |
+                           (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0) |
+                           (i + 2 < bytes.size() ? uint32_t(bytes[i + 2]) : 0);
+        out += kTable[n >> 18 & 63];
+        out += kTable[n >> 12 & 63];
+        out += i + 1 < bytes.size() ? kTable[n >> 6 & 63] : '=';
+        out += i + 2 < bytes.size() ? kTable[n & 63] : '=';
+    }
+    return out;
+}
+
 } // namespace penumbra

@@ -5,6 +5,7 @@
 // as base64.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,8 @@ struct DataUri {
 
 // `uri` must start with "data:". `maxBytes` bounds the decoded size.
 DataUri decodeDataUri(const std::string& uri, size_t maxBytes);
+
+// Standard base64 with padding (RFC 4648), for the tools and tests that write data URIs.
+std::string encodeBase64(std::span<const uint8_t> bytes);
 
 } // namespace penumbra

@@ -184,14 +184,7 @@ void Scene::applyAnimation(const Animation& animation, double time) {
 }
 
 void Scene::update(double time) {
-    if (mPlayingAll) {
-        for (const Animation& a : animations)
-            applyAnimation(a, time);
-    } else {
-        for (AnimationId id : mPlaying)
-            if (id.index() < animations.size())
-                applyAnimation(animations[id.index()], time);
-    }
+    forEachPlayingAnimation([&](const Animation& a) { applyAnimation(a, time); });
     const bool newHistory = !mHistoryValid;
     updateWorldTransforms();
     // The last frame is what the last update() computed, not mWorld as it is now: a rebuild
@@ -254,14 +247,7 @@ void Scene::evaluateWorldMatrices(double time, std::vector<glm::dmat4>& out) con
             animated[i] = 1;
         }
     };
-    if (mPlayingAll) {
-        for (const Animation& a : animations)
-            apply(a);
-    } else {
-        for (AnimationId id : mPlaying)
-            if (id.index() < animations.size())
-                apply(animations[id.index()]);
-    }
+    forEachPlayingAnimation(apply);
     out = mWorld;
     for (NodeId id : mActiveOrder) {
         const size_t i = id.index();
@@ -322,14 +308,7 @@ void Scene::evaluateWeights(double time, std::vector<std::vector<float>>& out) c
             sampler.sample(time, weights);
         }
     };
-    if (mPlayingAll) {
-        for (const Animation& a : animations)
-            apply(a);
-    } else {
-        for (AnimationId id : mPlaying)
-            if (id.index() < animations.size())
-                apply(animations[id.index()]);
-    }
+    forEachPlayingAnimation(apply);
 }
 
 Aabb Scene::nodeBounds(NodeId id) const {

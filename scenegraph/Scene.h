@@ -128,6 +128,19 @@ public:
     size_t triangleCount() const; // triangles drawn by the active scene (instanced meshes count)
 
 private:
+    // Calls f(animation) for each playing animation, in order (all of them by default).
+    template <typename F>
+    void forEachPlayingAnimation(F&& f) const {
+        if (mPlayingAll) {
+            for (const Animation& a : animations)
+                f(a);
+            return;
+        }
+        for (AnimationId id : mPlaying)
+            if (id.index() < animations.size())
+                f(animations[id.index()]);
+    }
+
     std::vector<Node> mNodes;
     std::vector<glm::dmat4> mWorld;
     std::vector<glm::dmat4> mPreviousWorld;

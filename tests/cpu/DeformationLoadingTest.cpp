@@ -2,6 +2,7 @@
 // buffers as data URIs) load with the values written in them, bad ones give their exact error,
 // and the scene keeps previous-frame morph weights with the same history rule as matrices.
 
+#include "scenegraph/DataUri.h"
 #include "scenegraph/GltfLoader.h"
 #include "scenegraph/PosedBounds.h"
 
@@ -15,21 +16,6 @@
 using namespace penumbra;
 
 namespace {
-
-std::string base64(const std::vector<uint8_t>& bytes) {
-    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < bytes.size(); i += 3) {
-        const uint32_t n = uint32_t(bytes[i]) << 16 |
-                           (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0) |
-                           (i + 2 < bytes.size() ? uint32_t(bytes[i + 2]) : 0);
-        out += table[n >> 18 & 63];
-        out += table[n >> 12 & 63];
-        out += i + 1 < bytes.size() ? table[n >> 6 & 63] : '=';
-        out += i + 2 < bytes.size() ? table[n & 63] : '=';
-    }
-    return out;
-}
 
 // A buffer assembled view by view; each view 4-byte aligned.
 struct BufferBuilder {
@@ -131,7 +117,8 @@ std::string skinnedTriangle(const SkinFile& f) {
            attributes + "}" + (f.targets.empty() ? "" : ",\"targets\":" + f.targets) +
            "}],\"weights\":[0.5]}],\"accessors\":" + accessors + ",\"bufferViews\":[" + b.views +
            "],\"buffers\":[{\"byteLength\":" + std::to_string(b.bytes.size()) +
-           ",\"uri\":\"data:application/octet-stream;base64," + base64(b.bytes) + "\"}]}";
+           ",\"uri\":\"data:application/octet-stream;base64," + penumbra::encodeBase64(b.bytes) +
+           "\"}]}";
 }
 
 std::optional<Scene> load(const std::string& json, LoadReport& report) {

@@ -10,6 +10,8 @@
 #include "render/ImageIo.h"
 #include "render/core/PeerComparison.h"
 
+#include "common/CommandLine.h"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -83,7 +85,8 @@ int main(int argc, char** argv) {
     app.add_option("--sheet", sheetFile, "tile the images into this file instead");
     app.add_option("--columns", columns, "images per row of --sheet")->check(CLI::Range(1, 64));
     app.add_flag("--half", half, "--sheet: halve every image first");
-    CLI11_PARSE(app, argc, argv);
+    if (std::optional<int> exitCode = penumbra::parseCommandLine(app, argc, argv))
+        return *exitCode;
 
     std::vector<RgbaImage8> images;
     for (const std::string& file : inputs) {

@@ -2,7 +2,8 @@
 # loader's compressed test files (tests/data/compressed/, see its README.md).
 add_executable(penumbra-compress-gltf main.cpp)
 target_link_libraries(penumbra-compress-gltf PRIVATE
-    nlohmann_json::nlohmann_json CLI11::CLI11 draco::draco meshoptimizer::meshoptimizer)
+    scenegraph nlohmann_json::nlohmann_json penumbra_cli draco::draco
+    meshoptimizer::meshoptimizer)
 
 if(PENUMBRA_BUILD_TESTS)
     # The committed files must be exactly what the tool writes from the committed source.

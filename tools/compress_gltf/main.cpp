@@ -7,6 +7,10 @@
 // float or unsigned short/int accessor of a triangle primitive, with POSITION, NORMAL and
 // TEXCOORD_0 attributes only; anything else is refused.
 
+#include "scenegraph/DataUri.h"
+
+#include "common/CommandLine.h"
+
 #include <CLI/CLI.hpp>
 #include <draco/compression/encode.h>
 #include <draco/mesh/mesh.h>
@@ -29,21 +33,6 @@ std::vector<uint8_t> readFile(const fs::path& path) {
     if (!in)
         throw std::runtime_error("cannot read " + path.string());
     return {std::istreambuf_iterator<char>(in), {}};
-}
-
-std::string base64(const std::vector<uint8_t>& bytes) {
-    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < bytes.size(); i += 3) {
-        const uint32_t n = uint32_t(bytes[i]) << 16 |
-                           (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0) |
-                           (i + 2 < bytes.size() ? uint32_t(bytes[i + 2]) : 0);
-        out += table[n >> 18 & 63];
-        out += table[n >> 12 & 63];
-        out += i + 1 < bytes.size() ? table[n >> 6 & 63] : '=';
-        out += i + 2 < bytes.size() ? table[n & 63] : '=';
-    }
-    return out;
 }
 
 std::vector<uint8_t> decodeBase64(const std::string& text) {
@@ -260,14 +249,16 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"draco", "meshopt"}));
     app.add_option("input", input, "source .gltf")->required()->check(CLI::ExistingFile);
     app.add_option("output", output, "compressed .gltf to write")->required();
-    CLI11_PARSE(app, argc, argv);
+    if (std::optional<int> exitCode = penumbra::parseCommandLine(app, argc, argv))
+        return *exitCode;
     try {
         const Source src(input);
         std::vector<uint8_t> bin;
         json out = method == "draco" ? compressDraco(src, bin) : compressMeshopt(src, bin);
         out["asset"]["generator"] = "penumbra-compress-gltf --method " + method;
-        out["buffers"][0] = {{"byteLength", bin.size()},
-                             {"uri", "data:application/octet-stream;base64," + base64(bin)}};
+        out["buffers"][0] = {
+            {"byteLength", bin.size()},
+            {"uri", "data:application/octet-stream;base64," + penumbra::encodeBase64(bin)}};
         std::ofstream(output) << out.dump(1) << "\n";
     } catch (const std::exception& e) {
         std::cerr << "penumbra-compress-gltf: " << e.what() << "\n";
