@@ -90,13 +90,19 @@ PhongVariant ForwardPhongPass::variantFor(GpuScene& gpuScene, const GpuPrimitive
 PhongVariant ForwardPhongPass::variantFor(GpuScene& gpuScene, const DrawItem& item,
                                           const PhongVariant& frame) {
     PhongVariant variant = variantFor(gpuScene, *item.primitive, frame);
-    if (item.skin.valid())
-        variant.flags |= PhongVariant::Skinning;
-    if (item.morphed)
-        variant.flags |= PhongVariant::MorphTargets;
-    if (item.instanceCount > 0)
-        variant.flags |= PhongVariant::Instancing;
+    variant.flags |= deformationFlags(item);
     return variant;
+}
+
+uint32_t ForwardPhongPass::deformationFlags(const DrawItem& item) {
+    uint32_t flags = 0;
+    if (item.skin.valid())
+        flags |= PhongVariant::Skinning;
+    if (item.morphed)
+        flags |= PhongVariant::MorphTargets;
+    if (item.instanceCount > 0)
+        flags |= PhongVariant::Instancing;
+    return flags;
 }
 
 const ForwardPhongPass::VariantProgram&

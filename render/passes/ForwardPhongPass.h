@@ -62,6 +62,8 @@ public:
     // The same for a draw: adds the deformation flags of a skinned, morphed or instanced item.
     static PhongVariant variantFor(GpuScene& gpuScene, const DrawItem& item,
                                    const PhongVariant& frame);
+    // The Skinning, MorphTargets and Instancing flags an item needs (0 for a rigid one).
+    static uint32_t deformationFlags(const DrawItem& item);
     // The program of a variant (built on first use); for tests that inspect variants.
     const Program& program(const PhongVariant& variant) { return *variantProgram(variant).program; }
 

@@ -2,6 +2,7 @@
 
 #include "render/core/ShaderSource.h"
 #include "render/gl/ShaderLibrary.h"
+#include "render/passes/ForwardPhongPass.h"
 #include "render/passes/PhongVariant.h"
 
 #include "scenegraph/GltfLoader.h"
@@ -96,12 +97,7 @@ CapturedVertices captureVertices(GpuScene& gpuScene, const DeformationBuffers& d
     PhongVariant variant;
     if (shutter)
         variant.flags |= PhongVariant::ShutterVelocity;
-    if (item.skin.valid())
-        variant.flags |= PhongVariant::Skinning;
-    if (item.morphed)
-        variant.flags |= PhongVariant::MorphTargets;
-    if (item.instanceCount > 0)
-        variant.flags |= PhongVariant::Instancing;
+    variant.flags |= ForwardPhongPass::deformationFlags(item);
     const GLuint program = compileCaptureProgram(variant);
     glUseProgram(program);
     auto setMatrix = [&](const char* name, const glm::mat4& m) {

@@ -27,18 +27,6 @@ NodeId addFrontCamera(SceneBuilder& builder) {
     return builder.addCamera(camera, glm::dvec3(0.0, 0.0, 5.0), glm::dvec3(0.0));
 }
 
-// A quad facing +Z at depth z, side 2 * half, with texcoords (0,0) at the top left.
-Primitive makeQuad(float half, float z) {
-    Primitive p;
-    p.positions = {{-half, -half, z}, {half, -half, z}, {half, half, z}, {-half, half, z}};
-    p.normals.assign(4, glm::vec3(0, 0, 1));
-    p.texcoords[0] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
-    p.indices = {0, 1, 2, 0, 2, 3};
-    for (const auto& v : p.positions)
-        p.bounds.extend(glm::dvec3(v));
-    return p;
-}
-
 Material unlit(const glm::vec4& color) {
     Material m;
     m.baseColorFactor = color;

@@ -22,18 +22,6 @@ namespace {
 
 constexpr int kSize = 64;
 
-// A quad facing +Z, x and y in [-1, 1], uv over [0, 1].
-Primitive frontQuad() {
-    Primitive p;
-    p.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-    p.normals.assign(4, glm::vec3(0, 0, 1));
-    p.texcoords[0] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
-    p.indices = {0, 1, 2, 0, 2, 3};
-    for (const auto& v : p.positions)
-        p.bounds.extend(glm::dvec3(v));
-    return p;
-}
-
 // A 1x1 linear texture holding one RGBA value.
 TextureId addSolidTexture(SceneBuilder& builder, glm::u8vec4 value) {
     Image image;
@@ -57,7 +45,7 @@ RgbaImage8 render(const Material& material, const glm::u8vec4* metallicRoughness
         m.metallicRoughnessTexture.texture = addSolidTexture(builder, *metallicRoughness);
     if (occlusion)
         m.occlusionTexture.texture = addSolidTexture(builder, *occlusion);
-    builder.addMesh(frontQuad(), builder.addMaterial(m), glm::dvec3(0.0));
+    builder.addMesh(makeQuad(1.0f, 0.0f), builder.addMaterial(m), glm::dvec3(0.0));
     if (light) {
         Light point;
         point.type = LightType::Point;

@@ -73,6 +73,16 @@ Primitive makePlane(float half) {
     return p;
 }
 
+Primitive makeQuad(float half, float z) {
+    Primitive p;
+    p.positions = {{-half, -half, z}, {half, -half, z}, {half, half, z}, {-half, half, z}};
+    p.normals.assign(4, glm::vec3(0, 0, 1));
+    p.texcoords[0] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    p.indices = {0, 1, 2, 0, 2, 3};
+    finishBounds(p);
+    return p;
+}
+
 Primitive makeRoom(float h) {
     Primitive p;
     // The box's faces with reversed winding and inward normals.

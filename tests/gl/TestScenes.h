@@ -13,6 +13,8 @@ Primitive makeSphere(double radius, int slices, int stacks);
 Primitive makeBox(glm::vec3 halfSize);
 // Square in the XZ plane facing +Y (CCW seen from above), side 2 * half.
 Primitive makePlane(float half);
+// Square in the XY plane at depth z facing +Z, side 2 * half, texcoords (0,0) at the top left.
+Primitive makeQuad(float half, float z);
 // The six walls of a room seen from inside (normals pointing in).
 Primitive makeRoom(float half);
 
