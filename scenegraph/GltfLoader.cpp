@@ -348,12 +348,14 @@ private:
             markColorSpace(m.metallicRoughnessTexture, ColorSpace::Linear);
             markColorSpace(m.normalTexture, ColorSpace::Linear);
             markColorSpace(m.occlusionTexture, ColorSpace::Linear);
+            markColorSpace(m.specularTexture, ColorSpace::Linear);
+            markColorSpace(m.specularColorTexture, ColorSpace::Srgb);
             mScene.materials.push_back(std::move(m));
         }
     }
 
-    // KHR_materials_ior and KHR_materials_specular's factors (they set the dielectric F0 that
-    // PhongMapping turns into the specular colour; the specular textures are not sampled) and
+    // KHR_materials_ior and KHR_materials_specular's factors and textures (they set the
+    // dielectric F0 that PhongMapping and phong.frag turn into the specular colour) and
     // KHR_materials_transmission's factor (it weights the diffuse term).
     void importSpecular(const tinygltf::ExtensionMap& extensions, Material& m,
                         const std::string& where) {
@@ -390,10 +392,28 @@ private:
                                                        float(c.Get(2).GetNumberAsDouble())),
                                              glm::vec3(0.0f));
         }
-        for (const char* texture : {"specularTexture", "specularColorTexture"})
-            if (e->Has(texture))
-                mWarnings.push_back(where + ": KHR_materials_specular " + texture +
-                                    " is not sampled; its factor is used");
+        m.specularTexture = extensionTextureRef(*e, "specularTexture", where);
+        m.specularColorTexture = extensionTextureRef(*e, "specularColorTexture", where);
+    }
+
+    // A textureInfo inside an extension's JSON (index, texCoord, its own extensions such as
+    // KHR_texture_transform); no such member: an empty slot.
+    TextureRef extensionTextureRef(const tinygltf::Value& extension, const char* member,
+                                   const std::string& where) {
+        if (!extension.Has(member) || !extension.Get(member).IsObject())
+            return {};
+        const tinygltf::Value& info = extension.Get(member);
+        const std::string at = where + " " + member;
+        const double index = numberOr(info, "index", -1.0);
+        if (!(index >= 0.0 && index == std::floor(index) && index < 2147483647.0))
+            throw LoadError(at + ": index " + std::to_string(index) + " is not a texture index");
+        tinygltf::ExtensionMap extensions;
+        if (info.Has("extensions") && info.Get("extensions").IsObject()) {
+            const tinygltf::Value& all = info.Get("extensions");
+            for (const std::string& key : all.Keys())
+                extensions.emplace(key, all.Get(key));
+        }
+        return textureRef(int(index), int(numberOr(info, "texCoord", 0.0)), extensions, 1.0f, at);
     }
 
     // Base colour and emissive images are sRGB, data images linear (glTF 2.0, 3.9.2); an

@@ -50,6 +50,8 @@ struct Material {
     float ior = 1.5f;                    // KHR_materials_ior (1.5: glTF's dielectric F0 0.04)
     float specularFactor = 1.0f;         // KHR_materials_specular
     glm::vec3 specularColorFactor{1.0f}; // KHR_materials_specular
+    TextureRef specularTexture;          // KHR_materials_specular: A times specularFactor
+    TextureRef specularColorTexture;     // KHR_materials_specular: RGB (sRGB) times the colour
     float transmission = 0.0f;           // KHR_materials_transmission's factor
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;

@@ -8,7 +8,7 @@ namespace penumbra {
 
 namespace {
 constexpr float kDielectricF0 = 0.04f;
-constexpr float kMinShininess = 1.0f;
+constexpr float kMinShininess = 0.0f;
 constexpr float kMaxShininess = 8192.0f;
 } // namespace
 
@@ -23,16 +23,20 @@ float shininessFromRoughness(float roughness) {
 }
 
 float specularLobeScale(float shininess) {
+    if (shininess < 1.0f)
+        return shininess + 0.5f;
     return (shininess + 2.0f) / 2.0f;
 }
 
+float dielectricF0(float ior) {
+    if (ior == 1.5f || !(ior >= 1.0f) || !std::isfinite(ior))
+        return kDielectricF0; // ior 1.5 exactly, without the rounding of (0.5 / 2.5)^2
+    const float r = (ior - 1.0f) / (ior + 1.0f);
+    return r * r;
+}
+
 glm::vec3 dielectricSpecular(const Material& material) {
-    const float ior = material.ior;
-    float f0 = kDielectricF0; // ior 1.5 exactly, without the rounding of (0.5 / 2.5)^2
-    if (ior != 1.5f && ior >= 1.0f && std::isfinite(ior)) {
-        const float r = (ior - 1.0f) / (ior + 1.0f);
-        f0 = r * r;
-    }
+    const float f0 = dielectricF0(material.ior);
     if (material.specularColorFactor == glm::vec3(1.0f) && material.specularFactor == 1.0f)
         return glm::vec3(f0);
     const glm::vec3 colored =

@@ -59,21 +59,31 @@ struct PhongLight {
 // Roughness r becomes a Phong exponent through the Blinn-Phong / Beckmann correspondence
 // s_blinn = 2 / alpha^2 - 2 with alpha = r^2 (the same peak curvature as glTF's GGX lobe),
 // divided by 4 because the thesis' lobe uses R.V, whose angle is about twice N.H's
-// (cos(2x)^(s/4) ~ cos(x)^s near the peak); clamped to [1, 8192] so r = 0 stays finite and
-// r = 1 still has a lobe.
+// (cos(2x)^(s/4) ~ cos(x)^s near the peak); clamped to [0, 8192] so r = 0 stays finite. Below
+// s = 1 (r > 0.76) the lobe keeps widening to a constant at r = 1: a least-squares fit of the
+// lobe to GGX with multiple-scattering compensation (three.js r187, Turquin 2019) over view and
+// light directions picks s = 0.6, 0 and 0 at r = 0.8, 0.9 and 1, close to s_blinn / 4 = 0.72,
+// 0.26 and 0 (docs/materials.md, "The rough end").
 float shininessFromRoughness(float roughness);
 
-// The factor the specular colour carries on top of F0 for exponent s: (s + 2) / 2. With
-// l_s = E / pi (toPhongLight) the specular radiance is F0 E (s + 2) / (2 pi) (R.V)^s: the
+// The factor the specular colour carries on top of F0 for exponent s: (s + 2) / 2 for s >= 1.
+// With l_s = E / pi (toPhongLight) the specular radiance is F0 E (s + 2) / (2 pi) (R.V)^s: the
 // energy-conserving Phong lobe (Lafortune and Willems), whose peak F0 E (s_blinn + 8) / (8 pi)
 // is the usual normalised Blinn-Phong and meets GGX's peak F0 E / (4 pi alpha^2) =
-// F0 E (s_blinn + 2) / (8 pi) wherever a highlight is visible (s_blinn >> 8). On rough
-// surfaces it is up to 4 (6 with the clamp) times GGX's, at most 0.02 E for a dielectric.
+// F0 E (s_blinn + 2) / (8 pi) wherever a highlight is visible (s_blinn >> 8). Its directional
+// albedo at normal view, 2 k / (s + 1), is (s + 2) / (s + 1): 1.5 at s = 1. Below s = 1 the
+// factor is s + 1/2, continuous at 1 and 1/2 at s = 0, where the constant lobe F0 E / (2 pi)
+// reflects exactly F0 of the light over the hemisphere, as energy-compensated GGX does (the
+// fit above gives 0.5 at r = 1 and 0.9 at r = 0.8, where this gives 0.5 and 1.2).
 float specularLobeScale(float shininess);
 
-// F0 of a dielectric: ((ior - 1) / (ior + 1))^2 (KHR_materials_ior; 0.04 at glTF's default
-// 1.5) times KHR_materials_specular's colour factor, at most 1, times its specular factor
-// (the glTF BRDF's dielectric_f0). ior 0 (the extension's "no refraction") counts as 1.5.
+// ((ior - 1) / (ior + 1))^2 (KHR_materials_ior): 0.04 at glTF's default 1.5 and for ior 0 (the
+// extension's "no refraction") or an invalid value.
+float dielectricF0(float ior);
+
+// F0 of a dielectric: dielectricF0(ior) times KHR_materials_specular's colour factor, at most 1,
+// times its specular factor (the glTF BRDF's dielectric_f0). ior 0 (the extension's "no
+// refraction") counts as 1.5.
 glm::vec3 dielectricSpecular(const Material& material);
 
 // Metallic m splits the base colour c into a diffuse part m_d = c (1 - m) and a specular colour

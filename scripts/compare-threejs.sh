@@ -68,10 +68,12 @@ for m in "${models[@]}"; do
     fi
     python3 "$peers/equal/make_equal_scene.py" "$file" "${bounds%;*}" "${bounds#*;}" "$work/scene" --no-ground >/dev/null
     # Name the equal camera (make_equal_scene.py appends it) and find its index in Penumbra's
-    # camera order, which penumbra-info lists.
+    # camera order, which penumbra-info lists. The harness plays no animation (skinned and
+    # animated models stand in their nodes' rest pose), so Penumbra's copy drops them too.
     python3 -c "
 import json, sys
 g = json.load(open(sys.argv[1])); g['cameras'][-1]['name'] = 'EqualCamera'
+g.pop('animations', None)
 json.dump(g, open(sys.argv[1], 'w'))" "$work/scene/scene.gltf"
     camera=$("$bin/penumbra-info" "$work/scene/scene.gltf" | sed -n '/^cameras:/,/^[a-z]/p' | grep '^  - ' |
         grep -n 'EqualCamera:' | cut -d: -f1)

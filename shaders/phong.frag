@@ -11,15 +11,19 @@
 // Variant defines (render/passes/PhongVariant.h builds them from what a draw and a frame use,
 // so a variant declares and reads only what it needs): BASE_COLOR_TEXTURE, EMISSIVE_TEXTURE,
 // NORMAL_MAP (texture and tangents), METALLIC_ROUGHNESS_TEXTURE (per-texel m_d, m_s and s, as
-// common/material_mapping.glsl), OCCLUSION_TEXTURE (the ambient term), VERTEX_COLORS, ALPHA_MASK, ALPHA_BLEND, UNLIT,
-// DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
+// common/material_mapping.glsl), OCCLUSION_TEXTURE (the ambient term), SPECULAR_TEXTURE and
+// SPECULAR_COLOR_TEXTURE (KHR_materials_specular: the dielectric F0), VERTEX_COLORS, ALPHA_MASK,
+// ALPHA_BLEND, UNLIT, DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
 // SHADOW_CUBES, SHUTTER_VELOCITY (velocities between the shutter's open and close matrices)
 // and SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
 // 2D map i, the next SHADOW_CUBES lights cube map i, and the rest cast no shadow.
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
 #include "common/shadow.glsl"
-#ifdef METALLIC_ROUGHNESS_TEXTURE
+// Variants whose m_s varies per pixel: the base colour (a metal's F0) or the dielectric F0 does.
+#if defined(METALLIC_ROUGHNESS_TEXTURE) || defined(BASE_COLOR_TEXTURE) || defined(VERTEX_COLORS) || \
+    defined(SPECULAR_TEXTURE) || defined(SPECULAR_COLOR_TEXTURE)
+#define PER_PIXEL_SPECULAR
 #include "common/material_mapping.glsl"
 #endif
 
@@ -80,13 +84,30 @@ uniform float uNormalScale;
 layout(binding = TEXTURE_NORMAL) uniform sampler2D uNormalTexture;
 #endif
 
+#ifdef PER_PIXEL_SPECULAR
+uniform float uMetallicFactor;
+uniform vec3 uDielectricSpecular; // F0 of the dielectric part (ior, KHR_materials_specular)
+uniform vec3 uBaseColorFactor;
+#endif
+#if defined(SPECULAR_TEXTURE) || defined(SPECULAR_COLOR_TEXTURE)
+// KHR_materials_specular: dielectric F0 = min(F0(ior) colour, 1) weight (PhongMapping's
+// dielectricSpecular()), colour and weight each a factor times a texture.
+uniform float uIorF0;
+uniform float uSpecularFactor;
+uniform vec3 uSpecularColorFactor;
+#endif
+#ifdef SPECULAR_TEXTURE
+uniform TextureSlot uSpecularSlot;
+layout(binding = TEXTURE_SPECULAR) uniform sampler2D uSpecularTexture; // weight in A
+#endif
+#ifdef SPECULAR_COLOR_TEXTURE
+uniform TextureSlot uSpecularColorSlot;
+layout(binding = TEXTURE_SPECULAR_COLOR) uniform sampler2D uSpecularColorTexture; // sRGB
+#endif
 #ifdef METALLIC_ROUGHNESS_TEXTURE
 uniform TextureSlot uMetallicRoughnessSlot;
-uniform float uMetallicFactor;
 uniform float uRoughnessFactor;
-uniform vec3 uDielectricSpecular; // F0 of the dielectric part (ior, KHR_materials_specular)
-uniform float uDiffuseWeight;     // 1 - KHR_materials_transmission
-uniform vec3 uBaseColorFactor;
+uniform float uDiffuseWeight; // 1 - KHR_materials_transmission
 layout(binding = TEXTURE_METALLIC_ROUGHNESS) uniform sampler2D uMetallicRoughnessTexture;
 #endif
 #ifdef OCCLUSION_TEXTURE
@@ -247,6 +268,20 @@ void main() {
     vec3 md = uMaterialDiffuse.rgb * base.rgb;  // m_d
     vec3 ms = uMaterialSpecular.rgb;            // m_s
     float shininess = uShininess;               // s
+#ifdef PER_PIXEL_SPECULAR
+    vec3 dielectricF0 = uDielectricSpecular;
+#endif
+#if defined(SPECULAR_TEXTURE) || defined(SPECULAR_COLOR_TEXTURE)
+    vec3 specularColor = uSpecularColorFactor;
+    float specularWeight = uSpecularFactor;
+#ifdef SPECULAR_COLOR_TEXTURE
+    specularColor *= texture(uSpecularColorTexture, slotTexcoord(uSpecularColorSlot)).rgb;
+#endif
+#ifdef SPECULAR_TEXTURE
+    specularWeight *= texture(uSpecularTexture, slotTexcoord(uSpecularSlot)).a;
+#endif
+    dielectricF0 = min(vec3(uIorF0) * specularColor, vec3(1.0)) * clamp(specularWeight, 0.0, 1.0);
+#endif
 #ifdef METALLIC_ROUGHNESS_TEXTURE
     // glTF: metallic in B, roughness in G, each times its factor.
     vec4 metallicRoughness =
@@ -256,7 +291,16 @@ void main() {
     vec3 baseColor = uBaseColorFactor * base.rgb;
     md = baseColor * ((1.0 - metallic) * uDiffuseWeight);
     ma = md; // GL_AMBIENT_AND_DIFFUSE, as PhongMapping sets the factors
-    ms = mix(uDielectricSpecular, baseColor, metallic) * specularLobeScale(shininess);
+    ms = mix(dielectricF0, baseColor, metallic) * specularLobeScale(shininess);
+#elif defined(SPECULAR_TEXTURE) || defined(SPECULAR_COLOR_TEXTURE)
+    ms = mix(dielectricF0, uBaseColorFactor * base.rgb, clamp(uMetallicFactor, 0.0, 1.0)) *
+         specularLobeScale(shininess);
+#elif defined(BASE_COLOR_TEXTURE) || defined(VERTEX_COLORS)
+    // m_s = mix(dielectric F0, c, metallic) (s + 2) / 2 with this pixel's c: textures and vertex
+    // colours tint a metal's highlights. A dielectric keeps the per-material m_s bit for bit.
+    if (uMetallicFactor > 0.0)
+        ms = mix(uDielectricSpecular, uBaseColorFactor * base.rgb, clamp(uMetallicFactor, 0.0, 1.0)) *
+             specularLobeScale(shininess);
 #endif
 #ifdef OCCLUSION_TEXTURE
     // glTF: occlusion (R) darkens indirect light only, blended in by its strength.

@@ -74,6 +74,10 @@ PhongVariant ForwardPhongPass::variantFor(GpuScene& gpuScene, const GpuPrimitive
         variant.flags |= PhongVariant::MetallicRoughnessTexture;
     if (slotTexture(gpuScene, material.occlusionTexture, false))
         variant.flags |= PhongVariant::OcclusionTexture;
+    if (slotTexture(gpuScene, material.specularTexture, false))
+        variant.flags |= PhongVariant::SpecularTexture;
+    if (slotTexture(gpuScene, material.specularColorTexture, true))
+        variant.flags |= PhongVariant::SpecularColorTexture;
     if (primitive.hasColors)
         variant.flags |= PhongVariant::VertexColors;
     if (material.alphaMode == AlphaMode::Mask)
@@ -141,6 +145,13 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.occlusionTexcoord = p.location("uOcclusionSlot.texcoord");
     entry.occlusionTransform = p.location("uOcclusionSlot.transform");
     entry.occlusionStrength = p.location("uOcclusionStrength");
+    entry.specularTexcoord = p.location("uSpecularSlot.texcoord");
+    entry.specularTransform = p.location("uSpecularSlot.transform");
+    entry.specularColorTexcoord = p.location("uSpecularColorSlot.texcoord");
+    entry.specularColorTransform = p.location("uSpecularColorSlot.transform");
+    entry.iorF0 = p.location("uIorF0");
+    entry.specularFactor = p.location("uSpecularFactor");
+    entry.specularColorFactor = p.location("uSpecularColorFactor");
     entry.sceneAmbient = p.location("uSceneAmbient");
     entry.lightCount = p.location("uLightCount");
     entry.linearSpotRamp = p.location("uLinearSpotRamp");
@@ -298,15 +309,41 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
                 glBindTextureUnit(TEXTURE_NORMAL, slotTexture(in.gpuScene, ref, false));
                 glBindSampler(TEXTURE_NORMAL, in.gpuScene.sampler(ref.texture));
             }
+            // The base colour or the dielectric F0 varies per pixel: phong.frag makes m_s per
+            // pixel.
+            const bool specularTextures = variant.has(PhongVariant::SpecularTexture) ||
+                                          variant.has(PhongVariant::SpecularColorTexture);
+            if (variant.has(PhongVariant::MetallicRoughnessTexture) ||
+                variant.has(PhongVariant::BaseColorTexture) ||
+                variant.has(PhongVariant::VertexColors) || specularTextures) {
+                glProgramUniform1f(id, vp.metallicFactor, material.metallicFactor);
+                glProgramUniform3fv(id, vp.dielectricSpecular, 1,
+                                    glm::value_ptr(phong.dielectricSpecular));
+                glProgramUniform3fv(id, vp.baseColorFactor, 1, glm::value_ptr(phong.baseColor));
+            }
+            if (specularTextures) {
+                glProgramUniform1f(id, vp.iorF0, dielectricF0(material.ior));
+                glProgramUniform1f(id, vp.specularFactor, material.specularFactor);
+                glProgramUniform3fv(id, vp.specularColorFactor, 1,
+                                    glm::value_ptr(material.specularColorFactor));
+            }
+            if (variant.has(PhongVariant::SpecularTexture)) {
+                const TextureRef& ref = material.specularTexture;
+                setSlot(id, vp.specularTexcoord, vp.specularTransform, ref);
+                glBindTextureUnit(TEXTURE_SPECULAR, slotTexture(in.gpuScene, ref, false));
+                glBindSampler(TEXTURE_SPECULAR, in.gpuScene.sampler(ref.texture));
+            }
+            if (variant.has(PhongVariant::SpecularColorTexture)) {
+                const TextureRef& ref = material.specularColorTexture;
+                setSlot(id, vp.specularColorTexcoord, vp.specularColorTransform, ref);
+                glBindTextureUnit(TEXTURE_SPECULAR_COLOR, slotTexture(in.gpuScene, ref, true));
+                glBindSampler(TEXTURE_SPECULAR_COLOR, in.gpuScene.sampler(ref.texture));
+            }
             if (variant.has(PhongVariant::MetallicRoughnessTexture)) {
                 const TextureRef& ref = material.metallicRoughnessTexture;
                 setSlot(id, vp.metallicRoughnessTexcoord, vp.metallicRoughnessTransform, ref);
-                glProgramUniform1f(id, vp.metallicFactor, material.metallicFactor);
                 glProgramUniform1f(id, vp.roughnessFactor, material.roughnessFactor);
-                glProgramUniform3fv(id, vp.dielectricSpecular, 1,
-                                    glm::value_ptr(phong.dielectricSpecular));
                 glProgramUniform1f(id, vp.diffuseWeight, phong.diffuseWeight);
-                glProgramUniform3fv(id, vp.baseColorFactor, 1, glm::value_ptr(phong.baseColor));
                 glBindTextureUnit(TEXTURE_METALLIC_ROUGHNESS, slotTexture(in.gpuScene, ref, false));
                 glBindSampler(TEXTURE_METALLIC_ROUGHNESS, in.gpuScene.sampler(ref.texture));
             }

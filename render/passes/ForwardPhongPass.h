@@ -78,6 +78,8 @@ private:
         GLint metallicRoughnessTexcoord, metallicRoughnessTransform, metallicFactor;
         GLint roughnessFactor, dielectricSpecular, diffuseWeight, baseColorFactor;
         GLint occlusionTexcoord, occlusionTransform, occlusionStrength;
+        GLint specularTexcoord, specularTransform, specularColorTexcoord, specularColorTransform;
+        GLint iorF0, specularFactor, specularColorFactor;
         GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth;
         DeformationBuffers::Uniforms deformation;
     };

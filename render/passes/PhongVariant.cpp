@@ -31,6 +31,8 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::Instancing, "INSTANCING"},
     {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
     {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
+    {PhongVariant::SpecularTexture, "SPECULAR_TEXTURE"},
+    {PhongVariant::SpecularColorTexture, "SPECULAR_COLOR_TEXTURE"},
 };
 
 } // namespace

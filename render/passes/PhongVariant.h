@@ -40,6 +40,8 @@ struct PhongVariant {
         // per material (high bits, so the blocks above can grow)
         MetallicRoughnessTexture = 1u << 24,
         OcclusionTexture = 1u << 25,
+        SpecularTexture = 1u << 26,      // KHR_materials_specular's specularTexture
+        SpecularColorTexture = 1u << 27, // KHR_materials_specular's specularColorTexture
     };
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags = DirectionalLights | PointLights | SpotLights;

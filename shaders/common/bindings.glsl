@@ -26,8 +26,10 @@
 #define TEXTURE_SHADOW_CUBE_FIRST 12
 #define MAX_SHADOW_CUBES 4
 // Past the shadow units: GL 4.5 promises 16 fragment texture units, desktop drivers and
-// llvmpipe have 32. Only OCCLUSION_TEXTURE variants use it.
+// llvmpipe have 32. Only OCCLUSION_TEXTURE and SPECULAR_(COLOR_)TEXTURE variants use them.
 #define TEXTURE_OCCLUSION 16
+#define TEXTURE_SPECULAR 17
+#define TEXTURE_SPECULAR_COLOR 18
 
 #define TEXTURE_POST_COLOR 0
 #define TEXTURE_POST_VELOCITY 1

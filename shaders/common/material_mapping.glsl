@@ -2,7 +2,7 @@
 // a metallicRoughness texture: the same constants and formulas, so a texture of one value gives
 // the pixels of the same value as factors (tests/gl/MaterialGLTest.cpp checks it).
 
-const float kMinShininess = 1.0;
+const float kMinShininess = 0.0;
 const float kMaxShininess = 8192.0;
 
 // PhongMapping's shininessFromRoughness(): s = (2 / alpha^2 - 2) / 4 with alpha = r^2.
@@ -17,5 +17,5 @@ float shininessFromRoughness(float roughness) {
 
 // PhongMapping's specularLobeScale(): the factor m_s carries on top of F0.
 float specularLobeScale(float shininess) {
-    return (shininess + 2.0) / 2.0;
+    return shininess < 1.0 ? shininess + 0.5 : (shininess + 2.0) / 2.0;
 }

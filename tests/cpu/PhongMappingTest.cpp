@@ -9,12 +9,53 @@
 
 using namespace penumbra;
 
-TEST_CASE("roughness -> shininess: (2 / r^4 - 2) / 4, clamped to [1, 8192]") {
+TEST_CASE("roughness -> shininess: (2 / r^4 - 2) / 4, clamped to [0, 8192]") {
     CHECK(shininessFromRoughness(0.5f) == doctest::Approx((2.0 / 0.0625 - 2.0) / 4.0)); // 7.5
     CHECK(shininessFromRoughness(0.25f) == doctest::Approx((2.0 / std::pow(0.25, 4) - 2) / 4));
+    CHECK(shininessFromRoughness(0.9f) == doctest::Approx((2.0 / std::pow(0.9, 4) - 2) / 4));
     CHECK(shininessFromRoughness(0.0f) == 8192.0f);
-    CHECK(shininessFromRoughness(1.0f) == 1.0f); // (2 - 2) / 4 = 0, clamped up
-    CHECK(shininessFromRoughness(std::nanf("")) == 1.0f);
+    CHECK(shininessFromRoughness(1.0f) == 0.0f); // (2 - 2) / 4: a constant lobe
+    CHECK(shininessFromRoughness(std::nanf("")) == 0.0f);
+}
+
+TEST_CASE("lobe scale: (s + 2) / 2 from s = 1 up, s + 1/2 below, continuous at 1") {
+    CHECK(specularLobeScale(7.5f) == doctest::Approx(4.75));
+    CHECK(specularLobeScale(1.0f) == doctest::Approx(1.5));
+    CHECK(specularLobeScale(0.999f) == doctest::Approx(1.5).epsilon(1e-3));
+    CHECK(specularLobeScale(0.26f) == doctest::Approx(0.76));
+    CHECK(specularLobeScale(0.0f) == doctest::Approx(0.5));
+}
+
+// The classic term reflects m_s l_s (R.V)^s with l_s = E / pi and no N.L, so its directional
+// albedo (reflected over incident power, summed over the hemisphere of light directions) is
+// k / pi * integral of (R.V)^s over the hemisphere. Integrated here by a midpoint rule in
+// (theta, phi) at normal view, where R.V = cos(theta): 2 k / (s + 1). A white metal (F0 = 1)
+// under energy-compensated GGX reflects all of it, and so does the constant lobe at r = 1.
+TEST_CASE("the rough end's lobe: albedo 1.5 at s = 1 falling to exactly F0 at r = 1") {
+    auto albedo = [](float s) {
+        const int steps = 2000;
+        double sum = 0.0;
+        for (int i = 0; i < steps; ++i) {
+            const double theta = (i + 0.5) * (std::numbers::pi / 2) / steps;
+            sum += std::pow(std::cos(theta), double(s)) * std::sin(theta);
+        }
+        const double integral = sum * (std::numbers::pi / 2) / steps * 2.0 * std::numbers::pi;
+        return specularLobeScale(s) / std::numbers::pi * integral;
+    };
+    CHECK(albedo(shininessFromRoughness(1.0f)) == doctest::Approx(1.0).epsilon(1e-4));
+    // s >= 1 keeps the classic (s + 2) / 2, whose albedo (s + 2) / (s + 1) is 1.5 at s = 1 (the
+    // old clamp gave that at every r above 0.76); from there it falls to 1 at r = 1.
+    CHECK(albedo(1.0f) == doctest::Approx(1.5).epsilon(1e-4));
+    double previous = 1.5;
+    for (float r : {0.8f, 0.85f, 0.9f, 0.95f, 1.0f}) {
+        CAPTURE(r);
+        const double a = albedo(shininessFromRoughness(r));
+        CHECK(a < previous);
+        CHECK(a == doctest::Approx(2.0 * specularLobeScale(shininessFromRoughness(r)) /
+                                   (shininessFromRoughness(r) + 1.0))
+                       .epsilon(1e-3));
+        previous = a;
+    }
 }
 
 TEST_CASE("metallic splits diffuse and specular and emission carries the strength") {

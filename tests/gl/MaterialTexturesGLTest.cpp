@@ -34,18 +34,36 @@ TextureId addSolidTexture(SceneBuilder& builder, glm::u8vec4 value) {
     return TextureId{builder.scene.textures.size() - 1};
 }
 
+// The textures a case gives the quad, each a 1x1 texture of one value (none: a null pointer).
+struct SolidTextures {
+    const glm::u8vec4* metallicRoughness = nullptr;
+    const glm::u8vec4* occlusion = nullptr;
+    const glm::u8vec4* specular = nullptr;      // KHR_materials_specular, weight in A
+    const glm::u8vec4* specularColor = nullptr; // KHR_materials_specular, sRGB RGB
+    const glm::u8vec4* baseColor = nullptr;     // sRGB
+    const glm::vec4* vertexColor = nullptr;     // COLOR_0 on every vertex
+};
+
 // The quad under a white point light straight in front, seen by a perspective camera slightly
 // off axis, so the frame holds a highlight, its falloff and the diffuse term.
-RgbaImage8 render(const Material& material, const glm::u8vec4* metallicRoughness,
-                  const glm::u8vec4* occlusion, float ambient, bool light) {
+RgbaImage8 render(const Material& material, const SolidTextures& textures, float ambient,
+                  bool light) {
     requireGlContext();
     SceneBuilder builder;
     Material m = material;
-    if (metallicRoughness)
-        m.metallicRoughnessTexture.texture = addSolidTexture(builder, *metallicRoughness);
-    if (occlusion)
-        m.occlusionTexture.texture = addSolidTexture(builder, *occlusion);
-    builder.addMesh(makeQuad(1.0f, 0.0f), builder.addMaterial(m), glm::dvec3(0.0));
+    auto attach = [&](const glm::u8vec4* value, TextureRef& slot) {
+        if (value)
+            slot.texture = addSolidTexture(builder, *value);
+    };
+    attach(textures.metallicRoughness, m.metallicRoughnessTexture);
+    attach(textures.occlusion, m.occlusionTexture);
+    attach(textures.specular, m.specularTexture);
+    attach(textures.specularColor, m.specularColorTexture);
+    attach(textures.baseColor, m.baseColorTexture);
+    Primitive quad = makeQuad(1.0f, 0.0f);
+    if (textures.vertexColor)
+        quad.colors.assign(quad.positions.size(), *textures.vertexColor);
+    builder.addMesh(std::move(quad), builder.addMaterial(m), glm::dvec3(0.0));
     if (light) {
         Light point;
         point.type = LightType::Point;
@@ -69,6 +87,20 @@ RgbaImage8 render(const Material& material, const glm::u8vec4* metallicRoughness
     Renderer renderer;
     renderer.render(scene, CameraView::fromNode(scene, cameraNode), settings);
     return renderer.readDisplay();
+}
+
+RgbaImage8 render(const Material& material, const glm::u8vec4* metallicRoughness,
+                  const glm::u8vec4* occlusion, float ambient, bool light) {
+    SolidTextures textures;
+    textures.metallicRoughness = metallicRoughness;
+    textures.occlusion = occlusion;
+    return render(material, textures, ambient, light);
+}
+
+// The sRGB decoding a GL_SRGB8_ALPHA8 texture applies to an 8-bit value.
+float srgbToLinear(uint8_t value) {
+    const double s = value / 255.0;
+    return float(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
 }
 
 int largestDifference(const RgbaImage8& a, const RgbaImage8& b) {
@@ -174,5 +206,58 @@ TEST_SUITE("gl") {
             found += d.name == "METALLIC_ROUGHNESS_TEXTURE" || d.name == "OCCLUSION_TEXTURE";
         CHECK(found == 2);
         CHECK(textured.key() != plain.key());
+    }
+
+    TEST_CASE(
+        "material textures: uniform KHR_materials_specular textures give the factors' pixels") {
+        // A smooth dielectric, so its highlight is mostly the dielectric F0 the extension sets.
+        Material factors = baseMaterial(0.0f, 0.3f);
+        factors.specularFactor = 102 / 255.0f; // 0.4
+        factors.specularColorFactor = {1.0f, srgbToLinear(128), 0.0f};
+        const RgbaImage8 expected = render(factors, SolidTextures{}, 0.05f, true);
+
+        Material textured = baseMaterial(0.0f, 0.3f);
+        const glm::u8vec4 weight(0, 0, 0, 102), colour(255, 128, 0, 255);
+        SolidTextures textures;
+        textures.specular = &weight;
+        textures.specularColor = &colour;
+        CHECK(largestDifference(render(textured, textures, 0.05f, true), expected) <= 1);
+
+        // The factors multiply the textures: 0.5 x A 204 (0.8) is the factor 0.4.
+        textured.specularFactor = 0.5f;
+        const glm::u8vec4 heavier(0, 0, 0, 204);
+        textures.specular = &heavier;
+        CHECK(largestDifference(render(textured, textures, 0.05f, true), expected) <= 1);
+
+        // Each texture is really read: no specular weight, or a black specular colour, removes
+        // the highlight that the default F0 (0.04) gives.
+        const RgbaImage8 plain = render(baseMaterial(0.0f, 0.3f), SolidTextures{}, 0.05f, true);
+        const glm::u8vec4 none(255, 255, 255, 0), black(0, 0, 0, 255);
+        SolidTextures noWeight, noColour;
+        noWeight.specular = &none;
+        noColour.specularColor = &black;
+        const RgbaImage8 unweighted = render(baseMaterial(0.0f, 0.3f), noWeight, 0.05f, true);
+        CHECK(largestDifference(plain, unweighted) > 30);
+        CHECK(largestDifference(unweighted,
+                                render(baseMaterial(0.0f, 0.3f), noColour, 0.05f, true)) <= 1);
+    }
+
+    TEST_CASE("material textures: a metal's highlight takes the texture's and vertex colour") {
+        // A smooth metal's F0 is its base colour: given by a texture or COLOR_0 it must tint
+        // the highlight as the same colour given as the factor does.
+        const glm::u8vec4 texel(204, 102, 51, 255);
+        const glm::vec4 linear(srgbToLinear(204), srgbToLinear(102), srgbToLinear(51), 1.0f);
+        Material asFactor = baseMaterial(1.0f, 0.3f);
+        asFactor.baseColorFactor = linear;
+        const RgbaImage8 expected = render(asFactor, SolidTextures{}, 0.05f, true);
+        Material white = baseMaterial(1.0f, 0.3f);
+        white.baseColorFactor = glm::vec4(1.0f);
+        SolidTextures texture, vertices;
+        texture.baseColor = &texel;
+        vertices.vertexColor = &linear;
+        CHECK(largestDifference(render(white, texture, 0.05f, true), expected) <= 1);
+        CHECK(largestDifference(render(white, vertices, 0.05f, true), expected) <= 1);
+        // And it differs from the white metal's (the colour is really applied).
+        CHECK(largestDifference(render(white, SolidTextures{}, 0.05f, true), expected) > 40);
     }
 }

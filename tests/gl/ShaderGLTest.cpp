@@ -6,6 +6,8 @@
 #include "render/core/ShaderSource.h"
 #include "render/gl/ShaderLibrary.h"
 
+#include "render/passes/PhongVariant.h"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -114,7 +116,7 @@ TEST_SUITE("gl") {
     TEST_CASE("every shipped shader program compiles and links") {
         requireGlContext();
         ShaderLibrary library;
-        for (int pcf = 0; pcf <= 4; ++pcf) {
+        for (int pcf = 0; pcf <= int(PcfMode::Nearest); ++pcf) {
             CHECK_NOTHROW(
                 library.get("phong.vert", "phong.frag", {{"PCF_MODE", std::to_string(pcf)}}));
             // The early-out's code is compiled only where the variant has shadow maps.
@@ -126,6 +128,39 @@ TEST_SUITE("gl") {
                                        {"SHADOW_MAPS_2D", "2"},
                                        {"SHADOW_CUBES", "1"},
                                        {"ADAPTIVE_PCF", "1"}}));
+        }
+        // Every variant flag on its own, and every per-material flag at once (each texture slot
+        // and the per-pixel specular paths they share), through PhongVariant's own defines.
+        using F = PhongVariant;
+        const uint32_t materialFlags[] = {F::BaseColorTexture,
+                                          F::EmissiveTexture,
+                                          F::NormalMap,
+                                          F::VertexColors,
+                                          F::AlphaMask,
+                                          F::AlphaBlend,
+                                          F::Unlit,
+                                          F::DoubleSided,
+                                          F::MetallicRoughnessTexture,
+                                          F::OcclusionTexture,
+                                          F::SpecularTexture,
+                                          F::SpecularColorTexture};
+        const uint32_t frameFlags[] = {F::DirectionalLights, F::PointLights,        F::SpotLights,
+                                       F::ShutterVelocity,   F::ShadowFactorOutput, F::AdaptivePcf,
+                                       F::Skinning,          F::MorphTargets,       F::Instancing};
+        uint32_t allMaterial = 0;
+        for (uint32_t flag : materialFlags)
+            allMaterial |= flag;
+        std::vector<uint32_t> variants(std::begin(materialFlags), std::end(materialFlags));
+        variants.insert(variants.end(), std::begin(frameFlags), std::end(frameFlags));
+        variants.push_back(allMaterial & ~uint32_t(F::Unlit));
+        variants.push_back((allMaterial & ~uint32_t(F::Unlit)) &
+                           ~uint32_t(F::MetallicRoughnessTexture));
+        for (uint32_t flags : variants) {
+            PhongVariant variant;
+            variant.flags = flags | F::DirectionalLights;
+            variant.shadowMaps2D = 1;
+            CAPTURE(flags);
+            CHECK_NOTHROW(library.get("phong.vert", "phong.frag", variant.normalized().defines()));
         }
         CHECK_NOTHROW(library.get("shadow_depth.vert", "shadow_depth.frag"));
         for (const char* source : {"0", "1"})
