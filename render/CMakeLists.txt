@@ -7,6 +7,7 @@ add_library(render_core
     core/PeerComparison.cpp
     core/RenderPresets.cpp
     core/RenderSettings.cpp
+    core/SettingsSchema.cpp
     core/ShaderSource.cpp
     core/ShadowFrustum.cpp
 )

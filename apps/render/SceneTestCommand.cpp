@@ -1,5 +1,7 @@
 #include "SceneTestCommand.h"
 
+#include "render/core/SettingsSchema.h"
+
 #include "SequenceCommand.h"
 
 #include "render/ImageIo.h"
@@ -165,6 +167,11 @@ int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
                 continue;
             }
             scene = std::make_unique<Scene>(std::move(*loaded));
+        }
+        if (std::string lightError = checkLightIndices(c.settings, scene->lights.size());
+            !lightError.empty()) {
+            fail("settings: " + lightError);
+            continue;
         }
         const std::vector<NodeId> cameras = scene->cameraNodes();
         std::optional<CameraSource> camera;

@@ -30,6 +30,7 @@
 #include "scenegraph/GltfLoader.h"
 
 #include "common/CommandLine.h"
+#include "common/SettingsOptions.h"
 
 #include <CLI/CLI.hpp>
 
@@ -42,6 +43,30 @@
 
 using namespace penumbra;
 
+namespace {
+
+// "" or why the flags given do not go together: --still shapes one frame's motion, and a suite
+// takes its settings from its file, so neither would be used.
+std::string modeConflict(const CLI::App& app, bool still, const SequenceOptions& sequence,
+                         const SceneTestOptions& sceneTests, const ReferenceOptions& reference) {
+    const char* otherMode = !sceneTests.suite.empty()     ? "--suite"
+                            : !sceneTests.compare.empty() ? "--compare"
+                            : !sequence.path.empty()      ? "--path"
+                            : reference.report            ? "--reference"
+                                                          : nullptr;
+    if (still && otherMode)
+        return std::string("--still renders a single frame without motion; ") + otherMode +
+               " renders each frame's motion from 1/fps earlier (use --no-blur for frames "
+               "without blur)";
+    if (!sceneTests.suite.empty())
+        if (const std::vector<std::string> given = givenSettingFlags(app); !given.empty())
+            return given.front() + " is not used with --suite: each case takes its settings "
+                                   "from the suite file (docs/scene-tests.md)";
+    return {};
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
     CLI::App app{"Render one frame of a glTF 2.0 scene headlessly: shadow maps, Phong shading "
                  "and motion blur"};
@@ -49,24 +74,16 @@ int main(int argc, char** argv) {
     std::string output = "penumbra.png";
     int cameraIndex = 0;
     double time = 0.0, fps = 30.0;
-    bool stats = false, noShadows = false, noBlur = false, still = false, noSkip = false,
-         separateBlur = false;
+    bool stats = false, still = false, settingsMarkdown = false;
     int device = 0;
     std::string shaderDir;
     RenderSettings settings;
-    std::vector<float> ambient;
 
     app.add_option("scene", scenePath, "glTF (.gltf/.glb) file; default: the bundled demo scene");
     app.add_option("-o,--output", output,
                    "image to write: .png/.jpg (8-bit sRGB) or .exr "
                    "(linear half float)")
         ->capture_default_str();
-    app.add_option("--width", settings.width, "image width in pixels")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 16384));
-    app.add_option("--height", settings.height, "image height in pixels")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 16384));
     app.add_option("--camera", cameraIndex,
                    "index of the glTF camera node (in scene order; default the first); -1 or a "
                    "scene without cameras: frame the scene bounds")
@@ -77,108 +94,10 @@ int main(int argc, char** argv) {
                    "time - 1/fps")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    // Applied while parsing (trigger_on_parse), before the other options store their values, so
-    // an explicit --pcf or --shadow-size still wins over the preset's.
-    app.add_option_function<std::string>(
-           "--preset",
-           [&settings](const std::string& name) {
-               settings = withPreset(settings, presetNames().at(name));
-           },
-           "a point of the measured speed/accuracy front: fast, balanced, accurate "
-           "(docs/benchmark.md); other flags override its knobs")
-        ->check(CLI::IsMember(presetNames()))
-        ->trigger_on_parse();
-    app.add_option("--shutter", settings.motionBlur.shutter,
-                   "fraction of the frame interval the shutter is open (blur length scale)")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 1.0));
-    app.add_option("--blur-samples", settings.motionBlur.samples, "motion-blur taps per pixel")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 64));
-    app.add_option("--max-blur", settings.motionBlur.maxBlurPixels, "longest blur in pixels")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 512.0));
-    app.add_option("--velocity", settings.motionBlur.source,
-                   "velocity source: object (per-node, default), camera (depth reconstruction) "
-                   "or shutter (animation curves and camera at the shutter's open and close)")
-        ->transform(CLI::CheckedTransformer(velocitySourceNames(), CLI::ignore_case));
-    app.add_flag("--no-blur", noBlur, "turn motion blur off");
-    app.add_option("--blur-taps-per-pixel", settings.motionBlur.tapsPerPixel,
-                   "blur taps per pixel of blur length, at most --blur-samples (0: always "
-                   "--blur-samples)")
-        ->capture_default_str();
-    app.add_option("--blur-tile", settings.motionBlur.tileSize,
-                   "blur only screen tiles of this many pixels where something moves (0: off)")
-        ->capture_default_str();
-    bool nearestTaps = false;
-    app.add_flag("--blur-nearest-taps", nearestTaps,
-                 "motion-blur taps read the nearest texel instead of a bilinear sample");
-    app.add_flag("--blur-separate", separateBlur,
-                 "motion blur as a pass of its own instead of inside the display pass; same image");
     app.add_flag("--still", still,
-                 "no motion: the previous frame is the scene at --time too (nothing blurs)");
-    app.add_flag("--no-skip", noSkip,
-                 "run every pass every frame (no shadow-map reuse, no skipped blur); same image");
-    app.add_flag("--no-shadows", noShadows, "turn shadow mapping off");
-    app.add_option("--depth", settings.depth.format, "main depth buffer: 16, 24 or 32f (default)")
-        ->transform(CLI::CheckedTransformer(depthFormatNames(), CLI::ignore_case));
-    bool noReversedZ = false;
-    app.add_flag("--no-reversed-z", noReversedZ,
-                 "standard GL depth (-1..1, near -> 0) instead of reversed-Z");
-    app.add_option("--shadow-size", settings.shadows.mapSize,
-                   "shadow map resolution per light (cube maps: per face)")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 8192));
-    std::vector<std::string> lightShadowSizes;
-    app.add_option("--light-shadow-size", lightShadowSizes,
-                   "shadow map size for one light, LIGHT=SIZE with LIGHT the glTF light index "
-                   "(repeatable)");
-    app.add_option("--pcf", settings.shadows.pcf,
-                   "shadow filter: nearest (1 tap), hw (2x2 hardware), grid4, grid16, grid64 (the "
-                   "source's 8x8), poisson")
-        ->transform(CLI::CheckedTransformer(pcfModeNames(), CLI::ignore_case));
-    bool fullPcf = false;
-    app.add_flag("--no-adaptive-pcf", fullPcf,
-                 "read every tap of the PCF kernel (default: gathers, corners first)");
-    app.add_option("--poisson-radius", settings.shadows.poissonRadius,
-                   "Poisson kernel radius in texels")
-        ->capture_default_str()
-        ->check(CLI::Range(0.5, 16.0));
-    app.add_option(
-           "--bias-constant", settings.shadows.constantBias,
-           "constant bias: fraction of the light frustum's depth range (the source used 0.005)")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 0.1));
-    app.add_option("--bias-slope", settings.shadows.slopeBias, "glPolygonOffset factor")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 16.0));
-    app.add_option("--bias-units", settings.shadows.slopeBiasUnits, "glPolygonOffset units")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 1024.0));
-    app.add_option("--bias-normal", settings.shadows.normalOffset,
-                   "normal offset of the lookup, in texels times the PCF filter's reach")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 8.0));
-    app.add_option("--spot-falloff", settings.spotFalloff,
-                   "spot cone edge: smooth (KHR_lights_punctual t^2) or linear (the source's ramp)")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, SpotFalloff>{{"smooth", SpotFalloff::Smooth},
-                                               {"linear", SpotFalloff::Linear}},
-            CLI::ignore_case));
-    app.add_option("--ambient", ambient,
-                   "scene ambient colour a_scene (linear r g b, or one "
-                   "grey value)")
-        ->expected(1, 3);
-    std::vector<float> background;
-    app.add_option("--background", background, "background colour (linear r g b)")->expected(3);
-    bool noDefaultLight = false;
-    app.add_flag("--no-default-light", noDefaultLight,
-                 "do not add a light to scenes that have none");
-    app.add_option("--exposure", settings.exposure, "HDR multiplier before tone mapping")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 1e6));
-    app.add_option("--tonemap", settings.toneMapping, "clamp (default), reinhard or aces")
-        ->transform(CLI::CheckedTransformer(toneMappingNames(), CLI::ignore_case));
+                 "no motion: the previous frame is the scene at --time too (nothing blurs); "
+                 "a single frame only");
+    addSettingOptions(app, settings);
     app.add_flag("--stats", stats, "print per-pass GPU times (of a second, warm frame) and counts");
     int repeat = 1;
     app.add_option("--repeat", repeat,
@@ -188,6 +107,9 @@ int main(int argc, char** argv) {
     app.add_option("--device", device, "EGL device index")->capture_default_str();
     bool glDebug = false;
     app.add_flag("--gl-debug", glDebug, "debug context; print the driver's KHR_debug messages");
+    app.add_flag("--settings-markdown", settingsMarkdown,
+                 "print the settings table of docs/rendering.md (every setting's default, range, "
+                 "flag and suite key) and exit");
     app.add_option("--shaders", shaderDir,
                    "shader folder (default: an installed program's share/penumbra/shaders, else "
                    "the source tree's shaders/)");
@@ -203,41 +125,19 @@ int main(int argc, char** argv) {
     if (std::optional<int> exitCode = parseCommandLine(app, argc, argv))
         return *exitCode;
 
-    settings.shadows.enabled = !noShadows;
-    settings.depth.reversedZ = !noReversedZ;
-    settings.shadows.adaptivePcf = !fullPcf;
-    settings.defaultLight = !noDefaultLight;
-    if (background.size() == 3)
-        settings.clearColor = glm::vec4(background[0], background[1], background[2], 1.0f);
-    for (const std::string& entry : lightShadowSizes) {
-        const size_t equals = entry.find('=');
-        try {
-            if (equals == std::string::npos)
-                throw std::invalid_argument(entry);
-            const size_t light = std::stoul(entry.substr(0, equals));
-            const int size = std::stoi(entry.substr(equals + 1));
-            if (settings.shadows.mapSizePerLight.size() <= light)
-                settings.shadows.mapSizePerLight.resize(light + 1, 0);
-            settings.shadows.mapSizePerLight[light] = size;
-        } catch (const std::exception&) {
-            std::cerr << "error: --light-shadow-size " << entry << ": expected LIGHT=SIZE\n";
-            return kUsageErrorExitCode;
-        }
+    if (settingsMarkdown) {
+        std::cout << settingsMarkdownTable();
+        return 0;
     }
     if (std::string error = settings.validate(); !error.empty()) {
         std::cerr << "error: " << error << "\n";
         return kUsageErrorExitCode;
     }
-    settings.motionBlur.enabled = !noBlur;
-    settings.skipUnneededWork = !noSkip;
-    settings.motionBlur.fuseWithDisplay = !separateBlur;
-    if (nearestTaps)
-        settings.motionBlur.bilinearTaps = false;
-    if (ambient.size() == 1)
-        settings.ambient = glm::vec3(ambient[0]);
-    else if (ambient.size() == 3)
-        settings.ambient = glm::vec3(ambient[0], ambient[1], ambient[2]);
-
+    if (std::string error = modeConflict(app, still, sequence, sceneTests, referenceOptions);
+        !error.empty()) {
+        std::cerr << "error: " << error << "\n";
+        return kUsageErrorExitCode;
+    }
     if (sequence.path.empty() && (!sequence.frames.empty() || !sequence.video.empty())) {
         std::cerr << "error: --frames and --video go with --path\n";
         return kUsageErrorExitCode;
@@ -271,6 +171,13 @@ int main(int argc, char** argv) {
     }
     if (glDebug)
         enableGlDebugLog();
+
+    // The scene decides which light indices exist (a suite checks each case's own scene).
+    if (std::string error = checkLightIndices(settings, scene->lights.size());
+        sceneTests.suite.empty() && !error.empty()) {
+        std::cerr << "error: --light-shadow-size: " << error << "\n";
+        return kUsageErrorExitCode;
+    }
 
     const std::vector<NodeId> cameras = scene->cameraNodes();
     if (cameras.empty())

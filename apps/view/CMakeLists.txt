@@ -46,6 +46,7 @@ add_executable(penumbra-view
     ImGuiLayer.cpp
     PathCamera.cpp
     PathRecorder.cpp
+    SettingsPanelModel.cpp
     ViewerApp.cpp
 )
 target_link_libraries(penumbra-view PRIVATE

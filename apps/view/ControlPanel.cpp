@@ -1,5 +1,7 @@
 #include "ControlPanel.h"
 
+#include "SettingsPanelModel.h"
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -22,14 +24,71 @@ bool enumCombo(const char* label, Enum& value, const std::array<const char*, N>&
     return true;
 }
 
-// Power-of-two shadow-map sizes in RenderSettings' range; `allowDefault` adds "default" (0).
-bool mapSizeCombo(const char* label, int& size, bool allowDefault) {
+// One render setting, its widget chosen by the schema entry's kind (SettingsPanelModel).
+void settingWidget(const PanelControl& control, RenderSettings& settings) {
+    const Setting& setting = *control.setting;
+    const char* label = setting.label.c_str();
+    const ImGuiSliderFlags flags = control.logarithmic ? ImGuiSliderFlags_Logarithmic : 0;
+    switch (control.widget) {
+    case PanelWidget::Checkbox: {
+        bool on = panelNumber(control, settings) != 0.0;
+        if (ImGui::Checkbox(label, &on))
+            setPanelNumber(control, settings, on ? 1.0 : 0.0);
+        break;
+    }
+    case PanelWidget::SliderInt: {
+        int value = int(panelNumber(control, settings));
+        if (ImGui::SliderInt(label, &value, int(control.sliderMin), int(control.sliderMax), "%d",
+                             flags))
+            setPanelNumber(control, settings, value);
+        break;
+    }
+    case PanelWidget::SliderFloat: {
+        float value = float(panelNumber(control, settings));
+        if (ImGui::SliderFloat(label, &value, float(control.sliderMin), float(control.sliderMax),
+                               "%.4g", flags))
+            setPanelNumber(control, settings, value);
+        break;
+    }
+    case PanelWidget::Combo: {
+        int index = panelComboIndex(control, settings);
+        std::array<const char*, 16> items{};
+        const size_t count = std::min(control.items.size(), items.size());
+        for (size_t i = 0; i < count; ++i)
+            items[i] = control.items[i].c_str();
+        if (ImGui::Combo(label, &index, items.data(), int(count)))
+            setPanelComboIndex(control, settings, index);
+        break;
+    }
+    case PanelWidget::ColourEdit: {
+        glm::vec3 colour = setting.getColour(settings);
+        if (ImGui::ColorEdit3(label, &colour.x, ImGuiColorEditFlags_Float))
+            setting.setColour(settings, setting.nonNegative ? glm::max(colour, 0.0f) : colour);
+        break;
+    }
+    case PanelWidget::PerLightSize: // drawn per light in the Lights section
+        return;
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s\n%s (%s)", setting.help.c_str(), setting.key.c_str(),
+                          setting.allowed().c_str());
+}
+
+// Every setting of one schema section.
+void settingsWidgets(const char* section, RenderSettings& settings) {
+    for (const PanelControl& control : settingsPanelControls())
+        if (control.setting->section() == section)
+            settingWidget(control, settings);
+}
+
+// A light's shadow-map size: "default" (0, the global map size) or a power of two in range.
+bool lightMapSizeCombo(const char* label, int& size) {
     static constexpr std::array<int, 7> kSizes{128, 256, 512, 1024, 2048, 4096, 8192};
     char preview[16];
     std::snprintf(preview, sizeof preview, size > 0 ? "%d" : "default", size);
     bool changed = false;
     if (ImGui::BeginCombo(label, preview)) {
-        if (allowDefault && ImGui::Selectable("default", size <= 0))
+        if (ImGui::Selectable("default", size <= 0))
             size = 0, changed = true;
         for (int candidate : kSizes) {
             char text[16];
@@ -142,50 +201,21 @@ void animationSection(ViewerState& state, PanelActions& actions) {
 }
 
 void shadowSection(ViewerState& state) {
-    if (!ImGui::CollapsingHeader("Shadows"))
+    if (!ImGui::CollapsingHeader(panelSectionTitle("shadows")))
         return;
-    ShadowSettings& s = state.settings.shadows;
-    ImGui::Checkbox("shadows", &s.enabled);
-    mapSizeCombo("map size", s.mapSize, false);
-    enumCombo("PCF", s.pcf,
-              std::array{"hw 2x2", "grid 4", "grid 16", "grid 64", "poisson", "nearest"});
-    if (s.pcf == PcfMode::Poisson)
-        ImGui::SliderFloat("poisson radius", &s.poissonRadius, 0.5f, 16.0f, "%.2f texels");
-    ImGui::SliderFloat("constant bias", &s.constantBias, 0.0f, 0.1f, "%.5f",
-                       ImGuiSliderFlags_Logarithmic);
-    ImGui::SliderFloat("slope bias", &s.slopeBias, 0.0f, 16.0f, "%.2f");
-    ImGui::SliderFloat("slope units", &s.slopeBiasUnits, 0.0f, 1024.0f, "%.1f",
-                       ImGuiSliderFlags_Logarithmic);
-    ImGui::SliderFloat("normal offset", &s.normalOffset, 0.0f, 8.0f, "%.2f");
+    settingsWidgets("shadows", state.settings);
 }
 
 void motionBlurSection(ViewerState& state) {
-    if (!ImGui::CollapsingHeader("Motion blur"))
+    if (!ImGui::CollapsingHeader(panelSectionTitle("motionBlur")))
         return;
-    MotionBlurSettings& m = state.settings.motionBlur;
-    ImGui::Checkbox("motion blur", &m.enabled);
-    ImGui::SliderInt("samples", &m.samples, 1, 64);
-    ImGui::SliderFloat("shutter", &m.shutter, 0.0f, 1.0f, "%.2f");
-    ImGui::SliderFloat("max blur", &m.maxBlurPixels, 0.0f, 512.0f, "%.0f px");
-    enumCombo("velocity", m.source, std::array{"object", "camera"});
-    ImGui::Checkbox("bilinear taps", &m.bilinearTaps);
-    ImGui::Checkbox("inside the display pass", &m.fuseWithDisplay);
+    settingsWidgets("motionBlur", state.settings);
 }
 
 void displaySection(ViewerState& state, PanelActions& actions) {
-    if (!ImGui::CollapsingHeader("Display"))
+    if (!ImGui::CollapsingHeader(panelSectionTitle("display")))
         return;
-    RenderSettings& r = state.settings;
-    enumCombo("tone map", r.toneMapping, std::array{"clamp", "reinhard", "aces"});
-    ImGui::SliderFloat("exposure", &r.exposure, 0.01f, 100.0f, "%.3f",
-                       ImGuiSliderFlags_Logarithmic);
-    ImGui::ColorEdit3("ambient", &r.ambient.x, ImGuiColorEditFlags_Float);
-    ImGui::ColorEdit3("background", &r.clearColor.x, ImGuiColorEditFlags_Float);
-    enumCombo("spot falloff", r.spotFalloff, std::array{"smooth", "linear"});
-    ImGui::Checkbox("default light", &r.defaultLight);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("a directional light for scenes without lights");
-    ImGui::Checkbox("GPU timers", &r.gpuTimers);
+    settingsWidgets("display", state.settings);
     actions.vsyncChanged |= ImGui::Checkbox("vsync", &state.vsync);
     actions.reloadShaders |= ImGui::Button("Reload shaders");
 }
@@ -204,7 +234,7 @@ void lightSection(ViewerState& state) {
         ImGui::Checkbox("casts shadows", &state.lights[i].castsShadows);
         if (sizes.size() <= i)
             sizes.resize(i + 1, 0);
-        mapSizeCombo("shadow map", sizes[i], true);
+        lightMapSizeCombo("shadow map", sizes[i]);
         ImGui::PopID();
     }
 }

@@ -5,10 +5,13 @@
 
 #include "render/ImageIo.h"
 #include "render/Renderer.h"
+#include "render/core/SettingsSchema.h"
 #include "render/platform/GlLoader.h"
 #include "render/platform/GlfwContext.h"
 #include "scenegraph/CameraPathJson.h"
 #include "scenegraph/GltfLoader.h"
+
+#include "common/CommandLine.h"
 
 #include <GLFW/glfw3.h>
 
@@ -449,8 +452,24 @@ int ViewerApp::run() {
 
     const bool batch = mOptions.frames > 0;
     // Loaded (and framed) at --time, as penumbra-render frames the bounds at its --time.
+    // loadScene starts every file with the global map size; the command line's per-light sizes
+    // go with the start-up scene, when its lights have those indices.
+    const std::vector<int> requestedSizes = mState.settings.shadows.mapSizePerLight;
     if (!loadScene(mOptions.scenePath) && batch)
         return 1;
+    if (mScene && !requestedSizes.empty()) {
+        RenderSettings requested = mState.settings;
+        requested.shadows.mapSizePerLight = requestedSizes;
+        if (std::string lightError = checkLightIndices(requested, mFileLights.size());
+            !lightError.empty()) {
+            std::cerr << "error: --light-shadow-size: " << lightError << "\n";
+            if (batch)
+                return kUsageErrorExitCode;
+            mState.report(true, "--light-shadow-size: " + lightError);
+        } else {
+            mState.settings.shadows.mapSizePerLight = requestedSizes;
+        }
+    }
     if (batch) // the last frame lands on --time, the one before it 1/fps earlier
         mState.clock.setTime(mOptions.time - (mOptions.frames - 1) / mOptions.fps);
     if (!mOptions.cameraPathFile.empty() && !loadCameraPath(mOptions.cameraPathFile) && batch)

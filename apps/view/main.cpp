@@ -10,14 +10,12 @@
 #include "ViewerApp.h"
 #include "ViewerOptions.h"
 
-#include "render/core/RenderPresets.h"
 #include "scenegraph/DataFolders.h"
 
 #include "common/CommandLine.h"
+#include "common/SettingsOptions.h"
 
 #include <CLI/CLI.hpp>
-
-#include <map>
 
 using namespace penumbra;
 
@@ -26,7 +24,7 @@ int main(int argc, char** argv) {
     ViewerOptions options;
     options.scenePath = bundledScene(PENUMBRA_DEFAULT_SCENE).string();
     RenderSettings& settings = options.settings;
-    bool noVsync = false, noPanel = false, noShadows = false, noBlur = false;
+    bool noVsync = false, noPanel = false;
 
     app.add_option("scene", options.scenePath,
                    "glTF (.gltf/.glb) file; default: the bundled demo scene");
@@ -66,41 +64,18 @@ int main(int argc, char** argv) {
     app.add_option("--window-screenshot", options.windowScreenshotPath,
                    "batch mode: the window as shown, panel included (.png)");
 
-    app.add_flag("--no-shadows", noShadows, "start with shadow mapping off");
-    app.add_flag("--no-blur", noBlur, "start with motion blur off");
-    // Applied while parsing, so the flags below still override the preset's knobs.
-    app.add_option_function<std::string>(
-           "--preset",
-           [&settings](const std::string& name) {
-               settings = withPreset(settings, presetNames().at(name));
-           },
-           "fast, balanced or accurate (docs/benchmark.md); later flags override its knobs")
-        ->check(CLI::IsMember(presetNames()))
-        ->trigger_on_parse();
-    app.add_option("--shadow-size", settings.shadows.mapSize, "shadow map resolution")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 8192));
-    app.add_option("--pcf", settings.shadows.pcf,
-                   "shadow filter: nearest, hw, grid4, grid16, grid64, poisson")
-        ->transform(CLI::CheckedTransformer(pcfModeNames(), CLI::ignore_case));
-    app.add_option("--blur-samples", settings.motionBlur.samples, "motion-blur taps per pixel")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 64));
-    app.add_option("--shutter", settings.motionBlur.shutter, "fraction of the frame interval")
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 1.0));
+    // Every render setting as in penumbra-render, except the image size: the window sets it.
+    addSettingOptions(app, settings, {"width", "height"});
     if (std::optional<int> exitCode = parseCommandLine(app, argc, argv))
         return *exitCode;
 
     if (options.frames > 0 && options.screenshotPath.empty() &&
         options.windowScreenshotPath.empty()) {
         std::cerr << "error: --frames needs --screenshot and/or --window-screenshot\n";
-        return 1;
+        return kUsageErrorExitCode;
     }
     options.vsync = !noVsync && options.frames == 0; // batch mode runs as fast as it can
     options.showPanel = !noPanel;
-    settings.shadows.enabled = !noShadows;
-    settings.motionBlur.enabled = !noBlur;
 
     ViewerApp viewer(std::move(options));
     return viewer.run();

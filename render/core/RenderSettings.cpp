@@ -1,48 +1,12 @@
 #include "render/core/RenderSettings.h"
 
-#include <sstream>
+#include "render/core/SettingsSchema.h"
 
 namespace penumbra {
 
-namespace {
-
-template <typename T>
-bool outside(std::string& error, const char* name, T value, T low, T high) {
-    if (value >= low && value <= high)
-        return false;
-    std::ostringstream out;
-    out << name << " = " << value << " is outside " << low << ".." << high;
-    error = out.str();
-    return true;
-}
-
-} // namespace
-
+// The ranges live in the schema, with the CLI flags, suite keys and help of each setting.
 std::string RenderSettings::validate() const {
-    std::string e;
-    if (outside(e, "width", width, 1, 16384) || outside(e, "height", height, 1, 16384) ||
-        outside(e, "exposure", exposure, 0.0f, 1e6f) ||
-        outside(e, "shadows.mapSize", shadows.mapSize, 1, 8192) ||
-        outside(e, "shadows.constantBias", shadows.constantBias, 0.0f, 0.1f) ||
-        outside(e, "shadows.slopeBias", shadows.slopeBias, 0.0f, 16.0f) ||
-        outside(e, "shadows.slopeBiasUnits", shadows.slopeBiasUnits, 0.0f, 1024.0f) ||
-        outside(e, "shadows.normalOffset", shadows.normalOffset, 0.0f, 8.0f) ||
-        outside(e, "shadows.poissonRadius", shadows.poissonRadius, 0.5f, 16.0f) ||
-        outside(e, "motionBlur.samples", motionBlur.samples, 1, 64) ||
-        outside(e, "motionBlur.shutter", motionBlur.shutter, 0.0f, 1.0f) ||
-        outside(e, "motionBlur.maxBlurPixels", motionBlur.maxBlurPixels, 0.0f, 512.0f) ||
-        (motionBlur.tapsPerPixel != 0.0f &&
-         outside(e, "motionBlur.tapsPerPixel", motionBlur.tapsPerPixel, 0.25f, 16.0f)) ||
-        (motionBlur.tileSize != 0 &&
-         outside(e, "motionBlur.tileSize", motionBlur.tileSize, 4, 256)))
-        return e;
-    for (int size : shadows.mapSizePerLight) {
-        if (size != 0 && outside(e, "shadows.mapSizePerLight[i]", size, 1, 8192))
-            return e;
-    }
-    if (ambient.r < 0 || ambient.g < 0 || ambient.b < 0)
-        return "ambient must not be negative";
-    return {};
+    return validateSettings(*this);
 }
 
 const std::map<std::string, PcfMode>& pcfModeNames() {
@@ -73,6 +37,12 @@ const std::map<std::string, DepthFormat>& depthFormatNames() {
     return names;
 }
 
+const std::map<std::string, SpotFalloff>& spotFalloffNames() {
+    static const std::map<std::string, SpotFalloff> names = {{"smooth", SpotFalloff::Smooth},
+                                                             {"linear", SpotFalloff::Linear}};
+    return names;
+}
+
 namespace {
 template <typename Enum>
 const char* nameOf(const std::map<std::string, Enum>& names, Enum value) {
@@ -94,6 +64,9 @@ const char* toString(ToneMapping mapping) {
 }
 const char* toString(DepthFormat format) {
     return nameOf(depthFormatNames(), format);
+}
+const char* toString(SpotFalloff falloff) {
+    return nameOf(spotFalloffNames(), falloff);
 }
 
 } // namespace penumbra

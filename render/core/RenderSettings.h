@@ -1,7 +1,8 @@
 #pragma once
-// Every knob of the renderer in one struct, with the defaults the programs start from and the
-// range each accepts (validate() names the first value out of range). docs/rendering.md explains
-// what each one does and how the defaults were measured.
+// Every knob of the renderer in one struct, with the defaults the programs start from. The range
+// each accepts, its flag, suite key and help are in the settings schema
+// (render/core/SettingsSchema.h), which validate() checks. docs/rendering.md explains what each
+// one does and how the defaults were measured.
 
 #include "scenegraph/PhongMapping.h"
 
@@ -136,7 +137,8 @@ struct RenderSettings {
     // read with Renderer::readShadowFactors(). Off: no extra target, no extra shader output.
     bool shadowFactorOutput = false;
 
-    // Empty when every value is in range, else e.g. "shadows.mapSize = 0 is outside 1..8192".
+    // Empty when every value is in the schema's range, else e.g.
+    // "shadows.mapSize = 0 is outside 1..8192".
     std::string validate() const;
 };
 
@@ -146,10 +148,12 @@ const std::map<std::string, PcfMode>& pcfModeNames(); // hw grid4 grid16 grid64 
 const std::map<std::string, VelocitySource>& velocitySourceNames(); // object camera shutter
 const std::map<std::string, ToneMapping>& toneMappingNames();       // clamp reinhard aces
 const std::map<std::string, DepthFormat>& depthFormatNames();       // 16 24 32f
+const std::map<std::string, SpotFalloff>& spotFalloffNames();       // smooth linear
 
 const char* toString(PcfMode mode);
 const char* toString(VelocitySource source);
 const char* toString(ToneMapping mapping);
 const char* toString(DepthFormat format);
+const char* toString(SpotFalloff falloff);
 
 } // namespace penumbra

@@ -1,7 +1,10 @@
 #include "render/sequence/SceneTestSuite.h"
 
+#include "render/core/SettingsSchema.h"
 #include "scenegraph/JsonFields.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include <nlohmann/json.hpp>
@@ -27,50 +30,79 @@ using json_fields::asChoice;
 using json_fields::asNumber;
 using json_fields::asText;
 
-glm::vec3 colour(const json& value, const std::string& field, const std::string& where) {
-    const std::vector<double> c = json_fields::asNumbers(value, field, 3, where, "[r, g, b]");
-    return {float(c[0]), float(c[1]), float(c[2])};
+// One suite "settings" field into its schema entry, refused with the schema's range message.
+void applySetting(const Setting& setting, const json& value, RenderSettings& s,
+                  const std::string& at) {
+    const std::string& key = setting.jsonKey;
+    switch (setting.kind) {
+    case SettingKind::Flag:
+        setting.set(s, asBoolean(value, key, at));
+        return;
+    case SettingKind::Integer:
+    case SettingKind::Real: {
+        const double number = asNumber(value, key, at);
+        if (setting.kind == SettingKind::Integer && number != std::floor(number))
+            fail(at, json_fields::expected(key, "a whole number", value));
+        // The schema's message names the setting, as validate() does for the whole case.
+        if (std::string error = setting.rangeError(number); !error.empty())
+            fail(at, error);
+        setting.set(s, number);
+        return;
+    }
+    case SettingKind::Choice: {
+        std::map<std::string, int> names;
+        for (const SettingChoice& c : setting.choices)
+            names[c.name] = c.value;
+        setting.set(s, asChoice(value, key, names, at));
+        return;
+    }
+    case SettingKind::Colour: {
+        const std::vector<double> c =
+            setting.greyAllowed && value.is_number()
+                ? std::vector<double>(3, value.get<double>())
+                : json_fields::asNumbers(value, key, 3, at,
+                                         setting.greyAllowed ? "[r, g, b] or a grey number"
+                                                             : "[r, g, b]");
+        if (setting.nonNegative && (c[0] < 0 || c[1] < 0 || c[2] < 0))
+            fail(at, setting.key + " must not be negative");
+        setting.setColour(s, glm::vec3(float(c[0]), float(c[1]), float(c[2])));
+        return;
+    }
+    case SettingKind::PerLightSizes: {
+        // {"LIGHT": SIZE, ...}, as the command line's LIGHT=SIZE.
+        if (!value.is_object())
+            fail(at, json_fields::expected(key, "an object of \"LIGHT\": SIZE", value));
+        std::vector<int>& sizes = setting.perLightSizes(s);
+        for (const auto& [light, size] : value.items()) {
+            if (light.empty() || light.size() > 4 ||
+                light.find_first_not_of("0123456789") != std::string::npos)
+                fail(at, "field '" + key + "': '" + light + "' is not a light index");
+            const double number = asNumber(size, key + "." + light, at);
+            if (number != std::floor(number))
+                fail(at, json_fields::expected(key + "." + light, "a whole number", size));
+            if (std::string error = setting.rangeError(number); !error.empty())
+                fail(at, "light " + light + ": " + error);
+            const size_t index = std::stoul(light);
+            if (sizes.size() <= index)
+                sizes.resize(index + 1, 0);
+            sizes[index] = int(number);
+        }
+        return;
+    }
+    }
 }
 
-// Settings and tolerances of a case: the suite's "defaults" first, then the case's own fields.
+// Settings of a case: the suite's "defaults" first, then the case's own fields.
 void applySettings(const json& object, RenderSettings& s, const std::string& where) {
-    rejectUnknownFields(object,
-                        {"width", "height", "shadows", "shadowSize", "pcf", "motionBlur", "shutter",
-                         "blurSamples", "maxBlur", "velocity", "exposure", "toneMapping", "ambient",
-                         "background", "defaultLight"},
-                        where + "settings: ");
     const std::string at = where + "settings: ";
     for (const auto& [key, value] : object.items()) {
-        if (key == "width")
-            s.width = int(asNumber(value, key, at));
-        else if (key == "height")
-            s.height = int(asNumber(value, key, at));
-        else if (key == "shadows")
-            s.shadows.enabled = asBoolean(value, key, at);
-        else if (key == "shadowSize")
-            s.shadows.mapSize = int(asNumber(value, key, at));
-        else if (key == "pcf")
-            s.shadows.pcf = asChoice(value, key, pcfModeNames(), at);
-        else if (key == "motionBlur")
-            s.motionBlur.enabled = asBoolean(value, key, at);
-        else if (key == "shutter")
-            s.motionBlur.shutter = float(asNumber(value, key, at));
-        else if (key == "blurSamples")
-            s.motionBlur.samples = int(asNumber(value, key, at));
-        else if (key == "maxBlur")
-            s.motionBlur.maxBlurPixels = float(asNumber(value, key, at));
-        else if (key == "velocity")
-            s.motionBlur.source = asChoice(value, key, velocitySourceNames(), at);
-        else if (key == "exposure")
-            s.exposure = float(asNumber(value, key, at));
-        else if (key == "toneMapping")
-            s.toneMapping = asChoice(value, key, toneMappingNames(), at);
-        else if (key == "ambient")
-            s.ambient = colour(value, key, at);
-        else if (key == "background")
-            s.clearColor = glm::vec4(colour(value, key, at), 1.0f);
-        else if (key == "defaultLight")
-            s.defaultLight = asBoolean(value, key, at);
+        const auto& schema = settingsSchema();
+        const auto setting = std::find_if(schema.begin(), schema.end(), [&](const Setting& e) {
+            return !e.jsonKey.empty() && e.jsonKey == key;
+        });
+        if (setting == schema.end())
+            fail(at, "unknown field '" + key + "' (a typo?)");
+        applySetting(*setting, value, s, at);
     }
 }
 

@@ -58,6 +58,37 @@ add_test(NAME penumbra_render_rejects_bad_extension
     COMMAND penumbra-render --width 16 --height 16 -o "${CMAKE_CURRENT_BINARY_DIR}/render.bmpx")
 set_tests_properties(penumbra_render_rejects_bad_extension PROPERTIES WILL_FAIL TRUE)
 
+# Settings the command line cannot use are usage errors (exit 2) with a message, never ignored.
+set(run_and_expect ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+add_test(NAME "penumbra-render refuses two values for the ambient colour"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--ambient;0.1;0.2"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=--ambient: expected 1 value \\(grey\\) or 3 \\(r g b\\), got 2"
+            -P ${run_and_expect})
+add_test(NAME "penumbra-render refuses a shadow size for a light the scene does not have"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--light-shadow-size;9=512;-o;${CMAKE_CURRENT_BINARY_DIR}/light9.png"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --light-shadow-size: shadows.mapSizePerLight: light 9 but the scene has 2 lights \\(0..1\\)"
+            -P ${run_and_expect})
+add_test(NAME "penumbra-render refuses --still with --path"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--still;--path;gltf"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --still renders a single frame without motion; --path renders"
+            -P ${run_and_expect})
+add_test(NAME "penumbra-render refuses --still with --compare"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--still;--compare;ref.png"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --still renders a single frame without motion; --compare renders"
+            -P ${run_and_expect})
+add_test(NAME "penumbra-render refuses settings flags with --suite"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--suite;suite.json;--pcf;hw"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --pcf is not used with --suite: each case takes its settings from the suite file"
+            -P ${run_and_expect})
+add_test(NAME "penumbra-render lists an enum flag's choices by name"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--pcf;grid5"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=--pcf: grid5 not in \\{hw,grid4,grid16,grid64,poisson,nearest\\}"
+            -P ${run_and_expect})
+add_test(NAME "penumbra-view takes the same settings flags and ranges"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-view>;--blur-tile;2"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=--blur-tile: motionBlur.tileSize = 2 is outside 4..256"
+            -P ${run_and_expect})
+
 # The shutter-exact velocity source from the command line, and the reference report.
 add_test(NAME penumbra_render_shutter_velocity
     COMMAND penumbra-render --width 160 --height 90 --time 1.3 --velocity shutter

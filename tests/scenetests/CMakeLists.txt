@@ -6,8 +6,10 @@ set(run_scene_test "${CMAKE_CURRENT_SOURCE_DIR}/RunSceneTest.cmake")
 set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
 
 add_executable(penumbra-scenetest-tests ${PROJECT_SOURCE_DIR}/tests/cpu/main.cpp
-    SceneTestLibraryTest.cpp)
-target_link_libraries(penumbra-scenetest-tests PRIVATE render_sequence scenegraph doctest::doctest)
+    SceneTestLibraryTest.cpp
+    SettingsSchemaTest.cpp)
+target_link_libraries(penumbra-scenetest-tests PRIVATE render_sequence scenegraph penumbra_cli
+    doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(penumbra-scenetest-tests PRIVATE
     PENUMBRA_ASSET_DIR="${PENUMBRA_ASSET_DIR}"
     PENUMBRA_SCENETEST_DATA="${scenetest_data}")
@@ -116,3 +118,9 @@ endforeach()
 add_test(NAME "render/sequence has no GL includes"
     COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/render/sequence
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGlFree.cmake)
+
+# The settings table in docs/rendering.md is the schema's (penumbra-render --settings-markdown).
+add_test(NAME "docs/rendering.md's settings table matches the settings schema"
+    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:penumbra-render>
+            -DDOC=${PROJECT_SOURCE_DIR}/docs/rendering.md
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckSettingsDocs.cmake)

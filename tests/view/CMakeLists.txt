@@ -5,12 +5,14 @@
 add_executable(penumbra-view-image-compare ImageCompare.cpp)
 target_link_libraries(penumbra-view-image-compare PRIVATE render CLI11::CLI11)
 
-# The viewer's GL-free parts (clock, camera controller, path recorder), no display needed.
+# The viewer's GL-free parts (clock, camera controller, path recorder, the settings panel's
+# model), no display needed.
 add_executable(penumbra-view-parts-tests
     ViewerPartsTest.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/AnimationClock.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/CameraController.cpp
-    ${PROJECT_SOURCE_DIR}/apps/view/PathRecorder.cpp)
+    ${PROJECT_SOURCE_DIR}/apps/view/PathRecorder.cpp
+    ${PROJECT_SOURCE_DIR}/apps/view/SettingsPanelModel.cpp)
 target_include_directories(penumbra-view-parts-tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/view)
 target_link_libraries(penumbra-view-parts-tests PRIVATE render_core scenegraph doctest::doctest)
 add_test(NAME view_parts COMMAND penumbra-view-parts-tests)

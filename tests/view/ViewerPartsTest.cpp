@@ -1,8 +1,10 @@
-// The viewer's GL-free parts: the clock, the camera controller and the path recorder.
+// The viewer's GL-free parts: the clock, the camera controller, the path recorder and the
+// settings panel's model.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "AnimationClock.h"
 #include "CameraController.h"
 #include "PathRecorder.h"
+#include "SettingsPanelModel.h"
 
 #include "render/core/CameraView.h"
 #include "scenegraph/CameraPathJson.h"
@@ -10,6 +12,7 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <set>
 
 using namespace penumbra;
 
@@ -128,4 +131,79 @@ TEST_CASE("PathRecorder: increasing key times, playback through the keys, JSON r
     CHECK(loaded->keyframes().size() == 2);
     CHECK(loaded->endTime() == doctest::Approx(1.0));
     std::filesystem::remove(file);
+}
+
+namespace {
+
+const PanelControl* control(const std::string& key) {
+    for (const PanelControl& c : settingsPanelControls())
+        if (c.setting->key == key)
+            return &c;
+    return nullptr;
+}
+
+} // namespace
+
+TEST_CASE("the settings panel has every setting but the image size, its widget by type") {
+    std::set<std::string> shown;
+    for (const PanelControl& c : settingsPanelControls())
+        shown.insert(c.setting->key);
+    std::set<std::string> expected;
+    for (const Setting& s : settingsSchema())
+        expected.insert(s.key);
+    // The window sets the image size; the references' debug output is no viewer setting.
+    for (const char* notShown : {"width", "height", "shadowFactorOutput"})
+        expected.erase(notShown);
+    CHECK(shown == expected);
+    // The ones the panel lacked before the schema.
+    for (const char* key : {"shadows.adaptivePcf", "motionBlur.tapsPerPixel", "motionBlur.tileSize",
+                            "depth.format", "depth.reversedZ", "skipUnneededWork"})
+        CHECK_MESSAGE(control(key), key);
+
+    REQUIRE(control("shadows.adaptivePcf"));
+    CHECK(control("shadows.adaptivePcf")->widget == PanelWidget::Checkbox);
+    const PanelControl* tiles = control("motionBlur.tileSize");
+    REQUIRE(tiles);
+    CHECK(tiles->widget == PanelWidget::SliderInt);
+    CHECK(tiles->sliderMin == 0.0); // 0 (off) or 4..256
+    CHECK(tiles->sliderMax == 256.0);
+    const PanelControl* velocity = control("motionBlur.source");
+    REQUIRE(velocity);
+    CHECK(velocity->widget == PanelWidget::Combo);
+    CHECK(velocity->items == std::vector<std::string>{"object", "camera", "shutter"});
+    const PanelControl* depth = control("depth.format");
+    REQUIRE(depth);
+    CHECK(depth->items == std::vector<std::string>{"16", "24", "32f"});
+    CHECK(control("ambient")->widget == PanelWidget::ColourEdit);
+    CHECK(control("shadows.constantBias")->widget == PanelWidget::SliderFloat);
+    CHECK(control("shadows.mapSizePerLight")->widget == PanelWidget::PerLightSize);
+    const PanelControl* exposure = control("exposure");
+    CHECK(exposure->sliderMin == 0.01); // the useful span of 0..1e6
+    CHECK(exposure->sliderMax == 100.0);
+    CHECK(exposure->logarithmic);
+}
+
+TEST_CASE("panel edits write the settings, inside the schema's range") {
+    RenderSettings s;
+    const PanelControl& velocity = *control("motionBlur.source");
+    CHECK(panelComboIndex(velocity, s) == 0);
+    setPanelComboIndex(velocity, s, 2);
+    CHECK((s.motionBlur.source == VelocitySource::Shutter));
+    const PanelControl& pcf = *control("shadows.pcf");
+    CHECK(panelComboIndex(pcf, s) == 2); // grid16, third in the enum
+    setPanelComboIndex(pcf, s, 5);
+    CHECK((s.shadows.pcf == PcfMode::Nearest));
+
+    const PanelControl& tiles = *control("motionBlur.tileSize");
+    setPanelNumber(tiles, s, 1); // between off and 4: the nearer, off
+    CHECK(s.motionBlur.tileSize == 0);
+    setPanelNumber(tiles, s, 3);
+    CHECK(s.motionBlur.tileSize == 4);
+    setPanelNumber(tiles, s, 300);
+    CHECK(s.motionBlur.tileSize == 256);
+    setPanelNumber(*control("depth.reversedZ"), s, 0.0);
+    CHECK_FALSE(s.depth.reversedZ);
+    setPanelNumber(*control("shadows.poissonRadius"), s, 0.1);
+    CHECK(s.shadows.poissonRadius == 0.5f);
+    CHECK(s.validate() == "");
 }
