@@ -47,6 +47,7 @@ add_executable(penumbra-view
     PathCamera.cpp
     PathRecorder.cpp
     SettingsPanelModel.cpp
+    SettingsWidgets.cpp
     ViewerApp.cpp
 )
 target_link_libraries(penumbra-view PRIVATE

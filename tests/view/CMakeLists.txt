@@ -6,15 +6,20 @@ add_executable(penumbra-view-image-compare ImageCompare.cpp)
 target_link_libraries(penumbra-view-image-compare PRIVATE render CLI11::CLI11)
 
 # The viewer's GL-free parts (clock, camera controller, path recorder, the settings panel's
-# model), no display needed.
+# model and widgets), no display needed.
 add_executable(penumbra-view-parts-tests
     ViewerPartsTest.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/AnimationClock.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/CameraController.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/PathRecorder.cpp
-    ${PROJECT_SOURCE_DIR}/apps/view/SettingsPanelModel.cpp)
+    ${PROJECT_SOURCE_DIR}/apps/view/SettingsPanelModel.cpp
+    # The settings widgets drawn into a headless Dear ImGui frame (no backend, no GL).
+    SettingsWidgetsTest.cpp
+    ${PROJECT_SOURCE_DIR}/apps/view/SettingsWidgets.cpp)
 target_include_directories(penumbra-view-parts-tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/view)
-target_link_libraries(penumbra-view-parts-tests PRIVATE render_core scenegraph doctest::doctest)
+target_include_directories(penumbra-view-parts-tests SYSTEM PRIVATE "${PENUMBRA_IMGUI_INCLUDE}")
+target_link_libraries(penumbra-view-parts-tests PRIVATE render_core scenegraph doctest::doctest
+    "${PENUMBRA_IMGUI_LIBRARY}" "${PENUMBRA_STB_LIBRARY}")
 add_test(NAME view_parts COMMAND penumbra-view-parts-tests)
 
 find_program(PENUMBRA_XVFB_RUN xvfb-run) # packages xvfb and xauth
