@@ -8,6 +8,7 @@
 #include "BenchmarkRun.h"
 
 #include "common/CommandLine.h"
+#include "common/SettingsOptions.h"
 
 #include <CLI/CLI.hpp>
 
@@ -35,8 +36,14 @@ int main(int argc, char** argv) {
         ->delimiter(',')
         ->check(CLI::IsMember({"sweep", "presets", "skipping", "scaling"}))
         ->capture_default_str();
-    app.add_option("--width", options.width)->capture_default_str()->check(CLI::Range(1, 16384));
-    app.add_option("--height", options.height)->capture_default_str()->check(CLI::Range(1, 16384));
+    // The image size's range and message are the settings schema's, as in penumbra-render.
+    using penumbra::settings_options::rangeValidator;
+    app.add_option("--width", options.width, "image width in pixels")
+        ->capture_default_str()
+        ->check(rangeValidator(*penumbra::findSetting("width")));
+    app.add_option("--height", options.height, "image height in pixels")
+        ->capture_default_str()
+        ->check(rangeValidator(*penumbra::findSetting("height")));
     app.add_option("--warmup", options.warmupFrames, "untimed frames per configuration")
         ->capture_default_str()
         ->check(CLI::Range(0, 1000));
