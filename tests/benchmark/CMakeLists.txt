@@ -47,6 +47,14 @@ add_test(NAME "penumbra-info: an unknown flag exits 2 with CLI11's message"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-info>;--bogus"
             -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=The following argument was not expected: --bogus"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+add_test(NAME "penumbra-soak: a usage error exits 2 with CLI11's message"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-soak>;--width;8"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=--width: Value 8 not in range 16 to 4096"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+add_test(NAME "penumbra-view: --frames without a screenshot path is a usage error (exit 2)"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-view>;--frames;1"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --frames needs --screenshot and/or --window-screenshot"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 add_test(NAME "penumbra-bench: --help exits 0"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-bench>;--help"
             -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=Usage: .*penumbra-bench"

@@ -13,7 +13,7 @@ target_compile_definitions(penumbra-robustness-tests PRIVATE
 doctest_discover_tests(penumbra-robustness-tests)
 
 add_executable(penumbra-soak SoakRun.cpp)
-target_link_libraries(penumbra-soak PRIVATE render render_platform scenegraph CLI11::CLI11)
+target_link_libraries(penumbra-soak PRIVATE render render_platform scenegraph penumbra_cli)
 target_compile_definitions(penumbra-soak PRIVATE
     PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")

@@ -7,12 +7,15 @@
 #include "render/platform/GlLoader.h"
 #include "scenegraph/GltfLoader.h"
 
+#include "common/CommandLine.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 
 namespace {
@@ -42,7 +45,8 @@ int main(int argc, char** argv) {
     app.add_option("--height", height)->check(CLI::Range(16, 4096));
     app.add_option("--max-growth-mib", maxGrowthMiB,
                    "fail when RSS grows more than this after the warm-up");
-    CLI11_PARSE(app, argc, argv);
+    if (std::optional<int> exitCode = penumbra::parseCommandLine(app, argc, argv))
+        return *exitCode; // a usage error exits 2, as in every program
 
     std::string error;
     auto context = penumbra::EglContext::tryCreate({}, error);
