@@ -25,9 +25,11 @@ bool enumCombo(const char* label, Enum& value, const std::array<const char*, N>&
     return true;
 }
 
-// A light's shadow-map size: "default" (0, the global map size) or a power of two in range.
+// A light's shadow-map size: "default" (0, the global map size) or a power of two in the schema's
+// range.
 bool lightMapSizeCombo(const char* label, int& size) {
     static constexpr std::array<int, 7> kSizes{128, 256, 512, 1024, 2048, 4096, 8192};
+    static const double kLargest = findSetting("shadows.mapSizePerLight")->range.max;
     char preview[16];
     std::snprintf(preview, sizeof preview, size > 0 ? "%d" : "default", size);
     bool changed = false;
@@ -35,6 +37,8 @@ bool lightMapSizeCombo(const char* label, int& size) {
         if (ImGui::Selectable("default", size <= 0))
             size = 0, changed = true;
         for (int candidate : kSizes) {
+            if (candidate > kLargest)
+                break;
             char text[16];
             std::snprintf(text, sizeof text, "%d", candidate);
             if (ImGui::Selectable(text, size == candidate))

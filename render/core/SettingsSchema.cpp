@@ -8,6 +8,10 @@ namespace penumbra {
 
 namespace {
 
+// Each entry's accessor is one captureless lambda returning a reference to the member, so an
+// entry names its member once. `get` calls it on a const RenderSettings through const_cast and
+// only reads the result (reading a const object that way is well defined).
+
 Setting flag(std::string key, std::string cliSwitch, std::string jsonKey, std::string label,
              std::string help, bool& (*field)(RenderSettings&)) {
     Setting s;
