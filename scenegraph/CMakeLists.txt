@@ -25,6 +25,7 @@ add_library(scenegraph
     SceneSummary.cpp
     SkinImport.cpp
     PosedBounds.cpp
+    VertexBounds.cpp
     TangentGenerator.cpp
     TinygltfInput.cpp
     Transform.cpp

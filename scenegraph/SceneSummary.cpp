@@ -1,5 +1,7 @@
 #include "SceneSummary.h"
 
+#include "VertexBounds.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -27,7 +29,7 @@ SceneSummary summarize(const Scene& scene) {
         s.animationChannels += a.channels.size();
         s.animationDuration = std::max(s.animationDuration, a.endTime());
     }
-    s.bounds = scene.worldBounds();
+    s.bounds = exactWorldBounds(scene);
     return s;
 }
 

@@ -22,7 +22,9 @@ struct SceneSummary {
     size_t animations = 0;
     size_t animationChannels = 0;
     double animationDuration = 0.0; // longest end time of any animation, seconds
-    Aabb bounds;                    // world bounds of the active scene at its current transforms
+    // World bounds of the active scene at its current transforms and poses, from every vertex
+    // (exactWorldBounds(): what a viewer frames, not the renderer's conservative boxes).
+    Aabb bounds;
 };
 
 SceneSummary summarize(const Scene& scene);

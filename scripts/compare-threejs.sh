@@ -51,6 +51,14 @@ entry() {
     done
 }
 
+# The rest pose: a copy of the scene without animations.
+drop_animations() {
+    python3 -c "
+import json, sys
+g = json.load(open(sys.argv[1])); g.pop('animations', None)
+json.dump(g, open(sys.argv[1], 'w'))" "$1"
+}
+
 table=$out/table.md
 : >"$table"
 pairs=()
@@ -60,20 +68,25 @@ for m in "${models[@]}"; do
     work=$out/$m
     rm -rf "$work"
     mkdir -p "$work"
-    # "bounds:      min (x, y, z) max (x, y, z)" from penumbra-info.
-    bounds=$("$bin/penumbra-info" "$file" 2>/dev/null | sed -n 's/^bounds: *min (\([^)]*\)) max (\([^)]*\)).*/\1;\2/p' | head -1 | tr -d ' ')
+    # The harness plays no animation: skinned and animated models stand in their nodes' rest
+    # pose, which is what both sides frame and draw. So the bounds come from a first copy of the
+    # model without its animations: "bounds:      min (x, y, z) max (x, y, z)" from penumbra-info
+    # (every vertex as drawn, as three.js's Box3.setFromObject(model, true) measures).
+    python3 "$peers/equal/make_equal_scene.py" "$file" 0,0,0 1,1,1 "$work/rest" --no-ground >/dev/null
+    drop_animations "$work/rest/scene.gltf"
+    bounds=$("$bin/penumbra-info" "$work/rest/scene.gltf" 2>/dev/null | sed -n 's/^bounds: *min (\([^)]*\)) max (\([^)]*\)).*/\1;\2/p' | head -1 | tr -d ' ')
+    rm -rf "$work/rest"
     if [ -z "$bounds" ]; then
         echo "| $m | - | - | - | - | - | penumbra-info gives no bounds |" >>"$table"
         continue
     fi
     python3 "$peers/equal/make_equal_scene.py" "$file" "${bounds%;*}" "${bounds#*;}" "$work/scene" --no-ground >/dev/null
     # Name the equal camera (make_equal_scene.py appends it) and find its index in Penumbra's
-    # camera order, which penumbra-info lists. The harness plays no animation (skinned and
-    # animated models stand in their nodes' rest pose), so Penumbra's copy drops them too.
+    # camera order, which penumbra-info lists.
+    drop_animations "$work/scene/scene.gltf"
     python3 -c "
 import json, sys
 g = json.load(open(sys.argv[1])); g['cameras'][-1]['name'] = 'EqualCamera'
-g.pop('animations', None)
 json.dump(g, open(sys.argv[1], 'w'))" "$work/scene/scene.gltf"
     camera=$("$bin/penumbra-info" "$work/scene/scene.gltf" | sed -n '/^cameras:/,/^[a-z]/p' | grep '^  - ' |
         grep -n 'EqualCamera:' | cut -d: -f1)

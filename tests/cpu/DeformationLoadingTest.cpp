@@ -5,6 +5,8 @@
 #include "scenegraph/DataUri.h"
 #include "scenegraph/GltfLoader.h"
 #include "scenegraph/PosedBounds.h"
+#include "scenegraph/SceneSummary.h"
+#include "scenegraph/VertexBounds.h"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -172,6 +174,15 @@ TEST_CASE("skinned bounds follow the joints and not the mesh node") {
     // Joint bounds: joint 0's box [0,0,0]-[0,1,0] as is, joint 1's [0,0,0]-[1,1,0] lifted by 2.
     CHECK(box.min == glm::dvec3(0.0, 0.0, 0.0));
     CHECK(box.max == glm::dvec3(1.0, 3.0, 0.0));
+    // The exact box of the three posed vertices (0, 0, 0), (1, 2, 0) and (0, 2, 0): what
+    // penumbra-info reports and a viewer frames, inside the conservative one.
+    const Aabb exact = exactWorldBounds(*scene);
+    // (Vertex 2's weights are normalized bytes, 128 / 255 and 127 / 255: y within 0.01 of 2.)
+    CHECK(exact.min == glm::dvec3(0.0, 0.0, 0.0));
+    CHECK(exact.max.x == doctest::Approx(1.0));
+    CHECK(exact.max.y == doctest::Approx(2.0).epsilon(0.005));
+    CHECK(exact.max.z == 0.0);
+    CHECK(summarize(*scene).bounds.max == exact.max);
 }
 
 TEST_CASE("bad skins give their exact error") {
