@@ -17,6 +17,7 @@ RgbaImageF renderAccumulationReference(Renderer& renderer, Scene& scene,
                                     " s (need >= 1 and > 0)");
     RenderSettings still = settings;
     still.motionBlur.enabled = false;
+    still.keepHdr = true; // each sub-frame's HDR colour is summed
     const ShutterInterval shutter =
         ShutterInterval::centred(time, frameInterval, settings.motionBlur.shutter);
     std::vector<double> sum;

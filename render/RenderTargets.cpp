@@ -43,46 +43,74 @@ GLenum depthInternalFormat(DepthFormat format) {
 
 } // namespace
 
-void RenderTargets::resize(int width, int height, DepthFormat depthFormat, bool withShadowFactors) {
-    if (width == mWidth && height == mHeight && depthFormat == mDepthFormat && mainFramebuffer &&
-        withShadowFactors == hasShadowFactors())
+void RenderTargets::resize(int width, int height, DepthFormat depthFormat, bool withShadowFactors,
+                           bool withHdr) {
+    withHdr = withHdr || withShadowFactors;
+    const bool sameSize =
+        width == mWidth && height == mHeight && depthFormat == mDepthFormat && directFramebuffer;
+    if (sameSize) {
+        if (withHdr && (!hasHdr() || withShadowFactors != hasShadowFactors()))
+            makeHdr(withShadowFactors);
         return;
+    }
     mWidth = width;
     mHeight = height;
     mDepthFormat = depthFormat;
     mBytes = 0;
-    hdrColor = makeTarget(GL_RGBA16F, width, height, "hdr-color", mBytes);
-    velocity = makeTarget(GL_RG16F, width, height, "velocity", mBytes);
     depth = makeTarget(depthInternalFormat(depthFormat), width, height, "depth", mBytes);
     glTextureParameteri(depth.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(depth.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    blurredColor = makeTarget(GL_RGBA16F, width, height, "blurred-color", mBytes);
     display = makeTarget(GL_RGBA8, width, height, "display", mBytes);
 
+    displayFramebuffer = GlFramebuffer::create();
+    displayFramebuffer.label("display");
+    glNamedFramebufferTexture(displayFramebuffer.id(), GL_COLOR_ATTACHMENT0, display.id(), 0);
+    checkComplete(displayFramebuffer, "display");
+
+    directFramebuffer = GlFramebuffer::create();
+    directFramebuffer.label("direct");
+    glNamedFramebufferTexture(directFramebuffer.id(), GL_COLOR_ATTACHMENT0, display.id(), 0);
+    glNamedFramebufferTexture(directFramebuffer.id(), GL_DEPTH_ATTACHMENT, depth.id(), 0);
+    checkComplete(directFramebuffer, "direct");
+
+    hdrColor = {};
+    velocity = {};
+    blurredColor = {};
+    shadowFactors = {};
+    mainFramebuffer = {};
+    blurFramebuffer = {};
+    if (withHdr)
+        makeHdr(withShadowFactors);
+}
+
+void RenderTargets::makeHdr(bool withShadowFactors) {
+    if (!hasHdr()) {
+        hdrColor = makeTarget(GL_RGBA16F, mWidth, mHeight, "hdr-color", mBytes);
+        velocity = makeTarget(GL_RG16F, mWidth, mHeight, "velocity", mBytes);
+        blurredColor = makeTarget(GL_RGBA16F, mWidth, mHeight, "blurred-color", mBytes);
+
+        blurFramebuffer = GlFramebuffer::create();
+        blurFramebuffer.label("motion-blur");
+        glNamedFramebufferTexture(blurFramebuffer.id(), GL_COLOR_ATTACHMENT0, blurredColor.id(), 0);
+        checkComplete(blurFramebuffer, "motion-blur");
+    }
+    if (hasShadowFactors()) {
+        shadowFactors = {};
+        mBytes -= size_t(mWidth) * size_t(mHeight) * bytesPerTexel(GL_RGBA16F);
+    }
     mainFramebuffer = GlFramebuffer::create();
     mainFramebuffer.label("main");
     glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT0, hdrColor.id(), 0);
     glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT1, velocity.id(), 0);
     glNamedFramebufferTexture(mainFramebuffer.id(), GL_DEPTH_ATTACHMENT, depth.id(), 0);
-    shadowFactors = {};
     if (withShadowFactors) {
-        shadowFactors = makeTarget(GL_RGBA16F, width, height, "shadow-factors", mBytes);
+        shadowFactors = makeTarget(GL_RGBA16F, mWidth, mHeight, "shadow-factors", mBytes);
         glNamedFramebufferTexture(mainFramebuffer.id(), GL_COLOR_ATTACHMENT2, shadowFactors.id(),
                                   0);
     }
     const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
     glNamedFramebufferDrawBuffers(mainFramebuffer.id(), withShadowFactors ? 3 : 2, buffers);
     checkComplete(mainFramebuffer, "main");
-
-    blurFramebuffer = GlFramebuffer::create();
-    blurFramebuffer.label("motion-blur");
-    glNamedFramebufferTexture(blurFramebuffer.id(), GL_COLOR_ATTACHMENT0, blurredColor.id(), 0);
-    checkComplete(blurFramebuffer, "motion-blur");
-
-    displayFramebuffer = GlFramebuffer::create();
-    displayFramebuffer.label("display");
-    glNamedFramebufferTexture(displayFramebuffer.id(), GL_COLOR_ATTACHMENT0, display.id(), 0);
-    checkComplete(displayFramebuffer, "display");
 }
 
 } // namespace penumbra

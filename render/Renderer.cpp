@@ -149,8 +149,6 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         mUploadedScene = &scene;
         mShadowPass->invalidate();
     }
-    mTargets.resize(settings.width, settings.height, settings.depth.format,
-                    settings.shadowFactorOutput);
     mTimer.setEnabled(settings.gpuTimers);
     const bool skip = settings.skipUnneededWork;
 
@@ -223,22 +221,6 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         mFrameLights[at] = mLights[i];
     }
 
-    mTimer.begin("main");
-    // Reversed-Z needs a 0..1 clip depth; only the main pass uses it (the shadow maps keep GL's
-    // -1..1), so it is restored right after.
-    if (frame.reversedZ)
-        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-    const ForwardPhongPass::Counts main =
-        mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
-                               shutterVelocity ? motion : nullptr, deformation});
-    if (frame.reversedZ)
-        glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
-    mTimer.end();
-    stats.passes.main = 1;
-    stats.mainDraws = main.draws;
-    stats.instancesDrawn = main.instances;
-    stats.programSwitches += main.programSwitches;
-
     // No pixel moves when the camera and (for object velocities) every drawn node stand
     // still: every velocity is below the blur's half-pixel threshold, where the blur returns
     // the pixel untouched, so the display may read the unblurred colour instead.
@@ -250,6 +232,29 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         (settings.motionBlur.source == VelocitySource::Object && draws.anyNodeMoved);
     mLastFrameBlurred = settings.motionBlur.enabled && (anyMotion || !skip);
     mBlurredColorReady = false;
+    // A frame that does not blur needs no HDR target nor velocity: the main pass writes the
+    // display value itself. Blended draws blend in linear colour, so they keep the HDR path.
+    mLastFrameDirect = !mLastFrameBlurred && !settings.keepHdr && !settings.shadowFactorOutput &&
+                       draws.firstBlended == draws.items.size();
+    mTargets.resize(settings.width, settings.height, settings.depth.format,
+                    settings.shadowFactorOutput, !mLastFrameDirect);
+
+    mTimer.begin("main");
+    // Reversed-Z needs a 0..1 clip depth; only the main pass uses it (the shadow maps keep GL's
+    // -1..1), so it is restored right after.
+    if (frame.reversedZ)
+        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    const ForwardPhongPass::Counts main =
+        mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
+                               shutterVelocity ? motion : nullptr, deformation, mLastFrameDirect});
+    if (frame.reversedZ)
+        glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    mTimer.end();
+    stats.passes.main = 1;
+    stats.mainDraws = main.draws;
+    stats.instancesDrawn = main.instances;
+    stats.programSwitches += main.programSwitches;
+
     if (mLastFrameBlurred) {
         mBlurFrame = frame;
         mBlurSettings = settings.motionBlur;
@@ -262,7 +267,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         mTimer.begin("display");
         mMotionBlurPass->executeIntoDisplay({mTargets, frame, settings.motionBlur}, settings);
         mTimer.end();
-    } else {
+    } else if (!mLastFrameDirect) {
         if (mLastFrameBlurred) {
             mTimer.begin("motion-blur");
             mMotionBlurPass->execute({mTargets, frame, settings.motionBlur});
@@ -275,8 +280,10 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
             settings);
         mTimer.end();
     }
-    stats.passes.display = 1;
-    ++stats.programSwitches;
+    if (!mLastFrameDirect) {
+        stats.passes.display = 1;
+        ++stats.programSwitches;
+    }
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     stats.gpuTimes = mTimer.collect();
@@ -301,7 +308,16 @@ RgbaImage8 Renderer::readDisplay() const {
     return image;
 }
 
+void Renderer::requireHdr(const char* function) const {
+    if (mLastFrameDirect)
+        throw std::logic_error(std::string("Renderer::") + function +
+                               "(): the last frame went straight to the display target (it did "
+                               "not blur), so it has no HDR image; render it with "
+                               "RenderSettings::keepHdr");
+}
+
 RgbaImageF Renderer::readHdr() {
+    requireHdr("readHdr");
     if (!mLastFrameBlurred)
         return readFloat(mTargets.hdrColor, mTargets.width(), mTargets.height());
     if (!mBlurredColorReady) {
@@ -315,6 +331,7 @@ RgbaImageF Renderer::readHdr() {
 }
 
 RgbaImageF Renderer::readUnblurredHdr() const {
+    requireHdr("readUnblurredHdr");
     return readFloat(mTargets.hdrColor, mTargets.width(), mTargets.height());
 }
 
@@ -326,6 +343,7 @@ RgbaImageF Renderer::readShadowFactors() const {
 }
 
 RgbaImageF Renderer::readVelocity() const {
+    requireHdr("readVelocity");
     return readFloat(mTargets.velocity, mTargets.width(), mTargets.height());
 }
 

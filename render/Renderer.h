@@ -1,7 +1,8 @@
 #pragma once
 // Runs a frame: shadow pass -> forward Phong pass (HDR colour + velocity) -> motion blur ->
-// display (tone map, sRGB). Needs a current OpenGL 4.5 core context with loaded entry points
-// (render/platform) for its whole life.
+// display (tone map, sRGB). A frame that does not blur (and has no blended draws) skips the HDR
+// targets: its main pass tone maps straight into the display image (RenderSettings::keepHdr). Needs
+// a current OpenGL 4.5 core context with loaded entry points (render/platform) for its whole life.
 //
 //     Renderer renderer;
 //     scene.update(t - 1.0 / fps);
@@ -93,9 +94,16 @@ public:
     RgbaImage8 readDisplay() const;
     // After motion blur (what EXR files get). When the blur was gathered inside the display pass
     // (MotionBlurSettings::fuseWithDisplay) the first call runs it as a pass of its own.
+    // These three throw std::logic_error after a frame rendered straight to the display
+    // (lastFrameHasHdr() false: it did not blur and RenderSettings::keepHdr was off).
     RgbaImageF readHdr();
     RgbaImageF readUnblurredHdr() const; // the main pass's colour
     RgbaImageF readVelocity() const;     // .r/.g: texture units per frame
+    bool lastFrameHasHdr() const { return !mLastFrameDirect; }
+    // The framebuffer holding the last frame's display image (colour attachment 0, GL's rows
+    // bottom up) and its size, for a viewer to blit it to a window without a CPU round trip.
+    GLuint displayFramebuffer() const { return mTargets.displayFramebuffer.id(); }
+    glm::ivec2 displaySize() const { return {mTargets.width(), mTargets.height()}; }
     // Lights 0..3's shadow factors (.r = light 0 ...; 1 lit, 0 shadowed, -1 no geometry) of a
     // frame rendered with settings.shadowFactorOutput; throws std::logic_error otherwise.
     RgbaImageF readShadowFactors() const;
@@ -106,6 +114,8 @@ public:
     ShaderLibrary& shaders() { return mShaders; }
 
 private:
+    void requireHdr(const char* function) const;
+
     ShaderLibrary mShaders;
     RenderTargets mTargets;
     FrameTimer mTimer;
@@ -116,6 +126,7 @@ private:
     std::unique_ptr<MotionBlurPass> mMotionBlurPass;
     std::unique_ptr<DisplayPass> mDisplayPass;
     bool mLastFrameBlurred = false;
+    bool mLastFrameDirect = false;   // main pass straight into the display target
     bool mBlurredColorReady = false; // mTargets.blurredColor holds the last frame's blur
     FrameContext mBlurFrame;         // the last blurred frame's inputs, for readHdr()
     MotionBlurSettings mBlurSettings;

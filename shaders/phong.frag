@@ -1,6 +1,7 @@
 // Main pass: the thesis' per-fragment Phong model (digest eq. 2.0-2.4) plus emission, summed
 // over every light of the scene, each attenuated, cone-limited and shadowed; writes linear HDR
-// colour and the per-pixel velocity.
+// colour and the per-pixel velocity, or (DISPLAY_OUTPUT, a frame that neither blurs nor keeps
+// its HDR image) the display value straight into the 8-bit target.
 //
 //   i = m_e + m_a a_scene + sum_i att spot (m_a l_a + shadow (m_d l_d max(N.L, 0)
 //                                                             + m_s l_s max(R.V, 0)^s))
@@ -14,7 +15,8 @@
 // common/material_mapping.glsl), OCCLUSION_TEXTURE (the ambient term), VERTEX_COLORS, ALPHA_MASK, ALPHA_BLEND, UNLIT,
 // DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
 // SHADOW_CUBES, SHUTTER_VELOCITY (velocities between the shutter's open and close matrices)
-// and SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
+// and SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors), DISPLAY_OUTPUT with
+// TONE_MAPPING (common/display_encoding.glsl) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
 // 2D map i, the next SHADOW_CUBES lights cube map i, and the rest cast no shadow.
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
@@ -44,7 +46,11 @@ in vec4 vColor;
 
 layout(location = OUTPUT_COLOR) out vec4 outColor;
 const float kMaxHdr = 65504.0; // the largest 16-bit float
+#ifdef DISPLAY_OUTPUT
+#include "common/display_encoding.glsl"
+#else
 layout(location = OUTPUT_VELOCITY) out vec2 outVelocity;
+#endif
 #ifdef SHUTTER_VELOCITY
 in vec4 vCloseClip; // the shutter's close time; vPreviousClip is its open time
 #endif
@@ -104,6 +110,18 @@ uniform bool uLinearSpotRamp;
 vec2 slotTexcoord(TextureSlot slot) {
     vec2 uv = slot.texcoord == 1 ? vTexcoord1 : vTexcoord0;
     return (slot.transform * vec3(uv, 1.0)).xy;
+}
+
+// What the colour output gets: the HDR colour, or its display value. RGBA16F holds at most
+// 65504: clamp instead of overflowing to infinity (which motion blur and tone mapping would
+// spread as NaN); the display value is clamped the same so both paths give one image.
+vec4 finalColor(vec3 color, float alpha) {
+    vec4 hdr = vec4(min(color, vec3(kMaxHdr)), alpha);
+#ifdef DISPLAY_OUTPUT
+    return displayEncoded(hdr);
+#else
+    return hdr;
+#endif
 }
 
 // The direction L towards `light` and its distance and cone attenuation at vPosition; false
@@ -183,9 +201,9 @@ void main() {
 #endif
 
     // Velocity in texture units, digest eq. 3.3: (H - H_prev) / 2 with both in NDC.
-#ifdef SHUTTER_VELOCITY
+#if defined(SHUTTER_VELOCITY) && !defined(DISPLAY_OUTPUT)
     outVelocity = (vCloseClip.xy / vCloseClip.w - vPreviousClip.xy / vPreviousClip.w) * 0.5;
-#else
+#elif !defined(DISPLAY_OUTPUT)
     outVelocity = (vClip.xy / vClip.w - vPreviousClip.xy / vPreviousClip.w) * 0.5;
 #endif
 #ifdef SHADOW_FACTOR_OUTPUT
@@ -195,7 +213,7 @@ void main() {
 #ifdef UNLIT
     // KHR_materials_unlit: PhongMapping puts the base colour factor in m_e; the texture and
     // vertex colour multiply it as they would the diffuse colour.
-    outColor = vec4(min(uMaterialEmission.rgb * base.rgb, vec3(kMaxHdr)), alpha);
+    outColor = finalColor(uMaterialEmission.rgb * base.rgb, alpha);
 #else
     vec3 emission = uMaterialEmission.rgb;
 #ifdef EMISSIVE_TEXTURE
@@ -275,8 +293,6 @@ void main() {
         float shadow = shadowOf(i, geometricNormal, mapShadow);
         color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms, shininess);
     }
-    // RGBA16F holds at most 65504: clamp instead of overflowing to infinity (which motion blur
-    // and tone mapping would spread as NaN).
-    outColor = vec4(min(color, vec3(kMaxHdr)), alpha);
+    outColor = finalColor(color, alpha);
 #endif
 }

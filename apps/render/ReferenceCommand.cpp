@@ -50,6 +50,7 @@ int runReferenceReport(Scene& scene, const CameraSource& camera, bool stillCamer
     Renderer renderer(shaderDir);
     RenderSettings measured = settings;
     measured.shadowFactorOutput = true;
+    measured.keepHdr = true; // the report reads the HDR images
     renderer.render(scene, view, measured, motion ? &*motion : nullptr);
     const RgbaImageF final = renderer.readHdr();
     const RgbaImageF unblurred = renderer.readUnblurredHdr();

@@ -19,6 +19,7 @@ RenderedFrame SequenceRenderer::renderAt(double time, bool withHdr) {
     std::optional<ShutterMotion> motion;
     if (mSettings.motionBlur.source == VelocitySource::Shutter)
         motion = mCamera.shutterMotion(mScene, time, dt, mSettings.motionBlur.shutter, aspect);
+    mSettings.keepHdr = withHdr; // a frame that does not blur keeps its HDR image only if asked
     frame.stats = mRenderer.render(mScene, mCamera.viewAt(mScene, time, dt, aspect), mSettings,
                                    motion ? &*motion : nullptr);
     frame.display = mRenderer.readDisplay();

@@ -326,6 +326,10 @@ int main(int argc, char** argv) {
     }
     const ShutterMotion* shutterMotion = motion ? &*motion : nullptr;
 
+    // An EXR file gets the linear HDR image, which a frame that does not blur only keeps
+    // when asked.
+    const bool exrOutput = std::filesystem::path(output).extension() == ".exr";
+    settings.keepHdr = settings.keepHdr || exrOutput;
     try {
         Renderer renderer(shaderDir);
         // The first frame compiles the shaders and uploads the scene; --stats times a second,
@@ -348,7 +352,8 @@ int main(int argc, char** argv) {
             }
             totals.push_back(total);
         }
-        if (std::string writeError = writeImage(output, renderer.readDisplay(), renderer.readHdr());
+        if (std::string writeError = writeImage(output, renderer.readDisplay(),
+                                                exrOutput ? renderer.readHdr() : RgbaImageF{});
             !writeError.empty()) {
             std::cerr << "error: " << writeError << "\n";
             return 1;

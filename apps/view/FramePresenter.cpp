@@ -13,27 +13,15 @@ void FramePresenter::clear(glm::ivec2 framebufferSize) {
     glClear(GL_COLOR_BUFFER_BIT);
 }
 
-void FramePresenter::present(const RgbaImage8& image, glm::ivec2 framebufferSize) {
-    if (image.width <= 0 || image.height <= 0) {
-        clear(framebufferSize);
-        return;
-    }
-    if (mSize != glm::ivec2(image.width, image.height)) {
-        mTexture = GlTexture::create(GL_TEXTURE_2D);
-        glTextureStorage2D(mTexture.id(), 1, GL_RGBA8, image.width, image.height);
-        mFramebuffer = GlFramebuffer::create();
-        glNamedFramebufferTexture(mFramebuffer.id(), GL_COLOR_ATTACHMENT0, mTexture.id(), 0);
-        mSize = {image.width, image.height};
-    }
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(mTexture.id(), 0, 0, 0, image.width, image.height, GL_RGBA,
-                        GL_UNSIGNED_BYTE, image.pixels.data());
+void FramePresenter::present(unsigned source, glm::ivec2 imageSize, glm::ivec2 framebufferSize) {
     clear(framebufferSize);
-    // The image's first row is the top one, GL's framebuffer row 0 the bottom: flip while
-    // copying. Same size, so the copy is exact (no filtering).
-    glBlitNamedFramebuffer(mFramebuffer.id(), 0, 0, 0, image.width, image.height, 0,
-                           framebufferSize.y, image.width, framebufferSize.y - image.height,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (imageSize.x <= 0 || imageSize.y <= 0)
+        return;
+    // Both framebuffers keep GL's bottom-up rows and the image its size: an exact copy at the
+    // window's top-left corner (no flip, no filtering).
+    const int top = framebufferSize.y;
+    glBlitNamedFramebuffer(source, 0, 0, 0, imageSize.x, imageSize.y, 0, top - imageSize.y,
+                           imageSize.x, top, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 RgbaImage8 FramePresenter::readWindow(glm::ivec2 framebufferSize) const {

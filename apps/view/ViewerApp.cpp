@@ -51,7 +51,6 @@ ViewerApp::ViewerApp(ViewerOptions options) : mOptions(std::move(options)) {
 ViewerApp::~ViewerApp() {
     // GL objects go while the context still exists.
     mRenderer.reset();
-    mPresenter = FramePresenter();
     mImGui.reset();
     mContext.reset();
 }
@@ -378,6 +377,8 @@ bool ViewerApp::renderScene(glm::ivec2 framebufferSize) {
     applyLightSwitches();
     mScene->update(mState.clock.time());
     const CameraView view = currentView();
+    // HDR screenshots need the HDR image, which a frame that does not blur keeps only if asked.
+    mState.settings.keepHdr = mState.screenshotKind == ScreenshotKind::Hdr;
     try {
         mState.stats = mRenderer->render(*mScene, view, mState.settings);
         mLastRenderError.clear();
@@ -424,7 +425,12 @@ std::string ViewerApp::saveScreenshot(ScreenshotKind kind, const std::string& pa
     if (kind == ScreenshotKind::Hdr && std::filesystem::path(path).extension() != ".exr")
         return "cannot save " + path + ": the linear HDR image needs an .exr file";
     // The same call penumbra-render makes: .png/.jpg get the display image, .exr linear HDR.
-    return writeImage(path, mRenderer->readDisplay(), mRenderer->readHdr());
+    const bool exr = std::filesystem::path(path).extension() == ".exr";
+    if (exr && !mRenderer->lastFrameHasHdr())
+        return "cannot save " + path +
+               ": the last frame has no HDR image (choose the HDR "
+               "screenshot kind, then render a frame)";
+    return writeImage(path, mRenderer->readDisplay(), exr ? mRenderer->readHdr() : RgbaImageF{});
 }
 
 int ViewerApp::run() {
@@ -498,7 +504,7 @@ int ViewerApp::run() {
         // After a failure, try again once a second rather than every frame.
         const bool retry = mLastRenderError.empty() || now - mLastRenderErrorTime > 1.0;
         if (retry && renderScene(size)) {
-            mPresenter.present(mRenderer->readDisplay(), size);
+            mPresenter.present(mRenderer->displayFramebuffer(), mRenderer->displaySize(), size);
             mHasFrame = true;
         } else if (!mHasFrame || !mLastRenderError.empty()) {
             mPresenter.clear(size);

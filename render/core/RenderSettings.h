@@ -135,6 +135,13 @@ struct RenderSettings {
     // lights 0..3's shadow factors (1 lit, 0 shadowed, -1 no geometry) into a float target,
     // read with Renderer::readShadowFactors(). Off: no extra target, no extra shader output.
     bool shadowFactorOutput = false;
+    // Keep the frame's HDR colour and velocity targets (Renderer::readHdr(),
+    // readUnblurredHdr(), readVelocity()) also when nothing blurs. Off: a frame that does not
+    // blur (motion blur off, or nothing moved) and has no blended draws renders straight into
+    // the 8-bit display target with tone mapping at the end of the main pass, without the HDR
+    // targets and the display pass; the image is the same up to the HDR target's 16-bit
+    // rounding (1 level at most).
+    bool keepHdr = false;
 
     // Empty when every value is in range, else e.g. "shadows.mapSize = 0 is outside 1..8192".
     std::string validate() const;

@@ -4,6 +4,8 @@
 
 #include "shaders/common/bindings.glsl"
 
+#include <glm/gtc/packing.hpp>
+
 namespace penumbra {
 
 DisplayPass::DisplayPass(ShaderLibrary& shaders)
@@ -23,6 +25,29 @@ std::string_view DisplayPass::toneMappingDefine(ToneMapping mode) {
 
 void DisplayPass::setUniforms(const Program& program, const RenderSettings& settings) {
     program.set("uExposure", settings.exposure);
+}
+
+glm::vec4 DisplayPass::displayValue(glm::vec4 linear, const RenderSettings& settings) {
+    // The HDR target rounds to half floats, with the main pass's clamp to the largest one.
+    const glm::vec4 stored = glm::unpackHalf4x16(glm::packHalf4x16(glm::min(linear, 65504.0f)));
+    glm::vec3 c = glm::max(glm::vec3(stored), 0.0f) * settings.exposure;
+    switch (settings.toneMapping) {
+    case ToneMapping::Clamp:
+        break;
+    case ToneMapping::Reinhard:
+        c = c / (1.0f + c);
+        break;
+    case ToneMapping::Aces:
+        c = glm::clamp((c * (2.51f * c + 0.03f)) / (c * (2.43f * c + 0.59f) + 0.14f), 0.0f, 1.0f);
+        break;
+    }
+    // display_encoding.glsl's encodeSrgb(), term for term.
+    c = glm::clamp(c, 0.0f, 1.0f);
+    const glm::vec3 root2 = glm::sqrt(c), root4 = glm::sqrt(root2), root8 = glm::sqrt(root4);
+    const glm::vec3 curve =
+        0.645204805f * root2 + 0.709122921f * root4 - 0.335686270f * root8 - 0.0186779257f * c;
+    const glm::vec3 encoded = glm::mix(c * 12.92f, curve, glm::step(glm::vec3(0.0031308f), c));
+    return glm::vec4(encoded, glm::clamp(stored.a, 0.0f, 1.0f));
 }
 
 void DisplayPass::execute(RenderTargets& targets, GLuint hdrColor, const RenderSettings& settings) {

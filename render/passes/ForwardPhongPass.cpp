@@ -1,6 +1,7 @@
 #include "render/passes/ForwardPhongPass.h"
 
 #include "render/gl/DebugGroup.h"
+#include "render/passes/DisplayPass.h"
 
 #include "shaders/common/bindings.glsl"
 
@@ -56,6 +57,10 @@ PhongVariant ForwardPhongPass::frameVariant(const Inputs& in) {
         frame.flags |= PhongVariant::ShadowFactorOutput;
     if (in.settings.shadows.adaptivePcf)
         frame.flags |= PhongVariant::AdaptivePcf;
+    if (in.toDisplay) {
+        frame.flags |= PhongVariant::DisplayOutput;
+        frame.toneMapping = in.settings.toneMapping;
+    }
     return frame;
 }
 
@@ -146,6 +151,7 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.linearSpotRamp = p.location("uLinearSpotRamp");
     entry.poissonRadius = p.location("uPoissonRadius");
     entry.shadowDepth = p.location("uShadowDepth");
+    entry.exposure = p.location("uExposure");
     entry.deformation.locate(p.id());
     return mPrograms.emplace(key, entry).first->second;
 }
@@ -187,19 +193,26 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
                            light.position.w};
     }
 
-    glBindFramebuffer(GL_FRAMEBUFFER, targets.mainFramebuffer.id());
+    const GLuint framebuffer =
+        in.toDisplay ? targets.directFramebuffer.id() : targets.mainFramebuffer.id();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, targets.width(), targets.height());
-    glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_COLOR, 0,
-                              glm::value_ptr(settings.clearColor));
-    const float zeroVelocity[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_COLOR, 1, zeroVelocity);
-    if (settings.shadowFactorOutput) {
-        const float noGeometry[4] = {-1.0f, -1.0f, -1.0f, -1.0f};
-        glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_COLOR, 2, noGeometry);
+    if (in.toDisplay) {
+        // The background's display value, as the display pass would give it.
+        const glm::vec4 clear = DisplayPass::displayValue(settings.clearColor, settings);
+        glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, glm::value_ptr(clear));
+    } else {
+        glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, glm::value_ptr(settings.clearColor));
+        const float zeroVelocity[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        glClearNamedFramebufferfv(framebuffer, GL_COLOR, 1, zeroVelocity);
+        if (settings.shadowFactorOutput) {
+            const float noGeometry[4] = {-1.0f, -1.0f, -1.0f, -1.0f};
+            glClearNamedFramebufferfv(framebuffer, GL_COLOR, 2, noGeometry);
+        }
     }
     // Reversed-Z: the far plane (or infinity) is depth 0 and nearer is greater.
     const float farDepth = in.frame.reversedZ ? 0.0f : 1.0f;
-    glClearNamedFramebufferfv(targets.mainFramebuffer.id(), GL_DEPTH, 0, &farDepth);
+    glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &farDepth);
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(in.frame.reversedZ ? GL_GREATER : GL_LESS);
@@ -264,6 +277,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
                                     glm::value_ptr(mShadowDepth[0]));
             glProgramUniformMatrix4fv(id, vp.viewProjection, 1, GL_FALSE,
                                       glm::value_ptr(viewProjection));
+            glProgramUniform1f(id, vp.exposure, settings.exposure);
             current = &vp;
         }
 

@@ -41,6 +41,10 @@ public:
         const ShutterMotion* shutterMotion = nullptr;
         // The frame's joint matrices and morph weights; null when no item is deformed.
         const DeformationBuffers* deformation = nullptr;
+        // Straight to targets.directFramebuffer: the display value (exposure, tone mapping,
+        // sRGB) and depth, no HDR colour, no velocity. Needs no blended draws (they blend in
+        // linear colour) and no shadow-factor output.
+        bool toDisplay = false;
     };
     struct Counts {
         size_t draws = 0;
@@ -50,11 +54,11 @@ public:
 
     explicit ForwardPhongPass(ShaderLibrary& shaders) : mShaders(shaders) {}
     // Writes targets.hdrColor, targets.velocity and targets.depth (and targets.shadowFactors
-    // with settings.shadowFactorOutput).
+    // with settings.shadowFactorOutput), or with inputs.toDisplay targets.display and depth.
     Counts execute(const Inputs& inputs);
 
     // The frame's part of the variant: light types present, shadow map counts, PCF mode,
-    // shutter velocities and the shadow-factor output.
+    // shutter velocities, the shadow-factor output and the display output's tone mapping.
     static PhongVariant frameVariant(const Inputs& inputs);
     // The variant of one primitive in a frame (material and primitive flags added).
     static PhongVariant variantFor(GpuScene& gpuScene, const GpuPrimitive& primitive,
@@ -78,7 +82,7 @@ private:
         GLint metallicRoughnessTexcoord, metallicRoughnessTransform, metallicFactor;
         GLint roughnessFactor, dielectricSpecular, diffuseWeight, baseColorFactor;
         GLint occlusionTexcoord, occlusionTransform, occlusionStrength;
-        GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth;
+        GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth, exposure;
         DeformationBuffers::Uniforms deformation;
     };
     struct PreparedDraw {

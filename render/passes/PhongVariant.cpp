@@ -1,5 +1,7 @@
 #include "render/passes/PhongVariant.h"
 
+#include "render/passes/DisplayPass.h"
+
 #include <string>
 
 namespace penumbra {
@@ -31,6 +33,7 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::Instancing, "INSTANCING"},
     {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
     {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
+    {PhongVariant::DisplayOutput, "DISPLAY_OUTPUT"},
 };
 
 } // namespace
@@ -48,7 +51,8 @@ PhongVariant PhongVariant::normalized() const {
 
 uint64_t PhongVariant::key() const {
     return uint64_t(flags) | uint64_t(shadowMaps2D & 0xff) << 32 |
-           uint64_t(shadowCubes & 0xff) << 40 | uint64_t(int(pcf) & 0xff) << 48;
+           uint64_t(shadowCubes & 0xff) << 40 | uint64_t(int(pcf) & 0xff) << 48 |
+           uint64_t(has(DisplayOutput) ? int(toneMapping) & 0xff : 0) << 56;
 }
 
 std::vector<ShaderDefine> PhongVariant::defines() const {
@@ -57,6 +61,9 @@ std::vector<ShaderDefine> PhongVariant::defines() const {
         if (has(entry.flag))
             defines.push_back({entry.define, "1"}); // "1": both #ifdef and #if work
     }
+    if (has(DisplayOutput))
+        defines.push_back(
+            {"TONE_MAPPING", std::string(DisplayPass::toneMappingDefine(toneMapping))});
     if (!has(Unlit)) {
         defines.push_back({"PCF_MODE", std::to_string(int(pcf))});
         defines.push_back({"SHADOW_MAPS_2D", std::to_string(shadowMaps2D)});

@@ -40,6 +40,9 @@ struct PhongVariant {
         // per material (high bits, so the blocks above can grow)
         MetallicRoughnessTexture = 1u << 24,
         OcclusionTexture = 1u << 25,
+        // per frame: the display value straight into the 8-bit target, tone mapped with
+        // `toneMapping`; no velocity output (a frame that neither blurs nor keeps its HDR image)
+        DisplayOutput = 1u << 26,
     };
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags = DirectionalLights | PointLights | SpotLights;
@@ -48,11 +51,12 @@ struct PhongVariant {
     int shadowMaps2D = 0; // 0..MAX_SHADOW_MAPS_2D
     int shadowCubes = 0;  // 0..MAX_SHADOW_CUBES
     PcfMode pcf = PcfMode::Grid16;
+    ToneMapping toneMapping = ToneMapping::Clamp; // read with DisplayOutput only
 
     bool has(Flag flag) const { return (flags & flag) != 0; }
     // Unlit surfaces read no light: their variant drops the frame's light and shadow features.
     PhongVariant normalized() const;
-    // A unique number per variant (flags, map counts, PCF mode), for caches.
+    // A unique number per variant (flags, map counts, PCF mode, tone mapping), for caches.
     uint64_t key() const;
     std::vector<ShaderDefine> defines() const;
 };

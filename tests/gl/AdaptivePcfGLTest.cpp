@@ -47,6 +47,7 @@ std::vector<float> shadowFactors(const Scene& scene, PcfMode pcf, bool adaptive)
     settings.width = settings.height = kSize;
     settings.ambient = glm::vec3(0.0f);
     settings.motionBlur.enabled = false;
+    settings.keepHdr = true; // the factors come from the HDR image
     settings.shadows.mapSize = 256;
     settings.shadows.pcf = pcf;
     settings.shadows.adaptivePcf = adaptive;

@@ -31,6 +31,7 @@ add_executable(penumbra-gl-tests
     ShadowFrustumTest.cpp
     ShadowGLTest.cpp
     WorkSkippingGLTest.cpp
+    DirectOutputGLTest.cpp
 )
 target_link_libraries(penumbra-gl-tests PRIVATE render render_reference render_platform scenegraph
     doctest::doctest)

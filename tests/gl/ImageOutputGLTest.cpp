@@ -41,7 +41,8 @@ RenderedFrame renderLitSphere() {
     scene.update(0.0);
     RenderSettings settings;
     settings.width = 48;
-    settings.height = 32; // not square: catches row/column mix-ups
+    settings.height = 32;    // not square: catches row/column mix-ups
+    settings.keepHdr = true; // the EXR side
     Renderer renderer;
     renderer.render(scene, cameraNode, settings);
     return {renderer.readDisplay(), renderer.readHdr()};

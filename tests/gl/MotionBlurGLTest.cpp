@@ -24,6 +24,7 @@ RenderSettings blurSettings(bool enabled, VelocitySource source) {
     settings.motionBlur.source = source;
     settings.motionBlur.shutter = 1.0f;
     settings.motionBlur.samples = 16;
+    settings.keepHdr = true; // blurred and unblurred frames read back the same way
     return settings;
 }
 

@@ -49,6 +49,7 @@ RenderSettings blurSettings() {
     settings.motionBlur.samples = 16;
     settings.motionBlur.tapsPerPixel = 0.0f;
     settings.motionBlur.tileSize = 0;
+    settings.keepHdr = true; // blurred and unblurred frames read back the same way
     return settings;
 }
 

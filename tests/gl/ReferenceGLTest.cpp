@@ -124,6 +124,7 @@ RenderSettings quadSettings() {
     settings.shadows.enabled = false;
     settings.defaultLight = false;
     settings.motionBlur.shutter = kShutter;
+    settings.keepHdr = true; // the comparisons read the HDR images
     return settings;
 }
 
@@ -148,6 +149,7 @@ TEST_CASE("shadow factor output: lights 0..3, -1 without geometry, an error when
     Renderer renderer;
     RenderSettings settings = shadowSettings();
     settings.shadowFactorOutput = false;
+    settings.keepHdr = true; // the same path as with the factors, so the images compare exactly
     renderer.render(s.scene, s.camera, settings);
     CHECK_THROWS_WITH_AS(renderer.readShadowFactors(),
                          "Renderer::readShadowFactors(): the last frame was rendered without "

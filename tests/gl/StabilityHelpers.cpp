@@ -22,6 +22,7 @@ RenderSettings plainSettings(int width, int height) {
     settings.defaultLight = false;
     settings.gpuTimers = false;
     settings.ambient = glm::vec3(0.0f);
+    settings.keepHdr = true; // the tests read the HDR images
     return settings;
 }
 

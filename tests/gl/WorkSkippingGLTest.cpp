@@ -59,11 +59,14 @@ SkipScene makeSkipScene(bool lightsCast) {
     return s;
 }
 
-RenderSettings skipSettings(bool skip) {
+// keepHdr: the frames keep their HDR targets (readHdr()), so a frame that skips the blur
+// takes the same path as one that runs it; off, a still frame renders straight to the display.
+RenderSettings skipSettings(bool skip, bool keepHdr = true) {
     RenderSettings settings;
     settings.width = settings.height = kSize;
     settings.motionBlur.shutter = 1.0f;
     settings.skipUnneededWork = skip;
+    settings.keepHdr = keepHdr;
     return settings;
 }
 
@@ -105,22 +108,32 @@ TEST_SUITE("gl") {
         SkipScene s = makeSkipScene(false);
         Renderer renderer;
         const CameraView camera = CameraView::fromNode(s.scene, s.camera);
-        const FrameStats stats = renderer.render(s.scene, camera, skipSettings(true));
+        const FrameStats stats = renderer.render(s.scene, camera, skipSettings(true, false));
         CHECK(stats.passes.shadow == 0);
         CHECK(stats.shadowDraws == 0);
         CHECK(stats.shadowMaps == 0);
         CHECK(stats.shadowMapBytes == 0);
         CHECK(stats.passes.main == 1);
         CHECK(stats.mainDraws == 2);
-        CHECK(stats.passes.display == 1);
-        // Nothing moves on the first frame: no blur, and no "shadow" or "motion-blur" timer.
+        // Nothing moves on the first frame: no blur, so the main pass writes the display image
+        // itself (no display pass), and no "shadow", "motion-blur" or "display" timer.
+        CHECK(stats.passes.display == 0);
         CHECK_FALSE(stats.blurRan);
         CHECK(stats.passes.blur == 0);
-        REQUIRE(stats.gpuTimes.size() == 2);
+        REQUIRE(stats.gpuTimes.size() == 1);
         CHECK(std::string(stats.gpuTimes[0].pass) == "main");
-        CHECK(std::string(stats.gpuTimes[1].pass) == "display");
-        // HDR colour and velocity (8 + 4 bytes), depth and blurred colour (4 + 8), display (4).
-        CHECK(stats.targetBytes == size_t(kSize) * kSize * (8 + 4 + 4 + 8 + 4));
+        CHECK_FALSE(renderer.lastFrameHasHdr());
+        // Depth and display (4 + 4 bytes) only: no HDR colour, velocity or blurred colour.
+        CHECK(stats.targetBytes == size_t(kSize) * kSize * (4 + 4));
+
+        // Keeping the HDR image: HDR colour and velocity (8 + 4 bytes), depth and blurred
+        // colour (4 + 8), display (4), and the display pass again.
+        const FrameStats kept = renderer.render(s.scene, camera, skipSettings(true, true));
+        CHECK(kept.passes.display == 1);
+        REQUIRE(kept.gpuTimes.size() == 2);
+        CHECK(std::string(kept.gpuTimes[1].pass) == "display");
+        CHECK(renderer.lastFrameHasHdr());
+        CHECK(kept.targetBytes == size_t(kSize) * kSize * (8 + 4 + 4 + 8 + 4));
     }
 
     TEST_CASE("work skipping: a still scene's second frame reuses every map and skips the blur") {
@@ -141,7 +154,7 @@ TEST_SUITE("gl") {
         // 1024^2 texels of 4 bytes: two 2D maps and six cube faces.
         CHECK(first.shadowMapBytes == size_t(1024) * 1024 * 4 * 8);
 
-        const FrameStats second = renderer.render(s.scene, camera, skipSettings(true));
+        const FrameStats second = renderer.render(s.scene, camera, skipSettings(true, false));
         CHECK(second.shadowMaps == 3);
         CHECK(second.shadowMapsRendered == 0);
         CHECK(second.shadowMapsReused == 3);
@@ -149,9 +162,9 @@ TEST_SUITE("gl") {
         CHECK(second.shadowDraws == 0);
         CHECK_FALSE(second.blurRan);
         CHECK(second.passes.main == 1);
-        CHECK(second.passes.display == 1);
-        // main and display only: one program each (both meshes share a variant).
-        CHECK(second.programSwitches == 2);
+        CHECK(second.passes.display == 0); // straight to the display
+        // The main pass only: one program (both meshes share a variant).
+        CHECK(second.programSwitches == 1);
 
         // Skipping off: the same frame runs every pass again.
         const FrameStats full = renderer.render(s.scene, camera, skipSettings(false));
