@@ -102,7 +102,12 @@ layout(binding = TEXTURE_OCCLUSION) uniform sampler2D uOcclusionTexture;
 #endif
 
 uniform vec3 uSceneAmbient;
+#ifdef LIGHT_COUNT
+const int kLightCount = LIGHT_COUNT; // a constant loop bound: the JIT unrolls the light loop
+#else
 uniform int uLightCount;
+#define kLightCount uLightCount
+#endif
 #ifdef SPOT_LIGHTS
 uniform bool uLinearSpotRamp;
 #endif
@@ -244,7 +249,7 @@ void main() {
 #endif
 #if defined(SHADOW_FACTOR_OUTPUT) && (SHADOW_MAPS_2D > 0 || SHADOW_CUBES > 0)
     // Every light's factor, also where N.L <= 0 (the comparison leaves those pixels out).
-    for (int i = 0; i < min(uLightCount, 4); ++i)
+    for (int i = 0; i < min(kLightCount, 4); ++i)
         outShadowFactors[i] = shadowOf(i, geometricNormal, mapShadow);
 #endif
     vec3 N = geometricNormal;
@@ -286,7 +291,7 @@ void main() {
 
     vec3 L;
     float attenuation;
-    for (int i = 0; i < uLightCount; ++i) {
+    for (int i = 0; i < kLightCount; ++i) {
         Light light = lights[i];
         if (!incidence(light, L, attenuation))
             continue;

@@ -48,6 +48,8 @@ PhongVariant ForwardPhongPass::frameVariant(const Inputs& in) {
                        : type == 1 ? PhongVariant::PointLights
                                    : PhongVariant::SpotLights;
     }
+    if (in.lights.size() <= size_t(PhongVariant::kMaxConstantLights))
+        frame.constantLights = int(in.lights.size());
     frame.shadowMaps2D = int(in.shadows.maps2D.size());
     frame.shadowCubes = int(in.shadows.cubes.size());
     frame.pcf = in.settings.shadows.pcf;

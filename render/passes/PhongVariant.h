@@ -52,6 +52,10 @@ struct PhongVariant {
     int shadowCubes = 0;  // 0..MAX_SHADOW_CUBES
     PcfMode pcf = PcfMode::Grid16;
     ToneMapping toneMapping = ToneMapping::Clamp; // read with DisplayOutput only
+    // The frame's light count as a constant (LIGHT_COUNT), so the JIT unrolls the light loop;
+    // 0: the count is the uniform uLightCount (frames with more than kMaxConstantLights).
+    int constantLights = 0;
+    static constexpr int kMaxConstantLights = 8;
 
     bool has(Flag flag) const { return (flags & flag) != 0; }
     // Unlit surfaces read no light: their variant drops the frame's light and shadow features.

@@ -153,6 +153,52 @@ TEST_SUITE("gl") {
         CHECK(find(uniforms, "uMaterialEmission") != nullptr);
     }
 
+    TEST_CASE("phong variant: the display output writes one colour, no velocity, and reads the "
+              "exposure") {
+        requireGlContext();
+        ShaderLibrary library;
+        PhongVariant hdr;
+        hdr.flags = PhongVariant::DirectionalLights;
+        PhongVariant display = hdr;
+        display.flags |= PhongVariant::DisplayOutput;
+        PhongVariant aces = display;
+        aces.toneMapping = ToneMapping::Aces;
+        CHECK(hdr.key() != display.key());
+        CHECK(display.key() != aces.key());
+        auto outputs = [&](const PhongVariant& variant) {
+            GLint count = 0;
+            glGetProgramInterfaceiv(library.get("phong.vert", "phong.frag", variant.defines()).id(),
+                                    GL_PROGRAM_OUTPUT, GL_ACTIVE_RESOURCES, &count);
+            return count;
+        };
+        CHECK(outputs(hdr) == 2); // colour and velocity
+        CHECK(outputs(display) == 1);
+        CHECK(outputs(aces) == 1);
+        CHECK(find(uniformsOf(library, hdr), "uExposure") == nullptr);
+        CHECK(find(uniformsOf(library, display), "uExposure") != nullptr);
+        CHECK(find(uniformsOf(library, aces), "uExposure") != nullptr);
+    }
+
+    TEST_CASE("phong variant: a constant light count replaces the uniform count") {
+        requireGlContext();
+        ShaderLibrary library;
+        PhongVariant uniformCount;
+        uniformCount.flags = PhongVariant::DirectionalLights | PhongVariant::PointLights;
+        PhongVariant twoLights = uniformCount;
+        twoLights.constantLights = 2;
+        PhongVariant threeLights = uniformCount;
+        threeLights.constantLights = 3;
+        CHECK(uniformCount.key() != twoLights.key());
+        CHECK(twoLights.key() != threeLights.key());
+        CHECK(find(uniformsOf(library, uniformCount), "uLightCount") != nullptr);
+        CHECK(find(uniformsOf(library, twoLights), "uLightCount") == nullptr);
+        CHECK(find(uniformsOf(library, threeLights), "uLightCount") == nullptr);
+        // An unlit variant reads no light, so no count either.
+        PhongVariant unlit = twoLights;
+        unlit.flags |= PhongVariant::Unlit;
+        CHECK(unlit.normalized().constantLights == 0);
+    }
+
     TEST_CASE("phong variant: a draw gets the flags of its material and primitive") {
         requireGlContext();
         SceneBuilder builder;
