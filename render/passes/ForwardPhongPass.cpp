@@ -221,8 +221,9 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
 
-    // Each draw's variant; opaque and mask draws sorted by variant and material (blended ones
-    // keep their back-to-front order).
+    // Each draw's variant; opaque and mask draws front to back (less overdraw: on llvmpipe a
+    // rejected fragment costs far less than a shaded one), then by variant and material (blended
+    // ones keep their back-to-front order).
     const PhongVariant frameFeatures = frameVariant(in);
     mPrepared.clear();
     for (size_t index = 0; index < in.draws.items.size(); ++index) {
@@ -235,6 +236,8 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     }
     const auto opaqueEnd = mPrepared.begin() + std::ptrdiff_t(in.draws.firstBlended);
     std::sort(mPrepared.begin(), opaqueEnd, [](const PreparedDraw& a, const PreparedDraw& b) {
+        if (a.item->viewDepth != b.item->viewDepth)
+            return a.item->viewDepth < b.item->viewDepth;
         if (a.variantKey != b.variantKey)
             return a.variantKey < b.variantKey;
         if (a.material != b.material)

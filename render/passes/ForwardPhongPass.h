@@ -1,9 +1,10 @@
 #pragma once
 // Pass 2: per-fragment Phong (digest eq. 2.0-2.4) with emission over every light of the scene
 // (a shader storage buffer sized to the scene, no fixed cap), shadowed with PCF; writes the HDR
-// colour and velocity targets. Opaque and mask primitives first, sorted by shader variant and
-// material to cut state changes, then blended ones back to front without writing depth or
-// velocity. Each draw uses the phong variant of its features (PhongVariant), built on first
+// colour and velocity targets (or the display image, Inputs::toDisplay). Opaque and mask
+// primitives first, front to back by their bounds' centre (the depth test then rejects hidden
+// fragments before they are shaded), ties by shader variant and material to cut state changes,
+// then blended ones back to front without writing depth or velocity. Each draw uses the phong variant of its features (PhongVariant), built on first
 // use and cached with its uniform locations.
 
 #include "render/DeformationBuffers.h"
