@@ -46,6 +46,8 @@ add_executable(penumbra-view
     ImGuiLayer.cpp
     PathCamera.cpp
     PathRecorder.cpp
+    SettingsPanelModel.cpp
+    SettingsWidgets.cpp
     ViewerApp.cpp
 )
 target_link_libraries(penumbra-view PRIVATE

@@ -40,9 +40,11 @@ struct PhongVariant {
         // per material (high bits, so the blocks above can grow)
         MetallicRoughnessTexture = 1u << 24,
         OcclusionTexture = 1u << 25,
+        SpecularTexture = 1u << 26,      // KHR_materials_specular's specularTexture
+        SpecularColorTexture = 1u << 27, // KHR_materials_specular's specularColorTexture
         // per frame: the display value straight into the 8-bit target, tone mapped with
         // `toneMapping`; no velocity output (a frame that neither blurs nor keeps its HDR image)
-        DisplayOutput = 1u << 26,
+        DisplayOutput = 1u << 28,
     };
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags = DirectionalLights | PointLights | SpotLights;
