@@ -4,8 +4,9 @@
 // colour and velocity targets (or the display image, Inputs::toDisplay). Opaque and mask
 // primitives first, front to back by their bounds' centre (the depth test then rejects hidden
 // fragments before they are shaded), ties by shader variant and material to cut state changes,
-// then blended ones back to front without writing depth or velocity. Each draw uses the phong variant of its features (PhongVariant), built on first
-// use and cached with its uniform locations.
+// then blended ones back to front without writing depth or velocity. Each draw uses the phong
+// variant of its features (PhongVariant), built on first use and cached with its uniform
+// locations.
 
 #include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
