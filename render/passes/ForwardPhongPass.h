@@ -1,10 +1,12 @@
 #pragma once
 // Pass 2: per-fragment Phong (digest eq. 2.0-2.4) with emission over every light of the scene
 // (a shader storage buffer sized to the scene, no fixed cap), shadowed with PCF; writes the HDR
-// colour and velocity targets. Opaque and mask primitives first, sorted by shader variant and
-// material to cut state changes, then blended ones back to front without writing depth or
-// velocity. Each draw uses the phong variant of its features (PhongVariant), built on first
-// use and cached with its uniform locations.
+// colour and velocity targets (or the display image, Inputs::toDisplay). Opaque and mask
+// primitives first, front to back by their bounds' centre (the depth test then rejects hidden
+// fragments before they are shaded), ties by shader variant and material to cut state changes,
+// then blended ones back to front without writing depth or velocity. Each draw uses the phong
+// variant of its features (PhongVariant), built on first use and cached with its uniform
+// locations.
 
 #include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
@@ -41,6 +43,10 @@ public:
         const ShutterMotion* shutterMotion = nullptr;
         // The frame's joint matrices and morph weights; null when no item is deformed.
         const DeformationBuffers* deformation = nullptr;
+        // Straight to targets.directFramebuffer: the display value (exposure, tone mapping,
+        // sRGB) and depth, no HDR colour, no velocity. Needs no blended draws (they blend in
+        // linear colour) and no shadow-factor output.
+        bool toDisplay = false;
     };
     struct Counts {
         size_t draws = 0;
@@ -50,11 +56,11 @@ public:
 
     explicit ForwardPhongPass(ShaderLibrary& shaders) : mShaders(shaders) {}
     // Writes targets.hdrColor, targets.velocity and targets.depth (and targets.shadowFactors
-    // with settings.shadowFactorOutput).
+    // with settings.shadowFactorOutput), or with inputs.toDisplay targets.display and depth.
     Counts execute(const Inputs& inputs);
 
     // The frame's part of the variant: light types present, shadow map counts, PCF mode,
-    // shutter velocities and the shadow-factor output.
+    // shutter velocities, the shadow-factor output and the display output's tone mapping.
     static PhongVariant frameVariant(const Inputs& inputs);
     // The variant of one primitive in a frame (material and primitive flags added).
     static PhongVariant variantFor(GpuScene& gpuScene, const GpuPrimitive& primitive,
@@ -80,7 +86,7 @@ private:
         GLint occlusionTexcoord, occlusionTransform, occlusionStrength;
         GLint specularTexcoord, specularTransform, specularColorTexcoord, specularColorTransform;
         GLint iorF0, specularFactor, specularColorFactor;
-        GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth;
+        GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth, exposure;
         DeformationBuffers::Uniforms deformation;
     };
     struct PreparedDraw {

@@ -1,5 +1,7 @@
 #include "render/passes/PhongVariant.h"
 
+#include "render/passes/DisplayPass.h"
+
 #include <string>
 
 namespace penumbra {
@@ -33,6 +35,7 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
     {PhongVariant::SpecularTexture, "SPECULAR_TEXTURE"},
     {PhongVariant::SpecularColorTexture, "SPECULAR_COLOR_TEXTURE"},
+    {PhongVariant::DisplayOutput, "DISPLAY_OUTPUT"},
 };
 
 } // namespace
@@ -45,12 +48,15 @@ PhongVariant PhongVariant::normalized() const {
     unlit.shadowMaps2D = 0;
     unlit.shadowCubes = 0;
     unlit.pcf = PcfMode::Grid16;
+    unlit.constantLights = 0;
     return unlit;
 }
 
 uint64_t PhongVariant::key() const {
     return uint64_t(flags) | uint64_t(shadowMaps2D & 0xff) << 32 |
-           uint64_t(shadowCubes & 0xff) << 40 | uint64_t(int(pcf) & 0xff) << 48;
+           uint64_t(shadowCubes & 0xff) << 40 | uint64_t(int(pcf) & 0xff) << 48 |
+           uint64_t(has(DisplayOutput) ? int(toneMapping) & 0x3 : 0) << 56 |
+           uint64_t(constantLights & 0x3f) << 58;
 }
 
 std::vector<ShaderDefine> PhongVariant::defines() const {
@@ -59,10 +65,15 @@ std::vector<ShaderDefine> PhongVariant::defines() const {
         if (has(entry.flag))
             defines.push_back({entry.define, "1"}); // "1": both #ifdef and #if work
     }
+    if (has(DisplayOutput))
+        defines.push_back(
+            {"TONE_MAPPING", std::string(DisplayPass::toneMappingDefine(toneMapping))});
     if (!has(Unlit)) {
         defines.push_back({"PCF_MODE", std::to_string(int(pcf))});
         defines.push_back({"SHADOW_MAPS_2D", std::to_string(shadowMaps2D)});
         defines.push_back({"SHADOW_CUBES", std::to_string(shadowCubes)});
+        if (constantLights > 0)
+            defines.push_back({"LIGHT_COUNT", std::to_string(constantLights)});
     }
     return defines;
 }

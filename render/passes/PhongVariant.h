@@ -42,6 +42,9 @@ struct PhongVariant {
         OcclusionTexture = 1u << 25,
         SpecularTexture = 1u << 26,      // KHR_materials_specular's specularTexture
         SpecularColorTexture = 1u << 27, // KHR_materials_specular's specularColorTexture
+        // per frame: the display value straight into the 8-bit target, tone mapped with
+        // `toneMapping`; no velocity output (a frame that neither blurs nor keeps its HDR image)
+        DisplayOutput = 1u << 28,
     };
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags = DirectionalLights | PointLights | SpotLights;
@@ -50,11 +53,16 @@ struct PhongVariant {
     int shadowMaps2D = 0; // 0..MAX_SHADOW_MAPS_2D
     int shadowCubes = 0;  // 0..MAX_SHADOW_CUBES
     PcfMode pcf = PcfMode::Grid16;
+    ToneMapping toneMapping = ToneMapping::Clamp; // read with DisplayOutput only
+    // The frame's light count as a constant (LIGHT_COUNT), so the JIT unrolls the light loop;
+    // 0: the count is the uniform uLightCount (frames with more than kMaxConstantLights).
+    int constantLights = 0;
+    static constexpr int kMaxConstantLights = 8;
 
     bool has(Flag flag) const { return (flags & flag) != 0; }
     // Unlit surfaces read no light: their variant drops the frame's light and shadow features.
     PhongVariant normalized() const;
-    // A unique number per variant (flags, map counts, PCF mode), for caches.
+    // A unique number per variant (flags, map counts, PCF mode, tone mapping), for caches.
     uint64_t key() const;
     std::vector<ShaderDefine> defines() const;
 };
