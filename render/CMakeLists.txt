@@ -8,7 +8,9 @@ add_library(render_core
     core/RenderPresets.cpp
     core/RenderSettings.cpp
     core/ShaderSource.cpp
+    core/LightClusters.cpp
     core/ShadowFrustum.cpp
+    core/ViewFrustum.cpp
 )
 target_include_directories(render_core PUBLIC
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>" "$<INSTALL_INTERFACE:${PENUMBRA_INSTALL_INCLUDEDIR}>")

@@ -7,19 +7,32 @@
 
 namespace penumbra {
 
-void DrawList::rebuild(GpuScene& gpuScene, const FrameContext& frame) {
+void DrawList::add(DrawItem& item, const Aabb& worldBounds, const FrameContext& frame,
+                   const ViewFrustum* frustum) {
+    casterBounds.extend(worldBounds);
+    item.inView = !frustum || !frustum->outside(worldBounds);
+    outOfView += item.inView ? 0 : 1;
+    const glm::dvec4 centre = frame.view * glm::dvec4(worldBounds.center(), 1.0);
+    item.viewDepth = -centre.z;
+    (item.blended ? mBlended : items).push_back(item);
+}
+
+void DrawList::rebuild(GpuScene& gpuScene, const FrameContext& frame, bool cullToView) {
     const Scene& scene = gpuScene.scene();
     items.clear();
     mBlended.clear();
     casterBounds = Aabb{};
     anyNodeMoved = false;
     anyDeformed = false;
+    outOfView = 0;
+    const ViewFrustum frustum(frame);
+    const ViewFrustum* cull = cullToView ? &frustum : nullptr;
     for (NodeId id : scene.activeNodes()) {
         const Node& node = scene.node(id);
         if (!node.mesh.valid() || node.mesh.index() >= scene.meshes.size())
             continue;
         if (drawnDeformed(scene, id)) {
-            addDeformed(gpuScene, frame, id);
+            addDeformed(gpuScene, frame, cull, id);
             continue;
         }
         const glm::dmat4& world = scene.worldMatrix(id);
@@ -37,12 +50,8 @@ void DrawList::rebuild(GpuScene& gpuScene, const FrameContext& frame) {
             item.previousWorld = previousWorld;
             item.localBounds = primitive.bounds;
             anyNodeMoved = anyNodeMoved || world != previousWorld;
-            const Aabb bounds = primitive.bounds.transformed(world);
-            casterBounds.extend(bounds);
-            const glm::dvec4 centre = frame.view * glm::dvec4(bounds.center(), 1.0);
-            item.viewDepth = -centre.z;
             item.blended = gpuScene.material(primitive.material).alphaMode == AlphaMode::Blend;
-            (item.blended ? mBlended : items).push_back(item);
+            add(item, primitive.bounds.transformed(world), frame, cull);
         }
     }
     firstBlended = items.size();
@@ -58,7 +67,8 @@ void DrawList::rebuild(GpuScene& gpuScene, const FrameContext& frame) {
     items.insert(items.end(), mBlended.begin(), mBlended.end());
 }
 
-void DrawList::addDeformed(GpuScene& gpuScene, const FrameContext& frame, NodeId id) {
+void DrawList::addDeformed(GpuScene& gpuScene, const FrameContext& frame,
+                           const ViewFrustum* frustum, NodeId id) {
     const Scene& scene = gpuScene.scene();
     const Node& node = scene.node(id);
     anyDeformed = true;
@@ -100,12 +110,8 @@ void DrawList::addDeformed(GpuScene& gpuScene, const FrameContext& frame, NodeId
             anyNodeMoved = anyNodeMoved || item.world != item.previousWorld;
         }
         anyNodeMoved = anyNodeMoved || (item.morphed && weightsMoved);
-        const Aabb bounds = item.localBounds.transformed(item.world);
-        casterBounds.extend(bounds);
-        const glm::dvec4 centre = frame.view * glm::dvec4(bounds.center(), 1.0);
-        item.viewDepth = -centre.z;
         item.blended = gpuScene.material(primitive.material).alphaMode == AlphaMode::Blend;
-        (item.blended ? mBlended : items).push_back(item);
+        add(item, item.localBounds.transformed(item.world), frame, frustum);
     }
 }
 

@@ -5,6 +5,11 @@
 // front by their bounds' centre in view space. rebuild() reuses the list's storage, so a steady
 // frame allocates nothing here.
 //
+// View-frustum culling (rebuild's cullToView): an item whose world bounds lie outside the camera's
+// clip volume is kept in the list (the shadow pass still needs it as a caster) but marked
+// !inView, and the main pass skips it. It cannot reach a pixel this frame, whatever it did last
+// frame (velocities are written only where the item is drawn now), so the image is the same.
+//
 // Deformed items (render/DeformationBuffers.h): a skinned primitive's world matrix is a
 // translation to its anchor, the first joint's position, because its joint matrices are
 // relative to that point (the mesh node's own transform is unused, as glTF says); its bounds are
@@ -13,6 +18,7 @@
 
 #include "render/GpuScene.h"
 #include "render/core/FrameContext.h"
+#include "render/core/ViewFrustum.h"
 
 #include <vector>
 
@@ -25,7 +31,8 @@ struct DrawItem {
     glm::dmat4 previousWorld{1.0};
     double viewDepth = 0.0; // distance along the view axis of the bounds' centre
     bool blended = false;
-    Aabb localBounds; // bounds in the space `world` maps to world (the primitive's, if rigid)
+    bool inView = true; // false: outside the view frustum (a shadow caster only)
+    Aabb localBounds;   // bounds in the space `world` maps to world (the primitive's, if rigid)
     // Deformation; all zero for a rigid item. DeformationBuffers::update() fills the offsets.
     SkinId skin;                            // valid: skinned by this skin
     bool morphed = false;                   // morph targets with the node's weights
@@ -42,11 +49,15 @@ struct DrawList {
     Aabb casterBounds;         // world bounds of everything drawn (all items cast shadows)
     bool anyNodeMoved = false; // some item's world matrix (or pose) differs from last frame's
     bool anyDeformed = false;  // some item is skinned, morphed or instanced
+    size_t outOfView = 0;      // items marked !inView
 
-    void rebuild(GpuScene& gpuScene, const FrameContext& frame);
+    void rebuild(GpuScene& gpuScene, const FrameContext& frame, bool cullToView = false);
 
 private:
-    void addDeformed(GpuScene& gpuScene, const FrameContext& frame, NodeId id);
+    void addDeformed(GpuScene& gpuScene, const FrameContext& frame, const ViewFrustum* frustum,
+                     NodeId id);
+    void add(DrawItem& item, const Aabb& worldBounds, const FrameContext& frame,
+             const ViewFrustum* frustum);
 
     std::vector<DrawItem> mBlended; // scratch, kept for its capacity
 };

@@ -157,7 +157,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     const FrameContext frame =
         makeFrame(scene, camera, settings.width, settings.height, settings.depth.reversedZ);
     DrawList& draws = *mDraws;
-    draws.rebuild(*mGpuScene, frame);
+    draws.rebuild(*mGpuScene, frame, settings.frustumCulling);
     mDeformation->update(scene, draws, shutterVelocity ? motion : nullptr);
     const DeformationBuffers* deformation = draws.anyDeformed ? mDeformation.get() : nullptr;
 
@@ -186,6 +186,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
 
     FrameStats stats;
     stats.drawCount = draws.items.size();
+    stats.outOfView = draws.outOfView;
     stats.lightCount = mLights.size();
     stats.skippedPrimitives = mGpuScene->skippedPrimitives();
 
@@ -223,14 +224,31 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         mFrameLights[at] = mLights[i];
     }
 
+    // Clustered light lists when enough lights have a range (RenderSettings::
+    // clusteredLightThreshold); directional and unranged lights are lit everywhere.
+    mClusterLights.resize(mGpuLights.size());
+    size_t rangedLights = 0;
+    for (size_t i = 0; i < mGpuLights.size(); ++i) {
+        const GpuLight& light = mGpuLights[i];
+        const bool ranged = light.cone.w != 0.0f && light.cone.z > 0.0f;
+        mClusterLights[i] = {glm::dvec3(glm::vec3(light.position)), ranged ? light.cone.z : 0.0};
+        rangedLights += ranged ? 1 : 0;
+    }
+    const bool clustered = settings.clusteredLightThreshold > 0 &&
+                           rangedLights >= size_t(settings.clusteredLightThreshold) &&
+                           LightClusters::supports(frame);
+    if (clustered)
+        mClusters.build(frame, mClusterLights);
+    stats.clusteredLights = clustered;
+
     mTimer.begin("main");
     // Reversed-Z needs a 0..1 clip depth; only the main pass uses it (the shadow maps keep GL's
     // -1..1), so it is restored right after.
     if (frame.reversedZ)
         glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-    const ForwardPhongPass::Counts main =
-        mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
-                               shutterVelocity ? motion : nullptr, deformation});
+    const ForwardPhongPass::Counts main = mForwardPass->execute(
+        {*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
+         shutterVelocity ? motion : nullptr, deformation, clustered ? &mClusters : nullptr});
     if (frame.reversedZ)
         glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     mTimer.end();

@@ -15,6 +15,7 @@
 #include "render/RenderTargets.h"
 #include "render/core/CameraView.h"
 #include "render/core/FrameContext.h"
+#include "render/core/LightClusters.h"
 #include "render/core/RenderSettings.h"
 #include "render/core/ShutterMotion.h"
 #include "render/gl/ShaderLibrary.h"
@@ -53,6 +54,8 @@ struct FrameStats {
         size_t shadow = 0, main = 0, blur = 0, display = 0;
     } passes;
     size_t shadowDraws = 0, mainDraws = 0; // draw calls per pass
+    size_t outOfView = 0;                  // items the main pass culled (view frustum)
+    bool clusteredLights = false;          // the main pass looped over clustered light lists
     size_t instancesDrawn = 0;             // main pass: mainDraws with every instance counted
     size_t shadowMapsRendered = 0;         // maps drawn this frame (a cube map counts once)
     size_t shadowMapsReused = 0;           // maps kept from an earlier frame unchanged
@@ -126,6 +129,8 @@ private:
     std::vector<LightId> mLightIds;
     std::vector<GpuLight> mGpuLights;
     std::vector<PhongLight> mFrameLights; // mLights in the shader's order
+    LightClusters mClusters;
+    std::vector<LightClusters::Light> mClusterLights; // mGpuLights' positions and ranges
 };
 
 } // namespace penumbra

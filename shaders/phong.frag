@@ -14,7 +14,8 @@
 // common/material_mapping.glsl), OCCLUSION_TEXTURE (the ambient term), VERTEX_COLORS, ALPHA_MASK, ALPHA_BLEND, UNLIT,
 // DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
 // SHADOW_CUBES, SHUTTER_VELOCITY (velocities between the shutter's open and close matrices)
-// and SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
+// SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors) and CLUSTERED_LIGHTS (the loop
+// walks the fragment's cluster list, common/light_clusters.glsl) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
 // 2D map i, the next SHADOW_CUBES lights cube map i, and the rest cast no shadow.
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
@@ -97,6 +98,9 @@ layout(binding = TEXTURE_OCCLUSION) uniform sampler2D uOcclusionTexture;
 
 uniform vec3 uSceneAmbient;
 uniform int uLightCount;
+#ifdef CLUSTERED_LIGHTS
+#include "common/light_clusters.glsl"
+#endif
 #ifdef SPOT_LIGHTS
 uniform bool uLinearSpotRamp;
 #endif
@@ -268,7 +272,12 @@ void main() {
 
     vec3 L;
     float attenuation;
+#ifdef CLUSTERED_LIGHTS
+    LightCursor cursor = clusterLights();
+    for (int i = nextLight(cursor); i >= 0; i = nextLight(cursor)) {
+#else
     for (int i = 0; i < uLightCount; ++i) {
+#endif
         Light light = lights[i];
         if (!incidence(light, L, attenuation))
             continue;

@@ -1,6 +1,7 @@
 #include "BenchmarkRun.h"
 
 #include "BenchConfig.h"
+#include "CityTables.h"
 #include "QualityProbe.h"
 
 #include "render/Renderer.h"
@@ -92,6 +93,20 @@ std::optional<BenchScene> loadScene(const std::string& name, const BenchOptions&
         }
         file = options.samples / "Models/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf";
         bench.description = "LightsPunctualLamp (Khronos sample): several punctual lights";
+    } else if (name == "city") {
+        CitySceneOptions city;
+        city.buildings = options.cityBuildings;
+        city.lights = options.cityLights;
+        city.visibleOnly = options.cityVisibleOnly;
+        city.aspect = double(options.width) / double(options.height);
+        CitySceneInfo info;
+        bench.scene = buildCityScene(city, &info);
+        bench.camera = firstCamera(bench.scene);
+        bench.description = "city: " + std::to_string(info.buildings) + " box buildings (" +
+                            std::to_string(info.visibleBuildings) + " in view), " +
+                            std::to_string(info.lights) + " street lights of range 10 m" +
+                            (city.visibleOnly ? ", visible buildings only" : "");
+        return bench;
     } else {
         if (options.samples.empty()) {
             error = "the stress scene needs --samples or PENUMBRA_SAMPLE_ASSETS";
@@ -329,6 +344,8 @@ int runBenchmark(const BenchOptions& options) {
     std::cout << "renderer: " << rendererName << " (" << glVersion << ")\n";
 
     Renderer renderer;
+    if (options.cityTables)
+        return runCityTables(options, renderer);
     Run run(options, renderer);
     std::ostringstream markdown;
     markdown << "# penumbra-bench results\n\nRenderer: `" << rendererName << "`, OpenGL `"

@@ -21,6 +21,12 @@ struct BenchOptions {
     size_t stressTriangles = 1'000'000;
     int device = 0;
     bool smoke = false; // sweep only the defaults and the shutter velocity source
+    // The generated city (scene "city", --city-tables).
+    size_t cityBuildings = 10'000, cityLights = 256;
+    bool cityVisibleOnly = false;
+    bool cityTables = false;           // run only the city's scaling tables (CityTables.h)
+    size_t cityFullLoopMax = 16;       // lights table: also the loop over every light up to this
+    size_t cityMaxBuildings = 100'000; // buildings table: the largest city measured
 };
 
 // Returns the process exit status (0, or 1 after printing what failed).

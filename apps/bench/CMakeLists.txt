@@ -4,6 +4,7 @@ add_executable(penumbra-bench
     main.cpp
     BenchConfig.cpp
     BenchmarkRun.cpp
+    CityTables.cpp
     QualityProbe.cpp
 )
 target_link_libraries(penumbra-bench PRIVATE render_benchmark render_reference render

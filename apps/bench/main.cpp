@@ -27,9 +27,9 @@ int main(int argc, char** argv) {
     app.add_option("--samples", options.samples,
                    "glTF-Sample-Assets folder (default $PENUMBRA_SAMPLE_ASSETS); the lamp and "
                    "stress scenes need it");
-    app.add_option("--scenes", options.scenes, "scenes: demo lamp stress")
+    app.add_option("--scenes", options.scenes, "scenes: demo lamp stress city")
         ->delimiter(',')
-        ->check(CLI::IsMember({"demo", "lamp", "stress"}))
+        ->check(CLI::IsMember({"demo", "lamp", "stress", "city"}))
         ->capture_default_str();
     app.add_option("--sections", options.sections, "what to run: sweep presets skipping scaling")
         ->delimiter(',')
@@ -54,6 +54,28 @@ int main(int argc, char** argv) {
                    "triangle budget of the stress scene")
         ->capture_default_str();
     app.add_option("--device", options.device, "EGL device index")->capture_default_str();
+    app.add_option("--city-buildings", options.cityBuildings,
+                   "buildings of the city scene (one node each)")
+        ->capture_default_str()
+        ->check(CLI::Range(size_t(1), size_t(1'000'000)));
+    app.add_option("--city-lights", options.cityLights,
+                   "street lights (range 10 m) of the city scene; in --city-tables, of the "
+                   "buildings table")
+        ->capture_default_str()
+        ->check(CLI::Range(size_t(0), size_t(100'000)));
+    app.add_flag("--city-visible-only", options.cityVisibleOnly,
+                 "the city scene holds only the buildings its camera sees");
+    app.add_flag("--city-tables", options.cityTables,
+                 "only the city's scaling tables (lights 0..1024 at --city-buildings, buildings "
+                 "1k..--city-max-buildings with culling on/off and visible-only), as Markdown");
+    app.add_option("--city-full-loop-max", options.cityFullLoopMax,
+                   "lights table: also measure the unclustered loop up to this many lights")
+        ->capture_default_str()
+        ->check(CLI::Range(size_t(0), size_t(1024)));
+    app.add_option("--city-max-buildings", options.cityMaxBuildings,
+                   "buildings table: the largest city measured")
+        ->capture_default_str()
+        ->check(CLI::Range(size_t(1'000), size_t(100'000)));
     app.add_flag("--smoke", smoke,
                  "one tiny run for CI: the bundled scene at 160x90, the defaults and the shutter "
                  "velocity source, 1+2 frames, K=8");

@@ -3,6 +3,8 @@
 #include "scenegraph/GltfLoader.h"
 #include "scenegraph/SceneAssembly.h"
 
+#include "render/core/ViewFrustum.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -71,6 +73,42 @@ Animation spin(NodeId node, double phase) {
     animation.channels.push_back({0, node, AnimationPath::Rotation});
     return animation;
 }
+
+// A unit box standing on y = 0 (x, z in -0.5..0.5, y in 0..1), outward normals, 24 vertices.
+Primitive unitBox(MaterialId material) {
+    Primitive box;
+    const glm::vec3 normals[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                  {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    for (const glm::vec3& n : normals) {
+        // Two axes spanning the face, with u x v = n so the face winds counter-clockwise.
+        const glm::vec3 u = std::abs(n.y) > 0.5f ? glm::vec3(0, 0, n.y) : glm::vec3(-n.z, 0, n.x);
+        const glm::vec3 v = glm::cross(n, u);
+        const uint32_t first = uint32_t(box.positions.size());
+        for (const glm::vec2 corner :
+             {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+            const glm::vec3 p = 0.5f * (n + corner.x * u + corner.y * v);
+            box.positions.push_back(p + glm::vec3(0.0f, 0.5f, 0.0f));
+            box.normals.push_back(n);
+        }
+        box.indices.insert(box.indices.end(),
+                           {first, first + 1, first + 2, first, first + 2, first + 3});
+    }
+    box.material = material;
+    box.bounds.min = glm::dvec3(-0.5, 0.0, -0.5);
+    box.bounds.max = glm::dvec3(0.5, 1.0, 0.5);
+    return box;
+}
+
+// splitmix64: a fixed hash, so the city is the same on every platform and run.
+double hashUnit(uint64_t x) {
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    x ^= x >> 31;
+    return double(x >> 11) * (1.0 / 9007199254740992.0);
+}
+
+constexpr double kCityCell = 12.0, kFootprint = 8.0;
 
 } // namespace
 
@@ -215,6 +253,152 @@ void addLightRing(Scene& scene, size_t count) {
             .roots.push_back(id);
     }
     scene.finalize();
+}
+
+} // namespace penumbra
+
+namespace penumbra {
+
+Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
+    const size_t count = std::max<size_t>(options.buildings, 1);
+    const size_t columns = size_t(std::ceil(std::sqrt(double(count))));
+    const size_t rows = (count + columns - 1) / columns;
+    auto cellCentre = [&](double column, double row) {
+        return glm::dvec3((column - 0.5 * double(columns - 1)) * kCityCell, 0.0,
+                          (row - 0.5 * double(rows - 1)) * kCityCell);
+    };
+
+    Scene scene;
+    const glm::vec3 colours[3] = {{0.55f, 0.55f, 0.52f}, {0.6f, 0.4f, 0.3f}, {0.45f, 0.5f, 0.6f}};
+    for (const glm::vec3& colour : colours) {
+        Material material;
+        material.name = "Facade";
+        material.baseColorFactor = glm::vec4(colour, 1.0f);
+        material.roughnessFactor = 0.8f;
+        material.metallicFactor = 0.0f;
+        scene.materials.push_back(material);
+        Mesh mesh;
+        mesh.name = "Building";
+        mesh.primitives.push_back(unitBox(MaterialId{scene.materials.size() - 1}));
+        mesh.bounds = mesh.primitives.front().bounds;
+        scene.meshes.push_back(std::move(mesh));
+    }
+    Material asphalt;
+    asphalt.name = "Ground";
+    asphalt.baseColorFactor = glm::vec4(0.3f, 0.3f, 0.32f, 1.0f);
+    asphalt.roughnessFactor = 0.95f;
+    asphalt.metallicFactor = 0.0f;
+    scene.materials.push_back(asphalt);
+    const double half = 0.5 * kCityCell * double(std::max(columns, rows)) + kCityCell;
+    scene.meshes.push_back(groundPlane(half, MaterialId{scene.materials.size() - 1}));
+    Node ground;
+    ground.name = "Ground";
+    ground.mesh = MeshId{scene.meshes.size() - 1};
+    scene.sceneRoots.push_back({"City", {scene.addNode(ground)}});
+
+    // The camera: in the street east of the centre column, looking north (-z) along it.
+    const size_t centreColumn = columns / 2, centreRow = rows / 2;
+    const glm::dvec3 street = cellCentre(double(centreColumn) + 0.5, double(centreRow));
+    const glm::dvec3 eye = street + glm::dvec3(0.0, 1.7, 0.0);
+    const glm::dvec3 forward = glm::normalize(glm::dvec3(-0.08, -0.05, -1.0));
+    Camera camera;
+    camera.name = "Street";
+    camera.yfov = 0.8;
+    camera.znear = 0.2;
+    camera.zfar = 300.0;
+    const glm::dmat4 view = glm::lookAt(eye, eye + forward, glm::dvec3(0, 1, 0));
+    FrameContext cameraFrame;
+    cameraFrame.cameraPosition = eye;
+    cameraFrame.view = view;
+    cameraFrame.projection = camera.reversedZProjection(options.aspect);
+    cameraFrame.reversedZ = true;
+    const ViewFrustum frustum(cameraFrame);
+
+    CitySceneInfo summary;
+    for (size_t i = 0; i < count; ++i) {
+        const size_t column = i % columns, row = i / columns;
+        const double u = hashUnit(i);
+        const double height = 6.0 + 34.0 * u * u;
+        const glm::dvec3 centre = cellCentre(double(column), double(row));
+        Aabb bounds;
+        bounds.min = centre - glm::dvec3(0.5 * kFootprint, 0.0, 0.5 * kFootprint);
+        bounds.max = centre + glm::dvec3(0.5 * kFootprint, height, 0.5 * kFootprint);
+        const bool visible = !frustum.outside(bounds);
+        summary.visibleBuildings += visible ? 1 : 0;
+        if (options.visibleOnly && !visible)
+            continue;
+        Node building;
+        building.name = "Building" + std::to_string(i);
+        building.mesh = MeshId{size_t(hashUnit(i + 0x5bd1e995ull) * 3.0) % 3};
+        building.trs.translation = centre;
+        building.trs.scale = glm::dvec3(kFootprint, height, kFootprint);
+        scene.sceneRoots.front().roots.push_back(scene.addNode(building));
+        ++summary.buildings;
+    }
+
+    Light sun;
+    sun.name = "Sun";
+    sun.type = LightType::Directional;
+    sun.intensity = 3.0f;
+    scene.lights.push_back(sun);
+    Node sunNode;
+    sunNode.name = "Sun";
+    sunNode.light = LightId{0u};
+    sunNode.trs.rotation =
+        glm::quatLookAt(glm::normalize(glm::dvec3(-0.4, -1.0, -0.6)), glm::dvec3(0, 1, 0));
+    scene.sceneRoots.front().roots.push_back(scene.addNode(sunNode));
+
+    // Street lamps: at the intersections and mid-blocks (cell corners and edge midpoints), the
+    // ones nearest a point 40 m ahead of the camera first.
+    if (options.lights > 0) {
+        struct Spot {
+            double distance;
+            glm::dvec3 position;
+        };
+        std::vector<Spot> spots;
+        const glm::dvec3 focus = eye + 40.0 * glm::normalize(glm::dvec3(forward.x, 0, forward.z));
+        for (size_t row = 0; row <= rows; ++row)
+            for (size_t column = 0; column <= columns; ++column)
+                for (glm::dvec2 at :
+                     {glm::dvec2(0.5, 0.5), glm::dvec2(0.5, 0.0), glm::dvec2(0.0, 0.5)}) {
+                    glm::dvec3 p =
+                        cellCentre(double(column) - at.x, double(row) - at.y) + glm::dvec3(0, 5, 0);
+                    spots.push_back({glm::length(p - focus), p});
+                }
+        // Equal distances keep the generation order (stable): the same lamps every run.
+        std::stable_sort(spots.begin(), spots.end(),
+                         [](const Spot& a, const Spot& b) { return a.distance < b.distance; });
+        const size_t lamps = std::min(options.lights, spots.size());
+        for (size_t i = 0; i < lamps; ++i) {
+            Light lamp;
+            lamp.name = "Lamp" + std::to_string(i);
+            lamp.type = LightType::Point;
+            lamp.intensity = 120.0f;
+            lamp.range = 10.0f;
+            lamp.color = glm::vec3(1.0f, 0.85f, 0.6f);
+            lamp.castsShadows = false;
+            scene.lights.push_back(lamp);
+            Node node;
+            node.name = lamp.name;
+            node.light = LightId{scene.lights.size() - 1};
+            node.trs.translation = spots[i].position;
+            scene.sceneRoots.front().roots.push_back(scene.addNode(node));
+        }
+        summary.lights = lamps;
+    }
+
+    scene.cameras.push_back(camera);
+    Node cameraNode;
+    cameraNode.name = "Street";
+    cameraNode.camera = CameraId{0u};
+    cameraNode.matrix = glm::inverse(view);
+    scene.sceneRoots.front().roots.push_back(scene.addNode(cameraNode));
+
+    scene.finalize();
+    summary.extent = kCityCell * double(std::max(columns, rows));
+    if (info)
+        *info = summary;
+    return scene;
 }
 
 } // namespace penumbra

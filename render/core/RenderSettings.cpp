@@ -34,7 +34,8 @@ std::string RenderSettings::validate() const {
         (motionBlur.tapsPerPixel != 0.0f &&
          outside(e, "motionBlur.tapsPerPixel", motionBlur.tapsPerPixel, 0.25f, 16.0f)) ||
         (motionBlur.tileSize != 0 &&
-         outside(e, "motionBlur.tileSize", motionBlur.tileSize, 4, 256)))
+         outside(e, "motionBlur.tileSize", motionBlur.tileSize, 4, 256)) ||
+        outside(e, "clusteredLightThreshold", clusteredLightThreshold, 0, 65536))
         return e;
     for (int size : shadows.mapSizePerLight) {
         if (size != 0 && outside(e, "shadows.mapSizePerLight[i]", size, 1, 8192))

@@ -135,6 +135,14 @@ struct RenderSettings {
     // lights 0..3's shadow factors (1 lit, 0 shadowed, -1 no geometry) into a float target,
     // read with Renderer::readShadowFactors(). Off: no extra target, no extra shader output.
     bool shadowFactorOutput = false;
+    // View-frustum culling: the main pass skips primitives whose world bounds lie outside the
+    // camera's clip volume (they still cast shadows). The same image either way.
+    bool frustumCulling = true;
+    // Clustered light lists: with at least this many ranged point and spot lights (and a
+    // perspective camera) each fragment loops only over the lights whose range reaches its
+    // screen tile and depth slice (16 x 9 x 24 clusters), plus the directional and unranged
+    // lights. 0: never. The same image up to float rounding (docs/rendering.md). 0..65536.
+    int clusteredLightThreshold = 16;
 
     // Empty when every value is in range, else e.g. "shadows.mapSize = 0 is outside 1..8192".
     std::string validate() const;

@@ -56,6 +56,8 @@ PhongVariant ForwardPhongPass::frameVariant(const Inputs& in) {
         frame.flags |= PhongVariant::ShadowFactorOutput;
     if (in.settings.shadows.adaptivePcf)
         frame.flags |= PhongVariant::AdaptivePcf;
+    if (in.clusters)
+        frame.flags |= PhongVariant::ClusteredLights;
     return frame;
 }
 
@@ -146,6 +148,11 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.linearSpotRamp = p.location("uLinearSpotRamp");
     entry.poissonRadius = p.location("uPoissonRadius");
     entry.shadowDepth = p.location("uShadowDepth");
+    entry.clusterGrid = p.location("uClusterGrid");
+    entry.clusterTile = p.location("uClusterTile");
+    entry.clusterDepth = p.location("uClusterDepth");
+    entry.viewForward = p.location("uViewForward");
+    entry.globalLightCount = p.location("uGlobalLightCount");
     entry.deformation.locate(p.id());
     return mPrograms.emplace(key, entry).first->second;
 }
@@ -169,6 +176,20 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
         glNamedBufferSubData(mLightBuffer.id(), 0, GLsizeiptr(lightCount * sizeof(GpuLight)),
                              in.lights.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHTS, mLightBuffer.id());
+    if (in.clusters) {
+        const std::vector<uint32_t>& data = in.clusters->data();
+        if (data.size() > mClusterCapacity || !mClusterBuffer) {
+            // Grown by half again, so a camera that moves does not reallocate every frame.
+            mClusterCapacity = std::max(data.size() + data.size() / 2, size_t(4096));
+            mClusterBuffer = GlBuffer::create();
+            mClusterBuffer.label("light clusters");
+            glNamedBufferData(mClusterBuffer.id(), GLsizeiptr(mClusterCapacity * sizeof(uint32_t)),
+                              nullptr, GL_DYNAMIC_DRAW);
+        }
+        glNamedBufferSubData(mClusterBuffer.id(), 0, GLsizeiptr(data.size() * sizeof(uint32_t)),
+                             data.data());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHT_CLUSTERS, mClusterBuffer.id());
+    }
 
     for (size_t i = 0; i < in.shadows.maps2D.size(); ++i) {
         glBindTextureUnit(GLuint(TEXTURE_SHADOW_2D_FIRST + i), in.shadows.maps2D[i]);
@@ -210,15 +231,19 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     // keep their back-to-front order).
     const PhongVariant frameFeatures = frameVariant(in);
     mPrepared.clear();
+    size_t firstBlended = 0; // in mPrepared: the items outside the view are left out
     for (size_t index = 0; index < in.draws.items.size(); ++index) {
         const DrawItem& item = in.draws.items[index];
+        if (!item.inView)
+            continue;
+        firstBlended += index < in.draws.firstBlended ? 1 : 0;
         const PhongVariant variant = variantFor(in.gpuScene, item, frameFeatures);
         const MaterialId material = item.primitive->material;
         mPrepared.push_back({&item, &variantProgram(variant), variant.key(),
                              material.valid() ? uint32_t(material.index()) : UINT32_MAX,
                              uint32_t(index)});
     }
-    const auto opaqueEnd = mPrepared.begin() + std::ptrdiff_t(in.draws.firstBlended);
+    const auto opaqueEnd = mPrepared.begin() + std::ptrdiff_t(firstBlended);
     std::sort(mPrepared.begin(), opaqueEnd, [](const PreparedDraw& a, const PreparedDraw& b) {
         if (a.variantKey != b.variantKey)
             return a.variantKey < b.variantKey;
@@ -239,7 +264,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     for (size_t index = 0; index < mPrepared.size(); ++index) {
         const PreparedDraw& draw = mPrepared[index];
         const DrawItem& item = *draw.item;
-        if (index == in.draws.firstBlended) {
+        if (index == firstBlended) {
             // Blended primitives: colour blends over, depth and velocity stay the opaque ones'.
             glEnablei(GL_BLEND, 0);
             glBlendFuncSeparatei(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
@@ -264,6 +289,16 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
                                     glm::value_ptr(mShadowDepth[0]));
             glProgramUniformMatrix4fv(id, vp.viewProjection, 1, GL_FALSE,
                                       glm::value_ptr(viewProjection));
+            if (in.clusters && vp.clusterGrid >= 0) {
+                const LightClusters& clusters = *in.clusters;
+                glProgramUniform3i(id, vp.clusterGrid, LightClusters::kTilesX,
+                                   LightClusters::kTilesY, LightClusters::kSlices);
+                glProgramUniform2iv(id, vp.clusterTile, 1, glm::value_ptr(clusters.tileSize()));
+                glProgramUniform2fv(id, vp.clusterDepth, 1, glm::value_ptr(clusters.depthScale()));
+                glProgramUniform3fv(id, vp.viewForward, 1,
+                                    glm::value_ptr(glm::vec3(clusters.viewForward())));
+                glProgramUniform1i(id, vp.globalLightCount, int(clusters.globalCount()));
+            }
             current = &vp;
         }
 

@@ -10,6 +10,7 @@
 #include "render/DrawList.h"
 #include "render/GpuLight.h"
 #include "render/RenderTargets.h"
+#include "render/core/LightClusters.h"
 #include "render/core/RenderSettings.h"
 #include "render/core/ShutterMotion.h"
 #include "render/gl/GlHandle.h"
@@ -41,6 +42,9 @@ public:
         const ShutterMotion* shutterMotion = nullptr;
         // The frame's joint matrices and morph weights; null when no item is deformed.
         const DeformationBuffers* deformation = nullptr;
+        // The frame's clustered light lists, built for `lights`; null: every fragment loops over
+        // every light.
+        const LightClusters* clusters = nullptr;
     };
     struct Counts {
         size_t draws = 0;
@@ -54,7 +58,7 @@ public:
     Counts execute(const Inputs& inputs);
 
     // The frame's part of the variant: light types present, shadow map counts, PCF mode,
-    // shutter velocities and the shadow-factor output.
+    // shutter velocities, the shadow-factor output and clustered light lists.
     static PhongVariant frameVariant(const Inputs& inputs);
     // The variant of one primitive in a frame (material and primitive flags added).
     static PhongVariant variantFor(GpuScene& gpuScene, const GpuPrimitive& primitive,
@@ -79,6 +83,7 @@ private:
         GLint roughnessFactor, dielectricSpecular, diffuseWeight, baseColorFactor;
         GLint occlusionTexcoord, occlusionTransform, occlusionStrength;
         GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth;
+        GLint clusterGrid, clusterTile, clusterDepth, viewForward, globalLightCount;
         DeformationBuffers::Uniforms deformation;
     };
     struct PreparedDraw {
@@ -95,6 +100,8 @@ private:
     std::vector<PreparedDraw> mPrepared; // reused every frame
     GlBuffer mLightBuffer;
     size_t mLightCapacity = 0;
+    GlBuffer mClusterBuffer;
+    size_t mClusterCapacity = 0; // uints
     // Per 2D map: constant bias, near, far, 1 for a perspective (spot) map; phong.frag's
     // uShadowDepth, a uniform (not the light buffer) because the fragment stage reads it per map.
     glm::vec4 mShadowDepth[MAX_SHADOW_MAPS_2D];

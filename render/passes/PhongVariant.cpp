@@ -29,6 +29,7 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::Skinning, "SKINNING"},
     {PhongVariant::MorphTargets, "MORPH_TARGETS"},
     {PhongVariant::Instancing, "INSTANCING"},
+    {PhongVariant::ClusteredLights, "CLUSTERED_LIGHTS"},
     {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
     {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
 };

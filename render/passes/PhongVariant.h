@@ -37,12 +37,15 @@ struct PhongVariant {
         Skinning = 1u << 14,
         MorphTargets = 1u << 15,
         Instancing = 1u << 16,
+        // per frame: clustered light lists (render/core/LightClusters.h)
+        ClusteredLights = 1u << 17,
         // per material (high bits, so the blocks above can grow)
         MetallicRoughnessTexture = 1u << 24,
         OcclusionTexture = 1u << 25,
     };
     // What an unlit variant drops: it reads no light.
-    static constexpr uint32_t kLightFlags = DirectionalLights | PointLights | SpotLights;
+    static constexpr uint32_t kLightFlags =
+        DirectionalLights | PointLights | SpotLights | ClusteredLights;
 
     uint32_t flags = 0;
     int shadowMaps2D = 0; // 0..MAX_SHADOW_MAPS_2D

@@ -170,3 +170,51 @@ TEST_CASE("the stress scene reaches its triangle budget from sample models") {
     CHECK(error.find("/nonexistent/Models/DamagedHelmet/glTF-Binary/DamagedHelmet.glb") == 0);
 }
 #endif
+
+TEST_CASE("the city scene: buildings, street lights, a street camera that sees a few percent") {
+    CitySceneOptions options;
+    options.buildings = 10'000;
+    options.lights = 256;
+    CitySceneInfo info;
+    Scene city = buildCityScene(options, &info);
+    CHECK(info.buildings == 10'000);
+    CHECK(info.lights == 256);
+    CHECK(info.extent == doctest::Approx(1200.0)); // 100 cells of 12 m
+    // 10 000 buildings, the ground, the sun, 256 lamps, the camera.
+    CHECK(city.nodeCount() == 10'000 + 1 + 1 + 256 + 1);
+    CHECK(city.meshNodes().size() == 10'001);
+    CHECK(city.cameraNodes().size() == 1);
+    REQUIRE(city.lights.size() == 257);
+    CHECK(city.lights[0].type == LightType::Directional);
+    CHECK(city.lights[0].castsShadows);
+    for (size_t i = 1; i < city.lights.size(); ++i) {
+        CHECK(city.lights[i].type == LightType::Point);
+        CHECK(city.lights[i].range == 10.0f);
+        CHECK_FALSE(city.lights[i].castsShadows);
+    }
+    // A few percent in view: the "street-level camera that sees a few hundred".
+    CHECK(info.visibleBuildings > 200);
+    CHECK(info.visibleBuildings < 800);
+    city.update(0.0);
+    const Aabb bounds = city.worldBounds();
+    CHECK(bounds.min.y == doctest::Approx(0.0));
+    CHECK(bounds.max.y <= 40.0 + 1e-9);
+    CHECK(bounds.max.y > 35.0);
+    // The same scene on every build: heights and materials from a fixed hash.
+    Scene again = buildCityScene(options);
+    again.update(0.0);
+    bool same = true;
+    for (size_t i = 0; i < city.nodeCount(); ++i)
+        same = same && city.worldMatrix(NodeId{i}) == again.worldMatrix(NodeId{i}) &&
+               city.node(NodeId{i}).mesh == again.node(NodeId{i}).mesh;
+    CHECK(same);
+
+    // Visible only: exactly the buildings in view, the rest of the scene unchanged.
+    options.visibleOnly = true;
+    CitySceneInfo visibleInfo;
+    Scene visible = buildCityScene(options, &visibleInfo);
+    CHECK(visibleInfo.buildings == info.visibleBuildings);
+    CHECK(visibleInfo.visibleBuildings == info.visibleBuildings);
+    CHECK(visible.meshNodes().size() == info.visibleBuildings + 1);
+    CHECK(visible.lights.size() == 257);
+}

@@ -10,7 +10,9 @@ add_executable(penumbra-gl-tests
     DeformationGLTest.cpp
     AdaptivePcfGLTest.cpp
     ReferenceGLTest.cpp
+    ClusteredLightsGLTest.cpp
     ContextGLTest.cpp
+    CullingGLTest.cpp
     DepthPrecisionGLTest.cpp
     StabilityGLTest.cpp
     StabilityBlurShadowGLTest.cpp
@@ -28,6 +30,7 @@ add_executable(penumbra-gl-tests
     RenderSettingsTest.cpp
     ShaderGLTest.cpp
     ShaderVariantGLTest.cpp
+    LightClustersTest.cpp
     ShadowFrustumTest.cpp
     ShadowGLTest.cpp
     WorkSkippingGLTest.cpp

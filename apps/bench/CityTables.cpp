@@ -1,0 +1,179 @@
+#include "CityTables.h"
+
+#include "render/benchmark/AllocationCounter.h"
+#include "render/benchmark/BenchmarkScenes.h"
+#include "render/benchmark/FrameMeasurement.h"
+#include "render/benchmark/ResultTable.h"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace penumbra::bench {
+
+namespace {
+
+const std::vector<std::string> kCityColumns = {
+    "table",   "buildings", "visible_buildings", "visible_pct", "lights",
+    "culling", "clustered", "main_draws",        "shadow_ms",   "main_ms",
+    "gpu_ms",  "wall_ms",   "main_ratio",        "wall_ratio",  "allocs_per_frame"};
+
+struct CityRow {
+    CitySceneInfo info;
+    Measurement measurement;
+    bool culling = true, clustered = false;
+};
+
+class CityRun {
+public:
+    CityRun(const BenchOptions& options, Renderer& renderer)
+        : mOptions(options), mRenderer(renderer), mTable(kCityColumns) {}
+
+    // Motion blur off (the city stands still; the blur would be skipped anyway), the shadow map
+    // kept from the first frame (nothing moves: docs/rendering.md, "Work skipping").
+    RenderSettings settings(bool culling, bool clustered) const {
+        RenderSettings s;
+        s.width = mOptions.width;
+        s.height = mOptions.height;
+        s.motionBlur.enabled = false;
+        s.frustumCulling = culling;
+        s.clusteredLightThreshold = clustered ? RenderSettings{}.clusteredLightThreshold : 0;
+        return s;
+    }
+
+    CityRow measure(const CitySceneOptions& city, bool culling, bool clustered) {
+        CitySceneOptions sized = city;
+        sized.aspect = double(mOptions.width) / double(mOptions.height);
+        CityRow row;
+        Scene scene = buildCityScene(sized, &row.info);
+        row.culling = culling;
+        mRenderer.forgetScene();
+        MeasureOptions m;
+        m.warmupFrames = mOptions.warmupFrames;
+        m.frames = mOptions.frames;
+        m.fps = mOptions.fps;
+        m.moving = false;
+        m.heapAllocations = penumbra::heapAllocationCount;
+        row.measurement =
+            measureFrames(mRenderer, scene, CameraSource::fromNode(scene.cameraNodes().front()),
+                          settings(culling, clustered), m);
+        row.clustered = row.measurement.lastFrame.clusteredLights;
+        mRenderer.forgetScene();
+        return row;
+    }
+
+    // `reference`: the row the ratios are read against (null: none).
+    void record(const std::string& table, const CityRow& row, const CityRow* reference) {
+        const Measurement& m = row.measurement;
+        const double main = m.passTime("main").median;
+        auto ratio = [&](double value, double base) {
+            return reference && base > 0.0 ? formatNumber(value / base, 2) : std::string();
+        };
+        const size_t full = row.info.visibleBuildings;
+        mTable.addRow(
+            {table, std::to_string(row.info.buildings), std::to_string(full),
+             formatNumber(100.0 * double(full) / double(std::max<size_t>(row.info.buildings, 1)),
+                          1),
+             std::to_string(row.info.lights), row.culling ? "on" : "off",
+             row.clustered ? "yes" : "no", std::to_string(m.lastFrame.mainDraws),
+             formatNumber(m.passTime("shadow").median, 2), formatNumber(main, 2),
+             formatNumber(m.gpuTotal.median, 2), formatNumber(m.wall.median, 2),
+             ratio(main, reference ? reference->measurement.passTime("main").median : 0.0),
+             ratio(m.wall.median, reference ? reference->measurement.wall.median : 0.0),
+             formatNumber(m.heapAllocationsPerFrame, 1)});
+        std::cout << "  city " << table << ": " << row.info.buildings << " buildings, "
+                  << row.info.lights << " lights, culling " << (row.culling ? "on" : "off")
+                  << (row.clustered ? ", clustered" : "") << ": main " << formatNumber(main, 1)
+                  << " ms, wall " << formatNumber(m.wall.median, 1) << " ms, "
+                  << m.lastFrame.mainDraws << " draws" << std::endl;
+    }
+
+    void writeLast(std::ostream& out, size_t count, const std::vector<std::string>& columns) {
+        ResultTable subset(mTable.columns());
+        for (size_t i = mTable.rows().size() - count; i < mTable.rows().size(); ++i)
+            subset.addRow(mTable.rows()[i]);
+        subset.writeMarkdown(out, columns);
+    }
+
+    const ResultTable& table() const { return mTable; }
+
+private:
+    const BenchOptions& mOptions;
+    Renderer& mRenderer;
+    ResultTable mTable;
+};
+
+} // namespace
+
+int runCityTables(const BenchOptions& options, Renderer& renderer) {
+    CityRun run(options, renderer);
+    std::ostringstream markdown;
+    markdown << "# penumbra-bench city tables\n\n"
+             << options.width << "x" << options.height << ", " << options.warmupFrames
+             << " warm-up + " << options.frames
+             << " timed still frames per row, medians; motion blur off, the sun's shadow map "
+                "rendered on the first frame and reused (nothing moves).\n";
+
+    // Lights: the ratios are to the same city without street lights.
+    {
+        markdown << "\n## Street lights (" << options.cityBuildings
+                 << " buildings; main_ratio and wall_ratio: to the row without lights)\n\n";
+        size_t rows = 0;
+        CitySceneOptions city;
+        city.buildings = options.cityBuildings;
+        city.lights = 0;
+        const CityRow none = run.measure(city, true, true);
+        run.record("lights", none, &none);
+        ++rows;
+        for (size_t lights : {1, 4, 16, 64, 256, 1024}) {
+            city.lights = lights;
+            run.record("lights", run.measure(city, true, true), &none);
+            ++rows;
+            if (lights <= options.cityFullLoopMax) {
+                run.record("lights", run.measure(city, true, false), &none);
+                ++rows;
+            }
+        }
+        run.writeLast(markdown, rows,
+                      {"lights", "clustered", "main_ms", "gpu_ms", "wall_ms", "main_ratio",
+                       "wall_ratio", "allocs_per_frame"});
+    }
+
+    // Buildings: culling on and off, and the scene of only the visible buildings; ratios to
+    // that visible-only scene.
+    {
+        markdown << "\n## Buildings and the visible fraction (" << options.cityLights
+                 << " street lights; main_ratio and wall_ratio: to the scene holding only the "
+                    "visible buildings)\n\n";
+        size_t rows = 0;
+        for (size_t buildings : {1'000, 3'000, 10'000, 30'000, 100'000}) {
+            if (buildings > options.cityMaxBuildings)
+                continue;
+            CitySceneOptions city;
+            city.buildings = buildings;
+            city.lights = options.cityLights;
+            city.visibleOnly = true;
+            const CityRow visible = run.measure(city, true, true);
+            run.record("visible-only", visible, &visible);
+            city.visibleOnly = false;
+            run.record("buildings", run.measure(city, true, true), &visible);
+            run.record("buildings", run.measure(city, false, true), &visible);
+            rows += 3;
+        }
+        run.writeLast(markdown, rows,
+                      {"table", "buildings", "visible_buildings", "visible_pct", "culling",
+                       "main_draws", "shadow_ms", "main_ms", "wall_ms", "main_ratio", "wall_ratio",
+                       "allocs_per_frame"});
+    }
+
+    std::cout << "\n" << markdown.str();
+    std::ofstream(options.output / "city.md") << markdown.str();
+    std::ostringstream csv;
+    run.table().writeCsv(csv);
+    std::ofstream(options.output / "city.csv") << csv.str();
+    std::cout << "wrote " << (options.output / "city.md").string() << " and "
+              << (options.output / "city.csv").string() << "\n";
+    return 0;
+}
+
+} // namespace penumbra::bench

@@ -1,0 +1,165 @@
+#include "render/core/LightClusters.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace penumbra {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kDepthMargin = 1e-3; // slices grow by 0.1% of their depth either way
+
+} // namespace
+
+bool LightClusters::supports(const FrameContext& frame) {
+    const glm::dmat4& p = frame.projection;
+    // w = -z and no x/y terms from other axes: a glTF perspective camera (off-centre allowed).
+    return p[2][3] == -1.0 && p[3][3] == 0.0 && p[0][3] == 0.0 && p[1][3] == 0.0 &&
+           p[1][0] == 0.0 && p[3][0] == 0.0 && p[0][1] == 0.0 && p[3][1] == 0.0 && p[0][0] != 0.0 &&
+           p[1][1] != 0.0 && frame.width > 0 && frame.height > 0 && frame.nearPlane > 0.0;
+}
+
+void LightClusters::build(const FrameContext& frame, std::span<const Light> lights) {
+    mWidth = frame.width;
+    mHeight = frame.height;
+    mTileSize = glm::ivec2((mWidth + kTilesX - 1) / kTilesX, (mHeight + kTilesY - 1) / kTilesY);
+    mNear = frame.nearPlane;
+    const double far = std::max(frame.farPlane, 2.0 * mNear);
+    mSliceScale = double(kSlices) / std::log(far / mNear);
+    mView = frame.view * frame.fromCameraRelative();
+    mForward = -glm::dvec3(mView[0][2], mView[1][2], mView[2][2]);
+    mSx = frame.projection[0][0];
+    mOx = frame.projection[2][0];
+    mSy = frame.projection[1][1];
+    mOy = frame.projection[2][1];
+    for (int i = 0; i < kTilesX; ++i) {
+        mColumnLow[i] = i == 0 ? -kInfinity : 2.0 * double(i * mTileSize.x - 1) / mWidth - 1.0;
+        mColumnHigh[i] =
+            i == kTilesX - 1 ? kInfinity : 2.0 * double((i + 1) * mTileSize.x + 1) / mWidth - 1.0;
+    }
+    for (int i = 0; i < kTilesY; ++i) {
+        mRowLow[i] = i == 0 ? -kInfinity : 2.0 * double(i * mTileSize.y - 1) / mHeight - 1.0;
+        mRowHigh[i] =
+            i == kTilesY - 1 ? kInfinity : 2.0 * double((i + 1) * mTileSize.y + 1) / mHeight - 1.0;
+    }
+
+    // Header and the unranged lights first; each ranged light's reach, counted per cluster.
+    mReach.resize(lights.size());
+    mGlobalCount = 0;
+    for (const Light& light : lights)
+        mGlobalCount += light.range > 0.0 ? 0 : 1;
+    mData.assign(size_t(globalOffset()) + mGlobalCount, 0u);
+    uint32_t global = globalOffset();
+    for (size_t i = 0; i < lights.size(); ++i) {
+        const Light& light = lights[i];
+        Reach& reach = mReach[i];
+        reach = Reach{};
+        if (!(light.range > 0.0)) {
+            mData[global++] = uint32_t(i);
+            continue;
+        }
+        const glm::dvec3 centre = glm::dvec3(mView * glm::dvec4(light.position, 1.0));
+        // Grown past the shader's float rounding of the distance and the light's position.
+        const double radius = light.range * (1.0 + 1e-4) + 1e-5 * glm::length(light.position);
+        reach.z = slices(-centre.z, radius);
+        if (reach.z.first > reach.z.last)
+            continue;
+        reach.x = columns(centre, radius);
+        reach.y = rows(centre, radius);
+    }
+    auto forEachCluster = [](const Reach& reach, auto&& f) {
+        for (int z = reach.z.first; z <= reach.z.last; ++z)
+            for (int y = reach.y.first; y <= reach.y.last; ++y)
+                for (int x = reach.x.first; x <= reach.x.last; ++x)
+                    f((z * kTilesY + y) * kTilesX + x);
+    };
+    for (const Reach& reach : mReach)
+        forEachCluster(reach, [&](int cluster) { ++mData[2 * size_t(cluster) + 1]; });
+    uint32_t offset = globalOffset() + mGlobalCount;
+    for (int cluster = 0; cluster < kClusterCount; ++cluster) {
+        mData[2 * size_t(cluster)] = offset;
+        offset += mData[2 * size_t(cluster) + 1];
+        mData[2 * size_t(cluster) + 1] = 0; // refilled below, in light order
+    }
+    mData.resize(offset);
+    for (size_t i = 0; i < mReach.size(); ++i) {
+        forEachCluster(mReach[i], [&](int cluster) {
+            uint32_t& count = mData[2 * size_t(cluster) + 1];
+            mData[mData[2 * size_t(cluster)] + count++] = uint32_t(i);
+        });
+    }
+}
+
+// A sphere in front of the eye reaches NDC x >= n where sx x + (ox + n) z >= 0 somewhere in it,
+// i.e. where that plane's signed distance of the centre exceeds -radius (and likewise <= n).
+// A sphere that reaches the eye's plane projects without bound: every column.
+LightClusters::Span LightClusters::columns(const glm::dvec3& c, double radius) const {
+    if (c.z + radius >= 0.0)
+        return {0, kTilesX - 1};
+    auto reachesAbove = [&](double n) {
+        return std::isinf(n) ||
+               mSx * c.x + (mOx + n) * c.z + radius * std::hypot(mSx, mOx + n) >= 0.0;
+    };
+    auto reachesBelow = [&](double n) {
+        return std::isinf(n) ||
+               mSx * c.x + (mOx + n) * c.z - radius * std::hypot(mSx, mOx + n) <= 0.0;
+    };
+    Span span{kTilesX, -1};
+    for (int i = 0; i < kTilesX; ++i) {
+        if (reachesAbove(mColumnLow[i]) && reachesBelow(mColumnHigh[i])) {
+            span.first = std::min(span.first, i);
+            span.last = i;
+        }
+    }
+    return span;
+}
+
+LightClusters::Span LightClusters::rows(const glm::dvec3& c, double radius) const {
+    if (c.z + radius >= 0.0)
+        return {0, kTilesY - 1};
+    auto reachesAbove = [&](double n) {
+        return std::isinf(n) ||
+               mSy * c.y + (mOy + n) * c.z + radius * std::hypot(mSy, mOy + n) >= 0.0;
+    };
+    auto reachesBelow = [&](double n) {
+        return std::isinf(n) ||
+               mSy * c.y + (mOy + n) * c.z - radius * std::hypot(mSy, mOy + n) <= 0.0;
+    };
+    Span span{kTilesY, -1};
+    for (int i = 0; i < kTilesY; ++i) {
+        if (reachesAbove(mRowLow[i]) && reachesBelow(mRowHigh[i])) {
+            span.first = std::min(span.first, i);
+            span.last = i;
+        }
+    }
+    return span;
+}
+
+LightClusters::Span LightClusters::slices(double depth, double radius) const {
+    if (depth + radius <= 0.0)
+        return {}; // wholly behind the eye
+    return {sliceOf((depth - radius) * (1.0 - kDepthMargin)),
+            sliceOf((depth + radius) * (1.0 + kDepthMargin))};
+}
+
+int LightClusters::sliceOf(double depth) const {
+    if (!(depth > 0.0))
+        return 0;
+    const double slice = std::floor(std::log(depth / mNear) * mSliceScale);
+    return int(std::clamp(slice, 0.0, double(kSlices - 1)));
+}
+
+int LightClusters::clusterAt(glm::dvec2 pixel, double depth) const {
+    const int x = std::clamp(int(std::floor(pixel.x)) / mTileSize.x, 0, kTilesX - 1);
+    const int y = std::clamp(int(std::floor(pixel.y)) / mTileSize.y, 0, kTilesY - 1);
+    return (sliceOf(depth) * kTilesY + y) * kTilesX + x;
+}
+
+std::span<const uint32_t> LightClusters::clusterLights(int cluster) const {
+    const uint32_t first = mData[2 * size_t(cluster)];
+    return {mData.data() + first, mData[2 * size_t(cluster) + 1]};
+}
+
+} // namespace penumbra

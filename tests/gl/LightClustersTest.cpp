@@ -1,0 +1,218 @@
+// The clustered light lists' assignment (render/core/LightClusters.h), on the CPU: against a
+// brute-force test of every light against every cluster's six planes (built independently from
+// the cluster's corner points), and for points sampled inside each light's range, the cluster
+// the shader's lookup picks must list the light.
+
+#include "render/core/LightClusters.h"
+
+#include "scenegraph/Camera.h"
+
+#include <doctest/doctest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+
+using namespace penumbra;
+
+namespace {
+
+FrameContext clusterFrame(int width, int height) {
+    Camera camera;
+    camera.yfov = 0.8;
+    camera.znear = 0.2;
+    camera.zfar = 300.0;
+    FrameContext frame;
+    frame.width = width;
+    frame.height = height;
+    frame.reversedZ = true;
+    frame.cameraPosition = glm::dvec3(40.0, 1.7, -15.0);
+    frame.view =
+        glm::lookAt(frame.cameraPosition, frame.cameraPosition + glm::dvec3(0.3, -0.1, -1.0),
+                    glm::dvec3(0.0, 1.0, 0.0));
+    frame.projection = camera.reversedZProjection(double(width) / height);
+    frame.nearPlane = camera.znear;
+    frame.farPlane = 250.0;
+    return frame;
+}
+
+// A cluster's cell in view space: its four side planes through the eye and two depth planes,
+// from the cell's corners (pixel edges unprojected at unit depth), `pixels` and `depthMargin`
+// wider than the cell.
+struct Cell {
+    std::array<glm::dvec4, 6> planes; // n . p + d >= 0 inside
+};
+
+Cell cellOf(const FrameContext& frame, const LightClusters& clusters, int x, int y, int z,
+            double pixels, double depthMargin) {
+    const glm::ivec2 tile = clusters.tileSize();
+    const double p00 = frame.projection[0][0], p11 = frame.projection[1][1];
+    // View-space direction through window point (px, py) at depth 1.
+    auto ray = [&](double px, double py) {
+        const double nx = 2.0 * px / frame.width - 1.0, ny = 2.0 * py / frame.height - 1.0;
+        return glm::dvec3(nx / p00, ny / p11, -1.0);
+    };
+    const double x0 = x * tile.x - pixels, x1 = (x + 1) * tile.x + pixels;
+    const double y0 = y * tile.y - pixels, y1 = (y + 1) * tile.y + pixels;
+    const double big = 1e9;
+    const bool firstX = x == 0, lastX = x == LightClusters::kTilesX - 1;
+    const bool firstY = y == 0, lastY = y == LightClusters::kTilesY - 1;
+    // Side planes through the eye containing two corner rays; oriented towards the cell centre.
+    const glm::dvec3 centre = ray(0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    auto side = [&](glm::dvec3 a, glm::dvec3 b, bool open) {
+        glm::dvec3 n = glm::normalize(glm::cross(a, b));
+        if (glm::dot(n, centre) < 0.0)
+            n = -n;
+        return open ? glm::dvec4(0.0, 0.0, 0.0, big) : glm::dvec4(n, 0.0);
+    };
+    Cell cell;
+    cell.planes[0] = side(ray(x0, y0), ray(x0, y1), firstX);
+    cell.planes[1] = side(ray(x1, y0), ray(x1, y1), lastX);
+    cell.planes[2] = side(ray(x0, y0), ray(x1, y0), firstY);
+    cell.planes[3] = side(ray(x0, y1), ray(x1, y1), lastY);
+    // Depth planes: depth = -z between the slice bounds (the first from the eye, the last to
+    // infinity).
+    const double n = frame.nearPlane, f = frame.farPlane;
+    const double low = n * std::pow(f / n, double(z) / LightClusters::kSlices);
+    const double high = n * std::pow(f / n, double(z + 1) / LightClusters::kSlices);
+    cell.planes[4] = z == 0 ? glm::dvec4(0.0, 0.0, -1.0, 0.0) // in front of the eye
+                            : glm::dvec4(0.0, 0.0, -1.0, -low * (1.0 - depthMargin));
+    cell.planes[5] = z == LightClusters::kSlices - 1
+                         ? glm::dvec4(0.0, 0.0, 0.0, big)
+                         : glm::dvec4(0.0, 0.0, 1.0, high * (1.0 + depthMargin));
+    return cell;
+}
+
+bool sphereTouches(const Cell& cell, glm::dvec3 centre, double radius) {
+    return std::all_of(cell.planes.begin(), cell.planes.end(), [&](const glm::dvec4& plane) {
+        return glm::dot(glm::dvec3(plane), centre) + plane.w >= -radius;
+    });
+}
+
+bool listed(const LightClusters& clusters, int cluster, uint32_t light) {
+    const auto lights = clusters.clusterLights(cluster);
+    return std::find(lights.begin(), lights.end(), light) != lights.end();
+}
+
+std::vector<LightClusters::Light> randomLights(const FrameContext& frame, size_t count) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const glm::dmat4 toWorld = glm::inverse(frame.view);
+    std::vector<LightClusters::Light> lights;
+    for (size_t i = 0; i < count; ++i) {
+        // Mostly in front of the camera, some behind, beside and across the eye; every fifth
+        // unranged.
+        const double depth = 0.5 + 60.0 * (0.5 + 0.5 * unit(random)) * (i % 7 == 0 ? -0.2 : 1.0);
+        const glm::dvec3 view(unit(random) * depth, unit(random) * 0.6 * depth, -depth);
+        const glm::dvec3 world = glm::dvec3(toWorld * glm::dvec4(view, 1.0));
+        LightClusters::Light light;
+        light.position = world - frame.cameraPosition;
+        light.range = i % 5 == 4 ? 0.0 : 0.5 + 12.0 * (0.5 + 0.5 * unit(random));
+        lights.push_back(light);
+    }
+    return lights;
+}
+
+} // namespace
+
+TEST_SUITE("render_core") {
+
+    TEST_CASE("light clusters: assignment matches a brute-force sphere/cell test") {
+        for (glm::ivec2 size : {glm::ivec2(160, 90), glm::ivec2(1280, 720), glm::ivec2(101, 67)}) {
+            CAPTURE(size.x);
+            const FrameContext frame = clusterFrame(size.x, size.y);
+            REQUIRE(LightClusters::supports(frame));
+            const auto lights = randomLights(frame, 300);
+            LightClusters clusters;
+            clusters.build(frame, lights);
+            size_t unranged = 0;
+            for (const auto& light : lights)
+                unranged += light.range > 0.0 ? 0 : 1;
+            CHECK(clusters.globalCount() == unranged);
+            const glm::dmat4 view = frame.view * frame.fromCameraRelative();
+            size_t missing = 0, extra = 0, assigned = 0, tight = 0;
+            for (int z = 0; z < LightClusters::kSlices; ++z)
+                for (int y = 0; y < LightClusters::kTilesY; ++y)
+                    for (int x = 0; x < LightClusters::kTilesX; ++x) {
+                        const int cluster =
+                            (z * LightClusters::kTilesY + y) * LightClusters::kTilesX + x;
+                        const auto list = clusters.clusterLights(cluster);
+                        CHECK(std::is_sorted(list.begin(), list.end()));
+                        const Cell exact = cellOf(frame, clusters, x, y, z, 0.0, 0.0);
+                        const Cell loose = cellOf(frame, clusters, x, y, z, 2.0, 2e-3);
+                        for (uint32_t i = 0; i < lights.size(); ++i) {
+                            if (!(lights[i].range > 0.0)) {
+                                CHECK_FALSE(listed(clusters, cluster, i));
+                                continue;
+                            }
+                            const glm::dvec3 c =
+                                glm::dvec3(view * glm::dvec4(lights[i].position, 1.0));
+                            const bool inList = listed(clusters, cluster, i);
+                            assigned += inList ? 1 : 0;
+                            const bool touches = sphereTouches(exact, c, lights[i].range);
+                            tight += touches ? 1 : 0;
+                            missing += touches && !inList ? 1 : 0;
+                            // Spheres across the eye's plane go to every tile of their slices.
+                            if (c.z + lights[i].range * 1.001 < 0.0)
+                                extra += inList && !sphereTouches(loose, c,
+                                                                  lights[i].range * 1.001 + 1e-3)
+                                             ? 1
+                                             : 0;
+                        }
+                    }
+            CHECK(missing == 0);
+            CHECK(extra == 0);
+            CHECK(tight > 1000); // the test exercises many pairs
+            CHECK(assigned >= tight);
+        }
+    }
+
+    TEST_CASE("light clusters: every point in a light's range finds the light in its cluster") {
+        const FrameContext frame = clusterFrame(1280, 720);
+        const auto lights = randomLights(frame, 200);
+        LightClusters clusters;
+        clusters.build(frame, lights);
+        const glm::dmat4 viewProjection =
+            frame.projection * frame.view * frame.fromCameraRelative();
+        std::mt19937 random(11);
+        std::uniform_real_distribution<double> unit(-1.0, 1.0);
+        size_t tested = 0, lost = 0;
+        for (uint32_t i = 0; i < lights.size(); ++i) {
+            if (!(lights[i].range > 0.0))
+                continue;
+            for (int sample = 0; sample < 400; ++sample) {
+                glm::dvec3 offset(unit(random), unit(random), unit(random));
+                if (glm::length(offset) > 1.0)
+                    continue;
+                const glm::dvec3 p = lights[i].position + offset * lights[i].range;
+                const glm::dvec4 clip = viewProjection * glm::dvec4(p, 1.0);
+                // Only points the camera rasterises (inside the clip volume).
+                if (clip.w <= frame.nearPlane || std::abs(clip.x) > clip.w ||
+                    std::abs(clip.y) > clip.w)
+                    continue;
+                const glm::dvec2 pixel((clip.x / clip.w * 0.5 + 0.5) * frame.width,
+                                       (clip.y / clip.w * 0.5 + 0.5) * frame.height);
+                const double depth = glm::dot(p, clusters.viewForward());
+                ++tested;
+                lost += listed(clusters, clusters.clusterAt(pixel, depth), i) ? 0 : 1;
+            }
+        }
+        CHECK(tested > 5000);
+        CHECK(lost == 0);
+    }
+
+    TEST_CASE("light clusters: orthographic frames are not clustered") {
+        FrameContext frame = clusterFrame(64, 64);
+        CHECK(LightClusters::supports(frame));
+        Camera ortho;
+        ortho.type = Camera::Type::Orthographic;
+        ortho.xmag = ortho.ymag = 5.0;
+        ortho.znear = 0.1;
+        ortho.zfar = 100.0;
+        frame.projection = ortho.projection(1.0);
+        CHECK_FALSE(LightClusters::supports(frame));
+    }
+}
