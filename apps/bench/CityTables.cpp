@@ -14,11 +14,12 @@ namespace penumbra::bench {
 namespace {
 
 const std::vector<std::string> kCityColumns = {
-    "table",   "buildings", "visible_buildings", "visible_pct", "lights",
-    "culling", "clustered", "main_draws",        "shadow_ms",   "main_ms",
-    "gpu_ms",  "wall_ms",   "main_ratio",        "wall_ratio",  "allocs_per_frame"};
+    "table",   "city",       "buildings",  "visible_buildings", "visible_pct", "lights",
+    "culling", "clustered",  "main_draws", "shadow_ms",         "main_ms",     "gpu_ms",
+    "wall_ms", "main_ratio", "wall_ratio", "allocs_per_frame"};
 
 struct CityRow {
+    size_t city = 0; // buildings of the full city (the visible-only scene holds fewer)
     CitySceneInfo info;
     Measurement measurement;
     bool culling = true, clustered = false;
@@ -37,7 +38,9 @@ public:
         s.height = mOptions.height;
         s.motionBlur.enabled = false;
         s.frustumCulling = culling;
-        s.clusteredLightThreshold = clustered ? RenderSettings{}.clusteredLightThreshold : 0;
+        // Clustered rows cluster from the first ranged light, so every light count measures the
+        // clustered loop; the others loop over every light.
+        s.clusteredLightThreshold = clustered ? 1 : 0;
         return s;
     }
 
@@ -45,6 +48,7 @@ public:
         CitySceneOptions sized = city;
         sized.aspect = double(mOptions.width) / double(mOptions.height);
         CityRow row;
+        row.city = city.buildings;
         Scene scene = buildCityScene(sized, &row.info);
         row.culling = culling;
         mRenderer.forgetScene();
@@ -71,7 +75,8 @@ public:
         };
         const size_t full = row.info.visibleBuildings;
         mTable.addRow(
-            {table, std::to_string(row.info.buildings), std::to_string(full),
+            {table, std::to_string(row.city), std::to_string(row.info.buildings),
+             std::to_string(full),
              formatNumber(100.0 * double(full) / double(std::max<size_t>(row.info.buildings, 1)),
                           1),
              std::to_string(row.info.lights), row.culling ? "on" : "off",
@@ -161,7 +166,7 @@ int runCityTables(const BenchOptions& options, Renderer& renderer) {
             rows += 3;
         }
         run.writeLast(markdown, rows,
-                      {"table", "buildings", "visible_buildings", "visible_pct", "culling",
+                      {"table", "city", "buildings", "visible_buildings", "visible_pct", "culling",
                        "main_draws", "shadow_ms", "main_ms", "wall_ms", "main_ratio", "wall_ratio",
                        "allocs_per_frame"});
     }

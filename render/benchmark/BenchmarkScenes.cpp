@@ -348,10 +348,11 @@ Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
         glm::quatLookAt(glm::normalize(glm::dvec3(-0.4, -1.0, -0.6)), glm::dvec3(0, 1, 0));
     scene.sceneRoots.front().roots.push_back(scene.addNode(sunNode));
 
-    // Street lamps: at the intersections and mid-blocks (cell corners and edge midpoints), the
-    // ones nearest a point 40 m ahead of the camera first.
+    // Street lamps: at the intersections (cell corners, 12 m apart), the ones nearest a point
+    // 40 m ahead of the camera first; past the intersections, at the mid-blocks.
     if (options.lights > 0) {
         struct Spot {
+            bool midBlock;
             double distance;
             glm::dvec3 position;
         };
@@ -363,11 +364,14 @@ Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
                      {glm::dvec2(0.5, 0.5), glm::dvec2(0.5, 0.0), glm::dvec2(0.0, 0.5)}) {
                     glm::dvec3 p =
                         cellCentre(double(column) - at.x, double(row) - at.y) + glm::dvec3(0, 5, 0);
-                    spots.push_back({glm::length(p - focus), p});
+                    spots.push_back({at.x != at.y, glm::length(p - focus), p});
                 }
         // Equal distances keep the generation order (stable): the same lamps every run.
-        std::stable_sort(spots.begin(), spots.end(),
-                         [](const Spot& a, const Spot& b) { return a.distance < b.distance; });
+        std::stable_sort(spots.begin(), spots.end(), [](const Spot& a, const Spot& b) {
+            if (a.midBlock != b.midBlock)
+                return b.midBlock;
+            return a.distance < b.distance;
+        });
         const size_t lamps = std::min(options.lights, spots.size());
         for (size_t i = 0; i < lamps; ++i) {
             Light lamp;

@@ -50,7 +50,7 @@ struct CitySceneInfo {
 // A square grid of box buildings on 12 m cells (8 m footprints, 4 m streets), one node each,
 // heights 6..40 m from a fixed hash of the cell (deterministic: the same scene on every run),
 // three materials; a ground plane; a sun (3 lux, casting); `lights` point lights 5 m above the
-// streets (intersections and mid-blocks, nearest to a point 40 m ahead of the camera first),
+// streets (at the intersections nearest a point 40 m ahead of the camera first, then mid-blocks),
 // range 10 m (KHR_lights_punctual: nothing beyond it), 120 cd, casting no shadows; one camera at
 // 1.7 m in a street near the centre looking along it, 0.8 rad field of view, far plane 300 m (at
 // 10 000 buildings it sees about 4% of them).

@@ -31,8 +31,8 @@ set_tests_properties("soak: 600 frames of the bundled scene keep resident memory
 # Steady-state frames allocate nothing: its own program, since it replaces operator new/delete.
 add_executable(penumbra-steady-state-tests main.cpp GlObjectCensus.cpp RobustnessContext.cpp
     SteadyStateAllocationTest.cpp)
-target_link_libraries(penumbra-steady-state-tests PRIVATE render render_platform scenegraph
-    allocation_counter doctest::doctest GLEW::GLEW)
+target_link_libraries(penumbra-steady-state-tests PRIVATE render render_benchmark
+    render_platform scenegraph allocation_counter doctest::doctest GLEW::GLEW)
 target_compile_definitions(penumbra-steady-state-tests PRIVATE
     PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}"

@@ -10,10 +10,15 @@
 
 #include "render/Renderer.h"
 #include "render/benchmark/AllocationCounter.h"
+#include "render/benchmark/BenchmarkScenes.h"
 #include "render/core/CameraView.h"
 #include "scenegraph/GltfLoader.h"
 
 #include <doctest/doctest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <numbers>
 
 using namespace penumbra;
 
@@ -91,6 +96,57 @@ TEST_CASE("steady state: a running Fox and a morphing cube allocate nothing per 
                      "/Models/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf");
 }
 #endif
+
+// Culling and clustered light lists: a street camera of the generated city turning on the spot,
+// so the items in view and the cluster lists change every frame. After one full turn every
+// list has met its largest size; the second turn allocates nothing.
+TEST_CASE("steady state: a turning camera in the clustered, culled city allocates nothing") {
+    auto context = test::makeRobustnessContext();
+    CitySceneOptions options;
+    options.buildings = 400;
+    options.lights = 64;
+    options.aspect = 64.0 / 36.0;
+    Scene city = buildCityScene(options);
+    city.update(0.0);
+    const CameraView street = CameraView::fromNode(city, city.cameraNodes().front());
+    constexpr int kTurn = 12; // frames per turn
+    auto turned = [&](int frame) {
+        const double angle = 2.0 * std::numbers::pi * double(frame % kTurn) / kTurn;
+        return glm::rotate(street.world, angle, glm::dvec3(0.0, 1.0, 0.0));
+    };
+    Renderer renderer(PENUMBRA_SHADER_DIR);
+    RenderSettings settings;
+    settings.width = 64;
+    settings.height = 36;
+    settings.shadows.mapSize = 256;
+    auto renderFrame = [&](int frame) {
+        CameraView view = street;
+        view.world = turned(frame);
+        view.previousWorld = turned(frame - 1 + kTurn);
+        return renderer.render(city, view, settings);
+    };
+    for (int frame = 0; frame < kTurn; ++frame)
+        renderFrame(frame);
+    const test::GlObjectCensus before = test::takeGlCensus();
+    size_t allocations = 0, clustered = 0, culled = 0, blurred = 0;
+    for (int frame = kTurn; frame < 2 * kTurn; ++frame) {
+        FrameStats stats;
+        {
+            AllocationCounter counter;
+            stats = renderFrame(frame);
+            allocations += counter.count();
+        }
+        clustered += stats.clusteredLights ? 1 : 0;
+        culled += stats.outOfView > 0 ? 1 : 0;
+        blurred += stats.blurRan ? 1 : 0;
+    }
+    const test::GlObjectCensus after = test::takeGlCensus();
+    CHECK_MESSAGE(allocations == 0, allocations << " heap allocations in " << kTurn << " frames");
+    CHECK_MESSAGE(after == before, "before: ", before.describe(), "; after: ", after.describe());
+    CHECK(clustered == kTurn);
+    CHECK(culled == kTurn);
+    CHECK(blurred == kTurn);
+}
 
 TEST_CASE("steady state: the allocation counter sees an allocation") {
     static int* volatile sink = nullptr; // volatile: the new cannot be optimised away
