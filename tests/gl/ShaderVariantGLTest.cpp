@@ -76,6 +76,30 @@ TEST_SUITE("gl") {
         CHECK(find(uniforms, "uLightCount") != nullptr);
     }
 
+    TEST_CASE("phong variant: clustered light lists add their uniforms, unlit drops them") {
+        requireGlContext();
+        ShaderLibrary library;
+        PhongVariant plain;
+        plain.flags = PhongVariant::DirectionalLights | PhongVariant::PointLights;
+        PhongVariant clustered = plain;
+        clustered.flags |= PhongVariant::ClusteredLights;
+        const char* clusterUniforms[] = {"uClusterGrid", "uClusterTile", "uClusterDepth",
+                                         "uViewForward", "uGlobalLightCount"};
+        const auto plainUniforms = uniformsOf(library, plain);
+        const auto clusteredUniforms = uniformsOf(library, clustered);
+        INFO(names(clusteredUniforms));
+        for (const char* name : clusterUniforms) {
+            CAPTURE(name);
+            CHECK(find(plainUniforms, name) == nullptr);
+            CHECK(find(clusteredUniforms, name) != nullptr);
+        }
+        CHECK(plain.key() != clustered.key());
+        // An unlit material reads no light, clustered or not: the same variant.
+        clustered.flags |= PhongVariant::Unlit;
+        plain.flags |= PhongVariant::Unlit;
+        CHECK(clustered.normalized().key() == plain.normalized().key());
+    }
+
     TEST_CASE("phong variant: textures, mask and spot lights add exactly their uniforms") {
         requireGlContext();
         ShaderLibrary library;
