@@ -45,19 +45,17 @@ void LightClusters::build(const FrameContext& frame, std::span<const Light> ligh
             i == kTilesY - 1 ? kInfinity : 2.0 * double((i + 1) * mTileSize.y + 1) / mHeight - 1.0;
     }
 
-    // Header and the unranged lights first; each ranged light's reach, counted per cluster.
+    // Each ranged light's reach; a light that reaches every cluster (or has no range) goes to
+    // the unranged list instead, listed once rather than in every cluster.
     mReach.resize(lights.size());
     mGlobalCount = 0;
-    for (const Light& light : lights)
-        mGlobalCount += light.range > 0.0 ? 0 : 1;
-    mData.assign(size_t(globalOffset()) + mGlobalCount, 0u);
-    uint32_t global = globalOffset();
     for (size_t i = 0; i < lights.size(); ++i) {
         const Light& light = lights[i];
         Reach& reach = mReach[i];
         reach = Reach{};
         if (!(light.range > 0.0)) {
-            mData[global++] = uint32_t(i);
+            reach.global = true;
+            ++mGlobalCount;
             continue;
         }
         const glm::dvec3 centre = glm::dvec3(mView * glm::dvec4(light.position, 1.0));
@@ -68,6 +66,21 @@ void LightClusters::build(const FrameContext& frame, std::span<const Light> ligh
             continue;
         reach.x = columns(centre, radius);
         reach.y = rows(centre, radius);
+        const bool everywhere = reach.z.first == 0 && reach.z.last == kSlices - 1 &&
+                                reach.x.first == 0 && reach.x.last == kTilesX - 1 &&
+                                reach.y.first == 0 && reach.y.last == kTilesY - 1;
+        if (everywhere) {
+            reach = Reach{};
+            reach.global = true;
+            ++mGlobalCount;
+        }
+    }
+    // Header and the unranged lights, in light order.
+    mData.assign(size_t(globalOffset()) + mGlobalCount, 0u);
+    uint32_t global = globalOffset();
+    for (size_t i = 0; i < mReach.size(); ++i) {
+        if (mReach[i].global)
+            mData[global++] = uint32_t(i);
     }
     auto forEachCluster = [](const Reach& reach, auto&& f) {
         for (int z = reach.z.first; z <= reach.z.last; ++z)
@@ -155,6 +168,10 @@ int LightClusters::clusterAt(glm::dvec2 pixel, double depth) const {
     const int x = std::clamp(int(std::floor(pixel.x)) / mTileSize.x, 0, kTilesX - 1);
     const int y = std::clamp(int(std::floor(pixel.y)) / mTileSize.y, 0, kTilesY - 1);
     return (sliceOf(depth) * kTilesY + y) * kTilesX + x;
+}
+
+std::span<const uint32_t> LightClusters::globalLights() const {
+    return {mData.data() + globalOffset(), mGlobalCount};
 }
 
 std::span<const uint32_t> LightClusters::clusterLights(int cluster) const {

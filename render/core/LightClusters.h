@@ -5,7 +5,8 @@
 // down to the eye, the last one to infinity), and each cluster lists the ranged point and spot
 // lights whose range sphere may reach it. The main pass's fragment loops over its cluster's list
 // and over the lights without a range (directional, or an infinite range), which are listed
-// once. Pure math (no GL); the CPU builds the lists each frame (lights are few hundred).
+// once (with the ranged lights whose sphere reaches every cluster). Pure math (no GL); the CPU
+// builds the lists each frame (lights are few hundred).
 //
 // Assignment is conservative: a cluster gets a light when the sphere (grown by 1e-4 of its
 // radius) is not wholly outside any of the cluster's six planes, with the tiles grown by one
@@ -17,6 +18,7 @@
 // Layout of data() (the shader's `clusterData[]`, uint): per cluster (index
 // (slice * kTilesY + tileY) * kTilesX + tileX) its first index and count into data(); then the
 // unranged lights' indices (globalOffset(), globalCount()); then the per-cluster lists.
+// A light is in the unranged list or in cluster lists, never in both.
 
 #include "render/core/FrameContext.h"
 
@@ -61,8 +63,9 @@ public:
     // The cluster phong.frag picks for a fragment at `pixel` (window coordinates, y up, as
     // gl_FragCoord) and view depth `depth` (the same formula, in double).
     int clusterAt(glm::dvec2 pixel, double depth) const;
-    // The lights of one cluster, ranged ones only (into data()).
+    // The lights of one cluster, ranged ones only (into data()), and the unranged list.
     std::span<const uint32_t> clusterLights(int cluster) const;
+    std::span<const uint32_t> globalLights() const;
 
 private:
     // Which tiles or slices a sphere may reach: [first, last], empty when first > last.
@@ -86,8 +89,9 @@ private:
 
     struct Reach {
         Span x, y, z;
+        bool global = false; // in the unranged list
     };
-    std::vector<Reach> mReach; // per light; empty spans for unranged lights
+    std::vector<Reach> mReach; // per light; empty spans for the unranged list's lights
     std::vector<uint32_t> mData;
     uint32_t mGlobalCount = 0;
 };

@@ -1,7 +1,8 @@
 // Clustered light lists (RenderSettings::clusteredLightThreshold, render/core/LightClusters.h):
-// 64 ranged point lights over a floor and boxes, plus a shadowed sun, a shadowed ranged spot and
-// an unranged point light, render the same image clustered and looping over every light; the
-// variant is taken only from the threshold's count of ranged lights on.
+// 64 ranged point lights over a floor and boxes, plus a shadowed sun, a shadowed ranged spot, an
+// unranged point light and one whose range reaches everything, render the same image clustered and
+// looping over every light; the variant is taken only from the threshold's count of ranged lights
+// on.
 
 #include "GlTestContext.h"
 #include "TestScenes.h"
@@ -42,6 +43,10 @@ Scene makeLitStreet(int rangedLights) {
     far.intensity = 30.0f;
     far.castsShadows = false; // unranged: lit everywhere
     builder.addLight(far, aimAlong(glm::dvec3(-6.0, 6.0, -20.0), glm::dvec3(0.0, -1.0, 0.0)));
+    Light wide = far; // ranged, but reaching every cluster: the unranged list's
+    wide.range = 500.0f;
+    wide.intensity = 10.0f;
+    builder.addLight(wide, aimAlong(glm::dvec3(5.0, 4.0, -8.0), glm::dvec3(0.0, -1.0, 0.0)));
     for (int i = 0; i < rangedLights; ++i) {
         Light lamp;
         lamp.type = LightType::Point;
@@ -97,7 +102,7 @@ TEST_SUITE("gl") {
         const Frame clustered = renderFrame(scene, clusterSettings(16));
         CHECK_FALSE(full.stats.clusteredLights);
         CHECK(clustered.stats.clusteredLights);
-        CHECK(clustered.stats.lightCount == 67);
+        CHECK(clustered.stats.lightCount == 68);
         int maxDifference = 0;
         size_t differing = 0;
         for (size_t i = 0; i < full.display.pixels.size(); ++i) {
@@ -121,7 +126,7 @@ TEST_SUITE("gl") {
 
     TEST_CASE("clustered lights: taken from the threshold's count of ranged lights on") {
         requireGlContext();
-        const Scene scene = makeLitStreet(15); // 16 ranged with the spot
+        const Scene scene = makeLitStreet(14); // 16 ranged with the spot and the wide light
         CHECK(renderFrame(scene, clusterSettings(16)).stats.clusteredLights);
         CHECK_FALSE(renderFrame(scene, clusterSettings(17)).stats.clusteredLights);
         CHECK_FALSE(renderFrame(scene, clusterSettings(0)).stats.clusteredLights);

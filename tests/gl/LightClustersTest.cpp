@@ -92,9 +92,13 @@ bool sphereTouches(const Cell& cell, glm::dvec3 centre, double radius) {
     });
 }
 
-bool listed(const LightClusters& clusters, int cluster, uint32_t light) {
-    const auto lights = clusters.clusterLights(cluster);
+bool inList(std::span<const uint32_t> lights, uint32_t light) {
     return std::find(lights.begin(), lights.end(), light) != lights.end();
+}
+
+// In the cluster's list or in the unranged one (which every cluster reads).
+bool listed(const LightClusters& clusters, int cluster, uint32_t light) {
+    return inList(clusters.clusterLights(cluster), light) || inList(clusters.globalLights(), light);
 }
 
 std::vector<LightClusters::Light> randomLights(const FrameContext& frame, size_t count) {
@@ -128,10 +132,13 @@ TEST_SUITE("render_core") {
             const auto lights = randomLights(frame, 300);
             LightClusters clusters;
             clusters.build(frame, lights);
-            size_t unranged = 0;
-            for (const auto& light : lights)
-                unranged += light.range > 0.0 ? 0 : 1;
-            CHECK(clusters.globalCount() == unranged);
+            // The unranged lights, in order, and no light in both kinds of list.
+            std::vector<uint32_t> unranged;
+            for (uint32_t i = 0; i < lights.size(); ++i)
+                if (!(lights[i].range > 0.0))
+                    unranged.push_back(i);
+            const auto global = clusters.globalLights();
+            CHECK(std::vector<uint32_t>(global.begin(), global.end()) == unranged);
             const glm::dmat4 view = frame.view * frame.fromCameraRelative();
             size_t missing = 0, extra = 0, assigned = 0, tight = 0;
             for (int z = 0; z < LightClusters::kSlices; ++z)
@@ -141,26 +148,27 @@ TEST_SUITE("render_core") {
                             (z * LightClusters::kTilesY + y) * LightClusters::kTilesX + x;
                         const auto list = clusters.clusterLights(cluster);
                         CHECK(std::is_sorted(list.begin(), list.end()));
+                        for (uint32_t light : list)
+                            CHECK_FALSE(inList(clusters.globalLights(), light));
                         const Cell exact = cellOf(frame, clusters, x, y, z, 0.0, 0.0);
                         const Cell loose = cellOf(frame, clusters, x, y, z, 2.0, 2e-3);
                         for (uint32_t i = 0; i < lights.size(); ++i) {
-                            if (!(lights[i].range > 0.0)) {
-                                CHECK_FALSE(listed(clusters, cluster, i));
+                            if (!(lights[i].range > 0.0))
                                 continue;
-                            }
                             const glm::dvec3 c =
                                 glm::dvec3(view * glm::dvec4(lights[i].position, 1.0));
-                            const bool inList = listed(clusters, cluster, i);
-                            assigned += inList ? 1 : 0;
+                            const bool assignedHere = inList(list, i);
+                            assigned += assignedHere ? 1 : 0;
                             const bool touches = sphereTouches(exact, c, lights[i].range);
                             tight += touches ? 1 : 0;
-                            missing += touches && !inList ? 1 : 0;
+                            missing += touches && !listed(clusters, cluster, i) ? 1 : 0;
                             // Spheres across the eye's plane go to every tile of their slices.
                             if (c.z + lights[i].range * 1.001 < 0.0)
-                                extra += inList && !sphereTouches(loose, c,
-                                                                  lights[i].range * 1.001 + 1e-3)
-                                             ? 1
-                                             : 0;
+                                extra +=
+                                    assignedHere &&
+                                            !sphereTouches(loose, c, lights[i].range * 1.001 + 1e-3)
+                                        ? 1
+                                        : 0;
                         }
                     }
             CHECK(missing == 0);
@@ -202,6 +210,29 @@ TEST_SUITE("render_core") {
         }
         CHECK(tested > 5000);
         CHECK(lost == 0);
+    }
+
+    TEST_CASE("light clusters: a light that reaches every cluster is listed once") {
+        const FrameContext frame = clusterFrame(320, 180);
+        std::vector<LightClusters::Light> lights(3);
+        lights[0].position = glm::dvec3(0.0, 3.0, 0.0); // above the camera, reaching past far
+        lights[0].range = 1000.0;
+        lights[1].position = glm::dvec3(0.0, 0.0, 0.0); // unranged
+        lights[2].position = glm::dvec3(-20.0, 0.0, -30.0);
+        lights[2].range = 5.0;
+        LightClusters clusters;
+        clusters.build(frame, lights);
+        const auto global = clusters.globalLights();
+        CHECK(std::vector<uint32_t>(global.begin(), global.end()) == std::vector<uint32_t>{0, 1});
+        size_t withSmall = 0;
+        for (int cluster = 0; cluster < LightClusters::kClusterCount; ++cluster) {
+            const auto list = clusters.clusterLights(cluster);
+            CHECK((list.empty() || (list.size() == 1 && list[0] == 2)));
+            withSmall += list.size();
+        }
+        CHECK(withSmall > 0);
+        CHECK(withSmall < 40); // a 5 m sphere 36 m away covers few clusters
+        CHECK(clusters.data().size() == size_t(2 * LightClusters::kClusterCount) + 2 + withSmall);
     }
 
     TEST_CASE("light clusters: orthographic frames are not clustered") {
