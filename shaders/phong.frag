@@ -13,7 +13,7 @@
 // NORMAL_MAP (texture and tangents), METALLIC_ROUGHNESS_TEXTURE (per-texel m_d, m_s and s, as
 // common/material_mapping.glsl), OCCLUSION_TEXTURE (the ambient term), VERTEX_COLORS, ALPHA_MASK, ALPHA_BLEND, UNLIT,
 // DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
-// SHADOW_CUBES, SHUTTER_VELOCITY (velocities between the shutter's open and close matrices)
+// SHADOW_CUBES, SHUTTER_VELOCITY (velocities between the shutter's open and close matrices),
 // SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors) and CLUSTERED_LIGHTS (the loop
 // walks the fragment's cluster list, common/light_clusters.glsl) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
 // 2D map i, the next SHADOW_CUBES lights cube map i, and the rest cast no shadow.
