@@ -1,5 +1,8 @@
 #include "ControlPanel.h"
 
+#include "SettingsPanelModel.h"
+#include "SettingsWidgets.h"
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -22,16 +25,20 @@ bool enumCombo(const char* label, Enum& value, const std::array<const char*, N>&
     return true;
 }
 
-// Power-of-two shadow-map sizes in RenderSettings' range; `allowDefault` adds "default" (0).
-bool mapSizeCombo(const char* label, int& size, bool allowDefault) {
+// A light's shadow-map size: "default" (0, the global map size) or a power of two in the schema's
+// range.
+bool lightMapSizeCombo(const char* label, int& size) {
     static constexpr std::array<int, 7> kSizes{128, 256, 512, 1024, 2048, 4096, 8192};
+    static const double kLargest = findSetting("shadows.mapSizePerLight")->range.max;
     char preview[16];
     std::snprintf(preview, sizeof preview, size > 0 ? "%d" : "default", size);
     bool changed = false;
     if (ImGui::BeginCombo(label, preview)) {
-        if (allowDefault && ImGui::Selectable("default", size <= 0))
+        if (ImGui::Selectable("default", size <= 0))
             size = 0, changed = true;
         for (int candidate : kSizes) {
+            if (candidate > kLargest)
+                break;
             char text[16];
             std::snprintf(text, sizeof text, "%d", candidate);
             if (ImGui::Selectable(text, size == candidate))
@@ -142,50 +149,21 @@ void animationSection(ViewerState& state, PanelActions& actions) {
 }
 
 void shadowSection(ViewerState& state) {
-    if (!ImGui::CollapsingHeader("Shadows"))
+    if (!ImGui::CollapsingHeader(panelSectionTitle("shadows")))
         return;
-    ShadowSettings& s = state.settings.shadows;
-    ImGui::Checkbox("shadows", &s.enabled);
-    mapSizeCombo("map size", s.mapSize, false);
-    enumCombo("PCF", s.pcf,
-              std::array{"hw 2x2", "grid 4", "grid 16", "grid 64", "poisson", "nearest"});
-    if (s.pcf == PcfMode::Poisson)
-        ImGui::SliderFloat("poisson radius", &s.poissonRadius, 0.5f, 16.0f, "%.2f texels");
-    ImGui::SliderFloat("constant bias", &s.constantBias, 0.0f, 0.1f, "%.5f",
-                       ImGuiSliderFlags_Logarithmic);
-    ImGui::SliderFloat("slope bias", &s.slopeBias, 0.0f, 16.0f, "%.2f");
-    ImGui::SliderFloat("slope units", &s.slopeBiasUnits, 0.0f, 1024.0f, "%.1f",
-                       ImGuiSliderFlags_Logarithmic);
-    ImGui::SliderFloat("normal offset", &s.normalOffset, 0.0f, 8.0f, "%.2f");
+    settingsWidgets("shadows", state.settings);
 }
 
 void motionBlurSection(ViewerState& state) {
-    if (!ImGui::CollapsingHeader("Motion blur"))
+    if (!ImGui::CollapsingHeader(panelSectionTitle("motionBlur")))
         return;
-    MotionBlurSettings& m = state.settings.motionBlur;
-    ImGui::Checkbox("motion blur", &m.enabled);
-    ImGui::SliderInt("samples", &m.samples, 1, 64);
-    ImGui::SliderFloat("shutter", &m.shutter, 0.0f, 1.0f, "%.2f");
-    ImGui::SliderFloat("max blur", &m.maxBlurPixels, 0.0f, 512.0f, "%.0f px");
-    enumCombo("velocity", m.source, std::array{"object", "camera"});
-    ImGui::Checkbox("bilinear taps", &m.bilinearTaps);
-    ImGui::Checkbox("inside the display pass", &m.fuseWithDisplay);
+    settingsWidgets("motionBlur", state.settings);
 }
 
 void displaySection(ViewerState& state, PanelActions& actions) {
-    if (!ImGui::CollapsingHeader("Display"))
+    if (!ImGui::CollapsingHeader(panelSectionTitle("display")))
         return;
-    RenderSettings& r = state.settings;
-    enumCombo("tone map", r.toneMapping, std::array{"clamp", "reinhard", "aces"});
-    ImGui::SliderFloat("exposure", &r.exposure, 0.01f, 100.0f, "%.3f",
-                       ImGuiSliderFlags_Logarithmic);
-    ImGui::ColorEdit3("ambient", &r.ambient.x, ImGuiColorEditFlags_Float);
-    ImGui::ColorEdit3("background", &r.clearColor.x, ImGuiColorEditFlags_Float);
-    enumCombo("spot falloff", r.spotFalloff, std::array{"smooth", "linear"});
-    ImGui::Checkbox("default light", &r.defaultLight);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("a directional light for scenes without lights");
-    ImGui::Checkbox("GPU timers", &r.gpuTimers);
+    settingsWidgets("display", state.settings);
     actions.vsyncChanged |= ImGui::Checkbox("vsync", &state.vsync);
     actions.reloadShaders |= ImGui::Button("Reload shaders");
 }
@@ -204,7 +182,7 @@ void lightSection(ViewerState& state) {
         ImGui::Checkbox("casts shadows", &state.lights[i].castsShadows);
         if (sizes.size() <= i)
             sizes.resize(i + 1, 0);
-        mapSizeCombo("shadow map", sizes[i], true);
+        lightMapSizeCombo("shadow map", sizes[i]);
         ImGui::PopID();
     }
 }

@@ -32,6 +32,8 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::ClusteredLights, "CLUSTERED_LIGHTS"},
     {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
     {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
+    {PhongVariant::SpecularTexture, "SPECULAR_TEXTURE"},
+    {PhongVariant::SpecularColorTexture, "SPECULAR_COLOR_TEXTURE"},
 };
 
 } // namespace
