@@ -15,8 +15,9 @@
 // common/material_mapping.glsl), OCCLUSION_TEXTURE (the ambient term), SPECULAR_TEXTURE and
 // SPECULAR_COLOR_TEXTURE (KHR_materials_specular: the dielectric F0), VERTEX_COLORS, ALPHA_MASK,
 // ALPHA_BLEND, UNLIT, DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
-// SHADOW_CUBES, SHUTTER_VELOCITY (velocities between the shutter's open and close matrices)
-// and SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors), DISPLAY_OUTPUT with
+// SHADOW_CUBES, SHUTTER_VELOCITY (velocities between the shutter's open and close matrices),
+// SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors), CLUSTERED_LIGHTS (the loop
+// walks the fragment's cluster list, common/light_clusters.glsl) and DISPLAY_OUTPUT with
 // TONE_MAPPING (common/display_encoding.glsl) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
 // 2D map i, the next SHADOW_CUBES lights cube map i, and the rest cast no shadow.
 #include "common/bindings.glsl"
@@ -128,6 +129,9 @@ const int kLightCount = LIGHT_COUNT; // a constant loop bound: the JIT unrolls t
 #else
 uniform int uLightCount;
 #define kLightCount uLightCount
+#endif
+#ifdef CLUSTERED_LIGHTS
+#include "common/light_clusters.glsl"
 #endif
 #ifdef SPOT_LIGHTS
 uniform bool uLinearSpotRamp;
@@ -335,7 +339,12 @@ void main() {
 
     vec3 L;
     float attenuation;
+#ifdef CLUSTERED_LIGHTS
+    LightCursor cursor = clusterLights();
+    for (int i = nextLight(cursor); i >= 0; i = nextLight(cursor)) {
+#else
     for (int i = 0; i < kLightCount; ++i) {
+#endif
         Light light = lights[i];
         if (!incidence(light, L, attenuation))
             continue;

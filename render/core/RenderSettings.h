@@ -143,6 +143,14 @@ struct RenderSettings {
     // targets and the display pass; the image is the same up to the HDR target's 16-bit
     // rounding (1 level at most).
     bool keepHdr = false;
+    // View-frustum culling: the main pass skips primitives whose world bounds lie outside the
+    // camera's clip volume (they still cast shadows). The same image either way.
+    bool frustumCulling = true;
+    // Clustered light lists: with at least this many ranged point and spot lights (and a
+    // perspective camera) each fragment loops only over the lights whose range reaches its
+    // screen tile and depth slice (16 x 9 x 24 clusters), plus the directional and unranged
+    // lights. 0: never. The same image up to float rounding (docs/rendering.md). 0..65536.
+    int clusteredLightThreshold = 16;
 
     // Empty when every value is in the schema's range, else e.g.
     // "shadows.mapSize = 0 is outside 1..8192".

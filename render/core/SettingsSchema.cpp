@@ -184,6 +184,16 @@ std::vector<Setting> makeSchema() {
         flag("shadowFactorOutput", "", "", "",
              "lights 0..3's shadow factors in a float target (set by --reference)",
              [](R& s) -> bool& { return s.shadowFactorOutput; }),
+        // Culling and clustered light lists (docs/rendering.md). (RenderSettings::keepHdr is not
+        // a setting of the image: the programs set it where they write HDR output.)
+        flag("frustumCulling", "--no-culling", "frustumCulling", "frustum culling",
+             "the main pass skips primitives outside the view frustum (same image)",
+             [](R& s) -> bool& { return s.frustumCulling; }),
+        integer("clusteredLightThreshold", "--cluster-threshold", "clusteredLightThreshold",
+                "cluster threshold", {.min = 0, .max = 65536, .sliderMin = 0, .sliderMax = 256},
+                "ranged point and spot lights from which the main pass uses clustered light "
+                "lists (0: never)",
+                [](R& s) -> int& { return s.clusteredLightThreshold; }),
     };
     Setting perLight;
     perLight.key = "shadows.mapSizePerLight";

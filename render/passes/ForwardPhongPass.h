@@ -12,6 +12,7 @@
 #include "render/DrawList.h"
 #include "render/GpuLight.h"
 #include "render/RenderTargets.h"
+#include "render/core/LightClusters.h"
 #include "render/core/RenderSettings.h"
 #include "render/core/ShutterMotion.h"
 #include "render/gl/GlHandle.h"
@@ -47,6 +48,9 @@ public:
         // sRGB) and depth, no HDR colour, no velocity. Needs no blended draws (they blend in
         // linear colour) and no shadow-factor output.
         bool toDisplay = false;
+        // The frame's clustered light lists, built for `lights`; null: every fragment loops over
+        // every light.
+        const LightClusters* clusters = nullptr;
     };
     struct Counts {
         size_t draws = 0;
@@ -60,7 +64,8 @@ public:
     Counts execute(const Inputs& inputs);
 
     // The frame's part of the variant: light types present, shadow map counts, PCF mode,
-    // shutter velocities, the shadow-factor output and the display output's tone mapping.
+    // shutter velocities, the shadow-factor output, the display output's tone mapping and
+    // clustered light lists.
     static PhongVariant frameVariant(const Inputs& inputs);
     // The variant of one primitive in a frame (material and primitive flags added).
     static PhongVariant variantFor(GpuScene& gpuScene, const GpuPrimitive& primitive,
@@ -87,6 +92,7 @@ private:
         GLint specularTexcoord, specularTransform, specularColorTexcoord, specularColorTransform;
         GLint iorF0, specularFactor, specularColorFactor;
         GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth, exposure;
+        GLint clusterGrid, clusterTile, clusterDepth, viewForward, globalLightCount;
         DeformationBuffers::Uniforms deformation;
     };
     struct PreparedDraw {
@@ -103,6 +109,8 @@ private:
     std::vector<PreparedDraw> mPrepared; // reused every frame
     GlBuffer mLightBuffer;
     size_t mLightCapacity = 0;
+    GlBuffer mClusterBuffer;
+    size_t mClusterCapacity = 0; // uints
     // Per 2D map: constant bias, near, far, 1 for a perspective (spot) map; phong.frag's
     // uShadowDepth, a uniform (not the light buffer) because the fragment stage reads it per map.
     glm::vec4 mShadowDepth[MAX_SHADOW_MAPS_2D];

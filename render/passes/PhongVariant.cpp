@@ -31,6 +31,7 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::Skinning, "SKINNING"},
     {PhongVariant::MorphTargets, "MORPH_TARGETS"},
     {PhongVariant::Instancing, "INSTANCING"},
+    {PhongVariant::ClusteredLights, "CLUSTERED_LIGHTS"},
     {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
     {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
     {PhongVariant::SpecularTexture, "SPECULAR_TEXTURE"},

@@ -183,10 +183,16 @@ TEST_SUITE("settings schema") {
                                    formatSettingNumber(s.range.min) + ".." +
                                    formatSettingNumber(s.range.max));
             RenderSettings settings;
-            CHECK(parseCli({s.cliFlag, formatSettingNumber(bad)}, settings) ==
-                  s.cliFlag + ": " + message);
-            CHECK(parseSuite({{s.jsonKey, bad}}, settings) ==
-                  "/s/s.json: case 0 (c): settings: " + message);
+            // (An entry without a flag or suite key is checked by validate() alone.)
+            if (!s.cliFlag.empty())
+                CHECK(parseCli({s.cliFlag, formatSettingNumber(bad)}, settings) ==
+                      s.cliFlag + ": " + message);
+            if (!s.jsonKey.empty())
+                CHECK(parseSuite({{s.jsonKey, bad}}, settings) ==
+                      "/s/s.json: case 0 (c): settings: " + message);
+            RenderSettings direct;
+            s.set(direct, bad);
+            CHECK(direct.validate() == message);
         }
         RenderSettings settings;
         CHECK(parseCli({"--shadow-size", "0"}, settings) ==

@@ -35,7 +35,9 @@ TEST_CASE("the settings widgets draw every schema entry of the panel in a headle
     for (const Setting& s : settingsSchema())
         expected += !s.label.empty() && s.kind != SettingKind::PerLightSizes ? 1 : 0;
     CHECK(drawn == expected);
-    CHECK(expected == 28); // 32 entries less width, height, shadowFactorOutput and per-light sizes
+    // 34 entries less width, height, shadowFactorOutput, frustumCulling, clusteredLightThreshold
+    // and the per-light sizes.
+    CHECK(expected == 28);
     CHECK(ImGui::GetDrawData()->TotalVtxCount > 0);
     CHECK(settings.validate() == ""); // drawing edits nothing
     ImGui::DestroyContext();
