@@ -73,6 +73,7 @@ RenderSettings clusterSettings(int threshold) {
     settings.width = 160;
     settings.height = 90;
     settings.clusteredLightThreshold = threshold;
+    settings.keepHdr = true; // the comparison reads the unblurred HDR image
     return settings;
 }
 
