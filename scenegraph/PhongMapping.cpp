@@ -22,6 +22,20 @@ float shininessFromRoughness(float roughness) {
     return std::clamp(blinn / 4.0f, kMinShininess, kMaxShininess);
 }
 
+float singleScatteringEnergy(float roughness) {
+    // E_ss at roughness 0, 0.1, ..., 1 (scripts/fit-rough-lobe.py --energy), linearly between.
+    static constexpr float kEnergy[11] = {1.0000f, 0.9999f, 0.9983f, 0.9907f, 0.9678f, 0.9157f,
+                                          0.8242f, 0.6976f, 0.5552f, 0.4197f, 0.3072f};
+    const float r = std::clamp(std::isfinite(roughness) ? roughness : 1.0f, 0.0f, 1.0f) * 10.0f;
+    const int i = std::min(int(r), 9);
+    return kEnergy[i] + (kEnergy[i + 1] - kEnergy[i]) * (r - float(i));
+}
+
+glm::vec3 specularReflectance(const glm::vec3& f0, float roughness) {
+    const float energy = singleScatteringEnergy(roughness);
+    return f0 * (energy + f0 * (1.0f - energy));
+}
+
 float specularLobeScale(float shininess) {
     if (shininess < 1.0f)
         return shininess + 0.5f;
@@ -62,7 +76,8 @@ PhongMaterial toPhongMaterial(const Material& material) {
     out.diffuse = glm::vec4(glm::vec3(base) * ((1.0f - metallic) * out.diffuseWeight), base.a);
     out.ambient = out.diffuse; // GL_AMBIENT_AND_DIFFUSE
     out.baseColor = base;
-    out.specular = glm::vec4(f0 * lobeNormalisation, 1.0f);
+    out.specular =
+        glm::vec4(specularReflectance(f0, material.roughnessFactor) * lobeNormalisation, 1.0f);
     out.emission = glm::vec4(material.emissiveFactor * material.emissiveStrength, 1.0f);
     return out;
 }

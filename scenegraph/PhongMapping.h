@@ -77,6 +77,18 @@ float shininessFromRoughness(float roughness);
 // fit above gives 0.5 at r = 1 and 0.9 at r = 0.8, where this gives 0.5 and 1.2).
 float specularLobeScale(float shininess);
 
+// The share of the light GGX's specular lobe reflects at normal view, its single-scattering
+// energy E_ss (1 for smooth surfaces, 0.31 at roughness 1), tabulated at roughness 0, 0.1, ..., 1
+// and interpolated linearly.
+float singleScatteringEnergy(float roughness);
+
+// The specular reflectance the classic colour m_s carries: F0 (E_ss + F0 (1 - E_ss)), the
+// directional albedo of glTF's GGX with Turquin's multiple-scattering compensation (three.js's
+// direct-light term) at normal view, per channel. A white metal keeps F0 = 1; a rough
+// dielectric keeps E_ss of its F0 (0.04 x 0.33 at roughness 1), because light scattered more
+// than once among the microfacets leaves a dielectric mostly as diffuse, not as highlight.
+glm::vec3 specularReflectance(const glm::vec3& f0, float roughness);
+
 // ((ior - 1) / (ior + 1))^2 (KHR_materials_ior): 0.04 at glTF's default 1.5 and for ior 0 (the
 // extension's "no refraction") or an invalid value.
 float dielectricF0(float ior);
@@ -87,18 +99,18 @@ float dielectricF0(float ior);
 glm::vec3 dielectricSpecular(const Material& material);
 
 // Metallic m splits the base colour c into a diffuse part m_d = c (1 - m) and a specular colour
-// m_s = F0 (s + 2) / 2 with F0 = mix(dielectricSpecular(), c, m) (the glTF BRDF's: 4% for a
-// default dielectric, the base colour for a metal). m_d l_d N.L = c (1 - m) E / pi N.L is the
-// glTF BRDF's Lambert term exactly. KHR_materials_transmission t scales m_d by 1 - t (the BRDF
-// mixes the diffuse lobe with the transmission lobe by t: light that goes through is not
-// reflected diffusely, so a lamp shade lit from inside does not burn white). Ambient = m_d
-// (the thesis' GL_AMBIENT_AND_DIFFUSE): metals take no ambient, as in three.js, whose
-// AmbientLight lights only the diffuse part (docs/threejs-comparison.md measured the
-// alternative, m_a = c, at twice three.js's luminance on DamagedHelmet). Emission = emissive
-// factor * strength. Unlit materials (KHR_materials_unlit) put the base colour in emission and
-// nothing else. Texture values are not included: the shader multiplies them in per fragment,
-// and with a metallicRoughness texture it recomputes m_a, m_d, m_s and s per texel with these
-// formulas (shaders/common/material_mapping.glsl). docs/materials.md has the derivation.
+// m_s = specularReflectance(F0) specularLobeScale(s) with F0 = mix(dielectricSpecular(), c, m) (the
+// glTF BRDF's: 4% for a default dielectric, the base colour for a metal). m_d l_d N.L = c (1 - m) E
+// / pi N.L is the glTF BRDF's Lambert term exactly. KHR_materials_transmission t scales m_d by 1 -
+// t (the BRDF mixes the diffuse lobe with the transmission lobe by t: light that goes through is
+// not reflected diffusely, so a lamp shade lit from inside does not burn white). Ambient = m_d (the
+// thesis' GL_AMBIENT_AND_DIFFUSE): metals take no ambient, as in three.js, whose AmbientLight
+// lights only the diffuse part (docs/threejs-comparison.md measured the alternative, m_a = c, at
+// twice three.js's luminance on DamagedHelmet). Emission = emissive factor * strength. Unlit
+// materials (KHR_materials_unlit) put the base colour in emission and nothing else. Texture values
+// are not included: the shader multiplies them in per fragment, and with a metallicRoughness
+// texture it recomputes m_a, m_d, m_s and s per texel with these formulas
+// (shaders/common/material_mapping.glsl). docs/materials.md has the derivation.
 PhongMaterial toPhongMaterial(const Material& material);
 
 // Light colours from photometric intensity: l_d = l_s = colour * intensity / pi. A Lambert

@@ -72,14 +72,18 @@ for m in "${models[@]}"; do
     # pose, which is what both sides frame and draw. So the bounds come from a first copy of the
     # model without its animations: "bounds:      min (x, y, z) max (x, y, z)" from penumbra-info
     # (every vertex as drawn, as three.js's Box3.setFromObject(model, true) measures).
-    python3 "$peers/equal/make_equal_scene.py" "$file" 0,0,0 1,1,1 "$work/rest" --no-ground >/dev/null
-    drop_animations "$work/rest/scene.gltf"
-    bounds=$("$bin/penumbra-info" "$work/rest/scene.gltf" 2>/dev/null | sed -n 's/^bounds: *min (\([^)]*\)) max (\([^)]*\)).*/\1;\2/p' | head -1 | tr -d ' ')
-    rm -rf "$work/rest"
-    if [ -z "$bounds" ]; then
-        echo "| $m | - | - | - | - | - | penumbra-info gives no bounds |" >>"$table"
+    if ! python3 "$peers/equal/make_equal_scene.py" "$file" 0,0,0 1,1,1 "$work/rest" --no-ground >"$work/equal.log" 2>&1; then
+        echo "| $m | - | - | - | - | - | make_equal_scene.py: $(tail -1 "$work/equal.log") |" >>"$table"
         continue
     fi
+    drop_animations "$work/rest/scene.gltf"
+    bounds=$("$bin/penumbra-info" "$work/rest/scene.gltf" 2>/dev/null | sed -n 's/^bounds: *min (\([^)]*\)) max (\([^)]*\)).*/\1;\2/p' | head -1 | tr -d ' ' || true)
+    if [ -z "$bounds" ]; then
+        why=$("$bin/penumbra-info" "$work/rest/scene.gltf" 2>&1 | grep -m1 error || true)
+        echo "| $m | - | - | - | - | - | Penumbra: ${why:-no bounds} |" >>"$table"
+        continue
+    fi
+    rm -rf "$work/rest"
     python3 "$peers/equal/make_equal_scene.py" "$file" "${bounds%;*}" "${bounds#*;}" "$work/scene" --no-ground >/dev/null
     # Name the equal camera (make_equal_scene.py appends it) and find its index in Penumbra's
     # camera order, which penumbra-info lists.

@@ -11,6 +11,11 @@ minimise that error (k in closed form for each s on a grid). docs/materials.md, 
 quotes its output. Needs numpy (Debian: python3-numpy).
 
     scripts/fit-rough-lobe.py [--samples N]
+    scripts/fit-rough-lobe.py --energy    # E_ss at normal view, roughness 0, 0.1, ..., 1
+
+--energy prints the single-scattering energy table PhongMapping's singleScatteringEnergy()
+holds (importance-sampled GGX, 2 million samples per roughness; values above 1 are noise and
+are written as 1).
 """
 import argparse
 
@@ -57,11 +62,30 @@ def mapping(r):
     return s, (s + 0.5 if s < 1 else (s + 2) / 2)
 
 
+def normal_view_energy(rng, roughness, n=2000000):
+    """E_ss(N.V = 1) by sampling half vectors from GGX's D (N.H weighted): f N.L / pdf = 4 Vis V.H N.L / N.H."""
+    alpha = max(roughness, 0.045) ** 2
+    a2 = alpha * alpha
+    u1, u2 = rng.random(n), rng.random(n)
+    cos_t = np.sqrt((1 - u1) / (1 + (a2 - 1) * u1))
+    sin_t = np.sqrt(1 - cos_t**2)
+    phi = 2 * np.pi * u2
+    h = np.stack([sin_t * np.cos(phi), sin_t * np.sin(phi), cos_t], 1)
+    v_h = h[:, 2]  # V = N = +z
+    n_l = np.clip(2 * v_h * h[:, 2] - 1, 0, 1)
+    vis = 0.5 / (n_l * 1.0 + np.sqrt(a2 + (1 - a2) * n_l * n_l) + 1e-12)
+    return float(np.mean(np.where(n_l > 0, vis * 4 * v_h * n_l / h[:, 2], 0)))
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--samples", type=int, default=60000)
+    parser.add_argument("--energy", action="store_true")
     args = parser.parse_args()
     rng = np.random.default_rng(1)
+    if args.energy:
+        print(", ".join(f"{min(1.0, normal_view_energy(rng, i / 10)):.4f}" for i in range(11)))
+        return
     probes = hemisphere(rng, 200000)
     views, lights = hemisphere(rng, args.samples), hemisphere(rng, args.samples)
     grid = np.concatenate([np.linspace(0, 3, 31), np.geomspace(3, 200, 60)])

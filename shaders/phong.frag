@@ -93,6 +93,7 @@ layout(binding = TEXTURE_NORMAL) uniform sampler2D uNormalTexture;
 
 #ifdef PER_PIXEL_SPECULAR
 uniform float uMetallicFactor;
+uniform float uRoughnessFactor;
 uniform vec3 uDielectricSpecular; // F0 of the dielectric part (ior, KHR_materials_specular)
 uniform vec3 uBaseColorFactor;
 #endif
@@ -113,7 +114,6 @@ layout(binding = TEXTURE_SPECULAR_COLOR) uniform sampler2D uSpecularColorTexture
 #endif
 #ifdef METALLIC_ROUGHNESS_TEXTURE
 uniform TextureSlot uMetallicRoughnessSlot;
-uniform float uRoughnessFactor;
 uniform float uDiffuseWeight; // 1 - KHR_materials_transmission
 layout(binding = TEXTURE_METALLIC_ROUGHNESS) uniform sampler2D uMetallicRoughnessTexture;
 #endif
@@ -314,19 +314,26 @@ void main() {
     vec4 metallicRoughness =
         texture(uMetallicRoughnessTexture, slotTexcoord(uMetallicRoughnessSlot));
     float metallic = clamp(uMetallicFactor * metallicRoughness.b, 0.0, 1.0);
-    shininess = shininessFromRoughness(uRoughnessFactor * metallicRoughness.g);
+    float roughness = uRoughnessFactor * metallicRoughness.g;
+    shininess = shininessFromRoughness(roughness);
     vec3 baseColor = uBaseColorFactor * base.rgb;
     md = baseColor * ((1.0 - metallic) * uDiffuseWeight);
     ma = md; // GL_AMBIENT_AND_DIFFUSE, as PhongMapping sets the factors
-    ms = mix(dielectricF0, baseColor, metallic) * specularLobeScale(shininess);
+    ms = specularReflectance(mix(dielectricF0, baseColor, metallic), roughness) *
+         specularLobeScale(shininess);
 #elif defined(SPECULAR_TEXTURE) || defined(SPECULAR_COLOR_TEXTURE)
-    ms = mix(dielectricF0, uBaseColorFactor * base.rgb, clamp(uMetallicFactor, 0.0, 1.0)) *
+    ms = specularReflectance(mix(dielectricF0, uBaseColorFactor * base.rgb,
+                                 clamp(uMetallicFactor, 0.0, 1.0)),
+                             uRoughnessFactor) *
          specularLobeScale(shininess);
 #elif defined(BASE_COLOR_TEXTURE) || defined(VERTEX_COLORS)
-    // m_s = mix(dielectric F0, c, metallic) (s + 2) / 2 with this pixel's c: textures and vertex
-    // colours tint a metal's highlights. A dielectric keeps the per-material m_s bit for bit.
+    // m_s = F0 (E_ss + F0 (1 - E_ss)) (s + 2) / 2 with this pixel's F0 = mix(dielectric, c,
+    // metallic): textures and vertex colours tint a metal's highlights. A dielectric keeps the
+    // per-material m_s bit for bit.
     if (uMetallicFactor > 0.0)
-        ms = mix(uDielectricSpecular, uBaseColorFactor * base.rgb, clamp(uMetallicFactor, 0.0, 1.0)) *
+        ms = specularReflectance(mix(uDielectricSpecular, uBaseColorFactor * base.rgb,
+                                     clamp(uMetallicFactor, 0.0, 1.0)),
+                                 uRoughnessFactor) *
              specularLobeScale(shininess);
 #endif
 #ifdef OCCLUSION_TEXTURE

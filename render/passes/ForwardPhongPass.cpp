@@ -371,6 +371,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
                 variant.has(PhongVariant::BaseColorTexture) ||
                 variant.has(PhongVariant::VertexColors) || specularTextures) {
                 glProgramUniform1f(id, vp.metallicFactor, material.metallicFactor);
+                glProgramUniform1f(id, vp.roughnessFactor, material.roughnessFactor);
                 glProgramUniform3fv(id, vp.dielectricSpecular, 1,
                                     glm::value_ptr(phong.dielectricSpecular));
                 glProgramUniform3fv(id, vp.baseColorFactor, 1, glm::value_ptr(phong.baseColor));
@@ -396,7 +397,6 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
             if (variant.has(PhongVariant::MetallicRoughnessTexture)) {
                 const TextureRef& ref = material.metallicRoughnessTexture;
                 setSlot(id, vp.metallicRoughnessTexcoord, vp.metallicRoughnessTransform, ref);
-                glProgramUniform1f(id, vp.roughnessFactor, material.roughnessFactor);
                 glProgramUniform1f(id, vp.diffuseWeight, phong.diffuseWeight);
                 glBindTextureUnit(TEXTURE_METALLIC_ROUGHNESS, slotTexture(in.gpuScene, ref, false));
                 glBindSampler(TEXTURE_METALLIC_ROUGHNESS, in.gpuScene.sampler(ref.texture));

@@ -72,8 +72,10 @@ TEST_CASE("metallic splits diffuse and specular and emission carries the strengt
     CHECK(p.ambient.r == doctest::Approx(0.8 * 0.75)); // GL_AMBIENT_AND_DIFFUSE: m_a = m_d
     CHECK(p.baseColor.r == doctest::Approx(0.8));
     const double lobe = (7.5 + 2.0) / 2.0;
-    CHECK(p.specular.r == doctest::Approx((0.04 * 0.75 + 0.8 * 0.25) * lobe));
-    CHECK(p.specular.b == doctest::Approx((0.04 * 0.75 + 0.2 * 0.25) * lobe));
+    // F0 (E + F0 (1 - E)) with E = E_ss(0.5) = 0.9157, the table's value at roughness 0.5.
+    auto kept = [](double f0) { return f0 * (0.9157 + f0 * (1.0 - 0.9157)); };
+    CHECK(p.specular.r == doctest::Approx(kept(0.04 * 0.75 + 0.8 * 0.25) * lobe));
+    CHECK(p.specular.b == doctest::Approx(kept(0.04 * 0.75 + 0.2 * 0.25) * lobe));
     CHECK(p.shininess == doctest::Approx(7.5));
     CHECK(p.emission.r == doctest::Approx(4.0));
     CHECK(p.emission.g == doctest::Approx(2.0));
@@ -151,7 +153,8 @@ TEST_CASE("KHR_materials_ior and KHR_materials_specular set the dielectric F0") 
     m.metallicFactor = 0.0f;
     m.roughnessFactor = 0.5f;
     const PhongMaterial p = toPhongMaterial(m);
-    CHECK(p.specular.g == doctest::Approx(0.25 / 9.0 * (7.5 + 2.0) / 2.0));
+    const double g = 0.25 / 9.0;
+    CHECK(p.specular.g == doctest::Approx(g * (0.9157 + g * (1.0 - 0.9157)) * (7.5 + 2.0) / 2.0));
     CHECK(p.dielectricSpecular.g == doctest::Approx(0.25 / 9.0));
     m.ior = 0.0f; // the extension's "no refraction" value keeps the default
     m.specularColorFactor = glm::vec3(1.0f);
@@ -187,4 +190,17 @@ TEST_CASE("KHR_materials_transmission weights the diffuse part by 1 - transmissi
     CHECK(p.ambient.r == doctest::Approx(0.8 * 0.5 * 0.25)); // m_a = m_d
     m.transmission = 0.0f;
     CHECK(toPhongMaterial(m).diffuse.r == doctest::Approx(0.8 * 0.5));
+}
+
+TEST_CASE(
+    "specular reflectance: compensated GGX keeps F0 for a white metal, E_ss of a dielectric's") {
+    CHECK(singleScatteringEnergy(0.0f) == doctest::Approx(1.0));
+    CHECK(singleScatteringEnergy(1.0f) == doctest::Approx(0.3072));
+    CHECK(singleScatteringEnergy(0.55f) == doctest::Approx((0.9157 + 0.8242) / 2.0));
+    CHECK(singleScatteringEnergy(std::nanf("")) == doctest::Approx(0.3072)); // as roughness 1
+    CHECK(specularReflectance(glm::vec3(1.0f), 1.0f) == glm::vec3(1.0f));
+    const glm::vec3 dielectric = specularReflectance(glm::vec3(0.04f), 1.0f);
+    CHECK(dielectric.r == doctest::Approx(0.04 * (0.3072 + 0.04 * (1.0 - 0.3072))));
+    // Smooth surfaces keep their F0 unchanged.
+    CHECK(specularReflectance(glm::vec3(0.04f), 0.1f).r == doctest::Approx(0.04).epsilon(1e-3));
 }

@@ -50,6 +50,7 @@ TEST_SUITE("gl") {
                 loadGltf(std::filesystem::path(PENUMBRA_SAMPLE_ASSETS) / "Models" / c.file, report);
             INFO(report.error);
             REQUIRE(scene);
+            scene->setPlayingAnimations({}); // the harness's rest pose
             scene->update(0.0);
             PeerStage stage = stageLikeThreeJs(*scene, 320, 180);
             scene->update(0.0);

@@ -1,5 +1,7 @@
 #include "PeerScene.h"
 
+#include "scenegraph/VertexBounds.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -10,7 +12,10 @@
 namespace penumbra::test {
 
 PeerStage stageLikeThreeJs(Scene& scene, int width, int height) {
-    const Aabb bounds = scene.worldBounds();
+    // The harness frames the vertices in their rest pose (no animation plays there).
+    scene.setPlayingAnimations({});
+    scene.update(0.0);
+    const Aabb bounds = exactWorldBounds(scene);
     if (bounds.empty())
         throw std::runtime_error("stageLikeThreeJs: the scene has empty bounds");
     const glm::dvec3 centre = bounds.center();

@@ -17,7 +17,8 @@ struct PeerStage {
 };
 
 // Adds the sun to `scene` (a root of its active scene) and returns the camera and settings for
-// a width x height frame. `scene` must have been updated once (its world bounds are used).
+// a width x height frame. Stops the scene's animations (the harness shows the rest pose) and
+// frames the exact bounds of its vertices, as the harness does.
 PeerStage stageLikeThreeJs(Scene& scene, int width, int height);
 
 } // namespace penumbra::test
