@@ -99,11 +99,11 @@ float dielectricF0(float ior);
 glm::vec3 dielectricSpecular(const Material& material);
 
 // Metallic m splits the base colour c into a diffuse part m_d = c (1 - m) and a specular colour
-// m_s = specularReflectance(F0) specularLobeScale(s) with F0 = mix(dielectricSpecular(), c, m) (the
-// glTF BRDF's: 4% for a default dielectric, the base colour for a metal). m_d l_d N.L = c (1 - m) E
-// / pi N.L is the glTF BRDF's Lambert term exactly. KHR_materials_transmission t scales m_d by 1 -
-// t (the BRDF mixes the diffuse lobe with the transmission lobe by t: light that goes through is
-// not reflected diffusely, so a lamp shade lit from inside does not burn white). Ambient = m_d (the
+// m_s = specularReflectance(F0) specularLobeScale(s) with F0 = mix(dielectricSpecular(), c, m)
+// (the glTF BRDF's: 4% for a default dielectric, the base colour for a metal).
+// m_d l_d N.L = c (1 - m) E / pi N.L is the glTF BRDF's Lambert term exactly.
+// KHR_materials_transmission t scales m_d by 1 - t (the BRDF mixes the diffuse lobe with the
+// transmission lobe by t: light that goes through is not reflected diffusely, so a lamp shade lit from inside does not burn white). Ambient = m_d (the
 // thesis' GL_AMBIENT_AND_DIFFUSE): metals take no ambient, as in three.js, whose AmbientLight
 // lights only the diffuse part (docs/threejs-comparison.md measured the alternative, m_a = c, at
 // twice three.js's luminance on DamagedHelmet). Emission = emissive factor * strength. Unlit
