@@ -103,14 +103,15 @@ glm::vec3 dielectricSpecular(const Material& material);
 // (the glTF BRDF's: 4% for a default dielectric, the base colour for a metal).
 // m_d l_d N.L = c (1 - m) E / pi N.L is the glTF BRDF's Lambert term exactly.
 // KHR_materials_transmission t scales m_d by 1 - t (the BRDF mixes the diffuse lobe with the
-// transmission lobe by t: light that goes through is not reflected diffusely, so a lamp shade lit from inside does not burn white). Ambient = m_d (the
-// thesis' GL_AMBIENT_AND_DIFFUSE): metals take no ambient, as in three.js, whose AmbientLight
-// lights only the diffuse part (docs/threejs-comparison.md measured the alternative, m_a = c, at
-// twice three.js's luminance on DamagedHelmet). Emission = emissive factor * strength. Unlit
-// materials (KHR_materials_unlit) put the base colour in emission and nothing else. Texture values
-// are not included: the shader multiplies them in per fragment, and with a metallicRoughness
-// texture it recomputes m_a, m_d, m_s and s per texel with these formulas
-// (shaders/common/material_mapping.glsl). docs/materials.md has the derivation.
+// transmission lobe by t: light that goes through is not reflected diffusely, so a lamp shade lit
+// from inside does not burn white). Ambient = m_d (the thesis' GL_AMBIENT_AND_DIFFUSE): metals take
+// no ambient, as in three.js, whose AmbientLight lights only the diffuse part
+// (docs/threejs-comparison.md measured the alternative, m_a = c, at twice three.js's luminance on
+// DamagedHelmet). Emission = emissive factor * strength. Unlit materials (KHR_materials_unlit) put
+// the base colour in emission and nothing else. Texture values are not included: the shader
+// multiplies them in per fragment, and with a metallicRoughness texture it recomputes m_a, m_d, m_s
+// and s per texel with these formulas (shaders/common/material_mapping.glsl). docs/materials.md has
+// the derivation.
 PhongMaterial toPhongMaterial(const Material& material);
 
 // Light colours from photometric intensity: l_d = l_s = colour * intensity / pi. A Lambert
