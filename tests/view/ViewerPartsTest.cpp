@@ -153,8 +153,7 @@ TEST_CASE("the settings panel has every setting but the image size, its widget b
         expected.insert(s.key);
     // The window sets the image size; the references' debug output is no viewer setting; culling
     // and the clustered-light threshold are not wired into the front ends yet.
-    for (const char* notShown :
-         {"width", "height", "shadowFactorOutput"})
+    for (const char* notShown : {"width", "height", "shadowFactorOutput"})
         expected.erase(notShown);
     CHECK(shown == expected);
     // The ones the panel lacked before the schema.
