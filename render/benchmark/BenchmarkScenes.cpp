@@ -17,6 +17,22 @@ namespace penumbra {
 
 namespace {
 
+// The generated scenes' sun: 3 lux from above and behind the default camera, casting shadows,
+// the scene's light 0 (its first light) and a root of its first scene.
+void addSun(Scene& scene) {
+    Light sun;
+    sun.name = "Sun";
+    sun.type = LightType::Directional;
+    sun.intensity = 3.0f;
+    scene.lights.push_back(sun);
+    Node sunNode;
+    sunNode.name = "Sun";
+    sunNode.light = LightId{scene.lights.size() - 1};
+    sunNode.trs.rotation =
+        glm::quatLookAt(glm::normalize(glm::dvec3(-0.4, -1.0, -0.6)), glm::dvec3(0, 1, 0));
+    scene.sceneRoots.front().roots.push_back(scene.addNode(sunNode));
+}
+
 constexpr double kCellSize = 2.5;
 constexpr double kSpinPeriod = 4.0; // seconds per turn
 
@@ -188,17 +204,7 @@ std::optional<Scene> buildStressScene(const std::filesystem::path& samples, size
         (m == 0 ? summary.helmets : m == 1 ? summary.ducks : summary.foxes) += 1;
     }
 
-    Light sun;
-    sun.name = "Sun";
-    sun.type = LightType::Directional;
-    sun.intensity = 3.0f;
-    scene.lights.push_back(sun);
-    Node sunNode;
-    sunNode.name = "Sun";
-    sunNode.light = LightId{0u};
-    sunNode.trs.rotation =
-        glm::quatLookAt(glm::normalize(glm::dvec3(-0.4, -1.0, -0.6)), glm::dvec3(0, 1, 0));
-    scene.sceneRoots.front().roots.push_back(scene.addNode(sunNode));
+    addSun(scene);
 
     Camera camera;
     camera.name = "StressCamera";
@@ -336,17 +342,7 @@ Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
         ++summary.buildings;
     }
 
-    Light sun;
-    sun.name = "Sun";
-    sun.type = LightType::Directional;
-    sun.intensity = 3.0f;
-    scene.lights.push_back(sun);
-    Node sunNode;
-    sunNode.name = "Sun";
-    sunNode.light = LightId{0u};
-    sunNode.trs.rotation =
-        glm::quatLookAt(glm::normalize(glm::dvec3(-0.4, -1.0, -0.6)), glm::dvec3(0, 1, 0));
-    scene.sceneRoots.front().roots.push_back(scene.addNode(sunNode));
+    addSun(scene);
 
     // Street lamps: at the intersections (cell corners, 12 m apart), the ones nearest a point
     // 40 m ahead of the camera first; past the intersections, at the mid-blocks.
