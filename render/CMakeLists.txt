@@ -9,6 +9,7 @@ add_library(render_core
     core/RenderSettings.cpp
     core/SettingsSchema.cpp
     core/ShaderSource.cpp
+    core/ToneMap.cpp
     core/LightClusters.cpp
     core/ShadowFrustum.cpp
     core/ViewFrustum.cpp

@@ -1,5 +1,7 @@
 #include "render/passes/DisplayPass.h"
 
+#include "render/core/ToneMap.h"
+
 #include "render/gl/DebugGroup.h"
 
 #include "shaders/common/bindings.glsl"
@@ -30,17 +32,8 @@ void DisplayPass::setUniforms(const Program& program, const RenderSettings& sett
 glm::vec4 DisplayPass::displayValue(glm::vec4 linear, const RenderSettings& settings) {
     // The HDR target rounds to half floats, with the main pass's clamp to the largest one.
     const glm::vec4 stored = glm::unpackHalf4x16(glm::packHalf4x16(glm::min(linear, 65504.0f)));
-    glm::vec3 c = glm::max(glm::vec3(stored), 0.0f) * settings.exposure;
-    switch (settings.toneMapping) {
-    case ToneMapping::Clamp:
-        break;
-    case ToneMapping::Reinhard:
-        c = c / (1.0f + c);
-        break;
-    case ToneMapping::Aces:
-        c = glm::clamp((c * (2.51f * c + 0.03f)) / (c * (2.43f * c + 0.59f) + 0.14f), 0.0f, 1.0f);
-        break;
-    }
+    glm::vec3 c =
+        toneMap(glm::max(glm::vec3(stored), 0.0f) * settings.exposure, settings.toneMapping);
     // display_encoding.glsl's encodeSrgb(), term for term.
     c = glm::clamp(c, 0.0f, 1.0f);
     const glm::vec3 root2 = glm::sqrt(c), root4 = glm::sqrt(root2), root8 = glm::sqrt(root4);

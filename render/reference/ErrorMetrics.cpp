@@ -1,5 +1,7 @@
 #include "render/reference/ErrorMetrics.h"
 
+#include "render/core/ToneMap.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -52,17 +54,7 @@ ShadowAgreement compareShadows(const RgbaImageF& factors, const ShadowReference&
 }
 
 glm::vec3 displayEncode(glm::vec3 c, float exposure, ToneMapping toneMapping) {
-    c = glm::max(c, glm::vec3(0.0f)) * exposure;
-    switch (toneMapping) {
-    case ToneMapping::Reinhard:
-        c = c / (1.0f + c);
-        break;
-    case ToneMapping::Aces:
-        c = glm::clamp((c * (2.51f * c + 0.03f)) / (c * (2.43f * c + 0.59f) + 0.14f), 0.0f, 1.0f);
-        break;
-    case ToneMapping::Clamp:
-        break;
-    }
+    c = toneMap(glm::max(c, glm::vec3(0.0f)) * exposure, toneMapping);
     c = glm::clamp(c, 0.0f, 1.0f);
     glm::vec3 out;
     for (int i = 0; i < 3; ++i)
