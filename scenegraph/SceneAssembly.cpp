@@ -34,7 +34,7 @@ NodeId addPlacementRoot(Scene& target, const glm::dmat4& placement, const std::s
 // Copies the nodes reachable from `roots` (in `source`) into `target`, mapping ids through
 // `remap`; `keepCamerasAndLights` decides whether those attachments survive.
 void copySubtrees(Scene& target, const Scene& source, const std::vector<NodeId>& roots,
-                  size_t meshOffset, size_t cameraOffset, size_t lightOffset,
+                  size_t meshOffset, size_t cameraOffset, size_t lightOffset, size_t skinOffset,
                   bool keepCamerasAndLights, std::unordered_map<uint32_t, NodeId>& remap,
                   std::vector<NodeId>& copiedRoots, NodeId parent) {
     std::vector<NodeId> stack(roots.rbegin(), roots.rend());
@@ -50,6 +50,7 @@ void copySubtrees(Scene& target, const Scene& source, const std::vector<NodeId>&
         copy.trs = original.trs;
         copy.matrix = original.matrix;
         copy.mesh = shifted(original.mesh, meshOffset);
+        copy.skin = shifted(original.skin, skinOffset);
         copy.weights = original.weights;
         if (keepCamerasAndLights) {
             copy.camera = shifted(original.camera, cameraOffset);
@@ -83,6 +84,23 @@ void copyAnimations(Scene& target, const std::vector<Animation>& animations,
     }
 }
 
+// Appends copies of `skins` whose joints (and skeleton) are the copied nodes. A joint outside the
+// copied subtrees stays unmapped (invalid), which Scene::finalize() reports.
+void copySkins(Scene& target, const std::vector<Skin>& skins,
+               const std::unordered_map<uint32_t, NodeId>& remap) {
+    auto mapped = [&](NodeId id) {
+        const auto found = remap.find(id.value);
+        return found == remap.end() ? NodeId::invalid() : found->second;
+    };
+    for (Skin skin : skins) {
+        for (NodeId& joint : skin.joints)
+            joint = mapped(joint);
+        if (skin.skeleton.valid())
+            skin.skeleton = mapped(skin.skeleton);
+        target.skins.push_back(std::move(skin));
+    }
+}
+
 } // namespace
 
 SceneAsset appendScene(Scene& target, const Scene& source, const glm::dmat4& placement,
@@ -93,6 +111,7 @@ SceneAsset appendScene(Scene& target, const Scene& source, const glm::dmat4& pla
     const size_t imageOffset = target.images.size();
     const size_t cameraOffset = target.cameras.size();
     const size_t lightOffset = target.lights.size();
+    const size_t skinOffset = target.skins.size();
 
     target.images.insert(target.images.end(), source.images.begin(), source.images.end());
     for (Texture texture : source.textures) {
@@ -123,9 +142,12 @@ SceneAsset appendScene(Scene& target, const Scene& source, const glm::dmat4& pla
     if (source.activeScene() < source.sceneRoots.size())
         roots = source.sceneRoots[source.activeScene()].roots;
     std::unordered_map<uint32_t, NodeId> remap;
-    copySubtrees(target, source, roots, meshOffset, cameraOffset, lightOffset, withCamerasAndLights,
-                 remap, asset.sourceRoots, asset.root);
+    copySubtrees(target, source, roots, meshOffset, cameraOffset, lightOffset, skinOffset,
+                 withCamerasAndLights, remap, asset.sourceRoots, asset.root);
     asset.nodeCount = target.nodeCount() - asset.firstNode;
+    asset.firstSkin = skinOffset;
+    copySkins(target, source.skins, remap);
+    asset.skinCount = source.skins.size();
     asset.firstAnimation = target.animations.size();
     copyAnimations(target, source.animations, remap);
     asset.animationCount = target.animations.size() - asset.firstAnimation;
@@ -141,8 +163,17 @@ SceneAsset instantiate(Scene& target, const SceneAsset& asset, const glm::dmat4&
     std::unordered_map<uint32_t, NodeId> remap;
     const Scene& self = target;
     const std::vector<NodeId> roots = asset.sourceRoots;
-    copySubtrees(target, self, roots, 0, 0, 0, true, remap, copy.sourceRoots, copy.root);
+    // The copies' skins are new ones after the current last, in the asset's order.
+    const size_t skinOffset = target.skins.size() - asset.firstSkin;
+    copySubtrees(target, self, roots, 0, 0, 0, skinOffset, true, remap, copy.sourceRoots,
+                 copy.root);
     copy.nodeCount = target.nodeCount() - copy.firstNode;
+    copy.firstSkin = target.skins.size();
+    const std::vector<Skin> skins(target.skins.begin() + std::ptrdiff_t(asset.firstSkin),
+                                  target.skins.begin() +
+                                      std::ptrdiff_t(asset.firstSkin + asset.skinCount));
+    copySkins(target, skins, remap);
+    copy.skinCount = asset.skinCount;
     copy.firstAnimation = target.animations.size();
     const std::vector<Animation> animations(
         target.animations.begin() + std::ptrdiff_t(asset.firstAnimation),

@@ -1,8 +1,9 @@
 #pragma once
 // Building one scene out of others: the benchmark's stress scene is a grid of sample models, and
 // tests place several files side by side. Appending copies the source's data (meshes, materials,
-// textures, images, animations) once; instancing adds another copy of the node tree that shares
-// the meshes already appended, so a grid of 20 helmets uploads one helmet.
+// textures, images, animations, skins) once; instancing adds another copy of the node tree that
+// shares the meshes already appended, so a grid of 20 helmets uploads one helmet (each copy has
+// its own skins, their joints its own nodes).
 //
 //     Scene stress;
 //     SceneAsset helmet = appendScene(stress, loadGltf("DamagedHelmet.glb").value());
@@ -22,6 +23,7 @@ struct SceneAsset {
     std::vector<NodeId> sourceRoots;     // the source's active-scene roots, as target node ids
     size_t firstNode = 0, nodeCount = 0; // the appended nodes: [first, first + count)
     size_t firstAnimation = 0, animationCount = 0; // the appended animations
+    size_t firstSkin = 0, skinCount = 0;           // the appended skins
     NodeId root;                                   // the placement node above sourceRoots
 };
 

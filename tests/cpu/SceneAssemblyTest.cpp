@@ -120,3 +120,43 @@ TEST_CASE("instantiating a deep chain copies it whole without recursion") {
     CHECK(copy.nodeCount == 20000);
     CHECK(target.nodeCount() == 2 * 20000 + 2);
 }
+
+TEST_CASE("appended and instanced skins keep their joints, each copy its own nodes") {
+    // A root node holding a skinned mesh whose two joints are its children.
+    Scene source;
+    Primitive triangle;
+    triangle.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    triangle.influences.assign(3, {});
+    triangle.influenceSets = 1;
+    Mesh mesh;
+    mesh.primitives.push_back(triangle);
+    source.meshes.push_back(mesh);
+    Node skinned;
+    skinned.mesh = MeshId{0u};
+    skinned.skin = SkinId{0u};
+    const NodeId root = source.addNode(skinned);
+    const NodeId jointA = source.addNode({}), jointB = source.addNode({});
+    source.setParent(jointA, root);
+    source.setParent(jointB, root);
+    source.skins.push_back({"Skin", {jointA, jointB}, {glm::dmat4(1.0), glm::dmat4(1.0)}, root});
+    source.sceneRoots.push_back({"Scene", {root}});
+    REQUIRE(source.finalize() == "");
+
+    Scene target = slidingPair(); // 2 nodes, no skins
+    target.skins.push_back({"Earlier", {NodeId{0u}}, {glm::dmat4(1.0)}, NodeId::invalid()});
+    const SceneAsset asset = appendScene(target, source, glm::dmat4(1.0), "first");
+    const SceneAsset copy = instantiate(target, asset, glm::dmat4(1.0), "second");
+    REQUIRE(target.finalize() == "");
+    CHECK(asset.firstSkin == 1);
+    CHECK(asset.skinCount == 1);
+    CHECK(copy.firstSkin == 2);
+    REQUIRE(target.skins.size() == 3);
+    // Nodes: 2 of slidingPair, the placement "first" (2), its copies 3..5, "second" (6), 7..9.
+    CHECK(target.node(NodeId{3u}).skin == SkinId{1u});
+    CHECK(target.node(NodeId{7u}).skin == SkinId{2u});
+    CHECK(target.skins[1].joints == std::vector<NodeId>{NodeId{4u}, NodeId{5u}});
+    CHECK(target.skins[1].skeleton == NodeId{3u});
+    CHECK(target.skins[2].joints == std::vector<NodeId>{NodeId{8u}, NodeId{9u}});
+    CHECK(target.skins[2].skeleton == NodeId{7u});
+    CHECK(target.skins[0].joints == std::vector<NodeId>{NodeId{0u}}); // untouched
+}
