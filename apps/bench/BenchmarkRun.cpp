@@ -1,6 +1,7 @@
 #include "BenchmarkRun.h"
 
 #include "BenchConfig.h"
+#include "BlurFront.h"
 #include "CityTables.h"
 #include "QualityProbe.h"
 
@@ -106,6 +107,17 @@ std::optional<BenchScene> loadScene(const std::string& name, const BenchOptions&
                             std::to_string(info.visibleBuildings) + " in view), " +
                             std::to_string(info.lights) + " street lights of range 10 m" +
                             (city.visibleOnly ? ", visible buildings only" : "");
+        return bench;
+    } else if (name == "motion") {
+        MotionSceneInfo info;
+        auto scene = buildMotionScene(options.samples, error, &info);
+        if (!scene)
+            return std::nullopt;
+        bench.scene = std::move(*scene);
+        bench.camera = firstCamera(bench.scene);
+        bench.description = "motion: camera panning at 1.5 rad/s, " +
+                            std::to_string(info.spinners) + " spinning boxes, a dolly" +
+                            (info.skinnedModel.empty() ? "" : ", a running " + info.skinnedModel);
         return bench;
     } else {
         if (options.samples.empty()) {
@@ -400,6 +412,23 @@ int runBenchmark(const BenchOptions& options) {
                              psnr, true, {"motionBlur"}),
                  options.output / ("pareto-blur-" + name + ".png"));
         }
+        if (wants(options.sections, "blur")) {
+            rows.clear();
+            const RgbaImageF velocity = probe.velocity(base);
+            std::vector<BlurFrontRow> front;
+            for (const BenchConfig& config : blurKnobGrid(base)) {
+                rows.push_back(run.measure(*bench, config, &probe, baselineGpu));
+                const Measurement& m = rows.back().measurement;
+                front.push_back(blurFrontRow(config, m.gpuTotal.median,
+                                             m.passTime("display").median, rows.back().ratio,
+                                             rows.back().quality.psnrDb, velocity));
+            }
+            markdown << "\n### Motion blur knobs: PSNR against cost\n\n";
+            writeBlurFront(markdown, front, countBlurTaps(velocity, base.motionBlur));
+            plot(paretoChart("Motion blur knobs: " + name, "PSNR vs accumulated reference (dB)",
+                             rows, psnr, true, {}),
+                 options.output / ("pareto-blur-knobs-" + name + ".png"));
+        }
         if (wants(options.sections, "presets")) {
             if (name == "demo") {
                 rows.clear();
@@ -425,8 +454,8 @@ int runBenchmark(const BenchOptions& options) {
                 rows.push_back(run.measure(*bench, config, &probe, presetBaseline));
             writeSection("Presets (ratio: to the plain Phong frame measured just before)", rows,
                          summaryColumns);
-            if (name == "demo") {
-                // The target for the balanced preset on the bundled scene.
+            if (name == "demo" || name == "motion") {
+                // The target for the balanced preset on the bundled and motion scenes.
                 const Run::Row& balanced = rows[2];
                 const bool met = balanced.ratio <= 1.5 &&
                                  balanced.quality.misclassifiedPercent <= 0.5 &&

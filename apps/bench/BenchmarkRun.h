@@ -12,7 +12,7 @@ namespace penumbra::bench {
 struct BenchOptions {
     std::filesystem::path output = "bench-out";
     std::filesystem::path samples; // glTF-Sample-Assets folder; empty: scenes from it are skipped
-    std::vector<std::string> scenes{"demo", "lamp", "stress"};
+    std::vector<std::string> scenes{"demo", "lamp", "stress", "motion"};
     std::vector<std::string> sections{"sweep", "presets", "skipping", "scaling"};
     int width = 1280, height = 720;
     int warmupFrames = 3, frames = 15;

@@ -3,6 +3,7 @@
 add_executable(penumbra-bench
     main.cpp
     BenchConfig.cpp
+    BlurFront.cpp
     BenchmarkRun.cpp
     CityTables.cpp
     QualityProbe.cpp

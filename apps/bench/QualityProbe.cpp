@@ -34,6 +34,16 @@ QualityProbe::QualityProbe(Renderer& renderer, Scene& scene, CameraSource camera
 
 QualityProbe::~QualityProbe() = default;
 
+RgbaImageF QualityProbe::velocity(const RenderSettings& settings) {
+    const double dt = 1.0 / mFrame.fps;
+    const double aspect = double(settings.width) / double(settings.height);
+    mScene.resetHistory();
+    mScene.update(mFrame.time - dt);
+    mScene.update(mFrame.time);
+    mRenderer.render(mScene, mCamera.viewAt(mScene, mFrame.time, dt, aspect), settings);
+    return mRenderer.readVelocity();
+}
+
 Quality QualityProbe::evaluate(const RenderSettings& settings, bool withPsnr) {
     const double dt = 1.0 / mFrame.fps;
     const double aspect = double(settings.width) / double(settings.height);

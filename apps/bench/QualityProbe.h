@@ -37,6 +37,9 @@ public:
     // only when `withPsnr` (it may cost an accumulated reference).
     Quality evaluate(const RenderSettings& settings, bool withPsnr = true);
 
+    // The evaluated frame's velocities (Renderer::readVelocity()) rendered with `settings`.
+    RgbaImageF velocity(const RenderSettings& settings);
+
 private:
     struct References;
     Renderer& mRenderer;

@@ -27,14 +27,15 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--samples", options.samples,
                    "glTF-Sample-Assets folder (default $PENUMBRA_SAMPLE_ASSETS); the lamp and "
-                   "stress scenes need it");
-    app.add_option("--scenes", options.scenes, "scenes: demo lamp stress city")
+                   "stress scenes need it, the motion scene adds its running Fox from it");
+    app.add_option("--scenes", options.scenes, "scenes: demo lamp stress city motion")
         ->delimiter(',')
-        ->check(CLI::IsMember({"demo", "lamp", "stress", "city"}))
+        ->check(CLI::IsMember({"demo", "lamp", "stress", "city", "motion"}))
         ->capture_default_str();
-    app.add_option("--sections", options.sections, "what to run: sweep presets skipping scaling")
+    app.add_option("--sections", options.sections,
+                   "what to run: sweep blur presets skipping scaling")
         ->delimiter(',')
-        ->check(CLI::IsMember({"sweep", "presets", "skipping", "scaling"}))
+        ->check(CLI::IsMember({"sweep", "blur", "presets", "skipping", "scaling"}))
         ->capture_default_str();
     // The image size's range and message are the settings schema's, as in penumbra-render.
     using penumbra::settings_options::rangeValidator;

@@ -71,15 +71,15 @@ Mesh groundPlane(double halfSize, MaterialId material) {
     return mesh;
 }
 
-// One full turn about +y over kSpinPeriod, starting at `phase` radians (LINEAR keys every
-// quarter turn: slerp between them is exact for a constant angular speed).
-Animation spin(NodeId node, double phase) {
+// Turns about `axis` once per `period` seconds for `turns` turns, starting at `phase` radians
+// (LINEAR keys every quarter turn: slerp between them is exact for a constant angular speed).
+Animation spin(NodeId node, double phase, double period = kSpinPeriod, int turns = 1,
+               glm::dvec3 axis = glm::dvec3(0, 1, 0)) {
     AnimationSampler sampler;
     sampler.components = 4;
-    for (int key = 0; key <= 4; ++key) {
-        sampler.times.push_back(float(kSpinPeriod * key / 4.0));
-        const glm::dquat q =
-            glm::angleAxis(phase + key * 0.5 * std::numbers::pi, glm::dvec3(0, 1, 0));
+    for (int key = 0; key <= 4 * turns; ++key) {
+        sampler.times.push_back(float(period * key / 4.0));
+        const glm::dquat q = glm::angleAxis(phase + key * 0.5 * std::numbers::pi, axis);
         sampler.values.insert(sampler.values.end(),
                               {float(q.x), float(q.y), float(q.z), float(q.w)});
     }
@@ -396,6 +396,284 @@ Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
 
     scene.finalize();
     summary.extent = kCityCell * double(std::max(columns, rows));
+    if (info)
+        *info = summary;
+    return scene;
+}
+
+} // namespace penumbra
+
+namespace penumbra {
+
+namespace {
+
+// A checkerboard, 8 x 8 squares of 8 texels, light and dark: edges everywhere, so a blur that is
+// too short, too long or too coarsely sampled shows as error against the accumulated reference.
+Image checkerImage() {
+    Image image;
+    image.name = "Checker";
+    image.source = "generated";
+    image.width = image.height = 64;
+    image.colorSpace = ColorSpace::Srgb;
+    image.pixels.resize(size_t(image.width) * size_t(image.height) * 4);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const bool light = ((x / 8) + (y / 8)) % 2 == 0;
+            uint8_t* texel = &image.pixels[(size_t(y) * size_t(image.width) + size_t(x)) * 4];
+            texel[0] = texel[1] = texel[2] = light ? 235 : 25;
+            texel[3] = 255;
+        }
+    return image;
+}
+
+// A quad from `origin` spanning `u` and `v` (seen from the side u x v points to, counter-
+// clockwise), the texture repeated `repeats` times along each.
+Primitive texturedQuad(glm::vec3 origin, glm::vec3 u, glm::vec3 v, glm::vec2 repeats,
+                       MaterialId material) {
+    Primitive quad;
+    quad.positions = {origin, origin + u, origin + u + v, origin + v};
+    quad.normals.assign(4, glm::normalize(glm::cross(u, v)));
+    quad.texcoords[0] = {{0, repeats.y}, {repeats.x, repeats.y}, {repeats.x, 0}, {0, 0}};
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    quad.material = material;
+    for (const glm::vec3& p : quad.positions) {
+        quad.bounds.min = glm::min(quad.bounds.min, glm::dvec3(p));
+        quad.bounds.max = glm::max(quad.bounds.max, glm::dvec3(p));
+    }
+    return quad;
+}
+
+// unitBox() with the texture once across every face.
+Primitive texturedUnitBox(MaterialId material) {
+    Primitive box = unitBox(material);
+    for (size_t face = 0; face < 6; ++face)
+        box.texcoords[0].insert(box.texcoords[0].end(), {{0, 1}, {1, 1}, {1, 0}, {0, 0}});
+    return box;
+}
+
+Mesh meshOf(std::string name, Primitive primitive) {
+    Mesh mesh;
+    mesh.name = std::move(name);
+    mesh.bounds = primitive.bounds;
+    mesh.primitives.push_back(std::move(primitive));
+    return mesh;
+}
+
+// Translation keys (LINEAR) at `times`.
+Animation path(NodeId node, const std::vector<float>& times,
+               const std::vector<glm::dvec3>& positions) {
+    AnimationSampler sampler;
+    sampler.components = 3;
+    sampler.times = times;
+    for (const glm::dvec3& p : positions)
+        sampler.values.insert(sampler.values.end(), {float(p.x), float(p.y), float(p.z)});
+    Animation animation;
+    animation.name = "Path";
+    animation.samplers.push_back(std::move(sampler));
+    animation.channels.push_back({0, node, AnimationPath::Translation});
+    return animation;
+}
+
+// Repeats an animation's keys back to back until `until` seconds: glTF clamps past the last
+// key, and a run cycle lasts well under the benchmark's evaluated time.
+void repeatUntil(Animation& animation, double until) {
+    const double start = animation.startTime(), period = animation.duration();
+    if (!(period > 0.0))
+        return;
+    for (AnimationSampler& sampler : animation.samplers) {
+        const size_t perKey = sampler.interpolation == Interpolation::CubicSpline
+                                  ? 3 * size_t(sampler.components)
+                                  : size_t(sampler.components);
+        const std::vector<float> times = sampler.times, values = sampler.values;
+        for (int cycle = 1; start + cycle * period <= until; ++cycle)
+            for (size_t key = 0; key < times.size(); ++key) {
+                const float t = float(times[key] + cycle * period);
+                if (t <= sampler.times.back())
+                    continue; // the previous cycle's last key is this one's first
+                sampler.times.push_back(t);
+                sampler.values.insert(sampler.values.end(), values.begin() + key * perKey,
+                                      values.begin() + (key + 1) * perKey);
+            }
+    }
+}
+
+constexpr double kPanSpeed = 1.5;   // rad/s, the camera turning right about +y
+constexpr double kMotionLoop = 4.0; // seconds every animation covers
+constexpr double kEyeHeight = 1.6;
+constexpr double kRoomHalf = 8.0, kWallHeight = 4.0;
+
+// The camera's heading (its forward vector on the ground) at time t.
+glm::dvec3 headingAt(double t) {
+    const double yaw = -kPanSpeed * t;
+    return {-std::sin(yaw), 0.0, -std::cos(yaw)};
+}
+
+} // namespace
+
+std::optional<Scene> buildMotionScene(const std::filesystem::path& samples, std::string& error,
+                                      MotionSceneInfo* info) {
+    Scene scene;
+    scene.images.push_back(checkerImage());
+    Texture checker;
+    checker.name = "Checker";
+    checker.image = ImageId{0u};
+    scene.textures.push_back(checker);
+    // Tinted checkers: the same texture under different base colours.
+    const glm::vec3 tints[4] = {
+        {1.0f, 1.0f, 1.0f}, {1.0f, 0.55f, 0.3f}, {0.4f, 0.7f, 1.0f}, {0.6f, 1.0f, 0.5f}};
+    for (const glm::vec3& tint : tints) {
+        Material material;
+        material.name = "Checker";
+        material.baseColorFactor = glm::vec4(tint, 1.0f);
+        material.baseColorTexture.texture = TextureId{0u};
+        material.roughnessFactor = 0.7f;
+        material.metallicFactor = 0.0f;
+        scene.materials.push_back(material);
+    }
+    auto addMesh = [&](Mesh mesh) {
+        scene.meshes.push_back(std::move(mesh));
+        return MeshId{scene.meshes.size() - 1};
+    };
+    scene.sceneRoots.push_back({"Motion", {}});
+    auto addRoot = [&](Node node) {
+        const NodeId id = scene.addNode(node);
+        scene.sceneRoots.front().roots.push_back(id);
+        return id;
+    };
+
+    // The room: a floor and four walls, checkered (squares of 0.5 m), no ceiling (the sun).
+    const float h = float(kRoomHalf), wall = float(kWallHeight);
+    Mesh room;
+    room.name = "Room";
+    const float squares = 2.0f * h / 4.0f; // one texture repeat: 8 squares of 0.5 m
+    room.primitives.push_back(texturedQuad({-h, 0, h}, {2 * h, 0, 0}, {0, 0, -2 * h},
+                                           {squares, squares}, MaterialId{0u}));
+    const glm::vec3 corners[4] = {{-h, 0, -h}, {h, 0, -h}, {h, 0, h}, {-h, 0, h}};
+    for (int side = 0; side < 4; ++side) {
+        // Walls face inwards: from one corner to the next (counter-clockwise seen from above).
+        const glm::vec3 a = corners[side], b = corners[(side + 1) % 4];
+        room.primitives.push_back(texturedQuad(a, b - a, {0, wall, 0}, {squares, wall / 4.0f},
+                                               MaterialId{size_t(1 + side % 3)}));
+    }
+    for (const Primitive& p : room.primitives) {
+        room.bounds.min = glm::min(room.bounds.min, p.bounds.min);
+        room.bounds.max = glm::max(room.bounds.max, p.bounds.max);
+    }
+    Node roomNode;
+    roomNode.name = "Room";
+    roomNode.mesh = addMesh(std::move(room));
+    addRoot(roomNode);
+
+    const MeshId box = addMesh(meshOf("CheckerBox", texturedUnitBox(MaterialId{0u})));
+    const MeshId tintedBox = addMesh(meshOf("CheckerBox", texturedUnitBox(MaterialId{1u})));
+
+    // Fast rotation: boxes around the camera, one turn per 0.8 s, every 45 degrees of heading,
+    // alternately about +y and about a tilted axis; 3-5 m away.
+    MotionSceneInfo summary;
+    for (int i = 0; i < 8; ++i) {
+        const double angle = 0.25 * std::numbers::pi * i;
+        const double distance = 3.0 + 2.0 * hashUnit(uint64_t(i) + 77u);
+        Node spinner;
+        spinner.name = "Spinner" + std::to_string(i);
+        spinner.mesh = i % 2 ? tintedBox : box;
+        spinner.trs.translation =
+            glm::dvec3(distance * std::sin(angle), 0.6, -distance * std::cos(angle));
+        const NodeId id = addRoot(spinner);
+        const glm::dvec3 axis =
+            i % 2 ? glm::normalize(glm::dvec3(1.0, 1.0, 0.3)) : glm::dvec3(0, 1, 0);
+        scene.animations.push_back(spin(id, 0.9 * i, 0.8, int(kMotionLoop / 0.8), axis));
+        ++summary.spinners;
+    }
+
+    // The dolly: a box coming straight at the camera along the heading it has at 1.3 s (the
+    // benchmark's evaluated frame), 11 m to 1.5 m over the first 1.9 s (5 m/s), then still.
+    {
+        const glm::dvec3 toward = headingAt(1.3);
+        const glm::dvec3 side(-toward.z, 0.0, toward.x);
+        const glm::dvec3 offset = 0.5 * side + glm::dvec3(0.0, kEyeHeight - 0.9, 0.0);
+        Node dolly;
+        dolly.name = "Dolly";
+        dolly.mesh = addMesh(meshOf("DollyBox", texturedUnitBox(MaterialId{3u})));
+        dolly.trs.scale = glm::dvec3(0.7);
+        const NodeId id = addRoot(dolly);
+        scene.animations.push_back(
+            path(id, {0.0f, 1.9f, float(kMotionLoop)},
+                 {offset + 11.0 * toward, offset + 1.5 * toward, offset + 1.5 * toward}));
+    }
+
+    // A running Fox (its Run cycle repeated) crossing the view at 1.3 s, 4 m away, at 3 m/s.
+    if (!samples.empty()) {
+        const std::filesystem::path file = samples / "Models/Fox/glTF-Binary/Fox.glb";
+        LoadReport report;
+        std::optional<Scene> fox = loadGltf(file, report);
+        if (!fox) {
+            error = file.string() + ": " + report.error;
+            return std::nullopt;
+        }
+        const auto run = std::find_if(fox->animations.begin(), fox->animations.end(),
+                                      [](const Animation& a) { return a.name == "Run"; });
+        if (run == fox->animations.end()) {
+            error = file.string() + ": no animation named Run";
+            return std::nullopt;
+        }
+        Animation running = *run;
+        fox->animations.clear();
+        fox->animations.push_back(std::move(running));
+        repeatUntil(fox->animations.front(), kMotionLoop);
+        const glm::dmat4 fit = fitIntoCell(*fox); // 2 m long, standing on y = 0
+        const glm::dvec3 toward = headingAt(1.3);
+        const glm::dvec3 across(toward.z, 0.0, -toward.x); // to the camera's left
+        Node carrier;
+        carrier.name = "FoxPath";
+        const NodeId carrierId = addRoot(carrier);
+        const glm::dvec3 centre = 4.0 * toward;
+        scene.animations.push_back(
+            path(carrierId, {0.0f, float(kMotionLoop)},
+                 {centre - 1.3 * 3.0 * across, centre + (kMotionLoop - 1.3) * 3.0 * across}));
+        // The Fox faces +z in its file: turned about +y to run along `across`.
+        const glm::dmat4 turn =
+            glm::rotate(glm::dmat4(1.0), std::atan2(across.x, across.z), glm::dvec3(0, 1, 0));
+        appendScene(scene, *fox, turn * fit, "Fox", false, carrierId);
+        summary.skinnedModel = "Fox (Run)";
+    }
+
+    addSun(scene);
+
+    // The camera: at eye height in the room's centre, turning right at kPanSpeed (keys every
+    // quarter second: slerp is exact for a constant angular speed).
+    Camera camera;
+    camera.name = "Pan";
+    camera.yfov = 0.8;
+    camera.znear = 0.1;
+    camera.zfar = 60.0;
+    scene.cameras.push_back(camera);
+    Node cameraNode;
+    cameraNode.name = "Pan";
+    cameraNode.camera = CameraId{scene.cameras.size() - 1};
+    cameraNode.trs.translation = glm::dvec3(0.0, kEyeHeight, 0.0);
+    const NodeId cameraId = addRoot(cameraNode);
+    {
+        AnimationSampler sampler;
+        sampler.components = 4;
+        for (int key = 0; key <= int(4 * kMotionLoop); ++key) {
+            const double t = 0.25 * key;
+            const glm::dquat q = glm::angleAxis(-kPanSpeed * t, glm::dvec3(0, 1, 0));
+            sampler.times.push_back(float(t));
+            sampler.values.insert(sampler.values.end(),
+                                  {float(q.x), float(q.y), float(q.z), float(q.w)});
+        }
+        Animation pan;
+        pan.name = "Pan";
+        pan.samplers.push_back(std::move(sampler));
+        pan.channels.push_back({0, cameraId, AnimationPath::Rotation});
+        scene.animations.push_back(std::move(pan));
+    }
+
+    if (std::string problem = scene.finalize(); !problem.empty()) {
+        error = "motion scene: " + problem;
+        return std::nullopt;
+    }
+    summary.triangles = scene.triangleCount();
     if (info)
         *info = summary;
     return scene;

@@ -4,7 +4,9 @@
 //   plane, each instance spinning, sized to a triangle budget (10k .. 1M for the scaling table);
 // - any scene with a ring of extra point lights (the light-count scaling table);
 // - the city: a grid of box buildings with ranged street lights, seen from street level, for the
-//   tables of cost against lights, nodes and the visible fraction (culling, clustered lights).
+//   tables of cost against lights, nodes and the visible fraction (culling, clustered lights);
+// - the motion scene: long, fast motion (a camera pan, spinning and approaching boxes, a running
+//   Fox) over checkered surfaces, where the motion blur's knobs change its error.
 
 #include "scenegraph/Scene.h"
 
@@ -55,5 +57,22 @@ struct CitySceneInfo {
 // 1.7 m in a street near the centre looking along it, 0.8 rad field of view, far plane 300 m (at
 // 10 000 buildings it sees about 4% of them).
 Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info = nullptr);
+
+struct MotionSceneInfo {
+    size_t spinners = 0;
+    std::string skinnedModel; // empty: no sample models given
+    size_t triangles = 0;
+};
+
+// A 16 x 16 m room (checkered floor and 4 m walls, squares of 0.5 m, no ceiling) seen from its
+// centre at 1.6 m by a camera turning right at 1.5 rad/s (yfov 0.8, near 0.1, far 60); 8
+// checkered unit boxes 3-5 m around it each turning once per 0.8 s (about +y or a tilted axis);
+// a box coming at the camera along its heading at 1.3 s (the benchmark's evaluated frame), 11 m
+// to 1.5 m over 0 .. 1.9 s; one sun (casting). Every animation covers 0 .. 4 s. With `samples`
+// (a glTF-Sample-Assets folder) also the Fox, its Run cycle repeated, crossing that view 4 m away
+// at 3 m/s. At 1280x720 and 30 fps with the default shutter, the pan alone blurs every pixel by
+// about 21 pixels. Returns nullopt with `error` naming the file that failed.
+std::optional<Scene> buildMotionScene(const std::filesystem::path& samples, std::string& error,
+                                      MotionSceneInfo* info = nullptr);
 
 } // namespace penumbra

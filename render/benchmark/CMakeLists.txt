@@ -2,6 +2,7 @@
 # Pareto fronts, result tables and gnuplot charts (GL-free, unit-tested in tests/benchmark).
 add_library(render_benchmark
     BenchmarkScenes.cpp
+    BlurTapCost.cpp
     FrameMeasurement.cpp
     GnuplotChart.cpp
     ParetoFront.cpp

@@ -1,7 +1,9 @@
-// The benchmark's GL-free parts: percentiles, Pareto fronts, result tables, gnuplot charts and
-// the assembled stress scene, each against values worked out by hand.
+// The benchmark's GL-free parts: percentiles, Pareto fronts, result tables, gnuplot charts, the
+// blur's tap count, the assembled stress and motion scenes, each against values worked out by
+// hand.
 
 #include "render/benchmark/BenchmarkScenes.h"
+#include "render/benchmark/BlurTapCost.h"
 #include "render/benchmark/GnuplotChart.h"
 #include "render/benchmark/ParetoFront.h"
 #include "render/benchmark/ResultTable.h"
@@ -9,6 +11,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -218,3 +221,109 @@ TEST_CASE("the city scene: buildings, street lights, a street camera that sees a
     CHECK(visible.meshNodes().size() == info.visibleBuildings + 1);
     CHECK(visible.lights.size() == 257);
 }
+
+TEST_CASE("blur taps are counted with the shader's rule from the velocities") {
+    // 4 x 1 pixels, velocities in texture units per frame: a shutter of 0.5 halves them.
+    RgbaImageF velocity;
+    velocity.width = 4;
+    velocity.height = 1;
+    velocity.pixels = {0.0f,  0.0f, 0, 0,  // still: its own texel
+                       0.2f,  0.0f, 0, 0,  // 0.2 * 0.5 * 4 = 0.4 px: under half a pixel
+                       1.0f,  0.0f, 0, 0,  // 2 px
+                       30.0f, 0.0f, 0, 0}; // 60 px, clamped to 32
+    MotionBlurSettings blur;
+    blur.shutter = 0.5f;
+    blur.samples = 12;
+    blur.tapsPerPixel = 1.0f;
+    blur.maxBlurPixels = 32.0f;
+    blur.bilinearTaps = true;
+    BlurTapCost cost = countBlurTaps(velocity, blur);
+    // Taps: 1, 1, 1 + clamp(ceil(2) + 1, 2, 12) = 4, 1 + 12 = 13.
+    CHECK(cost.tapsPerPixel == doctest::Approx((1 + 1 + 4 + 13) / 4.0));
+    // Reads: the centre once, each bilinear tap 4: 1, 1, 1 + 12, 1 + 48.
+    CHECK(cost.texelReadsPerPixel == doctest::Approx((1 + 1 + 13 + 49) / 4.0));
+    CHECK(cost.blurredPercent == doctest::Approx(50.0));
+    CHECK(cost.meanBlurPixels == doctest::Approx((2.0 + 32.0) / 2.0));
+    CHECK(cost.maxBlurPixels == doctest::Approx(32.0));
+
+    blur.bilinearTaps = false;
+    blur.tapsPerPixel = 0.0f; // every blurred pixel its 12
+    cost = countBlurTaps(velocity, blur);
+    CHECK(cost.tapsPerPixel == doctest::Approx((1 + 1 + 13 + 13) / 4.0));
+    CHECK(cost.texelReadsPerPixel == doctest::Approx((1 + 1 + 13 + 13) / 4.0));
+    blur.samples = 1; // one sample: no blur at all
+    CHECK(countBlurTaps(velocity, blur).blurredPercent == 0.0);
+    CHECK(countBlurTaps(RgbaImageF{}, blur).tapsPerPixel == 0.0);
+}
+
+TEST_CASE("the motion scene: a panning camera, spinning boxes, a dolly, without sample models") {
+    std::string error;
+    MotionSceneInfo info;
+    auto scene = buildMotionScene({}, error, &info);
+    REQUIRE_MESSAGE(scene, error);
+    CHECK(info.spinners == 8);
+    CHECK(info.skinnedModel.empty());
+    // The room (floor and 4 walls, 2 triangles each) and 9 boxes of 12.
+    CHECK(info.triangles == 10 + 9 * 12);
+    REQUIRE(scene->cameraNodes().size() == 1);
+    const NodeId camera = scene->cameraNodes().front();
+    // Turning right at 1.5 rad/s: at 1.3 s the camera looks along (sin 1.95, 0, -cos 1.95)...
+    scene->update(1.3);
+    const glm::dvec3 forward = -glm::dvec3(scene->worldMatrix(camera)[2]);
+    CHECK(forward.x == doctest::Approx(std::sin(1.95)).epsilon(1e-5));
+    CHECK(forward.z == doctest::Approx(-std::cos(1.95)).epsilon(1e-5));
+    // ... and the dolly box comes at it at 5 m/s: 11 m away at 0 s, 6.5 m at 0.9 s.
+    NodeId dolly;
+    for (size_t i = 0; i < scene->nodeCount(); ++i)
+        if (scene->nodes()[i].name == "Dolly")
+            dolly = NodeId{i};
+    REQUIRE(dolly.valid());
+    auto distance = [&](double t) {
+        scene->update(t);
+        const glm::dvec3 eye(scene->worldMatrix(camera)[3]);
+        const glm::dvec3 box(scene->worldMatrix(dolly)[3]);
+        return glm::dot(box - eye, forward);
+    };
+    CHECK(distance(0.0) == doctest::Approx(11.0));
+    CHECK(distance(0.95) == doctest::Approx(6.25));
+    CHECK(distance(3.0) == doctest::Approx(1.5));
+    // Every box is textured (a checker), so blur error is visible on every surface.
+    for (const Mesh& mesh : scene->meshes)
+        for (const Primitive& p : mesh.primitives) {
+            CHECK(p.texcoords[0].size() == p.positions.size());
+            CHECK(scene->materials[p.material.index()].baseColorTexture.valid());
+        }
+}
+
+#ifdef PENUMBRA_SAMPLE_ASSETS
+TEST_CASE("the motion scene's Fox runs its Run cycle, repeated up to 4 s") {
+    std::string error;
+    MotionSceneInfo info;
+    auto scene = buildMotionScene(PENUMBRA_SAMPLE_ASSETS, error, &info);
+    REQUIRE_MESSAGE(scene, error);
+    CHECK(info.skinnedModel == "Fox (Run)");
+    CHECK(info.triangles == 10 + 9 * 12 + 576); // the Fox: 576 triangles
+    CHECK(scene->skins.size() == 1);
+    // The Run cycle only (Survey and Walk dropped), its keys repeated: a joint's pose recurs one
+    // cycle later, and past the file's last key the joints still move.
+    const auto run = std::find_if(scene->animations.begin(), scene->animations.end(),
+                                  [](const Animation& a) { return a.name == "Run"; });
+    REQUIRE(run != scene->animations.end());
+    CHECK(std::count_if(scene->animations.begin(), scene->animations.end(), [](const Animation& a) {
+              return a.name == "Survey" || a.name == "Walk";
+          }) == 0);
+    const double period = 1.1583333; // the file's Run: 25 keys over 0 .. 1.1583 s
+    CHECK(run->endTime() == doctest::Approx(4 * period).epsilon(1e-6));
+    const auto rotation = std::find_if(run->samplers.begin(), run->samplers.end(),
+                                       [](const AnimationSampler& s) { return s.components == 4; });
+    REQUIRE(rotation != run->samplers.end());
+    const AnimationSampler& sampler = *rotation;
+    for (int component = 0; component < 4; ++component)
+        CHECK(sampler.sampleRotation(0.3)[component] ==
+              doctest::Approx(sampler.sampleRotation(0.3 + 2 * period)[component]).epsilon(1e-5));
+    CHECK(sampler.sampleRotation(3.0) != sampler.sampleRotation(3.1));
+
+    CHECK_FALSE(buildMotionScene("/nonexistent", error));
+    CHECK(error.find("/nonexistent/Models/Fox/glTF-Binary/Fox.glb: ") == 0);
+}
+#endif

@@ -26,6 +26,7 @@ add_executable(penumbra-gl-tests
     BlurTestScene.cpp
     MotionBlurGLTest.cpp
     MotionBlurTilesGLTest.cpp
+    MotionSceneGLTest.cpp
     PhongGLTest.cpp
     RenderSettingsTest.cpp
     ShaderGLTest.cpp
@@ -36,7 +37,7 @@ add_executable(penumbra-gl-tests
     WorkSkippingGLTest.cpp
     DirectOutputGLTest.cpp
 )
-target_link_libraries(penumbra-gl-tests PRIVATE render render_reference render_platform scenegraph
+target_link_libraries(penumbra-gl-tests PRIVATE render render_benchmark render_reference render_platform scenegraph
     doctest::doctest)
 target_compile_definitions(penumbra-gl-tests PRIVATE
     PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"
