@@ -426,7 +426,7 @@ int runBenchmark(const BenchOptions& options) {
             markdown << "\n### Motion blur knobs: PSNR against cost\n\n";
             writeBlurFront(markdown, front, countBlurTaps(velocity, base.motionBlur));
             plot(paretoChart("Motion blur knobs: " + name, "PSNR vs accumulated reference (dB)",
-                             rows, psnr, true, {}),
+                             rows, psnr, true, {"samples/taps"}),
                  options.output / ("pareto-blur-knobs-" + name + ".png"));
         }
         if (wants(options.sections, "presets")) {
@@ -455,13 +455,15 @@ int runBenchmark(const BenchOptions& options) {
             writeSection("Presets (ratio: to the plain Phong frame measured just before)", rows,
                          summaryColumns);
             if (name == "demo" || name == "motion") {
-                // The target for the balanced preset on the bundled and motion scenes.
+                // The targets for the balanced preset: frame time, shadows and blur on
+                // the bundled scene; frame time and blur on the motion scene (made for the blur).
                 const Run::Row& balanced = rows[2];
+                const bool shadowsCount = name == "demo";
                 const bool met = balanced.ratio <= 1.5 &&
-                                 balanced.quality.misclassifiedPercent <= 0.5 &&
+                                 (!shadowsCount || balanced.quality.misclassifiedPercent <= 0.5) &&
                                  balanced.quality.psnrDb >= 38.0;
-                markdown << "\nBalanced-preset target (frame <= 1.5x plain Phong, <= 0.5% "
-                            "misclassified, >= 38 dB): **"
+                markdown << "\nBalanced-preset target (frame <= 1.5x plain Phong, "
+                         << (shadowsCount ? "<= 0.5% misclassified, " : "") << ">= 38 dB): **"
                          << (met ? "met" : "not met") << "** (x" << formatNumber(balanced.ratio, 2)
                          << ", " << formatNumber(balanced.quality.misclassifiedPercent, 3) << "%, "
                          << formatNumber(balanced.quality.psnrDb, 1) << " dB).\n";

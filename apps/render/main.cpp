@@ -273,8 +273,9 @@ int main(int argc, char** argv) {
             std::cout << "settings: shadow map " << settings.shadows.mapSize << ", pcf "
                       << toString(settings.shadows.pcf) << ", blur samples "
                       << settings.motionBlur.samples
-                      << (settings.motionBlur.bilinearTaps ? " bilinear" : " nearest")
-                      << ", velocity " << toString(settings.motionBlur.source) << "\n";
+                      << (settings.motionBlur.bilinearTaps ? " bilinear" : " nearest") << " ("
+                      << settings.motionBlur.tapsPerPixel << " per pixel of blur), velocity "
+                      << toString(settings.motionBlur.source) << "\n";
             std::cout << "draws " << frame.drawCount << ", lights " << frame.lightCount
                       << ", shadow maps " << frame.shadowMaps;
             if (frame.droppedShadowLights)

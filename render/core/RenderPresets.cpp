@@ -28,20 +28,29 @@ struct PresetKnobs {
     PcfMode pcf;
     int blurSamples;
     bool bilinearTaps;
+    float blurTapsPerPixel;
 };
 
-// Measured on the bundled scene at 1280x720 (docs/benchmark.md, "Presets"): against ray-cast
-// hard shadows the one-tap lookups are both the cheapest and the least misclassified filters
-// (nearest more so, the bilinear hw tap smoother to look at), and nearest-texel blur taps cost
-// a quarter of the reads for about 0.3 dB.
+// Shadows: measured on the bundled scene at 1280x720 (docs/benchmark.md, "Presets"): against
+// ray-cast hard shadows the one-tap lookups are both the cheapest and the least misclassified
+// filters (nearest more so, the bilinear hw tap smoother to look at).
+// Blur: chosen on the motion scene (`penumbra-bench --scenes motion --sections blur`), where
+// the pan blurs 84% of the pixels by 23 pixels on average; the bundled scene's short blurs do
+// not tell the knobs apart. Nearest-texel taps stop at 37.4 dB even with 32 samples (their
+// positions snap to texels), bilinear ones reach 38.4 dB with 6 samples and 39.0 dB with 16, so
+// `balanced` takes 6 bilinear taps (the 38 dB target at the fewest texel reads) and half a tap
+// per pixel of blur, which gives short blurs (the bundled scene's) fewer taps for 0.01 dB here
+// and 0.1 dB there. `fast` keeps 4 nearest taps (35.3 dB, 4.3 texel reads per pixel: the
+// cheapest point of the front); `accurate` 16 bilinear (39.0 dB: 24 or 32 samples add 0.05 dB
+// for 40-60% more reads).
 PresetKnobs knobsOf(Preset preset) {
     switch (preset) {
     case Preset::Fast:
-        return {512, PcfMode::Nearest, 4, false};
+        return {512, PcfMode::Nearest, 4, false, 0.5f};
     case Preset::Balanced:
-        return {1024, PcfMode::Nearest, 8, false};
+        return {1024, PcfMode::Nearest, 6, true, 0.5f};
     case Preset::Accurate:
-        return {4096, PcfMode::Hardware2x2, 16, true};
+        return {4096, PcfMode::Hardware2x2, 16, true, 1.0f};
     }
     return knobsOf(Preset::Balanced);
 }
@@ -54,6 +63,7 @@ RenderSettings withPreset(RenderSettings base, Preset preset) {
     base.shadows.pcf = knobs.pcf;
     base.motionBlur.samples = knobs.blurSamples;
     base.motionBlur.bilinearTaps = knobs.bilinearTaps;
+    base.motionBlur.tapsPerPixel = knobs.blurTapsPerPixel;
     return base;
 }
 

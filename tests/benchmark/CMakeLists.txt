@@ -28,11 +28,11 @@ add_test(NAME "penumbra-bench refuses a sample folder that does not exist"
 # Presets: the named knobs are set, and a flag given explicitly overrides the preset's value.
 add_test(NAME "penumbra-render --preset sets its knobs and explicit flags win"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;accurate;--pcf;grid64;--width;32;--height;18;--stats;-o;${CMAKE_CURRENT_BINARY_DIR}/preset.png"
-            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 4096, pcf grid64, blur samples 16 bilinear, velocity object"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 4096, pcf grid64, blur samples 16 bilinear \\(1 per pixel of blur\\), velocity object"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
-add_test(NAME "penumbra-render --preset balanced: 1024 map, one nearest tap, 8 nearest blur taps"
+add_test(NAME "penumbra-render --preset balanced: 1024 map, one nearest tap, 6 bilinear blur taps at 0.5 per pixel"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;balanced;--width;32;--height;18;--stats;-o;${CMAKE_CURRENT_BINARY_DIR}/preset-balanced.png"
-            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 1024, pcf nearest, blur samples 8 nearest, velocity object"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 1024, pcf nearest, blur samples 6 bilinear \\(0.5 per pixel of blur\\), velocity object"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 add_test(NAME "penumbra-render refuses an unknown preset"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;bogus"
