@@ -10,9 +10,16 @@
 
 namespace penumbra::bench {
 
+namespace {
+
+// The knob of the rows with other shading than the grid's: not on its front.
+constexpr const char* kOtherShading = "shading+samples";
+
+} // namespace
+
 std::vector<BenchConfig> blurKnobGrid(const RenderSettings& base) {
     std::vector<BenchConfig> configs;
-    auto add = [&](const RenderSettings& s) {
+    auto add = [&](const RenderSettings& s, const char* knob = "samples/taps") {
         const MotionBlurSettings& b = s.motionBlur;
         std::string value = std::to_string(b.samples) + (b.bilinearTaps ? " bilinear" : " nearest");
         value += b.tapsPerPixel > 0.0f ? ", " + formatNumber(b.tapsPerPixel, 2) + " taps/px"
@@ -21,7 +28,7 @@ std::vector<BenchConfig> blurKnobGrid(const RenderSettings& base) {
             value += ", tiles " + (b.tileSize ? std::to_string(b.tileSize) : std::string("off"));
         if (b.maxBlurPixels != base.motionBlur.maxBlurPixels)
             value += ", clamp " + formatNumber(b.maxBlurPixels, 0) + " px";
-        configs.push_back({"blur", "samples/taps", value, s});
+        configs.push_back({"blur", knob, value, s});
     };
     for (bool bilinear : {false, true})
         for (int samples : {4, 6, 8, 12, 16, 24, 32})
@@ -49,6 +56,19 @@ std::vector<BenchConfig> blurKnobGrid(const RenderSettings& base) {
         s.motionBlur.samples = 32;
         add(s);
     }
+    // The same blur under other shading: the reference then has other shadows, and shadow
+    // edges that move with their casters (not with the surface they fall on) are an error the
+    // gather cannot remove. Hard 1024 maps (the balanced preset's) and no shadows at all.
+    for (bool shadows : {true, false})
+        for (int samples : {6, 16, 32}) {
+            RenderSettings s = withPreset(base, Preset::Balanced);
+            s.shadows.enabled = shadows;
+            s.motionBlur.samples = samples;
+            s.motionBlur.tapsPerPixel = base.motionBlur.tapsPerPixel;
+            add(s, kOtherShading);
+            configs.back().value +=
+                shadows ? ", balanced's shadows (1024 nearest)" : ", shadows off";
+        }
     return configs;
 }
 
@@ -56,6 +76,7 @@ BlurFrontRow blurFrontRow(const BenchConfig& config, double frameMs, double disp
                           double psnrDb, const RgbaImageF& velocity) {
     BlurFrontRow row;
     row.label = config.value;
+    row.sameShading = config.knob != kOtherShading;
     row.blur = config.settings.motionBlur;
     row.frameMs = frameMs;
     row.displayMs = displayMs;
@@ -70,11 +91,16 @@ namespace {
 std::vector<bool> onFront(const std::vector<BlurFrontRow>& rows,
                           double (*cost)(const BlurFrontRow&)) {
     std::vector<CostError> points;
-    for (const BlurFrontRow& row : rows)
-        points.push_back({cost(row), std::isfinite(row.psnrDb) ? -row.psnrDb : 0.0});
+    std::vector<size_t> rowOf;
+    for (size_t i = 0; i < rows.size(); ++i) {
+        if (!rows[i].sameShading)
+            continue;
+        points.push_back({cost(rows[i]), std::isfinite(rows[i].psnrDb) ? -rows[i].psnrDb : 0.0});
+        rowOf.push_back(i);
+    }
     std::vector<bool> marks(rows.size(), false);
     for (size_t index : paretoFront(points))
-        marks[index] = true;
+        marks[rowOf[index]] = true;
     return marks;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The motion blur's knobs crossed (samples x taps per pixel x bilinear or nearest taps, plus the
-// tile size and the blur clamp at the defaults) and the front they make: PSNR against the
+// tile size and the blur clamp at the defaults; then a few sample counts under the balanced
+// preset's shadows and without shadows) and the front they make: PSNR against the
 // accumulated reference over the blur's cost, both the measured frame time and the texel reads
 // counted from the frame's velocities (render/benchmark/BlurTapCost.h), which unlike times on a
 // shared machine are exact. The section `blur` of penumbra-bench (docs/benchmark.md).
@@ -22,6 +23,7 @@ struct BlurFrontRow {
     MotionBlurSettings blur;
     double frameMs = 0.0, displayMs = 0.0, ratio = 0.0, psnrDb = 0.0;
     BlurTapCost cost;
+    bool sameShading = true; // the grid's shading (the defaults'): compared on the front
 };
 
 // `velocity`: the evaluated frame's velocity image (the same for every row of the grid: no
@@ -30,7 +32,8 @@ BlurFrontRow blurFrontRow(const BenchConfig& config, double frameMs, double disp
                           double psnrDb, const RgbaImageF& velocity);
 
 // Every row as a Markdown table, fewest texel reads first, marking the rows on the front of
-// PSNR against texel reads and of PSNR against the frame-time ratio; `defaults` (the counts at
+// PSNR against texel reads and of PSNR against the frame-time ratio (among the rows of the
+// grid's shading: the others have references of their own); `defaults` (the counts at
 // the default blur settings) heads it with how far the frame's pixels move.
 void writeBlurFront(std::ostream& out, const std::vector<BlurFrontRow>& rows,
                     const BlurTapCost& defaults);

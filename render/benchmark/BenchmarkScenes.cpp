@@ -485,6 +485,8 @@ void repeatUntil(Animation& animation, double until) {
                                   ? 3 * size_t(sampler.components)
                                   : size_t(sampler.components);
         const std::vector<float> times = sampler.times, values = sampler.values;
+        if (times.empty() || values.size() != times.size() * perKey)
+            continue; // not a sampler the loader accepts: leave it as it is
         for (int cycle = 1; start + cycle * period <= until; ++cycle)
             for (size_t key = 0; key < times.size(); ++key) {
                 const float t = float(times[key] + cycle * period);

@@ -62,6 +62,7 @@ TEST_SUITE("gl") {
         Renderer renderer;
         renderer.render(frame.scene, frame.view, smallFrame(width, height));
         const RgbaImageF velocity = renderer.readVelocity();
+        dumpImage("motion-scene", renderer.readDisplay());
 
         // A camera turning about its vertical axis by a moves every point on the image's centre
         // column sideways by f tan(a), whatever its depth: f = (height / 2) / tan(yfov / 2).
