@@ -16,6 +16,7 @@ add_library(scenegraph
     GltfPrecheck.cpp
     ImageDecoder.cpp
     InstancingImport.cpp
+    LoadProgress.cpp
     Material.cpp
     MeshDecompression.cpp
     PhongMapping.cpp

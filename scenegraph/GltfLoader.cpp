@@ -38,6 +38,8 @@ const std::vector<std::string>& supportedExtensions() {
 
 namespace {
 
+constexpr const char* kCancelledMessage = "loading cancelled";
+
 namespace fs = std::filesystem;
 
 // State shared with tinygltf's callbacks (they receive it as user data).
@@ -117,6 +119,12 @@ bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsi
 bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
                    const unsigned char* bytes, int size, void* user) {
     const auto* ctx = static_cast<CallbackContext*>(user);
+    if (LoadProgress* progress = ctx->options->progress) {
+        // Not thrown through tinygltf: loadFromBytes() turns the failed parse into the error.
+        if (progress->cancelRequested())
+            return false;
+        progress->step();
+    }
     if (index >= 0 && size_t(index) < ctx->input->imageError.size() &&
         !ctx->input->imageError[size_t(index)].empty()) {
         ctx->warnings->push_back("image " + std::to_string(index) + ": " +
@@ -162,6 +170,15 @@ double numberOr(const tinygltf::Value& object, const char* key, double fallback)
     return v.IsNumber() || v.IsInt() ? v.GetNumberAsDouble() : fallback;
 }
 
+// One more item of the current stage; a cancelled load stops here.
+void stepProgress(const LoadOptions& options) {
+    if (!options.progress)
+        return;
+    if (options.progress->cancelRequested())
+        throw LoadError(kCancelledMessage);
+    options.progress->step();
+}
+
 class Importer {
 public:
     Importer(const tinygltf::Model& model, const LoadOptions& options,
@@ -173,7 +190,11 @@ public:
         importImages();
         importTextures();
         importMaterials();
+        if (mOptions.progress)
+            mOptions.progress->begin(LoadStage::BuildingMeshes, mModel.meshes.size());
         importMeshes();
+        if (mOptions.progress)
+            mOptions.progress->begin(LoadStage::Finishing, 0);
         importCameras();
         importLights();
         importNodes();
@@ -627,6 +648,7 @@ private:
 
     void importMeshes() {
         for (size_t m = 0; m < mModel.meshes.size(); ++m) {
+            stepProgress(mOptions);
             const auto& src = mModel.meshes[m];
             Mesh mesh;
             mesh.name = src.name;
@@ -964,6 +986,11 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
     nlohmann::json doc =
         precheckJson(chunks.json, isGlb ? &chunks : nullptr, options.limits, warnings);
     checkReferences(doc);
+    if (options.progress) {
+        const auto images = doc.find("images");
+        options.progress->begin(LoadStage::DecodingImages,
+                                images != doc.end() && images->is_array() ? images->size() : 0);
+    }
     TinygltfInput input =
         prepareTinygltfInput(std::move(doc), isGlb ? &chunks : nullptr, options.limits);
 
@@ -988,6 +1015,8 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
                                              unsigned(input.json.size()), baseDir);
     for (auto& line : splitLines(warn))
         warnings.push_back(line);
+    if (options.progress && options.progress->cancelRequested())
+        throw LoadError(kCancelledMessage);
     if (!ok) {
         std::string message;
         for (const auto& l : splitLines(err))
@@ -1003,9 +1032,11 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
 // warnings with the file name.
 template <typename Load>
 std::optional<Scene> reported(const std::string& name, const std::string& fileName,
-                              LoadReport& report, Load&& load) {
+                              LoadReport& report, const LoadOptions& options, Load&& load) {
     std::vector<std::string> warnings;
     std::optional<Scene> scene;
+    if (options.progress)
+        options.progress->begin(LoadStage::Reading, 0);
     try {
         scene = load(warnings);
     } catch (const LoadError& e) {
@@ -1017,6 +1048,8 @@ std::optional<Scene> reported(const std::string& name, const std::string& fileNa
     }
     for (auto& w : warnings)
         report.warnings.push_back(fileName + ": " + w);
+    if (options.progress)
+        options.progress->begin(LoadStage::Done, 0);
     return scene;
 }
 
@@ -1024,7 +1057,7 @@ std::optional<Scene> reported(const std::string& name, const std::string& fileNa
 
 std::optional<Scene> loadGltf(const std::filesystem::path& path, LoadReport& report,
                               const LoadOptions& options) {
-    return reported(path.string(), path.filename().string(), report, [&](auto& warnings) {
+    return reported(path.string(), path.filename().string(), report, options, [&](auto& warnings) {
         const std::vector<uint8_t> bytes = readFile(path, options.limits.maxFileBytes);
         std::error_code ec;
         return loadFromBytes(bytes, path.extension() == ".glb",
@@ -1036,7 +1069,7 @@ std::optional<Scene> loadGltfFromMemory(std::span<const uint8_t> bytes,
                                         const std::filesystem::path& folder,
                                         const std::string& name, LoadReport& report,
                                         const LoadOptions& options) {
-    return reported(name, name, report, [&](auto& warnings) {
+    return reported(name, name, report, options, [&](auto& warnings) {
         if (bytes.size() > options.limits.maxFileBytes)
             throw LoadError(std::to_string(bytes.size()) + " bytes exceed the limit of " +
                             std::to_string(options.limits.maxFileBytes));

@@ -10,6 +10,7 @@
 // URIs that are absolute, use a scheme other than data:, or climb out with ".." are refused.
 // Unknown extensions in extensionsRequired are errors; unknown optional ones are warnings.
 
+#include "LoadProgress.h"
 #include "Scene.h"
 
 #include <cstddef>
@@ -32,6 +33,8 @@ struct LoadLimits {
 struct LoadOptions {
     LoadLimits limits;
     bool decodeImages = true; // false: keep image sizes only (fast summaries)
+    // Optional: updated as the load goes (LoadProgress.h); its requestCancel() stops the load.
+    LoadProgress* progress = nullptr;
 };
 
 struct LoadReport {

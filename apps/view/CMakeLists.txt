@@ -46,11 +46,12 @@ add_executable(penumbra-view
     ImGuiLayer.cpp
     PathCamera.cpp
     PathRecorder.cpp
+    SceneLoadJob.cpp
     SettingsPanelModel.cpp
     SettingsWidgets.cpp
     ViewerApp.cpp
 )
 target_link_libraries(penumbra-view PRIVATE
-    render render_platform scenegraph imgui_backends glfw penumbra_cli)
+    render render_platform scenegraph imgui_backends glfw penumbra_cli Threads::Threads)
 target_compile_definitions(penumbra-view PRIVATE
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -271,6 +272,32 @@ void ControlPanel::drawErrorOverlay(const ViewerState& state) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.35f, 1.0f));
     ImGui::TextUnformatted(newest->text.c_str());
     ImGui::PopStyleColor();
+    ImGui::End();
+}
+
+void ControlPanel::drawLoadingOverlay(const ViewerState& state) {
+    const ViewerState::Loading& loading = state.loading;
+    if (!loading.active)
+        return;
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x * 0.5f,
+                                   viewport->WorkPos.y + viewport->WorkSize.y * 0.5f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.8f);
+    ImGui::Begin("##loading", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                     ImGuiWindowFlags_NoInputs);
+    ImGui::Text("Loading %s (%.1f s)", loading.file.c_str(), loading.seconds);
+    char label[64];
+    if (loading.total > 0) {
+        std::snprintf(label, sizeof label, "%s %u/%u", loading.stage.c_str(), loading.done,
+                      loading.total);
+        ImGui::ProgressBar(float(loading.done) / float(loading.total), ImVec2(260.0f, 0.0f), label);
+    } else { // a stage without a count: a bar that sweeps, so the window is seen to be alive
+        std::snprintf(label, sizeof label, "%s", loading.stage.c_str());
+        ImGui::ProgressBar(float(std::fmod(ImGui::GetTime() * 0.5, 1.0)), ImVec2(260.0f, 0.0f),
+                           label);
+    }
     ImGui::End();
 }
 

@@ -31,6 +31,8 @@ public:
     PanelActions draw(ViewerState& state, const TimingHistory& timings);
     // The newest error in a small box, for when the panel is hidden.
     void drawErrorOverlay(const ViewerState& state);
+    // While a file loads: its name, stage and a progress bar, with or without the panel.
+    void drawLoadingOverlay(const ViewerState& state);
 };
 
 } // namespace penumbra

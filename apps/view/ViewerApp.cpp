@@ -2,6 +2,7 @@
 
 #include "ImGuiLayer.h"
 #include "PathCamera.h"
+#include "SceneLoadJob.h"
 
 #include "render/ImageIo.h"
 #include "render/Renderer.h"
@@ -58,23 +59,57 @@ ViewerApp::~ViewerApp() {
     mContext.reset();
 }
 
-bool ViewerApp::loadScene(const std::string& path) {
-    LoadReport report;
-    std::optional<Scene> loaded = loadGltf(path, report);
+void ViewerApp::startLoad(const std::string& path) {
+    mLoadJob.reset(); // cancels a load still running
+    mLoadJob = std::make_unique<SceneLoadJob>(path);
+    mState.openPath = path;
+}
+
+bool ViewerApp::pollLoad() {
+    if (!mLoadJob) {
+        mState.loading.active = false;
+        return false;
+    }
+    if (!mLoadJob->finished()) {
+        const LoadProgress::Snapshot progress = mLoadJob->progress();
+        mState.loading = {.active = true,
+                          .file = std::filesystem::path(mLoadJob->path()).filename().string(),
+                          .stage = loadStageName(progress.stage),
+                          .done = progress.done,
+                          .total = progress.total,
+                          .seconds = mLoadJob->secondsRunning()};
+        return false;
+    }
+    mLoadJob->wait();
+    const std::unique_ptr<SceneLoadJob> job = std::move(mLoadJob);
+    mState.loading.active = false;
+    const LoadReport& report = job->report();
     for (const std::string& warning : report.warnings) {
         std::cerr << "warning: " << warning << "\n";
         mState.report(false, "warning: " + warning);
     }
+    std::optional<Scene> loaded = job->takeScene();
     if (!loaded) {
-        const std::string message = "cannot open " + path + ": " + report.error +
-                                    (mScene ? " (keeping the current scene)" : "");
+        const bool keeping = !mState.scenePath.empty();
+        const std::string message = "cannot open " + job->path() + ": " + report.error +
+                                    (keeping ? " (keeping the current scene)" : "");
         std::cerr << "error: " << message << "\n";
         mState.report(true, message);
         return false;
     }
+    return adoptScene(std::move(*loaded), job->path());
+}
+
+bool ViewerApp::loadSceneNow(const std::string& path) {
+    startLoad(path);
+    mLoadJob->wait();
+    return pollLoad();
+}
+
+bool ViewerApp::adoptScene(Scene scene, const std::string& path) {
     if (mRenderer)
         mRenderer->forgetScene(); // the new Scene may live at the old one's address
-    mScene = std::make_unique<Scene>(std::move(*loaded));
+    mScene = std::make_unique<Scene>(std::move(scene));
     mState.scenePath = path;
     mState.openPath = path;
     mFileLights = mScene->lights;
@@ -136,7 +171,7 @@ void ViewerApp::loadDropped(const std::string& file) {
     if (std::filesystem::path(file).extension() == ".json")
         loadCameraPath(file);
     else
-        loadScene(file);
+        startLoad(file);
 }
 
 void ViewerApp::updateDuration() {
@@ -226,7 +261,7 @@ void ViewerApp::handleActions(const PanelActions& actions) {
         }
     }
     if (!actions.open.empty())
-        loadScene(actions.open);
+        startLoad(actions.open);
 }
 
 void ViewerApp::handleMouse(double seconds) {
@@ -436,6 +471,26 @@ std::string ViewerApp::saveScreenshot(ScreenshotKind kind, const std::string& pa
     return writeImage(path, mRenderer->readDisplay(), exr ? mRenderer->readHdr() : RgbaImageF{});
 }
 
+int ViewerApp::applyStartupOptions(bool batch) {
+    if (!mStartupLightSizes.empty()) {
+        RenderSettings requested = mState.settings;
+        requested.shadows.mapSizePerLight = mStartupLightSizes;
+        if (std::string lightError = checkLightIndices(requested, mFileLights.size());
+            !lightError.empty()) {
+            std::cerr << "error: --light-shadow-size: " << lightError << "\n";
+            if (batch)
+                return kUsageErrorExitCode;
+            mState.report(true, "--light-shadow-size: " + lightError);
+        } else {
+            mState.settings.shadows.mapSizePerLight = mStartupLightSizes;
+        }
+    }
+    if (mOptions.camera >= int(mCameraNodes.size()) && !mCameraNodes.empty())
+        mState.report(true, "--camera " + std::to_string(mOptions.camera) + " but the scene has " +
+                                std::to_string(mCameraNodes.size()) + " camera node(s)");
+    return 0;
+}
+
 int ViewerApp::run() {
     std::string error;
     mContext = GlfwContext::tryCreate({.width = mOptions.width,
@@ -458,35 +513,27 @@ int ViewerApp::run() {
 
     const bool batch = mOptions.frames > 0;
     // Loaded (and framed) at --time, as penumbra-render frames the bounds at its --time.
-    // loadScene starts every file with the global map size; the command line's per-light sizes
-    // go with the start-up scene, when its lights have those indices.
-    const std::vector<int> requestedSizes = mState.settings.shadows.mapSizePerLight;
-    if (!loadScene(mOptions.scenePath) && batch)
-        return 1;
-    if (mScene && !requestedSizes.empty()) {
-        RenderSettings requested = mState.settings;
-        requested.shadows.mapSizePerLight = requestedSizes;
-        if (std::string lightError = checkLightIndices(requested, mFileLights.size());
-            !lightError.empty()) {
-            std::cerr << "error: --light-shadow-size: " << lightError << "\n";
-            if (batch)
-                return kUsageErrorExitCode;
-            mState.report(true, "--light-shadow-size: " + lightError);
-        } else {
-            mState.settings.shadows.mapSizePerLight = requestedSizes;
-        }
-    }
-    if (batch) // the last frame lands on --time, the one before it 1/fps earlier
+    // A file starts with the global map size; the command line's per-light sizes go with the
+    // start-up scene, when its lights have those indices. Batch mode waits for the file (its
+    // frames are the test's); otherwise the window draws a progress bar while it loads.
+    mStartupLightSizes = std::exchange(mState.settings.shadows.mapSizePerLight, {});
+    if (batch) {
+        if (!loadSceneNow(mOptions.scenePath))
+            return 1;
+        if (const int code = applyStartupOptions(batch))
+            return code;
+        // the last frame lands on --time, the one before it 1/fps earlier
         mState.clock.setTime(mOptions.time - (mOptions.frames - 1) / mOptions.fps);
+    } else {
+        startLoad(mOptions.scenePath);
+        mStartupLoadPending = true;
+    }
     if (!mOptions.cameraPathFile.empty() && !loadCameraPath(mOptions.cameraPathFile) && batch)
         return 1;
-    if (!mScene) { // nothing to show yet: an empty scene until a file is dropped or opened
+    if (!mScene) { // nothing to show yet: an empty scene until a file arrives
         mScene = std::make_unique<Scene>();
         mScene->finalize();
     }
-    if (mOptions.camera >= int(mCameraNodes.size()) && !mCameraNodes.empty())
-        mState.report(true, "--camera " + std::to_string(mOptions.camera) + " but the scene has " +
-                                std::to_string(mCameraNodes.size()) + " camera node(s)");
 
     int exitCode = 0;
     double lastTime = nowSeconds();
@@ -502,6 +549,11 @@ int ViewerApp::run() {
 
         for (const std::string& path : std::exchange(mDroppedPaths, {}))
             loadDropped(path);
+        const bool startup = mStartupLoadPending && mLoadJob && mLoadJob->finished();
+        if (pollLoad() && startup)
+            applyStartupOptions(batch);
+        if (startup)
+            mStartupLoadPending = false;
 
         const glm::ivec2 size = mContext->framebufferSize();
         if (size.x <= 0 || size.y <= 0) { // minimised
@@ -514,6 +566,7 @@ int ViewerApp::run() {
             handleActions(mPanel.draw(mState, mTimings));
         else
             mPanel.drawErrorOverlay(mState);
+        mPanel.drawLoadingOverlay(mState);
         const double step = batch ? 1.0 / mOptions.fps : wallSeconds;
         if (!batch)
             handleMouse(step);

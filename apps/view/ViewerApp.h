@@ -1,8 +1,8 @@
 #pragma once
-// The viewer's loop: window + context, scene loading (command line, panel, drag and drop),
-// camera and animation input, one Renderer frame per window frame, the panel on top, and
-// screenshots. Batch mode (ViewerOptions::frames > 0) renders a fixed number of frames at a
-// fixed step, saves the screenshots and returns, which is how the test drives it.
+// The viewer's loop: window + context, scene loading off the UI thread (command line, panel,
+// drag and drop), camera and animation input, one Renderer frame per window frame, the panel
+// on top, and screenshots. Batch mode (ViewerOptions::frames > 0) renders a fixed number of frames
+// at a fixed step, saves the screenshots and returns, which is how the test drives it.
 //
 //     ViewerApp viewer(options);
 //     return viewer.run();
@@ -30,6 +30,7 @@ namespace penumbra {
 class GlfwContext;
 class ImGuiLayer;
 class Renderer;
+class SceneLoadJob;
 
 class ViewerApp {
 public:
@@ -43,8 +44,18 @@ public:
     int run();
 
 private:
-    // Loads `path`; on failure reports why and keeps the current scene. A cut.
-    bool loadScene(const std::string& path);
+    // Starts loading `path` on a worker thread (a load already running is cancelled); the
+    // window keeps drawing, with a progress bar, until pollLoad() adopts the result.
+    void startLoad(const std::string& path);
+    // Adopts a finished load: the new scene (a cut), or on failure the reason, keeping the
+    // current scene. Returns false while nothing finished or when the load failed.
+    bool pollLoad();
+    bool adoptScene(Scene scene, const std::string& path);
+    // Loads `path` and waits for it (start-up in batch mode); pollLoad()'s result.
+    bool loadSceneNow(const std::string& path);
+    // The command line's per-light shadow sizes and --camera, checked on the start-up scene:
+    // returns the exit code for batch mode (0: fine).
+    int applyStartupOptions(bool batch);
     // Loads a JSON camera path and switches to it; on failure reports why and keeps the old.
     bool loadCameraPath(const std::string& file);
     void useCameraPath(CameraPath path, std::string name);
@@ -74,7 +85,10 @@ private:
     std::unique_ptr<ImGuiLayer> mImGui;
     std::unique_ptr<Renderer> mRenderer;
     std::unique_ptr<Scene> mScene;
-    std::vector<Light> mFileLights; // the lights as loaded; switches apply on a copy
+    std::unique_ptr<SceneLoadJob> mLoadJob; // the file loading now, if any
+    bool mStartupLoadPending = false;       // mLoadJob is the command line's scene
+    std::vector<int> mStartupLightSizes;    // --light-shadow-size, for the start-up scene
+    std::vector<Light> mFileLights;         // the lights as loaded; switches apply on a copy
     std::vector<NodeId> mCameraNodes;
     std::optional<CameraPath> mCameraPath;
     double mPreviousTime = 0.0; // the clock at the last rendered frame (the path's blur)

@@ -58,6 +58,15 @@ struct ViewerState {
 
     std::deque<ViewerMessage> messages; // newest last, a few kept
 
+    // A file loading off the UI thread (SceneLoadJob), drawn as a progress bar.
+    struct Loading {
+        bool active = false;
+        std::string file;  // its name
+        std::string stage; // loadStageName()
+        uint32_t done = 0, total = 0;
+        double seconds = 0.0;
+    } loading;
+
     void report(bool isError, std::string text) {
         messages.push_back({isError, std::move(text)});
         while (messages.size() > 6)

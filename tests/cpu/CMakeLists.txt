@@ -8,6 +8,7 @@ add_executable(penumbra-cpu-tests
     DeformationLoadingTest.cpp
     LoaderAgreementTest.cpp
     LoaderErrorsTest.cpp
+    LoadProgressTest.cpp
     PhongMappingTest.cpp
     MaterialExtensionsTest.cpp
     SceneAssemblyTest.cpp

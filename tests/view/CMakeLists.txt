@@ -5,13 +5,15 @@
 add_executable(penumbra-view-image-compare ImageCompare.cpp)
 target_link_libraries(penumbra-view-image-compare PRIVATE render CLI11::CLI11)
 
-# The viewer's GL-free parts (clock, camera controller, path recorder, the settings panel's
-# model and widgets), no display needed.
+# The viewer's GL-free parts (clock, camera controller, path recorder, the background scene
+# load, the settings panel's model and widgets), no display needed.
 add_executable(penumbra-view-parts-tests
     ViewerPartsTest.cpp
+    SceneLoadJobTest.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/AnimationClock.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/CameraController.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/PathRecorder.cpp
+    ${PROJECT_SOURCE_DIR}/apps/view/SceneLoadJob.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/SettingsPanelModel.cpp
     # The settings widgets drawn into a headless Dear ImGui frame (no backend, no GL).
     SettingsWidgetsTest.cpp
@@ -19,7 +21,14 @@ add_executable(penumbra-view-parts-tests
 target_include_directories(penumbra-view-parts-tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/view)
 target_include_directories(penumbra-view-parts-tests SYSTEM PRIVATE "${PENUMBRA_IMGUI_INCLUDE}")
 target_link_libraries(penumbra-view-parts-tests PRIVATE render_core scenegraph doctest::doctest
+    Threads::Threads
     "${PENUMBRA_IMGUI_LIBRARY}" "${PENUMBRA_STB_LIBRARY}")
+target_compile_definitions(penumbra-view-parts-tests PRIVATE
+    PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}"
+    PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}")
+if(PENUMBRA_SAMPLE_ASSETS)
+    target_compile_definitions(penumbra-view-parts-tests PRIVATE PENUMBRA_HAVE_SAMPLE_ASSETS)
+endif()
 add_test(NAME view_parts COMMAND penumbra-view-parts-tests)
 
 find_program(PENUMBRA_XVFB_RUN xvfb-run) # packages xvfb and xauth

@@ -32,6 +32,13 @@ wait_for_shot() {
     echo "FAIL: screenshot $file not written"; cat "$work/viewer.log"; exit 1
 }
 
+# The scene loads off the UI thread: wait for it ("loaded ..."), then a few frames.
+for _ in $(seq 600); do
+    grep -q "^loaded " "$work/viewer.log" 2>/dev/null && break
+    kill -0 $pid 2>/dev/null || { echo "FAIL: the viewer exited"; cat "$work/viewer.log"; exit 1; }
+    sleep 0.1
+done
+grep -q "^loaded " "$work/viewer.log" || { echo "FAIL: the scene never loaded"; cat "$work/viewer.log"; exit 1; }
 sleep 1 # a few frames, so the panel and the scene are up
 xdotool key --window "$window" f
 sleep 0.5
