@@ -20,6 +20,10 @@ add_test(NAME "penumbra-bench --city-tables writes the city's rows with culled d
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-city
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckCityTables.cmake)
+add_test(NAME "penumbra-bench --sections blur writes the motion scene's blur-knob table"
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-blur
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBlurFront.cmake)
 add_test(NAME "penumbra-bench refuses a sample folder that does not exist"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-bench>;--samples;/nonexistent/samples"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=penumbra-bench: the sample folder /nonexistent/samples does not exist"
