@@ -4,6 +4,7 @@
 #include "render/DrawList.h"
 #include "render/GpuLight.h"
 #include "render/GpuScene.h"
+#include "render/ShaderConstants.h"
 #include "render/passes/DisplayPass.h"
 #include "render/passes/ForwardPhongPass.h"
 #include "render/passes/MotionBlurPass.h"
@@ -34,9 +35,9 @@ GpuLight packLight(const PhongLight& light, const LightShadow& shadow, const Fra
     gpu.ambient = light.ambient;
     gpu.diffuse = light.diffuse;
     gpu.specular = light.specular;
-    const float type = light.type == LightType::Directional ? 0.0f
-                       : light.type == LightType::Point     ? 1.0f
-                                                            : 2.0f;
+    const float type = light.type == LightType::Directional ? float(LIGHT_DIRECTIONAL)
+                       : light.type == LightType::Point     ? float(LIGHT_POINT)
+                                                            : float(LIGHT_SPOT);
     gpu.cone = glm::vec4(light.cosInnerCone, light.cosOuterCone, light.range, type);
     gpu.attenuation = glm::vec4(light.constantAttenuation, light.linearAttenuation,
                                 light.quadraticAttenuation, 0.0f);

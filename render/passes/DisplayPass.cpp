@@ -4,6 +4,7 @@
 
 #include "render/gl/DebugGroup.h"
 
+#include "render/ShaderConstants.h"
 #include "shaders/common/bindings.glsl"
 
 #include <glm/gtc/packing.hpp>
@@ -16,13 +17,13 @@ DisplayPass::DisplayPass(ShaderLibrary& shaders)
 std::string_view DisplayPass::toneMappingDefine(ToneMapping mode) {
     switch (mode) {
     case ToneMapping::Clamp:
-        return "0";
+        return PENUMBRA_DEFINE_TEXT(TONE_MAPPING_CLAMP);
     case ToneMapping::Reinhard:
-        return "1";
+        return PENUMBRA_DEFINE_TEXT(TONE_MAPPING_REINHARD);
     case ToneMapping::Aces:
-        return "2";
+        return PENUMBRA_DEFINE_TEXT(TONE_MAPPING_ACES);
     }
-    return "0";
+    return PENUMBRA_DEFINE_TEXT(TONE_MAPPING_CLAMP);
 }
 
 void DisplayPass::setUniforms(const Program& program, const RenderSettings& settings) {

@@ -3,6 +3,7 @@
 #include "render/gl/DebugGroup.h"
 #include "render/passes/DisplayPass.h"
 
+#include "render/ShaderConstants.h"
 #include "shaders/common/bindings.glsl"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -44,9 +45,9 @@ PhongVariant ForwardPhongPass::frameVariant(const Inputs& in) {
     PhongVariant frame;
     for (const GpuLight& light : in.lights) {
         const int type = int(light.cone.w);
-        frame.flags |= type == 0   ? PhongVariant::DirectionalLights
-                       : type == 1 ? PhongVariant::PointLights
-                                   : PhongVariant::SpotLights;
+        frame.flags |= type == LIGHT_DIRECTIONAL ? PhongVariant::DirectionalLights
+                       : type == LIGHT_POINT     ? PhongVariant::PointLights
+                                                 : PhongVariant::SpotLights;
     }
     if (in.lights.size() <= size_t(PhongVariant::kMaxConstantLights))
         frame.constantLights = int(in.lights.size());

@@ -3,6 +3,7 @@
 #include "render/gl/DebugGroup.h"
 #include "render/passes/DisplayPass.h"
 
+#include "render/ShaderConstants.h"
 #include "shaders/common/bindings.glsl"
 
 #include <stdexcept>
@@ -14,7 +15,9 @@ namespace penumbra {
 namespace {
 
 std::string_view velocitySourceDefine(const MotionBlurSettings& settings) {
-    return settings.source == VelocitySource::Camera ? "1" : "0";
+    // Object and shutter velocities are both in the main pass's velocity target.
+    return settings.source == VelocitySource::Camera ? PENUMBRA_DEFINE_TEXT(VELOCITY_FROM_DEPTH)
+                                                     : PENUMBRA_DEFINE_TEXT(VELOCITY_FROM_TARGET);
 }
 
 std::string_view nearestTapsDefine(const MotionBlurSettings& settings) {

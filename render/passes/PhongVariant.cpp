@@ -1,4 +1,5 @@
 #include "render/passes/PhongVariant.h"
+#include "render/ShaderConstants.h"
 
 #include "render/passes/DisplayPass.h"
 
@@ -70,6 +71,7 @@ std::vector<ShaderDefine> PhongVariant::defines() const {
         defines.push_back(
             {"TONE_MAPPING", std::string(DisplayPass::toneMappingDefine(toneMapping))});
     if (!has(Unlit)) {
+        // PcfMode equals the PCF_* values (render/ShaderConstants.h).
         defines.push_back({"PCF_MODE", std::to_string(int(pcf))});
         defines.push_back({"SHADOW_MAPS_2D", std::to_string(shadowMaps2D)});
         defines.push_back({"SHADOW_CUBES", std::to_string(shadowCubes)});

@@ -1,18 +1,20 @@
-// From linear HDR colour to the 8-bit display value: exposure, tone mapping (TONE_MAPPING 0
-// clamp, 1 Reinhard, 2 ACES fit) and the sRGB transfer function. display.frag applies it to the
+// From linear HDR colour to the 8-bit display value: exposure, tone mapping (TONE_MAPPING:
+// clamp, Reinhard or the ACES fit, common/constants.glsl) and the sRGB transfer function. display.frag applies it to the
 // HDR target; phong.frag's DISPLAY_OUTPUT variant at the end of the main pass, when a frame
 // needs no HDR target (render/Renderer.cpp). DisplayPass::displayValue() is its C++ twin for
 // the clear colour.
+#include "common/constants.glsl"
+
 #ifndef TONE_MAPPING
-#define TONE_MAPPING 0
+#define TONE_MAPPING TONE_MAPPING_CLAMP
 #endif
 
 uniform float uExposure;
 
 vec3 toneMap(vec3 c) {
-#if TONE_MAPPING == 1
+#if TONE_MAPPING == TONE_MAPPING_REINHARD
     return c / (1.0 + c);
-#elif TONE_MAPPING == 2
+#elif TONE_MAPPING == TONE_MAPPING_ACES
     // Narkowicz 2015, "ACES Filmic Tone Mapping Curve".
     return clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
 #else

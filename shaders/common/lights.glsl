@@ -1,9 +1,7 @@
 // The light array of the main pass (std430, mirrors render/GpuLight.h) and the thesis' Phong
 // terms, digest equations 2.0-2.4, in camera-relative world space.
 
-#define LIGHT_DIRECTIONAL 0
-#define LIGHT_POINT 1
-#define LIGHT_SPOT 2
+#include "common/constants.glsl"
 
 struct Light {
     vec4 position;      // w = 0: unit direction towards the light; w = 1: position

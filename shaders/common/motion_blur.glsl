@@ -2,19 +2,22 @@
 // centred on the pixel. Shared by motion_blur.frag (the blur as its own pass, into an HDR
 // target) and display.frag's MOTION_BLUR variant (the blur gathered on the way to the display
 // target, one full-screen pass fewer); both give the same value per pixel.
-// VELOCITY_SOURCE 0 reads the main pass's velocity target (object and camera motion); 1
-// reconstructs it from depth and the camera matrices (camera motion only). NEAREST_TAPS 1: each
+// VELOCITY_SOURCE VELOCITY_FROM_TARGET reads the main pass's velocity target (object and camera
+// motion); VELOCITY_FROM_DEPTH reconstructs it from depth and the camera matrices (camera motion
+// only). NEAREST_TAPS 1: each
 // tap reads the nearest texel instead of a bilinear sample (MotionBlurSettings::bilinearTaps).
 // The includer declares `uColor`, the main pass's colour.
 
+#include "common/constants.glsl"
+
 #ifndef VELOCITY_SOURCE
-#define VELOCITY_SOURCE 0
+#define VELOCITY_SOURCE VELOCITY_FROM_TARGET
 #endif
 #ifndef NEAREST_TAPS
 #define NEAREST_TAPS 0
 #endif
 
-#if VELOCITY_SOURCE == 0
+#if VELOCITY_SOURCE == VELOCITY_FROM_TARGET
 layout(binding = TEXTURE_POST_VELOCITY) uniform sampler2D uVelocity;
 #else
 layout(binding = TEXTURE_POST_DEPTH) uniform sampler2D uDepth;
@@ -37,7 +40,7 @@ vec4 motionBlurred() {
     // The pixel centre from gl_FragCoord, not an interpolated varying: the same value whether
     // the pass draws one full-screen triangle or one quad per moving tile.
     vec2 uv = gl_FragCoord.xy / size;
-#if VELOCITY_SOURCE == 0
+#if VELOCITY_SOURCE == VELOCITY_FROM_TARGET
     vec2 velocity = texelFetch(uVelocity, pixel, 0).xy;
 #else
     float depth = texelFetch(uDepth, pixel, 0).r;
