@@ -12,6 +12,7 @@ add_library(render_core
     core/ToneMap.cpp
     core/LightClusters.cpp
     core/ShadowFrustum.cpp
+    core/ShadowCascades.cpp
     core/ViewFrustum.cpp
 )
 target_include_directories(render_core PUBLIC

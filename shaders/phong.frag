@@ -15,7 +15,8 @@
 // common/material_mapping.glsl), OCCLUSION_TEXTURE (the ambient term), SPECULAR_TEXTURE and
 // SPECULAR_COLOR_TEXTURE (KHR_materials_specular: the dielectric F0), VERTEX_COLORS, ALPHA_MASK,
 // ALPHA_BLEND, UNLIT, DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
-// SHADOW_CUBES, SHUTTER_VELOCITY (velocities between the shutter's open and close matrices),
+// SHADOW_CUBES, SHADOW_CASCADES (light 0's map is an atlas of cascades,
+// common/shadow_cascades.glsl), SHUTTER_VELOCITY (velocities between the shutter's open and close matrices),
 // SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors), CLUSTERED_LIGHTS (the loop
 // walks the fragment's cluster list, common/light_clusters.glsl) and DISPLAY_OUTPUT with
 // TONE_MAPPING (common/display_encoding.glsl) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
@@ -23,6 +24,12 @@
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
 #include "common/shadow.glsl"
+#if SHADOW_CASCADES > 1
+#include "common/shadow_cascades.glsl"
+#define FIRST_SINGLE_MAP 1 // map 0 is the cascaded light's atlas
+#else
+#define FIRST_SINGLE_MAP 0
+#endif
 // Variants whose m_s varies per pixel: the base colour (a metal's F0) or the dielectric F0 does.
 #if defined(METALLIC_ROUGHNESS_TEXTURE) || defined(BASE_COLOR_TEXTURE) || defined(VERTEX_COLORS) || \
     defined(SPECULAR_TEXTURE) || defined(SPECULAR_COLOR_TEXTURE)
@@ -262,8 +269,11 @@ void main() {
     // Light i < SHADOW_MAPS_2D's factor from its 2D map: a loop of constant count, unrolled, so
     // each map is a fixed sampler and a fixed varying.
     float mapShadow[SHADOW_MAPS_2D + 1]; // + 1: GLSL has no empty arrays
+#if SHADOW_CASCADES > 1
+    mapShadow[0] = cascadedShadow(vPosition, vShadowClip[0].xyz, geometricNormal);
+#endif
 #if SHADOW_MAPS_2D > 0
-    for (int i = 0; i < SHADOW_MAPS_2D; ++i) {
+    for (int i = FIRST_SINGLE_MAP; i < SHADOW_MAPS_2D; ++i) {
 #ifdef DOUBLE_SIDED
         vec4 clip = gl_FrontFacing ? vShadowClip[i] : vShadowClip[i] - 2.0 * vShadowOffset[i];
 #else

@@ -1,6 +1,7 @@
 #include "BenchmarkRun.h"
 
 #include "BenchConfig.h"
+#include "CascadeTable.h"
 #include "CityTables.h"
 #include "QualityProbe.h"
 
@@ -346,6 +347,8 @@ int runBenchmark(const BenchOptions& options) {
     Renderer renderer;
     if (options.cityTables)
         return runCityTables(options, renderer);
+    if (options.cascadeTable)
+        return runCascadeTable(options, renderer);
     Run run(options, renderer);
     std::ostringstream markdown;
     markdown << "# penumbra-bench results\n\nRenderer: `" << rendererName << "`, OpenGL `"

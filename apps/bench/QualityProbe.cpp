@@ -17,7 +17,8 @@ std::string shadingKey(const RenderSettings& s) {
     const ShadowSettings& sh = s.shadows;
     key << s.width << "x" << s.height << " shadows " << sh.enabled << " " << sh.mapSize << " "
         << int(sh.pcf) << " " << sh.constantBias << " " << sh.slopeBias << " " << sh.slopeBiasUnits
-        << " " << sh.normalOffset << " " << sh.poissonRadius << " " << sh.adaptivePcf;
+        << " " << sh.normalOffset << " " << sh.poissonRadius << " " << sh.adaptivePcf << " "
+        << sh.cascades << " " << sh.cascadeSplitLambda;
     return key.str();
 }
 

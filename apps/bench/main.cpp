@@ -75,6 +75,10 @@ int main(int argc, char** argv) {
     app.add_flag("--city-tables", options.cityTables,
                  "only the city's scaling tables (lights 0..1024 at --city-buildings, buildings "
                  "1k..--city-max-buildings with culling on/off and visible-only), as Markdown");
+    app.add_flag("--cascade-table", options.cascadeTable,
+                 "only the city's shadow cascade table (cascades 1..4 x map 1024..4096: the "
+                 "sun's misclassified pixels against Embree at the street camera, shadow and "
+                 "main pass times driving down the street), as Markdown");
     app.add_option("--city-full-loop-max", options.cityFullLoopMax,
                    "lights table: also measure the unclustered loop up to this many lights")
         ->capture_default_str()

@@ -79,6 +79,13 @@ struct ShadowSettings {
     // centre and run the full kernel only where those disagree: the same value in fully lit
     // and fully shadowed regions. docs/performance.md has the measured speed and error.
     bool adaptivePcf = true;
+    // Directional lights: maps per light, 1..4 (render/core/ShadowCascades.h). 1 is one map
+    // fitted to the whole view; more cut the view depth into slices, each with its own map of
+    // mapSize, so near shadows get small texels. Only the first casting directional light of a
+    // frame is cascaded. cascadeSplitLambda blends the slices' ends from uniform (0) to
+    // logarithmic (1) in view depth. docs/rendering.md has the measured accuracy.
+    int cascades = 1;
+    float cascadeSplitLambda = 0.75f;
 
     int mapSizeFor(size_t lightIndex) const {
         if (lightIndex < mapSizePerLight.size() && mapSizePerLight[lightIndex] > 0)

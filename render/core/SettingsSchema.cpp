@@ -145,6 +145,15 @@ std::vector<Setting> makeSchema() {
              "PCF reads corners and centre first, the rest only where they disagree (off: "
              "every tap)",
              [](R& s) -> bool& { return s.shadows.adaptivePcf; }),
+        integer("shadows.cascades", "--shadow-cascades", "shadowCascades", "cascades", {1, 4},
+                "shadow maps of the first casting directional light, each for a slice of the "
+                "view depth (1: one map fitted to the whole view)",
+                [](R& s) -> int& { return s.shadows.cascades; }),
+        real("shadows.cascadeSplitLambda", "--cascade-split-lambda", "cascadeSplitLambda",
+             "split lambda", {0, 1},
+             "cascade split blend: 0 uniform, 1 logarithmic in view depth (Zhang's practical "
+             "splits)",
+             [](R& s) -> float& { return s.shadows.cascadeSplitLambda; }),
         flag("motionBlur.enabled", "--no-blur", "motionBlur", "motion blur", "motion blur",
              [](R& s) -> bool& { return s.motionBlur.enabled; }),
         integer("motionBlur.samples", "--blur-samples", "blurSamples", "samples", {1, 64},

@@ -35,8 +35,7 @@ ShadowProjection fitDirectionalShadow(const glm::dvec3& direction, const Aabb& c
                                       std::span<const glm::dvec3> viewCorners, int mapSize) {
     ShadowProjection result;
     const glm::dvec3 d = glm::normalize(direction);
-    // Rotation only: the texel grid is anchored at the world origin.
-    result.view = glm::lookAt(glm::dvec3(0.0), d, anyPerpendicularUp(d));
+    result.view = directionalLightView(d);
     if (casterBounds.empty())
         return result;
 
@@ -71,6 +70,10 @@ ShadowProjection fitDirectionalShadow(const glm::dvec3& direction, const Aabb& c
     result.nearPlane = nearPlane;
     result.farPlane = farPlane;
     return result;
+}
+
+glm::dmat4 directionalLightView(const glm::dvec3& direction) {
+    return glm::lookAt(glm::dvec3(0.0), direction, anyPerpendicularUp(direction));
 }
 
 ShadowProjection fitSpotShadow(const glm::dvec3& position, const glm::dvec3& direction,

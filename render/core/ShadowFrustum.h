@@ -31,6 +31,10 @@ struct ShadowProjection {
 ShadowProjection fitDirectionalShadow(const glm::dvec3& direction, const Aabb& casterBounds,
                                       std::span<const glm::dvec3> viewCorners, int mapSize);
 
+// The view of a directional light shining along unit `direction`: a rotation only, so a texel
+// grid snapped in it is anchored at the world origin (fitDirectionalShadow, the cascades).
+glm::dmat4 directionalLightView(const glm::dvec3& direction);
+
 // Spot light at `position` shining along `direction`: a square perspective frustum whose half
 // angle is the outer cone (plus a texel's margin), from nearPlane to farPlane.
 ShadowProjection fitSpotShadow(const glm::dvec3& position, const glm::dvec3& direction,

@@ -52,6 +52,8 @@ PhongVariant ForwardPhongPass::frameVariant(const Inputs& in) {
         frame.constantLights = int(in.lights.size());
     frame.shadowMaps2D = int(in.shadows.maps2D.size());
     frame.shadowCubes = int(in.shadows.cubes.size());
+    if (in.shadows.cascades.count > 1)
+        frame.shadowCascades = in.shadows.cascades.count;
     frame.pcf = in.settings.shadows.pcf;
     if (in.shutterMotion)
         frame.flags |= PhongVariant::ShutterVelocity;
@@ -166,6 +168,12 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.linearSpotRamp = p.location("uLinearSpotRamp");
     entry.poissonRadius = p.location("uPoissonRadius");
     entry.shadowDepth = p.location("uShadowDepth");
+    entry.cascadeSplits = p.location("uCascadeSplits");
+    entry.cascadeAtlas = p.location("uCascadeAtlas");
+    entry.cascadeNormalOffsets = p.location("uCascadeNormalOffsets");
+    entry.cascadeDepth = p.location("uCascadeDepth");
+    entry.cascadeViewForward = p.location("uCascadeViewForward");
+    entry.cascadeLightRotation = p.location("uCascadeLightRotation");
     entry.exposure = p.location("uExposure");
     entry.clusterGrid = p.location("uClusterGrid");
     entry.clusterTile = p.location("uClusterTile");
@@ -319,6 +327,19 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
             glProgramUniformMatrix4fv(id, vp.viewProjection, 1, GL_FALSE,
                                       glm::value_ptr(viewProjection));
             glProgramUniform1f(id, vp.exposure, settings.exposure);
+            if (vp.cascadeAtlas >= 0) {
+                const CascadeLookup& cascades = in.shadows.cascades;
+                glProgramUniform4fv(id, vp.cascadeSplits, 1, glm::value_ptr(cascades.splits));
+                glProgramUniform4fv(id, vp.cascadeAtlas, GLsizei(cascades.count),
+                                    glm::value_ptr(cascades.atlas[0]));
+                glProgramUniform4fv(id, vp.cascadeNormalOffsets, 1,
+                                    glm::value_ptr(cascades.normalOffsets));
+                glProgramUniform2fv(id, vp.cascadeDepth, 1, glm::value_ptr(cascades.depth));
+                glProgramUniform3fv(id, vp.cascadeViewForward, 1,
+                                    glm::value_ptr(cascades.viewForward));
+                glProgramUniformMatrix3fv(id, vp.cascadeLightRotation, 1, GL_FALSE,
+                                          glm::value_ptr(cascades.lightRotation));
+            }
             if (in.clusters && vp.clusterGrid >= 0) {
                 const LightClusters& clusters = *in.clusters;
                 glProgramUniform3i(id, vp.clusterGrid, LightClusters::kTilesX,

@@ -92,6 +92,8 @@ private:
         GLint specularTexcoord, specularTransform, specularColorTexcoord, specularColorTransform;
         GLint iorF0, specularFactor, specularColorFactor;
         GLint sceneAmbient, lightCount, linearSpotRamp, poissonRadius, shadowDepth, exposure;
+        GLint cascadeSplits, cascadeAtlas, cascadeNormalOffsets, cascadeDepth, cascadeViewForward;
+        GLint cascadeLightRotation;
         GLint clusterGrid, clusterTile, clusterDepth, viewForward, globalLightCount;
         DeformationBuffers::Uniforms deformation;
     };

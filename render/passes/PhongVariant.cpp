@@ -48,14 +48,16 @@ PhongVariant PhongVariant::normalized() const {
     unlit.flags &= ~kLightFlags;
     unlit.shadowMaps2D = 0;
     unlit.shadowCubes = 0;
+    unlit.shadowCascades = 0;
     unlit.pcf = PcfMode::Grid16;
     unlit.constantLights = 0;
     return unlit;
 }
 
 uint64_t PhongVariant::key() const {
-    return uint64_t(flags) | uint64_t(shadowMaps2D & 0xff) << 32 |
-           uint64_t(shadowCubes & 0xff) << 40 | uint64_t(int(pcf) & 0xff) << 48 |
+    return uint64_t(flags) | uint64_t(shadowMaps2D & 0xf) << 32 |
+           uint64_t(shadowCascades & 0xf) << 36 | uint64_t(shadowCubes & 0xff) << 40 |
+           uint64_t(int(pcf) & 0xff) << 48 |
            uint64_t(has(DisplayOutput) ? int(toneMapping) & 0x3 : 0) << 56 |
            uint64_t(constantLights & 0x3f) << 58;
 }
@@ -73,6 +75,8 @@ std::vector<ShaderDefine> PhongVariant::defines() const {
         defines.push_back({"PCF_MODE", std::to_string(int(pcf))});
         defines.push_back({"SHADOW_MAPS_2D", std::to_string(shadowMaps2D)});
         defines.push_back({"SHADOW_CUBES", std::to_string(shadowCubes)});
+        if (shadowCascades > 1)
+            defines.push_back({"SHADOW_CASCADES", std::to_string(shadowCascades)});
         if (constantLights > 0)
             defines.push_back({"LIGHT_COUNT", std::to_string(constantLights)});
     }

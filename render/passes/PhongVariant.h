@@ -55,6 +55,9 @@ struct PhongVariant {
     uint32_t flags = 0;
     int shadowMaps2D = 0; // 0..MAX_SHADOW_MAPS_2D
     int shadowCubes = 0;  // 0..MAX_SHADOW_CUBES
+    // 0, or 2..kMaxShadowCascades: 2D map 0 is a cascaded directional light's atlas
+    // (SHADOW_CASCADES, shaders/common/shadow_cascades.glsl).
+    int shadowCascades = 0;
     PcfMode pcf = PcfMode::Grid16;
     ToneMapping toneMapping = ToneMapping::Clamp; // read with DisplayOutput only
     // The frame's light count as a constant (LIGHT_COUNT), so the JIT unrolls the light loop;
@@ -65,7 +68,8 @@ struct PhongVariant {
     bool has(Flag flag) const { return (flags & flag) != 0; }
     // Unlit surfaces read no light: their variant drops the frame's light and shadow features.
     PhongVariant normalized() const;
-    // A unique number per variant (flags, map counts, PCF mode, tone mapping), for caches.
+    // A unique number per variant (flags, map and cascade counts, PCF mode, tone mapping), for
+    // caches.
     uint64_t key() const;
     std::vector<ShaderDefine> defines() const;
 };

@@ -148,14 +148,19 @@ const ShadowPass::DeformedProgram& ShadowPass::deformedProgram(const DrawItem& i
 void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
                              const glm::dmat4& lightViewProjection, GLuint fbo, int size,
                              bool skipUnneededWork) {
-    const Program& opaque = mShaders.get("shadow_depth.vert", "shadow_depth.frag", {});
-    const Program& cutout =
-        mShaders.get("shadow_depth.vert", "shadow_depth.frag", {{"ALPHA_TEST", ""}});
     ++mOut.depthRenders;
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, size, size);
     const float one = 1.0f;
     glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
+    drawCasters(gpuScene, draws, lightViewProjection, skipUnneededWork);
+}
+
+void ShadowPass::drawCasters(GpuScene& gpuScene, const DrawList& draws,
+                             const glm::dmat4& lightViewProjection, bool skipUnneededWork) {
+    const Program& opaque = mShaders.get("shadow_depth.vert", "shadow_depth.frag", {});
+    const Program& cutout =
+        mShaders.get("shadow_depth.vert", "shadow_depth.frag", {{"ALPHA_TEST", ""}});
     // Opaque casters first, then the alpha-tested ones: one program switch at most. A depth-only
     // render keeps the nearest depth per texel whatever the draw order, so the map is the same.
     for (int pass = 0; pass < 2; ++pass) {
@@ -207,8 +212,76 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
     }
 }
 
+ShadowPass::CascadeAtlas& ShadowPass::cascadeAtlas(int size, int count) {
+    CascadeAtlas& atlas = mCascadeAtlas;
+    if (atlas.texture && atlas.size == size && atlas.count == count)
+        return atlas;
+    const CascadeTile layout = cascadeTile(0, count);
+    const GLenum format = GL_DEPTH_COMPONENT24;
+    atlas = CascadeAtlas{};
+    atlas.size = size;
+    atlas.count = count;
+    atlas.bytes = size_t(layout.columns) * size_t(layout.rows) * size_t(size) * size_t(size) *
+                  bytesPerTexel(format);
+    atlas.texture = GlTexture::create(GL_TEXTURE_2D);
+    atlas.texture.label("shadow-cascades");
+    glTextureStorage2D(atlas.texture.id(), 1, format, layout.columns * size, layout.rows * size);
+    atlas.framebuffer = GlFramebuffer::create();
+    glNamedFramebufferTexture(atlas.framebuffer.id(), GL_DEPTH_ATTACHMENT, atlas.texture.id(), 0);
+    glNamedFramebufferDrawBuffer(atlas.framebuffer.id(), GL_NONE);
+    glNamedFramebufferReadBuffer(atlas.framebuffer.id(), GL_NONE);
+    return atlas;
+}
+
+CascadeLookup ShadowPass::renderCascades(const Inputs& in, const PhongLight& light, int size,
+                                         double texelOffset, LightShadow& shadow) {
+    const int count = std::clamp(in.settings.cascades, 1, kMaxShadowCascades);
+    const glm::dmat4 cameraWorld = glm::inverse(in.frame.view);
+    // Every tap of the filter around a point of the slice, moved by its normal offset, must
+    // read inside the cascade's tile.
+    const int margin = int(std::ceil(texelOffset + filterReach(in.settings)));
+    const ShadowCascades cascades = fitShadowCascades(
+        -glm::dvec3(light.position), in.draws.casterBounds, cameraWorld, in.frame.projection,
+        in.frame.nearPlane, in.frame.farPlane, count, in.settings.cascadeSplitLambda, size, margin);
+    CascadeAtlas& atlas = cascadeAtlas(size, count);
+    bool render = !in.skipUnneededWork || !atlas.rendered;
+    for (int c = 0; c < count; ++c) {
+        const ShadowProjection& p = cascades.cascades[size_t(c)].projection;
+        const MapKey key{
+            p.viewProjection(),         p.nearPlane,      p.farPlane, in.settings.slopeBias,
+            in.settings.slopeBiasUnits, mCasterGeneration};
+        render = render || !(atlas.keys[size_t(c)] == key);
+        atlas.keys[size_t(c)] = key;
+    }
+    atlas.rendered = true;
+    ++(render ? mOut.mapsRendered : mOut.mapsReused);
+    if (render) {
+        glBindFramebuffer(GL_FRAMEBUFFER, atlas.framebuffer.id());
+        const float one = 1.0f;
+        glClearNamedFramebufferfv(atlas.framebuffer.id(), GL_DEPTH, 0, &one);
+        // The viewport is the tile: GL clips every triangle to the cascade's clip volume, so
+        // nothing reaches a neighbouring tile.
+        for (int c = 0; c < count; ++c) {
+            const CascadeTile tile = cascadeTile(c, count);
+            glViewport(tile.column * size, tile.row * size, size, size);
+            ++mOut.depthRenders;
+            drawCasters(in.gpuScene, in.draws,
+                        cascades.cascades[size_t(c)].projection.viewProjection(),
+                        in.skipUnneededWork);
+        }
+    }
+    const ShadowProjection& first = cascades.cascades[0].projection;
+    // The main pass gets the light view (shared by the cascades) in shadow.matrix; each
+    // cascade's offset and window are applied per fragment (shaders/common/shadow_cascades.glsl).
+    shadow.matrix = toFloat(first.view * in.frame.fromCameraRelative());
+    shadow.normalOffset = 0.0f;
+    shadow.nearPlane = float(first.nearPlane);
+    shadow.farPlane = float(first.farPlane);
+    return cascadeLookup(cascades, texelOffset, -glm::dvec3(cameraWorld[2]));
+}
+
 size_t ShadowPass::allocatedBytes() const {
-    size_t bytes = 0;
+    size_t bytes = mCascadeAtlas.texture ? mCascadeAtlas.bytes : 0;
     for (const auto* maps : {&m2D, &mCubes}) {
         for (const DepthMap& depthMap : *maps)
             bytes += depthMap.texture ? depthMap.bytes : 0;
@@ -245,6 +318,7 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     out.cubes.clear();
     out.droppedLights = out.culledLights = 0;
     out.mapsRendered = out.mapsReused = out.depthRenders = out.draws = out.programSwitches = 0;
+    out.cascades = CascadeLookup{};
     mCurrentProgram = nullptr;
     out.sampler = in.settings.pcf == PcfMode::Hardware2x2 || in.settings.pcf == PcfMode::Poisson
                       ? mLinearSampler.id()
@@ -276,11 +350,25 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     updateCasters(in.draws);
     if (in.deformation && in.draws.anyDeformed)
         in.deformation->bindFrame();
-    size_t next2D = 0, nextCube = 0;
-    for (size_t i = 0; i < in.lights.size(); ++i) {
-        // An invalid id is the renderer's default light, which always casts.
+    // An invalid id is the renderer's default light, which always casts.
+    auto casts = [&](size_t i) {
         const LightId id = in.lightIds[i];
-        if (id.valid() && !in.scene.lights[id.index()].castsShadows)
+        return !id.valid() || in.scene.lights[id.index()].castsShadows;
+    };
+    // With cascades the first casting directional light goes first, so it gets 2D slot 0.
+    size_t cascaded = SIZE_MAX;
+    for (size_t i = 0; in.settings.cascades > 1 && cascaded == SIZE_MAX && i < in.lights.size();
+         ++i) {
+        if (in.lights[i].type == LightType::Directional && casts(i))
+            cascaded = i;
+    }
+    if (cascaded == SIZE_MAX && mCascadeAtlas.texture)
+        mCascadeAtlas = CascadeAtlas{}; // cascades turned off: free the atlas
+    size_t next2D = 0, nextCube = 0;
+    for (size_t k = 0; k < in.lights.size(); ++k) {
+        const size_t i = cascaded == SIZE_MAX ? k : k == 0 ? cascaded : k <= cascaded ? k - 1 : k;
+        const LightId id = in.lightIds[i];
+        if (!casts(i))
             continue;
         const PhongLight& phong = in.lights[i];
         // Beyond its range a light adds exactly nothing (the range window is 0 there), so one
@@ -329,6 +417,12 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
         }
         if (next2D >= MAX_SHADOW_MAPS_2D) {
             ++out.droppedLights;
+            continue;
+        }
+        if (i == cascaded) {
+            out.cascades = renderCascades(in, phong, size, texelOffset, shadow);
+            shadow.slot = int(next2D++);
+            out.maps2D.push_back(mCascadeAtlas.texture.id());
             continue;
         }
         ShadowProjection projection;

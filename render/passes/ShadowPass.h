@@ -9,16 +9,22 @@
 // the same as when it was last rendered is reused as it is (the render would write the same
 // depths); a caster whose bounds lie outside a map's clip volume is not drawn into it. All
 // three leave the image bit for bit what a full shadow pass gives.
+//
+// Cascades (ShadowSettings::cascades > 1): the first casting directional light gets 2D slot 0,
+// a depth atlas with one tile per cascade (render/core/ShadowCascades.h), each tile rendered with
+// the casters that reach it; the main pass picks the tile by view depth (Outputs::cascades).
 
 #include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
 #include "render/core/FrameContext.h"
 #include "render/core/RenderSettings.h"
+#include "render/core/ShadowCascades.h"
 #include "render/gl/GlHandle.h"
 #include "render/gl/ShaderLibrary.h"
 
 #include "scenegraph/PhongMapping.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -59,6 +65,9 @@ public:
         size_t depthRenders = 0;                 // 2D maps plus cube faces rendered
         size_t draws = 0;
         size_t programSwitches = 0;
+        // The cascaded directional light's lookup (its map is maps2D[0], an atlas); count 0: no
+        // light is cascaded this frame.
+        CascadeLookup cascades;
     };
 
     explicit ShadowPass(ShaderLibrary& shaders);
@@ -86,6 +95,15 @@ private:
         bool rendered = false; // `key` describes what it holds
         MapKey key;
     };
+    // The cascaded light's atlas: tiles of `size` texels, cascadeTile()'s layout.
+    struct CascadeAtlas {
+        GlTexture texture;
+        GlFramebuffer framebuffer;
+        int size = 0, count = 0;
+        size_t bytes = 0;
+        bool rendered = false;
+        std::array<MapKey, kMaxShadowCascades> keys; // per cascade, as for a map
+    };
     struct CasterState {
         const GpuPrimitive* primitive;
         glm::dmat4 world;
@@ -108,9 +126,17 @@ private:
     void renderDepth(GpuScene& gpuScene, const DrawList& draws,
                      const glm::dmat4& lightViewProjection, GLuint fbo, int size,
                      bool skipUnneededWork);
+    // Draws the casters into the bound framebuffer's viewport (renderDepth's loop).
+    void drawCasters(GpuScene& gpuScene, const DrawList& draws,
+                     const glm::dmat4& lightViewProjection, bool skipUnneededWork);
+    // Renders the cascades of `light` into the atlas; returns the lookup and fills `shadow`.
+    CascadeLookup renderCascades(const Inputs& inputs, const PhongLight& light, int size,
+                                 double texelOffset, LightShadow& shadow);
+    CascadeAtlas& cascadeAtlas(int size, int count);
 
     ShaderLibrary& mShaders;
     std::vector<DepthMap> m2D, mCubes;
+    CascadeAtlas mCascadeAtlas;
     GlSampler mLinearSampler, mNearestSampler;
     Outputs mOut;
     std::vector<CasterState> mCasters; // the draw list's casters as of mCasterGeneration

@@ -32,7 +32,9 @@ add_executable(penumbra-gl-tests
     ShaderVariantGLTest.cpp
     LightClustersTest.cpp
     ShadowFrustumTest.cpp
+    ShadowCascadesTest.cpp
     ShadowGLTest.cpp
+    ShadowCascadesGLTest.cpp
     WorkSkippingGLTest.cpp
     DirectOutputGLTest.cpp
 )
