@@ -3,6 +3,7 @@
 #include "render/benchmark/BenchmarkScenes.h"
 #include "render/benchmark/FrameMeasurement.h"
 #include "render/benchmark/ResultTable.h"
+#include "render/core/ShadowCascades.h"
 #include "render/reference/ErrorMetrics.h"
 #include "render/reference/ShadowReference.h"
 
@@ -17,9 +18,8 @@ namespace penumbra::bench {
 namespace {
 
 const std::vector<std::string> kColumns = {
-    "cascades", "map",         "lambda",       "misclassified_pct",
-    "rmse",     "compared_px", "shadow_draws", "shadow_ms",
-    "main_ms",  "gpu_ms",      "wall_ms",      "shadow_mib"};
+    "cascades",  "map",     "lambda", "misclassified_pct", "rmse",   "compared_px", "shadow_draws",
+    "shadow_ms", "main_ms", "gpu_ms", "wall_ms",           "map_mib"};
 
 // Driving speed of the timed camera: faster than a texel of the coarsest map per frame, so
 // no frame reuses the maps of the one before (docs/rendering.md, "Work skipping").
@@ -49,6 +49,14 @@ CameraSource drivingCamera(const CameraView& street) {
     if (!path)
         throw std::runtime_error("CascadeTable: the driving camera path: " + error);
     return CameraSource::fromPath(std::move(*path));
+}
+
+// The sun's depth texture: one map, or the atlas of cascadeTile()'s layout (24-bit depth is
+// stored in 4 bytes, as TextureBytes.h counts it).
+double mapMebibytes(int cascades, int mapSize) {
+    const CascadeTile layout = cascadeTile(0, cascades);
+    const double texels = double(layout.columns * layout.rows) * double(mapSize) * mapSize;
+    return texels * 4.0 / (1024.0 * 1024.0);
 }
 
 } // namespace
@@ -121,7 +129,7 @@ int runCascadeTable(const BenchOptions& options, Renderer& renderer) {
              formatNumber(measurement.passTime("shadow").median, 2),
              formatNumber(measurement.passTime("main").median, 2),
              formatNumber(measurement.gpuTotal.median, 2), formatNumber(measurement.wall.median, 2),
-             formatNumber(double(last.shadowMapBytes) / (1024.0 * 1024.0), 0)});
+             formatNumber(mapMebibytes(row.cascades, row.mapSize), 0)});
         std::cout << "  cascades " << row.cascades << " map " << row.mapSize << " lambda "
                   << row.lambda << ": " << formatNumber(agreement.misclassifiedPercent, 3)
                   << " % misclassified, shadow "
