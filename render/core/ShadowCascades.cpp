@@ -14,9 +14,11 @@ std::array<double, kMaxShadowCascades + 1> cascadeSplits(double nearDistance, do
     splits.fill(farDistance);
     count = std::clamp(count, 1, kMaxShadowCascades);
     splits[0] = nearDistance;
+    // An orthographic camera may have its near plane at 0, where the logarithm has no start.
+    const double logNear = std::max(nearDistance, farDistance * 1e-6);
     for (int i = 1; i < count; ++i) {
         const double t = double(i) / double(count);
-        const double logarithmic = nearDistance * std::pow(farDistance / nearDistance, t);
+        const double logarithmic = logNear * std::pow(farDistance / logNear, t);
         const double uniform = nearDistance + (farDistance - nearDistance) * t;
         splits[size_t(i)] = lambda * logarithmic + (1.0 - lambda) * uniform;
     }

@@ -22,7 +22,8 @@ inline constexpr int kMaxShadowCascades = 4;
 // The practical split scheme: the view depth where cascade i (of `count`) ends,
 //   lambda * near * (far / near)^(i / count) + (1 - lambda) * (near + (far - near) * i / count),
 // for i = 0..count (splits[0] = near, splits[count] = far, entries past count = far).
-// lambda 1: logarithmic (constant texel size relative to depth), 0: uniform.
+// lambda 1: logarithmic (constant texel size relative to depth), 0: uniform. The logarithmic
+// term starts at max(near, far * 1e-6), so a near plane at 0 (orthographic) stays finite.
 std::array<double, kMaxShadowCascades + 1> cascadeSplits(double nearDistance, double farDistance,
                                                          int count, double lambda);
 

@@ -56,6 +56,12 @@ TEST_SUITE("render_core") {
         for (int i = 1; i < 4; ++i)
             CHECK(logarithmic[size_t(i) + 1] / logarithmic[size_t(i)] ==
                   doctest::Approx(std::pow(3000.0, 0.25)));
+        // A near plane at 0 (orthographic cameras) still gives increasing, finite splits.
+        const auto fromZero = cascadeSplits(0.0, 100.0, 3, 0.75);
+        CHECK(fromZero[0] == 0.0);
+        CHECK(fromZero[1] > 0.0);
+        CHECK(fromZero[2] > fromZero[1]);
+        CHECK(fromZero[3] == 100.0);
         // Two cascades leave the unused ends at far.
         const auto two = cascadeSplits(n, f, 2, 0.5);
         CHECK(two[1] == doctest::Approx(0.5 * std::sqrt(n * f) + 0.5 * (n + f) / 2.0));
