@@ -248,3 +248,30 @@ TEST_CASE("cascades change nothing in a frame without a directional light") {
     renderer.render(sunny.scene, sunView, four);
     CHECK(renderer.readDisplay().pixels != sunSingle.pixels);
 }
+
+TEST_CASE("a still frame reuses the cascade atlas, a moved camera renders it again") {
+    requireGlContext();
+    CascadeScene s = makeCascadeScene(true);
+    CameraView view = CameraView::fromNode(s.scene, s.camera);
+    Renderer renderer;
+    RenderSettings settings = cascadeSettings(3);
+    settings.shadowFactorOutput = false;
+    const FrameStats first = renderer.render(s.scene, view, settings);
+    CHECK(first.shadowMapsRendered == 1); // the atlas counts as one map
+    CHECK(first.passes.shadow == 3);
+    CHECK(first.shadowMapBytes == size_t(2 * 512) * size_t(2 * 512) * 4); // 2x2 tiles
+    const RgbaImage8 image = renderer.readDisplay();
+    const FrameStats still = renderer.render(s.scene, view, settings);
+    CHECK(still.shadowMapsReused == 1);
+    CHECK(still.passes.shadow == 0);
+    CHECK(renderer.readDisplay().pixels == image.pixels);
+    view.world = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, 0.0, -0.5)) * view.world;
+    view.clearHistory();
+    const FrameStats moved = renderer.render(s.scene, view, settings);
+    CHECK(moved.shadowMapsRendered == 1);
+    CHECK(moved.passes.shadow == 3);
+    // Back to one map: the atlas is freed.
+    settings.shadows.cascades = 1;
+    const FrameStats single = renderer.render(s.scene, view, settings);
+    CHECK(single.shadowMapBytes == size_t(512) * 512 * 4);
+}
