@@ -147,20 +147,15 @@ const ShadowPass::DeformedProgram& ShadowPass::deformedProgram(const DrawItem& i
 
 void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
                              const glm::dmat4& lightViewProjection, GLuint fbo, int size,
-                             bool skipUnneededWork) {
-    ++mOut.depthRenders;
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, size, size);
-    const float one = 1.0f;
-    glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
-    drawCasters(gpuScene, draws, lightViewProjection, skipUnneededWork);
-}
-
-void ShadowPass::drawCasters(GpuScene& gpuScene, const DrawList& draws,
-                             const glm::dmat4& lightViewProjection, bool skipUnneededWork) {
+                             bool skipUnneededWork, glm::ivec2 tileOrigin) {
     const Program& opaque = mShaders.get("shadow_depth.vert", "shadow_depth.frag", {});
     const Program& cutout =
         mShaders.get("shadow_depth.vert", "shadow_depth.frag", {{"ALPHA_TEST", ""}});
+    ++mOut.depthRenders;
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(tileOrigin.x, tileOrigin.y, size, size);
+    const float one = 1.0f;
+    glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
     // Opaque casters first, then the alpha-tested ones: one program switch at most. A depth-only
     // render keeps the nearest depth per texel whatever the draw order, so the map is the same.
     for (int pass = 0; pass < 2; ++pass) {
@@ -256,19 +251,18 @@ CascadeLookup ShadowPass::renderCascades(const Inputs& in, const PhongLight& lig
     atlas.rendered = true;
     ++(render ? mOut.mapsRendered : mOut.mapsReused);
     if (render) {
-        glBindFramebuffer(GL_FRAMEBUFFER, atlas.framebuffer.id());
-        const float one = 1.0f;
-        glClearNamedFramebufferfv(atlas.framebuffer.id(), GL_DEPTH, 0, &one);
-        // The viewport is the tile: GL clips every triangle to the cascade's clip volume, so
-        // nothing reaches a neighbouring tile.
+        // The viewport is the tile, so GL's clipping keeps each cascade's triangles inside it;
+        // the scissor keeps renderDepth's clear there too.
+        glEnable(GL_SCISSOR_TEST);
         for (int c = 0; c < count; ++c) {
             const CascadeTile tile = cascadeTile(c, count);
-            glViewport(tile.column * size, tile.row * size, size, size);
-            ++mOut.depthRenders;
-            drawCasters(in.gpuScene, in.draws,
+            const glm::ivec2 origin(tile.column * size, tile.row * size);
+            glScissor(origin.x, origin.y, size, size);
+            renderDepth(in.gpuScene, in.draws,
                         cascades.cascades[size_t(c)].projection.viewProjection(),
-                        in.skipUnneededWork);
+                        atlas.framebuffer.id(), size, in.skipUnneededWork, origin);
         }
+        glDisable(GL_SCISSOR_TEST);
     }
     const ShadowProjection& first = cascades.cascades[0].projection;
     // The main pass gets the light view (shared by the cascades) in shadow.matrix; each

@@ -122,13 +122,11 @@ private:
     bool needsRender(DepthMap& depthMap, const MapKey& key, bool skipUnneededWork);
     void updateCasters(const DrawList& draws);
     // Draws every caster into one map (or cube face); with skipUnneededWork only those whose
-    // bounds reach the light's clip volume.
+    // bounds reach the light's clip volume. `tileOrigin`: the viewport's corner in the
+    // framebuffer (a cascade's tile of the atlas; the caller scissors the clear to the tile).
     void renderDepth(GpuScene& gpuScene, const DrawList& draws,
                      const glm::dmat4& lightViewProjection, GLuint fbo, int size,
-                     bool skipUnneededWork);
-    // Draws the casters into the bound framebuffer's viewport (renderDepth's loop).
-    void drawCasters(GpuScene& gpuScene, const DrawList& draws,
-                     const glm::dmat4& lightViewProjection, bool skipUnneededWork);
+                     bool skipUnneededWork, glm::ivec2 tileOrigin = glm::ivec2(0));
     // Renders the cascades of `light` into the atlas; returns the lookup and fills `shadow`.
     CascadeLookup renderCascades(const Inputs& inputs, const PhongLight& light, int size,
                                  double texelOffset, LightShadow& shadow);
