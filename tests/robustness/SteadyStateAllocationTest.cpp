@@ -159,3 +159,48 @@ TEST_CASE("steady state: the allocation counter sees an allocation") {
     delete sink;
     CHECK(seen == 1);
 }
+
+TEST_CASE("steady state: four shadow cascades re-rendered every frame allocate nothing") {
+    auto context = test::makeRobustnessContext();
+    CitySceneOptions options;
+    options.buildings = 400;
+    options.lights = 0;
+    options.aspect = 64.0 / 36.0;
+    Scene city = buildCityScene(options);
+    city.update(0.0);
+    const CameraView street = CameraView::fromNode(city, city.cameraNodes().front());
+    constexpr int kTurn = 12; // frames per turn: each moves every cascade's slice
+    auto turned = [&](int frame) {
+        const double angle = 2.0 * std::numbers::pi * double(frame % kTurn) / kTurn;
+        return glm::rotate(street.world, angle, glm::dvec3(0.0, 1.0, 0.0));
+    };
+    Renderer renderer(PENUMBRA_SHADER_DIR);
+    RenderSettings settings;
+    settings.width = 64;
+    settings.height = 36;
+    settings.shadows.mapSize = 256;
+    settings.shadows.cascades = 4;
+    auto renderFrame = [&](int frame) {
+        CameraView view = street;
+        view.world = turned(frame);
+        view.previousWorld = turned(frame - 1 + kTurn);
+        return renderer.render(city, view, settings);
+    };
+    for (int frame = 0; frame < kTurn; ++frame)
+        renderFrame(frame);
+    const test::GlObjectCensus before = test::takeGlCensus();
+    size_t allocations = 0, cascadeRenders = 0;
+    for (int frame = kTurn; frame < 2 * kTurn; ++frame) {
+        FrameStats stats;
+        {
+            AllocationCounter counter;
+            stats = renderFrame(frame);
+            allocations += counter.count();
+        }
+        cascadeRenders += stats.passes.shadow;
+    }
+    const test::GlObjectCensus after = test::takeGlCensus();
+    CHECK_MESSAGE(allocations == 0, allocations << " heap allocations in " << kTurn << " frames");
+    CHECK_MESSAGE(after == before, "before: ", before.describe(), "; after: ", after.describe());
+    CHECK(cascadeRenders == 4 * kTurn); // every frame rendered all four tiles
+}
