@@ -2,6 +2,7 @@
 
 #include "BenchConfig.h"
 #include "BlurFront.h"
+#include "CascadeTable.h"
 #include "CityTables.h"
 #include "QualityProbe.h"
 
@@ -358,6 +359,8 @@ int runBenchmark(const BenchOptions& options) {
     Renderer renderer;
     if (options.cityTables)
         return runCityTables(options, renderer);
+    if (options.cascadeTable)
+        return runCascadeTable(options, renderer);
     Run run(options, renderer);
     std::ostringstream markdown;
     markdown << "# penumbra-bench results\n\nRenderer: `" << rendererName << "`, OpenGL `"

@@ -5,6 +5,7 @@ add_executable(penumbra-bench
     BenchConfig.cpp
     BlurFront.cpp
     BenchmarkRun.cpp
+    CascadeTable.cpp
     CityTables.cpp
     QualityProbe.cpp
 )
