@@ -10,6 +10,7 @@ namespace penumbra {
 void DrawList::add(DrawItem& item, const Aabb& worldBounds, const FrameContext& frame,
                    const ViewFrustum* frustum) {
     casterBounds.extend(worldBounds);
+    item.worldBounds = worldBounds;
     item.inView = !frustum || !frustum->outside(worldBounds);
     outOfView += item.inView ? 0 : 1;
     const glm::dvec4 centre = frame.view * glm::dvec4(worldBounds.center(), 1.0);

@@ -33,6 +33,7 @@ struct DrawItem {
     bool blended = false;
     bool inView = true; // false: outside the view frustum (a shadow caster only)
     Aabb localBounds;   // bounds in the space `world` maps to world (the primitive's, if rigid)
+    Aabb worldBounds;   // localBounds in world space (the point shadows' range test)
     // Deformation; all zero for a rigid item. DeformationBuffers::update() fills the offsets.
     SkinId skin;                            // valid: skinned by this skin
     bool morphed = false;                   // morph targets with the node's weights

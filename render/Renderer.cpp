@@ -123,6 +123,10 @@ void Renderer::forgetScene() {
     mUploadedScene = nullptr;
 }
 
+void Renderer::redrawShadowMaps() {
+    mShadowPass->invalidate();
+}
+
 FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
                             const RenderSettings& settings) {
     return render(scene, camera, settings, nullptr);
@@ -199,7 +203,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         {scene, *mGpuScene, draws, frame, settings.shadows, mLights, mLightIds, skip, deformation});
     if (anyCaster || !skip)
         mTimer.end();
-    stats.shadowMaps = shadows.maps2D.size() + shadows.cubes.size();
+    stats.shadowMaps = shadows.maps2D.size() + shadows.cubeCount();
     stats.droppedShadowLights = shadows.droppedLights;
     stats.culledShadowLights = shadows.culledLights;
     stats.passes.shadow = shadows.depthRenders;
@@ -212,7 +216,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     // unshadowed lights in scene order.
     mGpuLights.resize(mLights.size());
     mFrameLights.resize(mLights.size());
-    size_t nextUnshadowed = shadows.maps2D.size() + shadows.cubes.size();
+    size_t nextUnshadowed = shadows.maps2D.size() + shadows.cubeCount();
     for (size_t i = 0; i < mLights.size(); ++i) {
         const LightShadow& shadow = shadows.shadows[i];
         const size_t at = shadow.slot < 0 ? nextUnshadowed++

@@ -45,9 +45,10 @@ struct FrameStats {
     PassTimes gpuTimes;
     size_t drawCount = 0;
     size_t lightCount = 0;
-    size_t shadowMaps = 0;          // 2D maps plus cube maps in use (rendered or reused)
-    size_t droppedShadowLights = 0; // casters beyond the texture slots (lit unshadowed)
-    size_t skippedPrimitives = 0;   // points/lines primitives, not drawn
+    size_t shadowMaps = 0; // 2D maps plus cube maps in use (rendered or reused)
+    size_t droppedShadowLights =
+        0; // casters past the texture slots or maxPointShadows (lit unshadowed)
+    size_t skippedPrimitives = 0; // points/lines primitives, not drawn
 
     // The work done (docs/rendering.md, "Work skipping"). A pass counts once per run; the
     // shadow pass once per depth render (a 2D map, or one face of a cube map).
@@ -92,6 +93,9 @@ public:
         return render(scene, CameraView::fromNode(scene, cameraNode), settings);
     }
     void forgetScene();
+    // The next frame renders every shadow map again, as if its casters had moved (benchmarks
+    // that measure the shadow pass of a scene standing still).
+    void redrawShadowMaps();
 
     // The last frame's images (rows top to bottom).
     RgbaImage8 readDisplay() const;

@@ -18,6 +18,11 @@ const std::vector<std::string> kCityColumns = {
     "culling", "clustered",  "main_draws", "shadow_ms",         "main_ms",     "gpu_ms",
     "wall_ms", "main_ratio", "wall_ratio", "allocs_per_frame"};
 
+// The shadowed street lamps table (its own CSV: city-shadows.csv).
+const std::vector<std::string> kShadowColumns = {
+    "shadowed_lamps", "shadow_maps", "depth_renders", "shadow_draws", "shadow_mib",
+    "shadow_ms",      "wall_ms",     "shadow_ratio",  "wall_ratio",   "allocs_per_frame"};
+
 struct CityRow {
     size_t city = 0; // buildings of the full city (the visible-only scene holds fewer)
     CitySceneInfo info;
@@ -44,7 +49,9 @@ public:
         return s;
     }
 
-    CityRow measure(const CitySceneOptions& city, bool culling, bool clustered) {
+    // `redrawShadows`: every frame renders its shadow maps again (as if the casters moved).
+    CityRow measure(const CitySceneOptions& city, bool culling, bool clustered,
+                    bool redrawShadows = false) {
         CitySceneOptions sized = city;
         sized.aspect = double(mOptions.width) / double(mOptions.height);
         CityRow row;
@@ -57,6 +64,7 @@ public:
         m.frames = mOptions.frames;
         m.fps = mOptions.fps;
         m.moving = false;
+        m.redrawShadows = redrawShadows;
         m.heapAllocations = penumbra::heapAllocationCount;
         row.measurement =
             measureFrames(mRenderer, scene, CameraSource::fromNode(scene.cameraNodes().front()),
@@ -120,7 +128,7 @@ int runCityTables(const BenchOptions& options, Renderer& renderer) {
                 "rendered on the first frame and reused (nothing moves).\n";
 
     // Lights: the ratios are to the same city without street lights.
-    {
+    if (!options.cityShadowsOnly) {
         markdown << "\n## Street lights (" << options.cityBuildings
                  << " buildings; main_ratio and wall_ratio: to the row without lights)\n\n";
         size_t rows = 0;
@@ -146,7 +154,7 @@ int runCityTables(const BenchOptions& options, Renderer& renderer) {
 
     // Buildings: culling on and off, and the scene of only the visible buildings; ratios to
     // that visible-only scene.
-    {
+    if (!options.cityShadowsOnly) {
         markdown << "\n## Buildings and the visible fraction (" << options.cityLights
                  << " street lights; main_ratio and wall_ratio: to the scene holding only the "
                     "visible buildings)\n\n";
@@ -171,13 +179,53 @@ int runCityTables(const BenchOptions& options, Renderer& renderer) {
                        "allocs_per_frame"});
     }
 
+    // Shadowed street lamps: past four they share one cube-map array. Every frame renders every
+    // map again, so shadow_ms is the pass's cost when things move; ratios to the row without.
+    ResultTable shadows(kShadowColumns);
+    {
+        markdown << "\n## Shadowed street lamps (" << options.cityBuildings << " buildings, "
+                 << options.cityLights
+                 << " street lights, every shadow map rendered every frame; shadow_ratio and "
+                    "wall_ratio: to the row with only the sun's map)\n\n";
+        CitySceneOptions city;
+        city.buildings = options.cityBuildings;
+        city.lights = options.cityLights;
+        CityRow none;
+        for (size_t shadowed : {0, 1, 4, 8, 16}) {
+            city.shadowedLights = shadowed;
+            const CityRow row = run.measure(city, true, true, true);
+            if (shadowed == 0)
+                none = row;
+            const Measurement& m = row.measurement;
+            const double shadowMs = m.passTime("shadow").median;
+            const double baseShadow = none.measurement.passTime("shadow").median;
+            const double baseWall = none.measurement.wall.median;
+            shadows.addRow({std::to_string(shadowed), std::to_string(m.lastFrame.shadowMaps),
+                            std::to_string(m.lastFrame.passes.shadow),
+                            std::to_string(m.lastFrame.shadowDraws),
+                            formatNumber(double(m.lastFrame.shadowMapBytes) / (1024.0 * 1024.0), 1),
+                            formatNumber(shadowMs, 2), formatNumber(m.wall.median, 2),
+                            baseShadow > 0.0 ? formatNumber(shadowMs / baseShadow, 2) : "",
+                            baseWall > 0.0 ? formatNumber(m.wall.median / baseWall, 2) : "",
+                            formatNumber(m.heapAllocationsPerFrame, 1)});
+            std::cout << "  city shadows: " << shadowed << " shadowed lamps: shadow "
+                      << formatNumber(shadowMs, 1) << " ms, wall " << formatNumber(m.wall.median, 1)
+                      << " ms, " << m.lastFrame.passes.shadow << " depth renders" << std::endl;
+        }
+        shadows.writeMarkdown(markdown, kShadowColumns);
+    }
+
     std::cout << "\n" << markdown.str();
     std::ofstream(options.output / "city.md") << markdown.str();
     std::ostringstream csv;
     run.table().writeCsv(csv);
     std::ofstream(options.output / "city.csv") << csv.str();
-    std::cout << "wrote " << (options.output / "city.md").string() << " and "
-              << (options.output / "city.csv").string() << "\n";
+    std::ostringstream shadowCsv;
+    shadows.writeCsv(shadowCsv);
+    std::ofstream(options.output / "city-shadows.csv") << shadowCsv.str();
+    std::cout << "wrote " << (options.output / "city.md").string() << ", "
+              << (options.output / "city.csv").string() << " and "
+              << (options.output / "city-shadows.csv").string() << "\n";
     return 0;
 }
 

@@ -75,6 +75,8 @@ int main(int argc, char** argv) {
     app.add_flag("--city-tables", options.cityTables,
                  "only the city's scaling tables (lights 0..1024 at --city-buildings, buildings "
                  "1k..--city-max-buildings with culling on/off and visible-only), as Markdown");
+    app.add_flag("--city-shadows-only", options.cityShadowsOnly,
+                 "with --city-tables: only the shadowed street lamps table (0..16 casting)");
     app.add_option("--city-full-loop-max", options.cityFullLoopMax,
                    "lights table: also measure the unclustered loop up to this many lights")
         ->capture_default_str()

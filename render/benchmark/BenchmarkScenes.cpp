@@ -376,7 +376,7 @@ Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
             lamp.intensity = 120.0f;
             lamp.range = 10.0f;
             lamp.color = glm::vec3(1.0f, 0.85f, 0.6f);
-            lamp.castsShadows = false;
+            lamp.castsShadows = i < options.shadowedLights;
             scene.lights.push_back(lamp);
             Node node;
             node.name = lamp.name;

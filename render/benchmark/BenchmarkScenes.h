@@ -34,6 +34,7 @@ void addLightRing(Scene& scene, size_t count);
 struct CitySceneOptions {
     size_t buildings = 10'000; // 1 .. 1'000'000
     size_t lights = 256;       // ranged point lights along the streets, 0 .. 100'000
+    size_t shadowedLights = 0; // the first this many of them cast shadows (the rest do not)
     // Only the buildings the street camera sees (at `aspect`), so the main pass of the full city
     // can be read against the one of a scene holding just what is visible.
     bool visibleOnly = false;
@@ -51,7 +52,8 @@ struct CitySceneInfo {
 // heights 6..40 m from a fixed hash of the cell (deterministic: the same scene on every run),
 // three materials; a ground plane; a sun (3 lux, casting); `lights` point lights 5 m above the
 // streets (at the intersections nearest a point 40 m ahead of the camera first, then mid-blocks),
-// range 10 m (KHR_lights_punctual: nothing beyond it), 120 cd, casting no shadows; one camera at
+// range 10 m (KHR_lights_punctual: nothing beyond it), 120 cd, the first `shadowedLights` casting
+// shadows, the others none; one camera at
 // 1.7 m in a street near the centre looking along it, 0.8 rad field of view, far plane 300 m (at
 // 10 000 buildings it sees about 4% of them).
 Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info = nullptr);

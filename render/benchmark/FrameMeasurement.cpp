@@ -37,6 +37,8 @@ Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& 
         const double time = options.startTime + (options.moving ? frame * dt : 0.0);
         scene.update(time);
         const CameraView view = camera.viewAt(scene, time, options.moving ? dt : 0.0, aspect);
+        if (options.redrawShadows)
+            renderer.redrawShadowMaps();
         glFinish();
         const size_t allocationsBefore = options.heapAllocations ? options.heapAllocations() : 0;
         const auto start = std::chrono::steady_clock::now();

@@ -20,6 +20,9 @@ struct MeasureOptions {
     // Moving: frame i is at startTime + i / fps, with the previous frame as history, so the
     // animation plays and caches see motion. Still: every frame at startTime with no motion.
     bool moving = true;
+    // Every frame renders its shadow maps again (Renderer::redrawShadowMaps()), as if the casters
+    // moved: the shadow pass's cost in a still scene.
+    bool redrawShadows = false;
     // Optional: the program's count of heap allocations so far (penumbra-bench counts its
     // operator new); the allocations made inside Renderer::render() per timed frame are reported.
     size_t (*heapAllocations)() = nullptr;

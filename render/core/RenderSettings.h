@@ -79,6 +79,9 @@ struct ShadowSettings {
     // centre and run the full kernel only where those disagree: the same value in fully lit
     // and fully shadowed regions. docs/performance.md has the measured speed and error.
     bool adaptivePcf = true;
+    // At most this many point lights get a cube map per frame, those nearest the camera among
+    // the ones that light something visible (ShadowPass.h has the policy); 0..128.
+    int maxPointShadows = 16;
 
     int mapSizeFor(size_t lightIndex) const {
         if (lightIndex < mapSizePerLight.size() && mapSizePerLight[lightIndex] > 0)

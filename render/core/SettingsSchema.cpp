@@ -145,6 +145,11 @@ std::vector<Setting> makeSchema() {
              "PCF reads corners and centre first, the rest only where they disagree (off: "
              "every tap)",
              [](R& s) -> bool& { return s.shadows.adaptivePcf; }),
+        integer("shadows.maxPointShadows", "--max-point-shadows", "maxPointShadows",
+                "point shadows", {0, 128},
+                "most point lights with a shadow per frame, the nearest the camera first "
+                "(past 4 they share one cube-map array)",
+                [](R& s) -> int& { return s.shadows.maxPointShadows; }),
         flag("motionBlur.enabled", "--no-blur", "motionBlur", "motion blur", "motion blur",
              [](R& s) -> bool& { return s.motionBlur.enabled; }),
         integer("motionBlur.samples", "--blur-samples", "blurSamples", "samples", {1, 64},

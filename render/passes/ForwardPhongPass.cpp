@@ -51,7 +51,9 @@ PhongVariant ForwardPhongPass::frameVariant(const Inputs& in) {
     if (in.lights.size() <= size_t(PhongVariant::kMaxConstantLights))
         frame.constantLights = int(in.lights.size());
     frame.shadowMaps2D = int(in.shadows.maps2D.size());
-    frame.shadowCubes = int(in.shadows.cubes.size());
+    frame.shadowCubes = int(in.shadows.cubeCount());
+    if (in.shadows.cubeArray)
+        frame.flags |= PhongVariant::ShadowCubeArray;
     frame.pcf = in.settings.shadows.pcf;
     if (in.shutterMotion)
         frame.flags |= PhongVariant::ShutterVelocity;
@@ -217,6 +219,10 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     for (size_t i = 0; i < in.shadows.cubes.size(); ++i) {
         glBindTextureUnit(GLuint(TEXTURE_SHADOW_CUBE_FIRST + i), in.shadows.cubes[i]);
         glBindSampler(GLuint(TEXTURE_SHADOW_CUBE_FIRST + i), in.shadows.sampler);
+    }
+    if (in.shadows.cubeArray) {
+        glBindTextureUnit(TEXTURE_SHADOW_CUBE_FIRST, in.shadows.cubeArray);
+        glBindSampler(TEXTURE_SHADOW_CUBE_FIRST, in.shadows.sampler);
     }
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     // Lights [0, maps2D) use 2D map i (Renderer orders them so).

@@ -32,6 +32,7 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::MorphTargets, "MORPH_TARGETS"},
     {PhongVariant::Instancing, "INSTANCING"},
     {PhongVariant::ClusteredLights, "CLUSTERED_LIGHTS"},
+    {PhongVariant::ShadowCubeArray, "SHADOW_CUBE_ARRAY"},
     {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
     {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
     {PhongVariant::SpecularTexture, "SPECULAR_TEXTURE"},
@@ -45,7 +46,7 @@ PhongVariant PhongVariant::normalized() const {
     if (!has(Unlit))
         return *this;
     PhongVariant unlit = *this;
-    unlit.flags &= ~kLightFlags;
+    unlit.flags &= ~(kLightFlags | ShadowCubeArray);
     unlit.shadowMaps2D = 0;
     unlit.shadowCubes = 0;
     unlit.pcf = PcfMode::Grid16;

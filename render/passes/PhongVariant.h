@@ -39,6 +39,8 @@ struct PhongVariant {
         Instancing = 1u << 16,
         // per frame: clustered light lists (render/core/LightClusters.h)
         ClusteredLights = 1u << 17,
+        // per frame: more than MAX_SHADOW_CUBES point shadows, all in one cube-map array
+        ShadowCubeArray = 1u << 18,
         // per material (high bits, so the blocks above can grow)
         MetallicRoughnessTexture = 1u << 24,
         OcclusionTexture = 1u << 25,
@@ -54,7 +56,7 @@ struct PhongVariant {
 
     uint32_t flags = 0;
     int shadowMaps2D = 0; // 0..MAX_SHADOW_MAPS_2D
-    int shadowCubes = 0;  // 0..MAX_SHADOW_CUBES
+    int shadowCubes = 0;  // 0..MAX_SHADOW_CUBES, or 0..128 with ShadowCubeArray
     PcfMode pcf = PcfMode::Grid16;
     ToneMapping toneMapping = ToneMapping::Clamp; // read with DisplayOutput only
     // The frame's light count as a constant (LIGHT_COUNT), so the JIT unrolls the light loop;

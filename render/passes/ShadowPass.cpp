@@ -65,14 +65,25 @@ bool sphereTouchesBox(const glm::dvec3& centre, double radius, const Aabb& box) 
     return glm::dot(d, d) <= radius * radius;
 }
 
+// Does a caster's world box lie wholly outside `reach`? An empty or non-finite box never does.
+bool outsideBox(const Aabb& reach, const Aabb& bounds) {
+    if (bounds.empty())
+        return false;
+    return glm::any(glm::lessThan(bounds.max, reach.min)) ||
+           glm::any(glm::greaterThan(bounds.min, reach.max));
+}
+
 // Does a caster (model-space bounds) cover no texel of a light's map? True when its box's eight
 // corners all lie beyond one side plane of the light's clip volume (x > w, x < -w, y > w,
 // y < -w) or behind the light (w < 0): each is a half-space, so the whole box, and the
 // primitive inside it, is clipped away. Depth clamping removes only the near and far planes.
-bool outsideLightClip(const glm::dmat4& modelToClip, const Aabb& bounds) {
+// `farPlaneCulls` (cube faces): also beyond the far plane, with a margin far above float
+// rounding: depth clamping would write it at the cleared depth 1, which changes no texel.
+bool outsideLightClip(const glm::dmat4& modelToClip, const Aabb& bounds,
+                      bool farPlaneCulls = false) {
     if (bounds.empty())
         return false;
-    int outside[5] = {0, 0, 0, 0, 0};
+    int outside[6] = {0, 0, 0, 0, 0, 0};
     for (int c = 0; c < 8; ++c) {
         const glm::dvec4 p = modelToClip * glm::dvec4(c & 1 ? bounds.max.x : bounds.min.x,
                                                       c & 2 ? bounds.max.y : bounds.min.y,
@@ -82,6 +93,7 @@ bool outsideLightClip(const glm::dmat4& modelToClip, const Aabb& bounds) {
         outside[2] += p.y > p.w;
         outside[3] += p.y < -p.w;
         outside[4] += p.w < 0.0;
+        outside[5] += farPlaneCulls && p.z > p.w * 1.001 && p.w > 0.0;
     }
     for (int count : outside) {
         if (count == 8)
@@ -124,11 +136,45 @@ ShadowPass::DepthMap& ShadowPass::map(std::vector<DepthMap>& maps, size_t slot, 
     return depthMap;
 }
 
-const ShadowPass::DeformedProgram& ShadowPass::deformedProgram(const DrawItem& item,
-                                                               bool alphaTested) {
+void ShadowPass::reserveCubeArray(size_t layers, int size) {
+    if (mCubeArray.texture && mCubeArray.size == size && mCubeArray.layers.size() >= layers)
+        return;
+    const GLenum format = GL_DEPTH_COMPONENT24;
+    mCubeArray = CubeArray{};
+    mCubeArray.size = size;
+    mCubeArray.bytes = size_t(size) * size_t(size) * 6 * layers * bytesPerTexel(format);
+    mCubeArray.texture = GlTexture::create(GL_TEXTURE_CUBE_MAP_ARRAY);
+    mCubeArray.texture.label("shadow-cube-array");
+    glTextureStorage3D(mCubeArray.texture.id(), 1, format, size, size, GLsizei(6 * layers));
+    mCubeArray.layers.resize(layers);
+    for (size_t layer = 0; layer < layers; ++layer) {
+        DepthMap& cube = mCubeArray.layers[layer];
+        cube.size = size;
+        for (int face = 0; face < 6; ++face) {
+            GlFramebuffer fbo = GlFramebuffer::create();
+            glNamedFramebufferTextureLayer(fbo.id(), GL_DEPTH_ATTACHMENT, mCubeArray.texture.id(),
+                                           0, GLint(layer * 6) + face);
+            glNamedFramebufferDrawBuffer(fbo.id(), GL_NONE);
+            glNamedFramebufferReadBuffer(fbo.id(), GL_NONE);
+            cube.framebuffers.push_back(std::move(fbo));
+        }
+    }
+}
+
+void ShadowPass::DepthUniforms::locate(const Program& program) {
+    lightModelViewProjection = program.location("uLightModelViewProjection");
+    baseAlpha = program.location("uBaseAlpha");
+    hasBaseColorTexture = program.location("uHasBaseColorTexture");
+    baseColorTexcoord = program.location("uBaseColorTexcoord");
+    baseColorTransform = program.location("uBaseColorTransform");
+    hasColors = program.location("uHasColors");
+    alphaCutoff = program.location("uAlphaCutoff");
+}
+
+const ShadowPass::DepthProgram& ShadowPass::depthProgram(const DrawItem& item, bool alphaTested) {
     const int index = (item.skin.valid() ? 1 : 0) | (item.morphed ? 2 : 0) |
                       (item.instanceCount > 0 ? 4 : 0) | (alphaTested ? 8 : 0);
-    DeformedProgram& entry = mDeformedPrograms[index];
+    DepthProgram& entry = mDepthPrograms[index];
     if (entry.program)
         return entry;
     std::vector<ShaderDefine> defines;
@@ -141,16 +187,14 @@ const ShadowPass::DeformedProgram& ShadowPass::deformedProgram(const DrawItem& i
     if (index & 8)
         defines.push_back({"ALPHA_TEST", ""});
     entry.program = &mShaders.get("shadow_depth.vert", "shadow_depth.frag", defines);
+    entry.depth.locate(*entry.program);
     entry.uniforms.locate(entry.program->id());
     return entry;
 }
 
 void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
                              const glm::dmat4& lightViewProjection, GLuint fbo, int size,
-                             bool skipUnneededWork) {
-    const Program& opaque = mShaders.get("shadow_depth.vert", "shadow_depth.frag", {});
-    const Program& cutout =
-        mShaders.get("shadow_depth.vert", "shadow_depth.frag", {{"ALPHA_TEST", ""}});
+                             bool skipUnneededWork, const Aabb* cubeReach) {
     ++mOut.depthRenders;
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, size, size);
@@ -165,34 +209,39 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
             const bool alphaTested = material.alphaMode != AlphaMode::Opaque;
             if (alphaTested != (pass == 1))
                 continue;
-            const glm::dmat4 modelToClip = lightViewProjection * item.world;
-            if (skipUnneededWork && outsideLightClip(modelToClip, item.localBounds))
+            if (skipUnneededWork && cubeReach && outsideBox(*cubeReach, item.worldBounds))
                 continue;
-            const DeformedProgram* deformed =
-                item.deformed() ? &deformedProgram(item, alphaTested) : nullptr;
-            const Program& program = deformed ? *deformed->program : alphaTested ? cutout : opaque;
+            const glm::dmat4 modelToClip = lightViewProjection * item.world;
+            if (skipUnneededWork &&
+                outsideLightClip(modelToClip, item.localBounds, cubeReach != nullptr))
+                continue;
+            const DepthProgram& entry = depthProgram(item, alphaTested);
+            const Program& program = *entry.program;
+            const DepthUniforms& u = entry.depth;
             if (&program != mCurrentProgram) {
                 program.use();
                 mCurrentProgram = &program;
                 ++mOut.programSwitches;
             }
-            program.set("uLightModelViewProjection", toFloat(modelToClip));
+            const glm::mat4 matrix = toFloat(modelToClip);
+            glUniformMatrix4fv(u.lightModelViewProjection, 1, GL_FALSE, glm::value_ptr(matrix));
             if (alphaTested) {
                 const TextureRef& base = material.baseColorTexture;
                 const GLuint texture = base.valid() ? gpuScene.texture(base.texture, true) : 0;
-                program.set("uBaseAlpha", material.baseColorFactor.a);
-                program.set("uHasBaseColorTexture", texture != 0 ? 1 : 0);
-                program.set("uBaseColorTexcoord", int(base.texCoord));
-                program.set("uBaseColorTransform", base.transform.matrix());
-                program.set("uHasColors", primitive.hasColors ? 1 : 0);
+                const glm::mat3 transform = base.transform.matrix();
+                glUniform1f(u.baseAlpha, material.baseColorFactor.a);
+                glUniform1i(u.hasBaseColorTexture, texture != 0 ? 1 : 0);
+                glUniform1i(u.baseColorTexcoord, int(base.texCoord));
+                glUniformMatrix3fv(u.baseColorTransform, 1, GL_FALSE, glm::value_ptr(transform));
+                glUniform1i(u.hasColors, primitive.hasColors ? 1 : 0);
                 // Blended surfaces cast where they are at least half opaque.
-                program.set("uAlphaCutoff",
+                glUniform1f(u.alphaCutoff,
                             material.alphaMode == AlphaMode::Mask ? material.alphaCutoff : 0.5f);
                 glBindTextureUnit(TEXTURE_BASE_COLOR, texture);
                 glBindSampler(TEXTURE_BASE_COLOR, texture ? gpuScene.sampler(base.texture) : 0);
             }
-            if (deformed) {
-                DeformationBuffers::bindDraw(program.id(), deformed->uniforms, item, gpuScene);
+            if (item.deformed()) {
+                DeformationBuffers::bindDraw(program.id(), entry.uniforms, item, gpuScene);
                 DeformationBuffers::draw(item);
                 ++mOut.draws;
                 continue;
@@ -213,7 +262,7 @@ size_t ShadowPass::allocatedBytes() const {
         for (const DepthMap& depthMap : *maps)
             bytes += depthMap.texture ? depthMap.bytes : 0;
     }
-    return bytes;
+    return bytes + (mCubeArray.texture ? mCubeArray.bytes : 0);
 }
 
 void ShadowPass::updateCasters(const DrawList& draws) {
@@ -237,12 +286,53 @@ bool ShadowPass::needsRender(DepthMap& depthMap, const MapKey& key, bool skipUnn
     return !reuse;
 }
 
+size_t ShadowPass::selectPointShadows(const Inputs& in, const Aabb& viewBounds) {
+    mPointShadow.assign(in.lights.size(), 0);
+    mPointCandidates.clear();
+    for (size_t i = 0; i < in.lights.size(); ++i) {
+        const LightId id = in.lightIds[i];
+        const PhongLight& phong = in.lights[i];
+        if (phong.type != LightType::Point ||
+            (id.valid() && !in.scene.lights[id.index()].castsShadows))
+            continue;
+        // Beyond its range a light adds exactly nothing, as for the spot lights in execute().
+        const glm::dvec3 position(phong.position);
+        const bool visible = phong.range <= 0.0f ||
+                             sphereTouchesBox(position, double(phong.range) * 1.01, viewBounds);
+        if (in.skipUnneededWork && !visible) {
+            ++mOut.culledLights;
+            continue;
+        }
+        mPointCandidates.push_back({i, visible, glm::length(position - in.frame.cameraPosition)});
+    }
+    const size_t budget = size_t(std::max(in.settings.maxPointShadows, 0));
+    if (mPointCandidates.size() > budget) {
+        // Without --no-skip the invisible ones are already gone; with it they come last, so both
+        // pick the same visible lights. std::sort: the key is unique (the light index).
+        std::sort(mPointCandidates.begin(), mPointCandidates.end(),
+                  [](const PointCandidate& a, const PointCandidate& b) {
+                      if (a.visible != b.visible)
+                          return a.visible;
+                      if (a.distance != b.distance)
+                          return a.distance < b.distance;
+                      return a.light < b.light;
+                  });
+        mOut.droppedLights += mPointCandidates.size() - budget;
+        mPointCandidates.resize(budget);
+    }
+    for (const PointCandidate& candidate : mPointCandidates)
+        mPointShadow[candidate.light] = 1;
+    return mPointCandidates.size();
+}
+
 const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     DebugGroup group("Shadow Pass");
     Outputs& out = mOut;
     out.shadows.assign(in.lights.size(), LightShadow{});
     out.maps2D.clear();
     out.cubes.clear();
+    out.cubeArray = 0;
+    out.cubeArrayLayers = 0;
     out.droppedLights = out.culledLights = 0;
     out.mapsRendered = out.mapsReused = out.depthRenders = out.draws = out.programSwitches = 0;
     mCurrentProgram = nullptr;
@@ -276,6 +366,20 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     updateCasters(in.draws);
     if (in.deformation && in.draws.anyDeformed)
         in.deformation->bindFrame();
+    const size_t pointShadows = selectPointShadows(in, viewBounds);
+    const bool cubeArray = pointShadows > MAX_SHADOW_CUBES;
+    if (cubeArray) {
+        int largest = 1;
+        for (size_t i = 0; i < in.lights.size(); ++i) {
+            const LightId id = in.lightIds[i];
+            if (mPointShadow[i])
+                largest =
+                    std::max(largest, in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX));
+        }
+        reserveCubeArray(pointShadows, std::clamp(largest, 1, 8192));
+        out.cubeArray = mCubeArray.texture.id();
+        out.cubeArrayLayers = pointShadows;
+    }
     size_t next2D = 0, nextCube = 0;
     for (size_t i = 0; i < in.lights.size(); ++i) {
         // An invalid id is the renderer's default light, which always casts.
@@ -283,11 +387,14 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
         if (id.valid() && !in.scene.lights[id.index()].castsShadows)
             continue;
         const PhongLight& phong = in.lights[i];
+        // Point lights: selectPointShadows() chose them (and counted the rest).
+        if (phong.type == LightType::Point && !mPointShadow[i])
+            continue;
         // Beyond its range a light adds exactly nothing (the range window is 0 there), so one
         // whose range sphere misses the view frustum's bounds shadows no visible pixel. The
         // sphere grows by 1% so float rounding in the shader cannot light a pixel the test
         // called unlit.
-        if (in.skipUnneededWork && phong.type != LightType::Directional && phong.range > 0.0f &&
+        if (in.skipUnneededWork && phong.type == LightType::Spot && phong.range > 0.0f &&
             !sphereTouchesBox(glm::dvec3(phong.position), double(phong.range) * 1.01, viewBounds)) {
             ++out.culledLights;
             continue;
@@ -300,31 +407,34 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
         // normal keeps every tap of the kernel in front of its own surface (normalOffset >= 1).
         const double texelOffset = in.settings.normalOffset * filterReach(in.settings);
         if (phong.type == LightType::Point) {
-            if (nextCube >= MAX_SHADOW_CUBES) {
-                ++out.droppedLights;
-                continue;
-            }
             const glm::dvec3 position(phong.position);
             glm::dvec2 range = depthRangeAround(position, in.draws.casterBounds);
             if (phong.range > 0.0f)
                 range.y = std::min(range.y, double(phong.range));
             range.x = std::min(range.x, range.y * 0.5);
-            const auto faces = cubeShadowFaces(position, range.x, range.y, size);
-            DepthMap& depthMap = map(mCubes, nextCube, size, true);
+            const int faceSize = cubeArray ? mCubeArray.size : size;
+            const auto faces = cubeShadowFaces(position, range.x, range.y, faceSize);
+            DepthMap& depthMap =
+                cubeArray ? mCubeArray.layers[nextCube] : map(mCubes, nextCube, size, true);
             const MapKey key{
                 faces[0].viewProjection(),  range.x,          range.y, in.settings.slopeBias,
                 in.settings.slopeBiasUnits, mCasterGeneration};
             if (needsRender(depthMap, key, in.skipUnneededWork)) {
+                // The six faces fill the cube of half-side far around the light (with a margin).
+                const glm::dvec3 reach(range.y * 1.01);
+                const Aabb cubeReach{position - reach, position + reach};
                 for (size_t face = 0; face < 6; ++face)
                     renderDepth(in.gpuScene, in.draws, faces[face].viewProjection(),
-                                depthMap.framebuffers[face].id(), size, in.skipUnneededWork);
+                                depthMap.framebuffers[face].id(), faceSize, in.skipUnneededWork,
+                                &cubeReach);
             }
             shadow.slot = int(nextCube++);
             shadow.cube = true;
             shadow.normalOffset = float(texelOffset * faces[0].texelWorldSize);
             shadow.nearPlane = float(range.x);
             shadow.farPlane = float(range.y);
-            out.cubes.push_back(depthMap.texture.id());
+            if (!cubeArray)
+                out.cubes.push_back(depthMap.texture.id());
             continue;
         }
         if (next2D >= MAX_SHADOW_MAPS_2D) {

@@ -3,6 +3,13 @@
 // hardware comparison. Directional and spot lights get a 2D map, point lights a cube map (six
 // faces). Maps are kept between frames and reallocated only when their size changes.
 //
+// Point lights: at most ShadowSettings::maxPointShadows of them cast per frame. When more cast,
+// those that light something visible (range sphere against the view, as below) come first, then
+// the nearest the camera, then the lower light index: the same lights every frame while the
+// camera and lights stand still. Up to MAX_SHADOW_CUBES (4) shadowed point lights keep one
+// cube texture each at its own size; with more, every one is a layer of one cube-map array
+// (one texture unit for all), all at the largest size any of them asks for.
+//
 // Work skipping (Inputs::skipUnneededWork): a point or spot light whose range sphere misses
 // the camera's view frustum lights no visible pixel, so it gets no map (its shadow cannot fall
 // on anything visible); a map whose light projection, size, bias state and casters are all
@@ -49,16 +56,22 @@ public:
         const DeformationBuffers* deformation = nullptr;
     };
     struct Outputs {
-        std::vector<LightShadow> shadows;        // parallel to Inputs::lights
-        std::vector<GLuint> maps2D;              // slot -> depth texture (GL_TEXTURE_2D)
-        std::vector<GLuint> cubes;               // slot -> depth texture (GL_TEXTURE_CUBE_MAP)
+        std::vector<LightShadow> shadows; // parallel to Inputs::lights
+        std::vector<GLuint> maps2D;       // slot -> depth texture (GL_TEXTURE_2D)
+        std::vector<GLuint> cubes;        // slot -> depth texture (GL_TEXTURE_CUBE_MAP)
+        // More than MAX_SHADOW_CUBES point shadows: all in this GL_TEXTURE_CUBE_MAP_ARRAY (slot
+        // = layer) and `cubes` is empty.
+        GLuint cubeArray = 0;
+        size_t cubeArrayLayers = 0;
         GLuint sampler = 0;                      // comparison sampler for the PCF mode
-        size_t droppedLights = 0;                // shadow casters beyond the slot limits
+        size_t droppedLights = 0;                // casters past the slot limits or the budget
         size_t culledLights = 0;                 // casting lights that light nothing visible
         size_t mapsRendered = 0, mapsReused = 0; // a cube map counts once
         size_t depthRenders = 0;                 // 2D maps plus cube faces rendered
         size_t draws = 0;
         size_t programSwitches = 0;
+
+        size_t cubeCount() const { return cubeArray ? cubeArrayLayers : cubes.size(); }
     };
 
     explicit ShadowPass(ShaderLibrary& shaders);
@@ -86,37 +99,70 @@ private:
         bool rendered = false; // `key` describes what it holds
         MapKey key;
     };
+    // Every shadowed point light's cube when there are more than MAX_SHADOW_CUBES. Grows only
+    // (a frame with fewer lights keeps the layers), so lights that come and go do not reallocate.
+    struct CubeArray {
+        GlTexture texture;
+        int size = 0;
+        size_t bytes = 0;
+        std::vector<DepthMap> layers; // each: its six faces' framebuffers and what it holds
+    };
+    // A casting point light, for the budget (maxPointShadows).
+    struct PointCandidate {
+        size_t light;    // index into Inputs::lights
+        bool visible;    // its range sphere reaches the view
+        double distance; // from the camera
+    };
     struct CasterState {
         const GpuPrimitive* primitive;
         glm::dmat4 world;
         uint64_t deformation; // DrawItem::deformation: the pose the caster had
         bool operator==(const CasterState&) const = default;
     };
-    // The depth program of a deformed caster (skinning, morph, instancing, alpha test), built on
-    // first use, with its deformation uniforms.
-    struct DeformedProgram {
-        const Program* program = nullptr;
-        DeformationBuffers::Uniforms uniforms;
+    // A depth program's per-draw uniforms, located once per program rather than per draw.
+    struct DepthUniforms {
+        GLint lightModelViewProjection = -1;
+        // alpha-tested casters
+        GLint baseAlpha = -1, hasBaseColorTexture = -1, baseColorTexcoord = -1,
+              baseColorTransform = -1, hasColors = -1, alphaCutoff = -1;
+        void locate(const Program& program);
     };
-    const DeformedProgram& deformedProgram(const DrawItem& item, bool alphaTested);
+    // The depth program of a caster (skinning, morph, instancing, alpha test, or none of them),
+    // built on first use, with its uniform locations.
+    struct DepthProgram {
+        const Program* program = nullptr;
+        DepthUniforms depth;
+        DeformationBuffers::Uniforms uniforms; // deformed casters
+    };
+    const DepthProgram& depthProgram(const DrawItem& item, bool alphaTested);
     DepthMap& map(std::vector<DepthMap>& maps, size_t slot, int size, bool cube);
+    // Makes the cube array hold `layers` cubes of `size`; reallocating forgets what it held.
+    void reserveCubeArray(size_t layers, int size);
+    // Marks in mPointShadow the point lights that get a cube this frame (the budget policy
+    // above); counts the culled and dropped ones. Returns how many.
+    size_t selectPointShadows(const Inputs& in, const Aabb& viewBounds);
     // True when the map must be (re)rendered for `key`; records the key.
     bool needsRender(DepthMap& depthMap, const MapKey& key, bool skipUnneededWork);
     void updateCasters(const DrawList& draws);
     // Draws every caster into one map (or cube face); with skipUnneededWork only those whose
-    // bounds reach the light's clip volume.
+    // bounds reach the light's clip volume. `cubeReach` (cube faces): the box around the light
+    // that the six faces' frusta fill, out to the far plane; casters outside it, or past this
+    // face's far plane, would only write the cleared depth 1 and are skipped too.
     void renderDepth(GpuScene& gpuScene, const DrawList& draws,
                      const glm::dmat4& lightViewProjection, GLuint fbo, int size,
-                     bool skipUnneededWork);
+                     bool skipUnneededWork, const Aabb* cubeReach = nullptr);
 
     ShaderLibrary& mShaders;
     std::vector<DepthMap> m2D, mCubes;
+    CubeArray mCubeArray;
+    std::vector<PointCandidate> mPointCandidates; // scratch, kept for its capacity
+    std::vector<char> mPointShadow;               // per light: gets a cube this frame
     GlSampler mLinearSampler, mNearestSampler;
     Outputs mOut;
     std::vector<CasterState> mCasters; // the draw list's casters as of mCasterGeneration
     uint64_t mCasterGeneration = 1;
     const Program* mCurrentProgram = nullptr;
-    DeformedProgram mDeformedPrograms[16];
+    DepthProgram mDepthPrograms[16];
 };
 
 } // namespace penumbra

@@ -18,6 +18,7 @@
 
 // SHADOW_MAPS_2D / SHADOW_CUBES (variant defines, render/passes/PhongVariant.h): how many 2D and
 // cube maps the frame has; the sampler arrays hold exactly those, and none when 0.
+// SHADOW_CUBE_ARRAY 1: the SHADOW_CUBES cubes are the layers of one cube-map array.
 #ifndef SHADOW_MAPS_2D
 #define SHADOW_MAPS_2D 0
 #endif
@@ -28,7 +29,13 @@
 #if SHADOW_MAPS_2D > 0
 layout(binding = TEXTURE_SHADOW_2D_FIRST) uniform sampler2DShadow uShadowMaps[SHADOW_MAPS_2D];
 #endif
-#if SHADOW_CUBES > 0
+#ifndef SHADOW_CUBE_ARRAY
+#define SHADOW_CUBE_ARRAY 0
+#endif
+#if SHADOW_CUBES > 0 && SHADOW_CUBE_ARRAY
+// More than MAX_SHADOW_CUBES point shadows: one cube-map array, light i's cube at layer i.
+layout(binding = TEXTURE_SHADOW_CUBE_FIRST) uniform samplerCubeArrayShadow uShadowCubeArray;
+#elif SHADOW_CUBES > 0
 layout(binding = TEXTURE_SHADOW_CUBE_FIRST) uniform samplerCubeShadow uShadowCubes[SHADOW_CUBES];
 #endif
 uniform float uPoissonRadius; // texels
@@ -69,6 +76,87 @@ int remainingTaps(float sum, float count, int remaining) {
 }
 #endif
 
+#if SHADOW_MAPS_2D > 0 || SHADOW_CUBES > 0
+// One shadow lookup as the kernel sees it: shadowTap() reads the map at an offset given in
+// texels, so pcfKernel() is written once for 2D maps and cube maps.
+#define SHADOW_KIND_2D 0
+#define SHADOW_KIND_CUBE 1
+struct ShadowLookup {
+    int kind; // SHADOW_KIND_*
+    int slot; // 2D map or cube (with SHADOW_CUBE_ARRAY: the array's layer)
+    // 2D: xy the map position, z the reference depth; cube: xyz the vector from the light to the
+    // fragment, w the reference depth
+    vec4 coord;
+    vec2 texel; // 2D: one texel in map coordinates
+    vec3 u, v;  // cube: one face texel along the kernel's x and y, across the lookup direction
+};
+
+// One depth comparison `offset` texels from the lookup's centre.
+float shadowTap(ShadowLookup lookup, vec2 offset) {
+#if SHADOW_MAPS_2D > 0
+    if (lookup.kind == SHADOW_KIND_2D)
+        return texture(uShadowMaps[lookup.slot],
+                       vec3(lookup.coord.xy + offset * lookup.texel, lookup.coord.z));
+#endif
+#if SHADOW_CUBES > 0
+    vec3 direction = lookup.coord.xyz + offset.x * lookup.u + offset.y * lookup.v;
+#if SHADOW_CUBE_ARRAY
+    return texture(uShadowCubeArray, vec4(direction, float(lookup.slot)), lookup.coord.w);
+#else
+    return texture(uShadowCubes[lookup.slot], vec4(direction, lookup.coord.w));
+#endif
+#endif
+    return 1.0;
+}
+
+// The PCF_MODE kernel (with ADAPTIVE_PCF its early-out) over the lookup's taps.
+float pcfKernel(ShadowLookup lookup) {
+#if PCF_MODE == 0 || PCF_MODE == 5
+    return shadowTap(lookup, vec2(0.0));
+#elif PCF_MODE == 4
+    float angle = 6.28318530718 * pixelNoise();
+    mat2 rotation = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
+    float sum = 0.0;
+#if ADAPTIVE_PCF
+    for (int i = 0; i < 5; ++i)
+        sum += shadowTap(lookup, rotation * kPoisson[kPoissonOrder[i]] * uPoissonRadius);
+    int taps = 5 + remainingTaps(sum, 5.0, 11);
+    for (int i = 5; i < taps; ++i)
+        sum += shadowTap(lookup, rotation * kPoisson[kPoissonOrder[i]] * uPoissonRadius);
+    return sum / float(taps);
+#else
+    for (int i = 0; i < 16; ++i)
+        sum += shadowTap(lookup, rotation * kPoisson[i] * uPoissonRadius);
+    return sum / 16.0;
+#endif
+#else
+    float r = gridRadius();
+#if ADAPTIVE_PCF && PCF_MODE != 1
+    float first = shadowTap(lookup, vec2(-r, -r)) + shadowTap(lookup, vec2(r, -r)) +
+                  shadowTap(lookup, vec2(-r, r)) + shadowTap(lookup, vec2(r, r)) +
+                  shadowTap(lookup, vec2(0.0));
+    int side = int(2.0 * r + 1.0);
+    int taps = remainingTaps(first, 5.0, side * side);
+    if (taps == 0)
+        return first / 5.0;
+    float sum = 0.0;
+    for (int i = 0; i < taps; ++i)
+        sum += shadowTap(lookup, vec2(float(i % side), float(i / side)) - r);
+    return sum / float(taps);
+#else
+    float sum = 0.0, count = 0.0;
+    for (float y = -r; y <= r; y += 1.0) {
+        for (float x = -r; x <= r; x += 1.0) {
+            sum += shadowTap(lookup, vec2(x, y));
+            count += 1.0;
+        }
+    }
+    return sum / count;
+#endif
+#endif
+}
+#endif
+
 #if SHADOW_MAPS_2D > 0
 float shadow2D(int slot, vec3 coord) {
     // Outside the map: nothing was rendered there, so nothing casts a shadow.
@@ -76,62 +164,13 @@ float shadow2D(int slot, vec3 coord) {
         return 1.0;
     coord.z = min(coord.z, 1.0);
 #if PCF_MODE == 0 || PCF_MODE == 5
-    return texture(uShadowMaps[slot], coord);
+    vec2 texel = vec2(0.0); // one tap: no offsets
 #else
     vec2 texel = 1.0 / vec2(textureSize(uShadowMaps[slot], 0));
-#if PCF_MODE == 4
-    float angle = 6.28318530718 * pixelNoise();
-    mat2 rotation = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
-    float sum = 0.0;
-#if ADAPTIVE_PCF
-    for (int i = 0; i < 5; ++i) {
-        vec2 offset = rotation * kPoisson[kPoissonOrder[i]] * uPoissonRadius * texel;
-        sum += texture(uShadowMaps[slot], vec3(coord.xy + offset, coord.z));
-    }
-    int taps = 5 + remainingTaps(sum, 5.0, 11);
-    for (int i = 5; i < taps; ++i) {
-        vec2 offset = rotation * kPoisson[kPoissonOrder[i]] * uPoissonRadius * texel;
-        sum += texture(uShadowMaps[slot], vec3(coord.xy + offset, coord.z));
-    }
-    return sum / float(taps);
-#else
-    for (int i = 0; i < 16; ++i)
-        sum += texture(uShadowMaps[slot],
-                       vec3(coord.xy + rotation * kPoisson[i] * uPoissonRadius * texel, coord.z));
-    return sum / 16.0;
 #endif
-#else
-    float r = gridRadius();
-#if ADAPTIVE_PCF && PCF_MODE != 1
-    float first = texture(uShadowMaps[slot], vec3(coord.xy + vec2(-r, -r) * texel, coord.z)) +
-                  texture(uShadowMaps[slot], vec3(coord.xy + vec2(r, -r) * texel, coord.z)) +
-                  texture(uShadowMaps[slot], vec3(coord.xy + vec2(-r, r) * texel, coord.z)) +
-                  texture(uShadowMaps[slot], vec3(coord.xy + vec2(r, r) * texel, coord.z)) +
-                  texture(uShadowMaps[slot], coord);
-    int side = int(2.0 * r + 1.0);
-    int taps = remainingTaps(first, 5.0, side * side);
-    if (taps == 0)
-        return first / 5.0;
-    float sum = 0.0;
-    for (int i = 0; i < taps; ++i) {
-        vec2 offset = vec2(float(i % side), float(i / side)) - r;
-        sum += texture(uShadowMaps[slot], vec3(coord.xy + offset * texel, coord.z));
-    }
-    return sum / float(taps);
-#else
-    float sum = 0.0, count = 0.0;
-    for (float y = -r; y <= r; y += 1.0) {
-        for (float x = -r; x <= r; x += 1.0) {
-            sum += texture(uShadowMaps[slot], vec3(coord.xy + vec2(x, y) * texel, coord.z));
-            count += 1.0;
-        }
-    }
-    return sum / count;
-#endif
-#endif
-#endif
+    return pcfKernel(ShadowLookup(SHADOW_KIND_2D, slot, vec4(coord, 0.0), texel, vec3(0.0),
+                                  vec3(0.0)));
 }
-
 #endif
 
 #if SHADOW_CUBES > 0
@@ -140,70 +179,24 @@ float shadow2D(int slot, vec3 coord) {
 float shadowCube(int slot, vec3 toFragment, float reference) {
     reference = min(reference, 1.0);
 #if PCF_MODE == 0 || PCF_MODE == 5
-    return texture(uShadowCubes[slot], vec4(toFragment, reference));
+    vec3 u = vec3(0.0), v = vec3(0.0); // one tap: no offsets
 #else
     // Offsets in the plane perpendicular to the lookup direction, one texel of the face apart.
+#if SHADOW_CUBE_ARRAY
+    float texel = 2.0 / float(textureSize(uShadowCubeArray, 0).x);
+#else
     float texel = 2.0 / float(textureSize(uShadowCubes[slot], 0).x);
+#endif
     vec3 axis = abs(toFragment.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0);
     vec3 u = normalize(cross(axis, toFragment));
     vec3 v = cross(normalize(toFragment), u);
     float major = max(max(abs(toFragment.x), abs(toFragment.y)), abs(toFragment.z));
     u *= texel * major;
     v *= texel * major;
-#if PCF_MODE == 4
-    float angle = 6.28318530718 * pixelNoise();
-    float c = cos(angle), s = sin(angle);
-    float sum = 0.0;
-#if ADAPTIVE_PCF
-    for (int i = 0; i < 5; ++i) {
-        vec2 o = mat2(c, s, -s, c) * kPoisson[kPoissonOrder[i]] * uPoissonRadius;
-        sum += texture(uShadowCubes[slot], vec4(toFragment + o.x * u + o.y * v, reference));
-    }
-    int taps = 5 + remainingTaps(sum, 5.0, 11);
-    for (int i = 5; i < taps; ++i) {
-        vec2 o = mat2(c, s, -s, c) * kPoisson[kPoissonOrder[i]] * uPoissonRadius;
-        sum += texture(uShadowCubes[slot], vec4(toFragment + o.x * u + o.y * v, reference));
-    }
-    return sum / float(taps);
-#else
-    for (int i = 0; i < 16; ++i) {
-        vec2 o = mat2(c, s, -s, c) * kPoisson[i] * uPoissonRadius;
-        sum += texture(uShadowCubes[slot], vec4(toFragment + o.x * u + o.y * v, reference));
-    }
-    return sum / 16.0;
 #endif
-#else
-    float r = gridRadius();
-#if ADAPTIVE_PCF && PCF_MODE != 1
-    float first = texture(uShadowCubes[slot], vec4(toFragment - r * u - r * v, reference)) +
-                  texture(uShadowCubes[slot], vec4(toFragment + r * u - r * v, reference)) +
-                  texture(uShadowCubes[slot], vec4(toFragment - r * u + r * v, reference)) +
-                  texture(uShadowCubes[slot], vec4(toFragment + r * u + r * v, reference)) +
-                  texture(uShadowCubes[slot], vec4(toFragment, reference));
-    int side = int(2.0 * r + 1.0);
-    int taps = remainingTaps(first, 5.0, side * side);
-    if (taps == 0)
-        return first / 5.0;
-    float sum = 0.0;
-    for (int i = 0; i < taps; ++i) {
-        vec2 offset = vec2(float(i % side), float(i / side)) - r;
-        sum += texture(uShadowCubes[slot], vec4(toFragment + offset.x * u + offset.y * v, reference));
-    }
-    return sum / float(taps);
-#else
-    float sum = 0.0, count = 0.0;
-    for (float y = -r; y <= r; y += 1.0) {
-        for (float x = -r; x <= r; x += 1.0) {
-            sum += texture(uShadowCubes[slot], vec4(toFragment + x * u + y * v, reference));
-            count += 1.0;
-        }
-    }
-    return sum / count;
-#endif
-#endif
-#endif
+    return pcfKernel(
+        ShadowLookup(SHADOW_KIND_CUBE, slot, vec4(toFragment, reference), vec2(0.0), u, v));
 }
-
 #endif
 
 // The [0, 1] depth a perspective shadow projection (near zn, far zf) stores for a point at view

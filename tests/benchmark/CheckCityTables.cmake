@@ -1,7 +1,8 @@
 # Runs `penumbra-bench --city-tables` on a 1000-building city at 64x36 into OUTPUT and checks the
 # rows it wrote to city.csv: the light counts clustered and (up to 1) unclustered, ratios read
 # against their references, the culled city drawing exactly its visible buildings and the ground,
-# the unculled one every building, and no heap allocation in the timed frames.
+# the unculled one every building, no heap allocation in the timed frames, and in
+# city-shadows.csv the shadowed street lamps' maps and depth renders.
 file(REMOVE_RECURSE "${OUTPUT}")
 execute_process(COMMAND "${BENCH}" --city-tables --width 64 --height 36 --warmup 1 --frames 1
                         --city-buildings 1000 --city-max-buildings 1000 --city-full-loop-max 1
@@ -60,3 +61,29 @@ endif()
 if(NOT unculled MATCHES "^buildings,1000,1000,${shown},[0-9.]+,256,off,yes,1001,.*,0.0$")
     message(FATAL_ERROR "the unculled city does not draw every building: ${unculled}")
 endif()
+
+# Shadowed street lamps 0, 1, 4, 8, 16: every lamp casts into its own cube (past four, a layer of
+# the cube array) beside the sun's map, all rendered every frame: 1 + 6 n depth renders.
+string(FIND "${out}" "## Shadowed street lamps (1000 buildings, 256 street lights" at)
+if(at EQUAL -1)
+    message(FATAL_ERROR "no shadowed street lamps table printed:\n${out}")
+endif()
+file(STRINGS "${OUTPUT}/city-shadows.csv" shadow_lines)
+list(LENGTH shadow_lines count)
+if(NOT count EQUAL 6)
+    message(FATAL_ERROR "city-shadows.csv has ${count} lines, expected a header and 5 rows:\n${shadow_lines}")
+endif()
+list(GET shadow_lines 0 header)
+if(NOT header STREQUAL "shadowed_lamps,shadow_maps,depth_renders,shadow_draws,shadow_mib,shadow_ms,wall_ms,shadow_ratio,wall_ratio,allocs_per_frame")
+    message(FATAL_ERROR "unexpected city-shadows.csv header: ${header}")
+endif()
+set(i 1)
+foreach(lamps IN ITEMS 0 1 4 8 16)
+    list(GET shadow_lines ${i} row)
+    math(EXPR maps "1 + ${lamps}")
+    math(EXPR renders "1 + 6 * ${lamps}")
+    if(NOT row MATCHES "^${lamps},${maps},${renders},[0-9]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,0.0$")
+        message(FATAL_ERROR "shadowed lamps row ${i} (${lamps} lamps): ${row}")
+    endif()
+    math(EXPR i "${i} + 1")
+endforeach()

@@ -33,6 +33,7 @@ add_executable(penumbra-gl-tests
     LightClustersTest.cpp
     ShadowFrustumTest.cpp
     ShadowGLTest.cpp
+    PointShadowsGLTest.cpp
     WorkSkippingGLTest.cpp
     DirectOutputGLTest.cpp
 )

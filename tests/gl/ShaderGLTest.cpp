@@ -119,15 +119,37 @@ TEST_SUITE("gl") {
         for (int pcf = 0; pcf <= int(PcfMode::Nearest); ++pcf) {
             CHECK_NOTHROW(
                 library.get("phong.vert", "phong.frag", {{"PCF_MODE", std::to_string(pcf)}}));
-            // The early-out's code is compiled only where the variant has shadow maps.
-            CHECK_NOTHROW(library.get("phong.vert", "phong.frag",
-                                      {{"DIRECTIONAL_LIGHTS", "1"},
-                                       {"POINT_LIGHTS", "1"},
-                                       {"SPOT_LIGHTS", "1"},
-                                       {"PCF_MODE", std::to_string(pcf)},
-                                       {"SHADOW_MAPS_2D", "2"},
-                                       {"SHADOW_CUBES", "1"},
-                                       {"ADAPTIVE_PCF", "1"}}));
+            // The one PCF kernel over every kind of map: 2D maps beside cube maps or the cube
+            // array, with and without the early-out (compiled only where there are maps), and
+            // each kind alone.
+            for (const char* adaptive : {"0", "1"}) {
+                for (const char* cubeArray : {"0", "1"}) {
+                    CAPTURE(pcf);
+                    CAPTURE(adaptive);
+                    CAPTURE(cubeArray);
+                    const std::string cubes = std::string(cubeArray) == "1" ? "6" : "1";
+                    CHECK_NOTHROW(library.get("phong.vert", "phong.frag",
+                                              {{"DIRECTIONAL_LIGHTS", "1"},
+                                               {"POINT_LIGHTS", "1"},
+                                               {"SPOT_LIGHTS", "1"},
+                                               {"PCF_MODE", std::to_string(pcf)},
+                                               {"SHADOW_MAPS_2D", "2"},
+                                               {"SHADOW_CUBES", cubes},
+                                               {"SHADOW_CUBE_ARRAY", cubeArray},
+                                               {"ADAPTIVE_PCF", adaptive}}));
+                    CHECK_NOTHROW(library.get("phong.vert", "phong.frag",
+                                              {{"POINT_LIGHTS", "1"},
+                                               {"PCF_MODE", std::to_string(pcf)},
+                                               {"SHADOW_CUBES", cubes},
+                                               {"SHADOW_CUBE_ARRAY", cubeArray},
+                                               {"ADAPTIVE_PCF", adaptive}}));
+                }
+                CHECK_NOTHROW(library.get("phong.vert", "phong.frag",
+                                          {{"DIRECTIONAL_LIGHTS", "1"},
+                                           {"PCF_MODE", std::to_string(pcf)},
+                                           {"SHADOW_MAPS_2D", "1"},
+                                           {"ADAPTIVE_PCF", adaptive}}));
+            }
         }
         // Every variant flag on its own, and every per-material flag at once (each texture slot
         // and the per-pixel specular paths they share), through PhongVariant's own defines.
@@ -146,7 +168,8 @@ TEST_SUITE("gl") {
                                           F::SpecularColorTexture};
         const uint32_t frameFlags[] = {F::DirectionalLights, F::PointLights,        F::SpotLights,
                                        F::ShutterVelocity,   F::ShadowFactorOutput, F::AdaptivePcf,
-                                       F::Skinning,          F::MorphTargets,       F::Instancing};
+                                       F::Skinning,          F::MorphTargets,       F::Instancing,
+                                       F::ShadowCubeArray};
         uint32_t allMaterial = 0;
         for (uint32_t flag : materialFlags)
             allMaterial |= flag;

@@ -18,6 +18,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <numbers>
 
 using namespace penumbra;
@@ -99,12 +100,14 @@ TEST_CASE("steady state: a running Fox and a morphing cube allocate nothing per 
 
 // Culling and clustered light lists: a street camera of the generated city turning on the spot,
 // so the items in view and the cluster lists change every frame. After one full turn every
-// list has met its largest size; the second turn allocates nothing.
-TEST_CASE("steady state: a turning camera in the clustered, culled city allocates nothing") {
+// list has met its largest size; the second turn allocates nothing. `shadowedLamps`: that many
+// street lamps cast (point shadows; past four the cube array), chosen anew as the view turns.
+void checkTurningCity(size_t shadowedLamps) {
     auto context = test::makeRobustnessContext();
     CitySceneOptions options;
     options.buildings = 400;
     options.lights = 64;
+    options.shadowedLights = shadowedLamps;
     options.aspect = 64.0 / 36.0;
     Scene city = buildCityScene(options);
     city.update(0.0);
@@ -118,7 +121,7 @@ TEST_CASE("steady state: a turning camera in the clustered, culled city allocate
     RenderSettings settings;
     settings.width = 64;
     settings.height = 36;
-    settings.shadows.mapSize = 256;
+    settings.shadows.mapSize = shadowedLamps > 0 ? 64 : 256;
     auto renderFrame = [&](int frame) {
         CameraView view = street;
         view.world = turned(frame);
@@ -128,7 +131,7 @@ TEST_CASE("steady state: a turning camera in the clustered, culled city allocate
     for (int frame = 0; frame < kTurn; ++frame)
         renderFrame(frame);
     const test::GlObjectCensus before = test::takeGlCensus();
-    size_t allocations = 0, clustered = 0, culled = 0, blurred = 0;
+    size_t allocations = 0, clustered = 0, culled = 0, blurred = 0, mostShadowMaps = 0;
     for (int frame = kTurn; frame < 2 * kTurn; ++frame) {
         FrameStats stats;
         {
@@ -139,6 +142,7 @@ TEST_CASE("steady state: a turning camera in the clustered, culled city allocate
         clustered += stats.clusteredLights ? 1 : 0;
         culled += stats.outOfView > 0 ? 1 : 0;
         blurred += stats.blurRan ? 1 : 0;
+        mostShadowMaps = std::max(mostShadowMaps, stats.shadowMaps);
     }
     const test::GlObjectCensus after = test::takeGlCensus();
     CHECK_MESSAGE(allocations == 0, allocations << " heap allocations in " << kTurn << " frames");
@@ -146,6 +150,16 @@ TEST_CASE("steady state: a turning camera in the clustered, culled city allocate
     CHECK(clustered == kTurn);
     CHECK(culled == kTurn);
     CHECK(blurred == kTurn);
+    // The sun's map and, in some frame, every shadowed lamp's cube.
+    CHECK(mostShadowMaps == 1 + shadowedLamps);
+}
+
+TEST_CASE("steady state: a turning camera in the clustered, culled city allocates nothing") {
+    checkTurningCity(0);
+}
+
+TEST_CASE("steady state: the turning city with 8 shadowed street lamps allocates nothing") {
+    checkTurningCity(8);
 }
 
 TEST_CASE("steady state: the allocation counter sees an allocation") {
