@@ -143,7 +143,7 @@ TEST_SUITE("gl") {
                      128, 128, 0.0, nullptr});
     }
 
-    TEST_CASE("golden: LightsPunctualLamp (five point lights, all shadowed from the cube array, ACES)") {
+    TEST_CASE("golden: LightsPunctualLamp (five point lights in the cube array, ACES)") {
         checkGolden({"LightsPunctualLamp",
                      std::filesystem::path(PENUMBRA_SAMPLE_ASSETS) /
                          "Models/LightsPunctualLamp/glTF/LightsPunctualLamp.gltf",
