@@ -54,8 +54,10 @@ glm::dvec3 shadowPoint(int k, double side = 1.0) {
     return p;
 }
 
-// `onlyLight`: just that light (none: all eight; -1: no light at all).
-Scene makeScene(std::optional<int> onlyLight = std::nullopt) {
+// `onlyLight`: just that light (none: all eight; -1: no light at all). `hiddenLight`: a ninth
+// point light 2 above the camera, nearer it than any other, whose range (1) reaches nothing in
+// view.
+Scene makeScene(std::optional<int> onlyLight = std::nullopt, bool hiddenLight = false) {
     SceneBuilder builder;
     const MaterialId material = builder.addMaterial(matteMaterial({0.7f, 0.7f, 0.7f}));
     builder.addMesh(makePlane(14.0f), material, glm::dvec3(0.0));
@@ -71,6 +73,13 @@ Scene makeScene(std::optional<int> onlyLight = std::nullopt) {
         light.intensity = 10.0f + 3.0f * float(k); // each light its own contribution
         light.range = kRange;
         builder.addLight(light, glm::translate(glm::dmat4(1.0), lightPosition(k)));
+    }
+    if (hiddenLight) {
+        Light light;
+        light.type = LightType::Point;
+        light.intensity = 10.0f;
+        light.range = 1.0f;
+        builder.addLight(light, glm::translate(glm::dmat4(1.0), kEye + glm::dvec3(0.0, 2.0, 0.0)));
     }
     Camera camera;
     camera.type = Camera::Type::Orthographic;
@@ -201,6 +210,23 @@ TEST_SUITE("gl") {
             CHECK(full.stats.shadowMaps == size_t(budget));
             CHECK(full.stats.droppedShadowLights == size_t(kLights - budget));
             checkShadows(full, nearestLights(budget), alone);
+        }
+    }
+
+    TEST_CASE("point shadows: a light out of view takes no slot of the budget, skipping or not") {
+        requireGlContext();
+        const std::array<Alone, kLights> alone = aloneValues();
+        for (bool skip : {true, false}) {
+            CAPTURE(skip);
+            RenderSettings settings = pointShadowSettings();
+            settings.skipUnneededWork = skip;
+            settings.shadows.maxPointShadows = 3;
+            const Frame full = renderScene(makeScene(std::nullopt, true), settings);
+            CHECK(full.stats.shadowMaps == 3);
+            // Skipping culls the hidden light; without, it is ranked after every visible one.
+            CHECK(full.stats.culledShadowLights == (skip ? 1u : 0u));
+            CHECK(full.stats.droppedShadowLights == (skip ? 5u : 6u));
+            checkShadows(full, nearestLights(3), alone);
         }
     }
 

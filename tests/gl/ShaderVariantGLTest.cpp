@@ -26,6 +26,7 @@ bool isSampler(GLenum type) {
     case GL_SAMPLER_2D_SHADOW:
     case GL_SAMPLER_CUBE:
     case GL_SAMPLER_CUBE_SHADOW:
+    case GL_SAMPLER_CUBE_MAP_ARRAY_SHADOW:
         return true;
     default:
         return false;
@@ -150,6 +151,19 @@ TEST_SUITE("gl") {
         CHECK(cubes->size == 1);
         CHECK(samplerCount(uniforms) == 2);
         CHECK(find(uniforms, "uPoissonRadius") != nullptr);
+
+        // More than four cubes: one cube-map array sampler instead of the cube sampler array.
+        variant.flags |= PhongVariant::ShadowCubeArray;
+        variant.shadowCubes = 6;
+        const auto array = uniformsOf(library, variant);
+        INFO(names(array));
+        const ActiveUniform* cubeArray = find(array, "uShadowCubeArray");
+        REQUIRE(cubeArray != nullptr);
+        CHECK(cubeArray->type == GL_SAMPLER_CUBE_MAP_ARRAY_SHADOW);
+        CHECK(cubeArray->size == 1);
+        CHECK(find(array, "uShadowCubes[0]") == nullptr);
+        CHECK(samplerCount(array) == 2);
+        variant.flags &= ~uint32_t(PhongVariant::ShadowCubeArray);
 
         // Grid PCF reads no Poisson radius; no cube maps, no cube samplers.
         variant.shadowCubes = 0;
