@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
                  "only the city's shadow cascade table (cascades 1..4 x map 1024..4096: the "
                  "sun's misclassified pixels against Embree at the street camera, shadow and "
                  "main pass times driving down the street), as Markdown");
+    app.add_flag("--city-shadows-only", options.cityShadowsOnly,
+                 "with --city-tables: only the shadowed street lamps table (0..16 casting)");
     app.add_option("--city-full-loop-max", options.cityFullLoopMax,
                    "lights table: also measure the unclustered loop up to this many lights")
         ->capture_default_str()

@@ -86,6 +86,9 @@ struct ShadowSettings {
     // logarithmic (1) in view depth. docs/rendering.md has the measured accuracy.
     int cascades = 1;
     float cascadeSplitLambda = 0.75f;
+    // At most this many point lights get a cube map per frame, those nearest the camera among
+    // the ones that light something visible (ShadowPass.h has the policy); 0..128.
+    int maxPointShadows = 16;
 
     int mapSizeFor(size_t lightIndex) const {
         if (lightIndex < mapSizePerLight.size() && mapSizePerLight[lightIndex] > 0)

@@ -154,6 +154,11 @@ std::vector<Setting> makeSchema() {
              "cascade split blend: 0 uniform, 1 logarithmic in view depth (Zhang's practical "
              "splits)",
              [](R& s) -> float& { return s.shadows.cascadeSplitLambda; }),
+        integer("shadows.maxPointShadows", "--max-point-shadows", "maxPointShadows",
+                "point shadows", {0, 128},
+                "most point lights with a shadow per frame, the nearest the camera first "
+                "(past 4 they share one cube-map array)",
+                [](R& s) -> int& { return s.shadows.maxPointShadows; }),
         flag("motionBlur.enabled", "--no-blur", "motionBlur", "motion blur", "motion blur",
              [](R& s) -> bool& { return s.motionBlur.enabled; }),
         integer("motionBlur.samples", "--blur-samples", "blurSamples", "samples", {1, 64},

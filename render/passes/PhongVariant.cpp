@@ -33,6 +33,7 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::MorphTargets, "MORPH_TARGETS"},
     {PhongVariant::Instancing, "INSTANCING"},
     {PhongVariant::ClusteredLights, "CLUSTERED_LIGHTS"},
+    {PhongVariant::ShadowCubeArray, "SHADOW_CUBE_ARRAY"},
     {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
     {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
     {PhongVariant::SpecularTexture, "SPECULAR_TEXTURE"},
@@ -46,7 +47,7 @@ PhongVariant PhongVariant::normalized() const {
     if (!has(Unlit))
         return *this;
     PhongVariant unlit = *this;
-    unlit.flags &= ~kLightFlags;
+    unlit.flags &= ~(kLightFlags | ShadowCubeArray);
     unlit.shadowMaps2D = 0;
     unlit.shadowCubes = 0;
     unlit.shadowCascades = 0;

@@ -36,6 +36,7 @@ add_executable(penumbra-gl-tests
     ShadowCascadesTest.cpp
     ShadowGLTest.cpp
     ShadowCascadesGLTest.cpp
+    PointShadowsGLTest.cpp
     WorkSkippingGLTest.cpp
     DirectOutputGLTest.cpp
 )
