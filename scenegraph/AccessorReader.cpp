@@ -1,5 +1,6 @@
 #include "AccessorReader.h"
 
+#include "GltfConstants.h"
 #include "LoadError.h"
 
 #include <algorithm>
@@ -10,19 +11,18 @@
 namespace penumbra {
 namespace {
 
-constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123,
-              kUnsignedInt = 5125, kFloat = 5126;
+using gltf::ComponentType;
 
 size_t componentSize(int type) {
-    switch (type) {
-    case kByte:
-    case kUnsignedByte:
+    switch (ComponentType(type)) {
+    case ComponentType::Byte:
+    case ComponentType::UnsignedByte:
         return 1;
-    case kShort:
-    case kUnsignedShort:
+    case ComponentType::Short:
+    case ComponentType::UnsignedShort:
         return 2;
-    case kUnsignedInt:
-    case kFloat:
+    case ComponentType::UnsignedInt:
+    case ComponentType::Float:
         return 4;
     default:
         return 0;
@@ -37,24 +37,24 @@ T readUnaligned(const uint8_t* p) {
 }
 
 float readComponent(const uint8_t* p, int type, bool normalized) {
-    switch (type) {
-    case kByte: {
+    switch (ComponentType(type)) {
+    case ComponentType::Byte: {
         const float v = float(readUnaligned<int8_t>(p));
         return normalized ? std::max(v / 127.0f, -1.0f) : v;
     }
-    case kUnsignedByte: {
+    case ComponentType::UnsignedByte: {
         const float v = float(readUnaligned<uint8_t>(p));
         return normalized ? v / 255.0f : v;
     }
-    case kShort: {
+    case ComponentType::Short: {
         const float v = float(readUnaligned<int16_t>(p));
         return normalized ? std::max(v / 32767.0f, -1.0f) : v;
     }
-    case kUnsignedShort: {
+    case ComponentType::UnsignedShort: {
         const float v = float(readUnaligned<uint16_t>(p));
         return normalized ? v / 65535.0f : v;
     }
-    case kUnsignedInt:
+    case ComponentType::UnsignedInt:
         return float(readUnaligned<uint32_t>(p));
     default:
         return readUnaligned<float>(p);
@@ -62,10 +62,10 @@ float readComponent(const uint8_t* p, int type, bool normalized) {
 }
 
 uint32_t readIndex(const uint8_t* p, int type) {
-    switch (type) {
-    case kUnsignedByte:
+    switch (ComponentType(type)) {
+    case ComponentType::UnsignedByte:
         return readUnaligned<uint8_t>(p);
-    case kUnsignedShort:
+    case ComponentType::UnsignedShort:
         return readUnaligned<uint16_t>(p);
     default:
         return readUnaligned<uint32_t>(p);
@@ -169,7 +169,7 @@ std::vector<float> AccessorReader::readFloats(int index, int expectedComponents,
                             " is outside 0.." + std::to_string(a.count));
         const size_t n = size_t(sp.count);
         const int itype = sp.indices.componentType;
-        if (itype != kUnsignedByte && itype != kUnsignedShort && itype != kUnsignedInt)
+        if (!gltf::isIndexType(ComponentType(itype)))
             throw LoadError(name + ": sparse indices componentType " + std::to_string(itype) +
                             " is not unsigned byte, short or int");
         if (sp.indices.byteOffset < 0 || sp.values.byteOffset < 0)
@@ -229,8 +229,7 @@ void AccessorReader::checkDeclaredBounds(int index, std::span<const float> value
 std::vector<uint32_t> AccessorReader::readIndices(int index, const std::string& where) const {
     const auto& a = accessor(index, where);
     const std::string name = where + ": indices " + accessorName(index);
-    if (a.componentType != kUnsignedByte && a.componentType != kUnsignedShort &&
-        a.componentType != kUnsignedInt)
+    if (!gltf::isIndexType(ComponentType(a.componentType)))
         throw LoadError(name + ": componentType " + std::to_string(a.componentType) +
                         " is not unsigned byte, short or int");
     if (tinygltf::GetNumComponentsInType(uint32_t(a.type)) != 1)

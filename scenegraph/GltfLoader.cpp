@@ -3,6 +3,7 @@
 #include "AccessorReader.h"
 #include "AssetPath.h"
 #include "GlbContainer.h"
+#include "GltfConstants.h"
 #include "GltfPrecheck.h"
 #include "ImageDecoder.h"
 #include "InstancingImport.h"
@@ -139,7 +140,7 @@ bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::s
     image->height = decoded.height;
     image->component = 4;
     image->bits = 8;
-    image->pixel_type = 5121; // unsigned byte
+    image->pixel_type = int(gltf::ComponentType::UnsignedByte);
     image->image = decoded.rgba;
     return true;
 }
@@ -237,32 +238,35 @@ private:
     }
 
     static Sampler convertSampler(const tinygltf::Sampler& s) {
+        using gltf::SamplerFilter;
         Sampler out;
-        out.magFilter = s.magFilter == 9728 ? Filter::Nearest : Filter::Linear;
-        switch (s.minFilter) {
-        case 9728:
+        out.magFilter =
+            SamplerFilter(s.magFilter) == SamplerFilter::Nearest ? Filter::Nearest : Filter::Linear;
+        switch (SamplerFilter(s.minFilter)) {
+        case SamplerFilter::Nearest:
             out = {out.magFilter, Filter::Nearest, MipFilter::None};
             break;
-        case 9729:
+        case SamplerFilter::Linear:
             out = {out.magFilter, Filter::Linear, MipFilter::None};
             break;
-        case 9984:
+        case SamplerFilter::NearestMipmapNearest:
             out = {out.magFilter, Filter::Nearest, MipFilter::Nearest};
             break;
-        case 9985:
+        case SamplerFilter::LinearMipmapNearest:
             out = {out.magFilter, Filter::Linear, MipFilter::Nearest};
             break;
-        case 9986:
+        case SamplerFilter::NearestMipmapLinear:
             out = {out.magFilter, Filter::Nearest, MipFilter::Linear};
             break;
-        default:
+        default: // LinearMipmapLinear, and unset (-1): trilinear
             out = {out.magFilter, Filter::Linear, MipFilter::Linear};
             break;
         }
         auto wrap = [](int w) {
-            return w == 33071   ? Wrap::ClampToEdge
-                   : w == 33648 ? Wrap::MirroredRepeat
-                                : Wrap::Repeat;
+            using gltf::SamplerWrap;
+            return SamplerWrap(w) == SamplerWrap::ClampToEdge      ? Wrap::ClampToEdge
+                   : SamplerWrap(w) == SamplerWrap::MirroredRepeat ? Wrap::MirroredRepeat
+                                                                   : Wrap::Repeat;
         };
         out.wrapS = wrap(s.wrapS);
         out.wrapT = wrap(s.wrapT);
@@ -431,16 +435,16 @@ private:
     }
 
     static PrimitiveMode convertMode(int mode) {
-        switch (mode) {
-        case 0:
+        switch (gltf::Mode(mode)) {
+        case gltf::Mode::Points:
             return PrimitiveMode::Points;
-        case 1:
+        case gltf::Mode::Lines:
             return PrimitiveMode::Lines;
-        case 2:
+        case gltf::Mode::LineLoop:
             return PrimitiveMode::LineLoop;
-        case 3:
+        case gltf::Mode::LineStrip:
             return PrimitiveMode::LineStrip;
-        default:
+        default: // Triangles, and strips and fans (expanded to triangles afterwards)
             return PrimitiveMode::Triangles;
         }
     }
@@ -519,8 +523,9 @@ private:
             p.material = MaterialId{uint32_t(src.material)};
         }
         p.mode = convertMode(src.mode);
-        if (src.mode == 5 || src.mode == 6)
-            expandStripOrFan(p, src.mode == 5);
+        const auto mode = gltf::Mode(src.mode);
+        if (mode == gltf::Mode::TriangleStrip || mode == gltf::Mode::TriangleFan)
+            expandStripOrFan(p, mode == gltf::Mode::TriangleStrip);
         if (p.mode == PrimitiveMode::Triangles && p.elementCount() % 3 != 0) {
             mWarnings.push_back(where + ": " + std::to_string(p.elementCount()) +
                                 " elements is not a multiple of 3; the rest is dropped");

@@ -1,5 +1,6 @@
 #include "MeshDecompression.h"
 
+#include "GltfConstants.h"
 #include "LoadError.h"
 
 #include <draco/compression/decode.h>
@@ -12,8 +13,7 @@
 namespace penumbra {
 namespace {
 
-constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123,
-              kUnsignedInt = 5125, kFloat = 5126;
+using gltf::ComponentType;
 
 const tinygltf::Value* extension(const tinygltf::ExtensionMap& map, const char* name) {
     const auto it = map.find(name);
@@ -210,8 +210,8 @@ private:
         const std::span<const uint8_t> source = bufferRange(
             mModel, view.buffer, int64_t(view.byteOffset), int64_t(view.byteLength), viewName);
 
-        const bool triangles = prim.mode == TINYGLTF_MODE_TRIANGLES || prim.mode < 0;
-        if (!triangles && prim.mode != TINYGLTF_MODE_POINTS)
+        const bool triangles = gltf::Mode(prim.mode) == gltf::Mode::Triangles || prim.mode < 0;
+        if (!triangles && gltf::Mode(prim.mode) != gltf::Mode::Points)
             throw LoadError(where + ": mode " + std::to_string(prim.mode) +
                             " cannot be Draco-compressed (only triangles and points)");
         draco::DecoderBuffer buffer;
@@ -309,23 +309,23 @@ private:
                             std::to_string(int(att.num_components())) + " components, accessor " +
                             std::to_string(index) + " has " + std::to_string(comps));
         std::vector<uint8_t> data = allocate(points * size_t(comps) * size_t(csize), where);
-        switch (a.componentType) {
-        case kByte:
+        switch (ComponentType(a.componentType)) {
+        case ComponentType::Byte:
             convert<int8_t>(att, points, comps, data.data(), where);
             break;
-        case kUnsignedByte:
+        case ComponentType::UnsignedByte:
             convert<uint8_t>(att, points, comps, data.data(), where);
             break;
-        case kShort:
+        case ComponentType::Short:
             convert<int16_t>(att, points, comps, data.data(), where);
             break;
-        case kUnsignedShort:
+        case ComponentType::UnsignedShort:
             convert<uint16_t>(att, points, comps, data.data(), where);
             break;
-        case kUnsignedInt:
+        case ComponentType::UnsignedInt:
             convert<uint32_t>(att, points, comps, data.data(), where);
             break;
-        case kFloat:
+        case ComponentType::Float:
             convert<float>(att, points, comps, data.data(), where);
             break;
         default:
@@ -343,8 +343,7 @@ private:
                             std::to_string(mLimits.maxAccessorElements));
         tinygltf::Accessor& a = decodedAccessor(index, count, where);
         const int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
-        if (a.componentType != kUnsignedByte && a.componentType != kUnsignedShort &&
-            a.componentType != kUnsignedInt)
+        if (!gltf::isIndexType(ComponentType(a.componentType)))
             throw LoadError(where + ": componentType " + std::to_string(a.componentType) +
                             " is not unsigned byte, short or int");
         std::vector<uint8_t> data = allocate(count * size_t(csize), where);

@@ -1,5 +1,6 @@
 #include "SkinImport.h"
 
+#include "GltfConstants.h"
 #include "LoadError.h"
 
 #include <algorithm>
@@ -8,7 +9,7 @@
 namespace penumbra {
 namespace {
 
-constexpr int kUnsignedByte = 5121, kUnsignedShort = 5123, kFloat = 5126;
+using gltf::ComponentType;
 
 std::string nodeCountText(size_t nodeCount) {
     return " does not exist (" + std::to_string(nodeCount) + " nodes)";
@@ -87,13 +88,17 @@ void importSkinAttributes(const tinygltf::Model& model, const tinygltf::Primitiv
         accessors.count(joints->second, jw); // checks the index before the model is read
         accessors.count(weights->second, ww);
         const int jointType = model.accessors[size_t(joints->second)].componentType;
-        if (jointType != kUnsignedByte && jointType != kUnsignedShort)
+        if (ComponentType(jointType) != ComponentType::UnsignedByte &&
+            ComponentType(jointType) != ComponentType::UnsignedShort)
             throw LoadError(jw + ": componentType " + std::to_string(jointType) +
                             " is not unsigned byte or unsigned short");
         const int weightType = model.accessors[size_t(weights->second)].componentType;
         const bool normalizedWeights = model.accessors[size_t(weights->second)].normalized;
-        if (!(weightType == kFloat ||
-              ((weightType == kUnsignedByte || weightType == kUnsignedShort) && normalizedWeights)))
+        const auto weightComponent = ComponentType(weightType);
+        if (!(weightComponent == ComponentType::Float ||
+              ((weightComponent == ComponentType::UnsignedByte ||
+                weightComponent == ComponentType::UnsignedShort) &&
+               normalizedWeights)))
             throw LoadError(ww + ": componentType " + std::to_string(weightType) +
                             " is not float or normalized unsigned byte/short");
         const std::vector<float> j = accessors.readFloats(joints->second, 4, jw);

@@ -6,6 +6,7 @@ add_executable(penumbra-cpu-tests
     CameraPathTest.cpp
     CompressedMeshTest.cpp
     DeformationLoadingTest.cpp
+    GltfConstantsTest.cpp
     LoaderAgreementTest.cpp
     LoaderErrorsTest.cpp
     PhongMappingTest.cpp
@@ -16,8 +17,9 @@ add_executable(penumbra-cpu-tests
     TangentGeneratorTest.cpp
     TransformTest.cpp
 )
+# TinyGLTF only for its constants, the independent copy GltfConstantsTest compares with.
 target_link_libraries(penumbra-cpu-tests PRIVATE scenegraph doctest::doctest
-    nlohmann_json::nlohmann_json)
+    nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 target_compile_definitions(penumbra-cpu-tests PRIVATE
     PENUMBRA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
@@ -53,7 +55,7 @@ add_test(NAME "penumbra-info reports a bad file and exits 1"
 
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
-foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
+foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp GltfConstantsTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
                         CameraPathTest.cpp PhongMappingTest.cpp MaterialExtensionsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
                         TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
