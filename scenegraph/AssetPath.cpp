@@ -1,6 +1,9 @@
 #include "AssetPath.h"
 
+#include "LoadError.h"
+
 #include <cctype>
+#include <fstream>
 #include <system_error>
 
 namespace penumbra {
@@ -88,6 +91,24 @@ bool isInsideFolder(const std::filesystem::path& path, const std::filesystem::pa
             return false;
     }
     return true;
+}
+
+std::vector<uint8_t> readFile(const std::filesystem::path& path, size_t maxBytes) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw LoadError(std::filesystem::exists(path, ec) ? "is not a regular file"
+                                                          : "file not found");
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec)
+        throw LoadError("cannot read its size: " + ec.message());
+    if (size > maxBytes)
+        throw LoadError(std::to_string(size) + " bytes exceed the limit of " +
+                        std::to_string(maxBytes));
+    std::ifstream in(path, std::ios::binary);
+    std::vector<uint8_t> bytes(size);
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size)))
+        throw LoadError("cannot read the file");
+    return bytes;
 }
 
 } // namespace penumbra

@@ -2,8 +2,10 @@
 // The rule for which files an asset may make the loader read: only relative paths that stay
 // inside the asset's own folder, or data: URIs. Everything else is refused with the reason.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace penumbra {
 
@@ -16,5 +18,9 @@ std::string uriRefusal(const std::string& uri);
 
 // True when `path`, with symbolic links resolved, lies inside `folder`.
 bool isInsideFolder(const std::filesystem::path& path, const std::filesystem::path& folder);
+
+// The whole file. Throws LoadError ("file not found", "is not a regular file", its size against
+// `maxBytes`, a failed read) without the path: the caller's message names it.
+std::vector<uint8_t> readFile(const std::filesystem::path& path, size_t maxBytes);
 
 } // namespace penumbra

@@ -2,8 +2,10 @@
 # (tests/check_scenegraph_no_gl.cmake enforces the include side; the link line below the rest).
 add_library(scenegraph
     Animation.cpp
+    AnimationImport.cpp
     Bounds.cpp
     Camera.cpp
+    CameraImport.cpp
     CameraPath.cpp
     CameraPathJson.cpp
     DataFolders.cpp
@@ -16,8 +18,12 @@ add_library(scenegraph
     GltfPrecheck.cpp
     ImageDecoder.cpp
     InstancingImport.cpp
+    LightImport.cpp
     Material.cpp
+    MaterialImport.cpp
     MeshDecompression.cpp
+    MeshImport.cpp
+    NodeImport.cpp
     PhongMapping.cpp
     ReferenceCheck.cpp
     Scene.cpp
@@ -27,7 +33,9 @@ add_library(scenegraph
     PosedBounds.cpp
     VertexBounds.cpp
     TangentGenerator.cpp
+    TextureImport.cpp
     TinygltfInput.cpp
+    TinygltfParse.cpp
     Transform.cpp
 )
 target_include_directories(scenegraph PUBLIC

@@ -1,5 +1,6 @@
 #include "MeshDecompression.h"
 
+#include "ExtensionValues.h"
 #include "GltfConstants.h"
 #include "LoadError.h"
 
@@ -14,11 +15,6 @@ namespace penumbra {
 namespace {
 
 using gltf::ComponentType;
-
-const tinygltf::Value* extension(const tinygltf::ExtensionMap& map, const char* name) {
-    const auto it = map.find(name);
-    return it == map.end() ? nullptr : &it->second;
-}
 
 // An integer member of an extension object; `fallback` when absent (-1: required).
 int64_t integer(const tinygltf::Value& object, const char* key, int64_t fallback,
@@ -94,10 +90,10 @@ private:
     void decodeMeshoptView(size_t viewIndex) {
         auto& view = mModel.bufferViews[viewIndex];
         const char* name = "KHR_meshopt_compression";
-        const tinygltf::Value* ext = extension(view.extensions, name);
+        const tinygltf::Value* ext = extensionValue(view.extensions, name);
         if (!ext) {
             name = "EXT_meshopt_compression";
-            ext = extension(view.extensions, name);
+            ext = extensionValue(view.extensions, name);
         }
         if (!ext)
             return;
@@ -195,7 +191,7 @@ private:
     // --- KHR_draco_mesh_compression ------------------------------------------------------
 
     void decodeDracoPrimitive(tinygltf::Primitive& prim, const std::string& primName) {
-        const tinygltf::Value* ext = extension(prim.extensions, "KHR_draco_mesh_compression");
+        const tinygltf::Value* ext = extensionValue(prim.extensions, "KHR_draco_mesh_compression");
         if (!ext)
             return;
         const std::string where = primName + " KHR_draco_mesh_compression";

@@ -1,0 +1,199 @@
+#include "MaterialImport.h"
+
+#include "ExtensionValues.h"
+#include "LoadError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace penumbra {
+namespace {
+
+class MaterialImporter {
+public:
+    MaterialImporter(const tinygltf::Model& model, const std::vector<Texture>& textures,
+                     std::vector<Image>& images, std::vector<std::string>& warnings)
+        : mModel(model), mTextures(textures), mImages(images), mWarnings(warnings) {}
+
+    std::vector<Material> run() {
+        std::vector<Material> materials;
+        for (size_t i = 0; i < mModel.materials.size(); ++i) {
+            const auto& src = mModel.materials[i];
+            const std::string where = indexed("material", i);
+            const auto& pbr = src.pbrMetallicRoughness;
+            Material m;
+            m.name = src.name;
+            if (pbr.baseColorFactor.size() == 4)
+                m.baseColorFactor = {pbr.baseColorFactor[0], pbr.baseColorFactor[1],
+                                     pbr.baseColorFactor[2], pbr.baseColorFactor[3]};
+            m.metallicFactor = float(pbr.metallicFactor);
+            m.roughnessFactor = float(pbr.roughnessFactor);
+            m.baseColorTexture =
+                textureRef(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                           pbr.baseColorTexture.extensions, 1.0f, where + " baseColorTexture");
+            m.metallicRoughnessTexture = textureRef(
+                pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                pbr.metallicRoughnessTexture.extensions, 1.0f, where + " metallicRoughnessTexture");
+            m.normalTexture = textureRef(src.normalTexture.index, src.normalTexture.texCoord,
+                                         src.normalTexture.extensions,
+                                         float(src.normalTexture.scale), where + " normalTexture");
+            m.occlusionTexture =
+                textureRef(src.occlusionTexture.index, src.occlusionTexture.texCoord,
+                           src.occlusionTexture.extensions, float(src.occlusionTexture.strength),
+                           where + " occlusionTexture");
+            m.emissiveTexture =
+                textureRef(src.emissiveTexture.index, src.emissiveTexture.texCoord,
+                           src.emissiveTexture.extensions, 1.0f, where + " emissiveTexture");
+            if (src.emissiveFactor.size() == 3)
+                m.emissiveFactor = {src.emissiveFactor[0], src.emissiveFactor[1],
+                                    src.emissiveFactor[2]};
+            if (const auto* e = extensionValue(src.extensions, "KHR_materials_emissive_strength"))
+                m.emissiveStrength = float(numberOr(*e, "emissiveStrength", 1.0));
+            m.unlit = extensionValue(src.extensions, "KHR_materials_unlit") != nullptr;
+            importSpecular(src.extensions, m, where);
+            if (src.alphaMode == "MASK")
+                m.alphaMode = AlphaMode::Mask;
+            else if (src.alphaMode == "BLEND")
+                m.alphaMode = AlphaMode::Blend;
+            else if (!src.alphaMode.empty() && src.alphaMode != "OPAQUE")
+                mWarnings.push_back(where + ": unknown alphaMode '" + src.alphaMode +
+                                    "', using OPAQUE");
+            m.alphaCutoff = float(src.alphaCutoff);
+            m.doubleSided = src.doubleSided;
+            markColorSpace(m.baseColorTexture, ColorSpace::Srgb);
+            markColorSpace(m.emissiveTexture, ColorSpace::Srgb);
+            markColorSpace(m.metallicRoughnessTexture, ColorSpace::Linear);
+            markColorSpace(m.normalTexture, ColorSpace::Linear);
+            markColorSpace(m.occlusionTexture, ColorSpace::Linear);
+            markColorSpace(m.specularTexture, ColorSpace::Linear);
+            markColorSpace(m.specularColorTexture, ColorSpace::Srgb);
+            materials.push_back(std::move(m));
+        }
+        return materials;
+    }
+
+private:
+    TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
+                          float scale, const std::string& where) {
+        TextureRef ref;
+        if (index < 0)
+            return ref;
+        if (size_t(index) >= mTextures.size())
+            throw LoadError(where + ": texture " + std::to_string(index) + " does not exist (" +
+                            std::to_string(mTextures.size()) + " textures)");
+        ref.texture = TextureId{uint32_t(index)};
+        ref.scale = scale;
+        int set = std::max(texCoord, 0);
+        if (const auto* t = extensionValue(extensions, "KHR_texture_transform")) {
+            if (t->Has("offset") && t->Get("offset").ArrayLen() == 2)
+                ref.transform.offset = {float(t->Get("offset").Get(0).GetNumberAsDouble()),
+                                        float(t->Get("offset").Get(1).GetNumberAsDouble())};
+            if (t->Has("scale") && t->Get("scale").ArrayLen() == 2)
+                ref.transform.scale = {float(t->Get("scale").Get(0).GetNumberAsDouble()),
+                                       float(t->Get("scale").Get(1).GetNumberAsDouble())};
+            ref.transform.rotation = float(numberOr(*t, "rotation", 0.0));
+            set = int(numberOr(*t, "texCoord", set));
+        }
+        if (set > 1) {
+            mWarnings.push_back(where + ": TEXCOORD_" + std::to_string(set) +
+                                " is not supported (only sets 0 and 1); using TEXCOORD_0");
+            set = 0;
+        }
+        ref.texCoord = uint32_t(set);
+        return ref;
+    }
+
+    // KHR_materials_ior and KHR_materials_specular's factors and textures (they set the
+    // dielectric F0 that PhongMapping and phong.frag turn into the specular colour) and
+    // KHR_materials_transmission's factor (it weights the diffuse term).
+    void importSpecular(const tinygltf::ExtensionMap& extensions, Material& m,
+                        const std::string& where) {
+        if (const auto* e = extensionValue(extensions, "KHR_materials_ior")) {
+            const double ior = numberOr(*e, "ior", 1.5);
+            // The extension allows 0 (a special "no refraction" value) or ior >= 1.
+            if (!std::isfinite(ior) || (ior != 0.0 && ior < 1.0)) {
+                mWarnings.push_back(where + ": KHR_materials_ior ior " + std::to_string(ior) +
+                                    " is not 0 or >= 1; using 1.5");
+            } else {
+                m.ior = float(ior);
+            }
+        }
+        if (const auto* t = extensionValue(extensions, "KHR_materials_transmission")) {
+            m.transmission = std::clamp(float(numberOr(*t, "transmissionFactor", 0.0)), 0.0f, 1.0f);
+            if (m.transmission > 0.0f)
+                mWarnings.push_back(where +
+                                    ": KHR_materials_transmission only removes the diffuse "
+                                    "term (transmitted light is not reflected diffusely); what "
+                                    "lies behind is not seen through it" +
+                                    (t->Has("transmissionTexture")
+                                         ? std::string(", and its transmissionTexture is not "
+                                                       "sampled")
+                                         : std::string()));
+        }
+        const auto* e = extensionValue(extensions, "KHR_materials_specular");
+        if (!e)
+            return;
+        m.specularFactor = std::clamp(float(numberOr(*e, "specularFactor", 1.0)), 0.0f, 1.0f);
+        if (e->Has("specularColorFactor") && e->Get("specularColorFactor").ArrayLen() == 3) {
+            const auto& c = e->Get("specularColorFactor");
+            m.specularColorFactor = glm::max(glm::vec3(float(c.Get(0).GetNumberAsDouble()),
+                                                       float(c.Get(1).GetNumberAsDouble()),
+                                                       float(c.Get(2).GetNumberAsDouble())),
+                                             glm::vec3(0.0f));
+        }
+        m.specularTexture = extensionTextureRef(*e, "specularTexture", where);
+        m.specularColorTexture = extensionTextureRef(*e, "specularColorTexture", where);
+    }
+
+    // A textureInfo inside an extension's JSON (index, texCoord, its own extensions such as
+    // KHR_texture_transform); no such member: an empty slot.
+    TextureRef extensionTextureRef(const tinygltf::Value& extension, const char* member,
+                                   const std::string& where) {
+        if (!extension.Has(member) || !extension.Get(member).IsObject())
+            return {};
+        const tinygltf::Value& info = extension.Get(member);
+        const std::string at = where + " " + member;
+        const double index = numberOr(info, "index", -1.0);
+        if (!(index >= 0.0 && index == std::floor(index) && index < 2147483647.0))
+            throw LoadError(at + ": index " + std::to_string(index) + " is not a texture index");
+        tinygltf::ExtensionMap extensions;
+        if (info.Has("extensions") && info.Get("extensions").IsObject()) {
+            const tinygltf::Value& all = info.Get("extensions");
+            for (const std::string& key : all.Keys())
+                extensions.emplace(key, all.Get(key));
+        }
+        return textureRef(int(index), int(numberOr(info, "texCoord", 0.0)), extensions, 1.0f, at);
+    }
+
+    // Base colour and emissive images are sRGB, data images linear (glTF 2.0, 3.9.2); an
+    // image used both ways is marked Mixed so the renderer can make two views of it.
+    void markColorSpace(const TextureRef& ref, ColorSpace space) {
+        if (!ref.valid())
+            return;
+        const ImageId id = mTextures[ref.texture.index()].image;
+        if (!id.valid())
+            return;
+        auto& seen = mImageUse.try_emplace(id.value, space).first->second;
+        if (seen != space)
+            seen = ColorSpace::Mixed;
+        mImages[id.index()].colorSpace = seen;
+    }
+
+    const tinygltf::Model& mModel;
+    const std::vector<Texture>& mTextures;
+    std::vector<Image>& mImages;
+    std::vector<std::string>& mWarnings;
+    std::map<uint32_t, ColorSpace> mImageUse; // how the materials so far use each image
+};
+
+} // namespace
+
+std::vector<Material> importMaterials(const tinygltf::Model& model,
+                                      const std::vector<Texture>& textures,
+                                      std::vector<Image>& images,
+                                      std::vector<std::string>& warnings) {
+    return MaterialImporter(model, textures, images, warnings).run();
+}
+
+} // namespace penumbra

@@ -1,0 +1,252 @@
+#include "MeshImport.h"
+
+#include "GltfConstants.h"
+#include "LoadError.h"
+#include "PosedBounds.h"
+#include "SkinImport.h"
+#include "TangentGenerator.h"
+
+#include <cmath>
+#include <optional>
+
+namespace penumbra {
+namespace {
+
+class MeshImporter {
+public:
+    MeshImporter(const tinygltf::Model& model, const AccessorReader& accessors,
+                 const std::vector<Material>& materials, std::vector<std::string>& warnings)
+        : mModel(model), mAccessors(accessors), mMaterials(materials), mWarnings(warnings) {}
+
+    std::vector<Mesh> run() {
+        std::vector<Mesh> meshes;
+        for (size_t m = 0; m < mModel.meshes.size(); ++m) {
+            const auto& src = mModel.meshes[m];
+            Mesh mesh;
+            mesh.name = src.name;
+            mesh.weights.assign(src.weights.begin(), src.weights.end());
+            for (size_t p = 0; p < src.primitives.size(); ++p) {
+                auto prim = importPrimitive(src.primitives[p],
+                                            indexed("mesh", m) + " primitive " + std::to_string(p));
+                if (prim) {
+                    mesh.bounds.extend(prim->bounds);
+                    mesh.primitives.push_back(std::move(*prim));
+                }
+            }
+            meshes.push_back(std::move(mesh));
+        }
+        return meshes;
+    }
+
+private:
+    static PrimitiveMode convertMode(int mode) {
+        switch (gltf::Mode(mode)) {
+        case gltf::Mode::Points:
+            return PrimitiveMode::Points;
+        case gltf::Mode::Lines:
+            return PrimitiveMode::Lines;
+        case gltf::Mode::LineLoop:
+            return PrimitiveMode::LineLoop;
+        case gltf::Mode::LineStrip:
+            return PrimitiveMode::LineStrip;
+        default: // Triangles, and strips and fans (expanded to triangles afterwards)
+            return PrimitiveMode::Triangles;
+        }
+    }
+
+    template <typename Vec>
+    std::vector<Vec> readVectors(int accessor, const std::string& where) {
+        constexpr int n = Vec::length();
+        const std::vector<float> flat = mAccessors.readFloats(accessor, n, where);
+        std::vector<Vec> out(flat.size() / n);
+        for (size_t i = 0; i < out.size(); ++i)
+            for (int c = 0; c < n; ++c)
+                out[i][c] = flat[i * n + size_t(c)];
+        return out;
+    }
+
+    template <typename Vec>
+    std::vector<Vec> readAttribute(const std::map<std::string, int>& attributes, const char* name,
+                                   size_t vertexCount, const std::string& where) {
+        const auto it = attributes.find(name);
+        if (it == attributes.end())
+            return {};
+        const std::string w = where + " " + name;
+        std::vector<Vec> values = readVectors<Vec>(it->second, w);
+        if (values.size() != vertexCount)
+            throw LoadError(w + ": " + std::to_string(values.size()) +
+                            " elements, but POSITION has " + std::to_string(vertexCount));
+        return values;
+    }
+
+    std::optional<Primitive> importPrimitive(const tinygltf::Primitive& src,
+                                             const std::string& where) {
+        Primitive p;
+        const auto pos = src.attributes.find("POSITION");
+        if (pos == src.attributes.end()) {
+            mWarnings.push_back(where + " has no POSITION and is skipped");
+            return std::nullopt;
+        }
+        p.positions = readVectors<glm::vec3>(pos->second, where + " POSITION");
+        for (size_t v = 0; v < p.positions.size(); ++v)
+            if (!std::isfinite(p.positions[v].x) || !std::isfinite(p.positions[v].y) ||
+                !std::isfinite(p.positions[v].z))
+                throw LoadError(where + " POSITION: vertex " + std::to_string(v) +
+                                " is not finite");
+        mAccessors.checkDeclaredBounds(
+            pos->second, {&p.positions.data()->x, p.positions.size() * 3}, where + " POSITION");
+        const size_t n = p.positions.size();
+        p.normals = readAttribute<glm::vec3>(src.attributes, "NORMAL", n, where);
+        p.tangents = readAttribute<glm::vec4>(src.attributes, "TANGENT", n, where);
+        p.texcoords[0] = readAttribute<glm::vec2>(src.attributes, "TEXCOORD_0", n, where);
+        p.texcoords[1] = readAttribute<glm::vec2>(src.attributes, "TEXCOORD_1", n, where);
+        if (const auto c = src.attributes.find("COLOR_0"); c != src.attributes.end()) {
+            if (mAccessors.components(c->second, where + " COLOR_0") == 3) {
+                for (const auto& rgb :
+                     readAttribute<glm::vec3>(src.attributes, "COLOR_0", n, where))
+                    p.colors.emplace_back(rgb, 1.0f);
+            } else {
+                p.colors = readAttribute<glm::vec4>(src.attributes, "COLOR_0", n, where);
+            }
+        }
+
+        importSkinAttributes(mModel, src, mAccessors, p, where);
+
+        if (src.indices >= 0) {
+            p.indices = mAccessors.readIndices(src.indices, where);
+            for (size_t i = 0; i < p.indices.size(); ++i)
+                if (p.indices[i] >= n)
+                    throw LoadError(where + ": index " + std::to_string(p.indices[i]) +
+                                    " (element " + std::to_string(i) + ") >= vertex count " +
+                                    std::to_string(n));
+        }
+        if (src.material >= 0) {
+            if (size_t(src.material) >= mMaterials.size())
+                throw LoadError(where + ": material " + std::to_string(src.material) +
+                                " does not exist (" + std::to_string(mMaterials.size()) +
+                                " materials)");
+            p.material = MaterialId{uint32_t(src.material)};
+        }
+        p.mode = convertMode(src.mode);
+        const auto mode = gltf::Mode(src.mode);
+        if (mode == gltf::Mode::TriangleStrip || mode == gltf::Mode::TriangleFan)
+            expandStripOrFan(p, mode == gltf::Mode::TriangleStrip);
+        if (p.mode == PrimitiveMode::Triangles && p.elementCount() % 3 != 0) {
+            mWarnings.push_back(where + ": " + std::to_string(p.elementCount()) +
+                                " elements is not a multiple of 3; the rest is dropped");
+            if (p.indices.empty())
+                for (size_t i = 0; i < n - n % 3; ++i)
+                    p.indices.push_back(uint32_t(i));
+            p.indices.resize(p.indices.size() - p.indices.size() % 3);
+        }
+
+        for (size_t t = 0; t < src.targets.size(); ++t) {
+            const std::string w = where + " target " + std::to_string(t);
+            MorphTarget target;
+            target.positions = readAttribute<glm::vec3>(src.targets[t], "POSITION", n, w);
+            target.normals = readAttribute<glm::vec3>(src.targets[t], "NORMAL", n, w);
+            target.tangents = readAttribute<glm::vec3>(src.targets[t], "TANGENT", n, w);
+            p.targets.push_back(std::move(target));
+        }
+
+        const auto& accessor = mModel.accessors[size_t(pos->second)];
+        if (accessor.minValues.size() == 3 && accessor.maxValues.size() == 3) {
+            p.bounds.min = {accessor.minValues[0], accessor.minValues[1], accessor.minValues[2]};
+            p.bounds.max = {accessor.maxValues[0], accessor.maxValues[1], accessor.maxValues[2]};
+        } else {
+            for (const auto& v : p.positions)
+                p.bounds.extend(glm::dvec3(v));
+        }
+        if (p.normals.empty() && p.mode == PrimitiveMode::Triangles)
+            generateFlatNormals(p);
+        if (p.tangents.empty() && p.material.valid()) {
+            const TextureRef& normalMap = mMaterials[p.material.index()].normalTexture;
+            if (normalMap.valid()) {
+                generateTangents(p, normalMap.texCoord);
+                p.tangentsGenerated = !p.tangents.empty();
+            }
+        }
+        computeDeformationBounds(p);
+        return p;
+    }
+
+    // Strips and fans become triangle lists so the renderer and the counts see one layout.
+    // Strips alternate winding so every triangle keeps the strip's orientation.
+    static void expandStripOrFan(Primitive& p, bool strip) {
+        std::vector<uint32_t> order = p.indices;
+        if (order.empty())
+            for (size_t i = 0; i < p.positions.size(); ++i)
+                order.push_back(uint32_t(i));
+        std::vector<uint32_t> list;
+        for (size_t i = 2; i < order.size(); ++i) {
+            if (strip && i % 2 == 1)
+                list.insert(list.end(), {order[i - 1], order[i - 2], order[i]});
+            else if (strip)
+                list.insert(list.end(), {order[i - 2], order[i - 1], order[i]});
+            else
+                list.insert(list.end(), {order[0], order[i - 1], order[i]});
+        }
+        p.indices = std::move(list);
+        p.mode = PrimitiveMode::Triangles;
+    }
+
+    // glTF 2.0, 3.7.2.1: "When normals are not specified, client implementations MUST
+    // calculate flat normals". Flat means one normal per face, so shared vertices are split.
+    static void generateFlatNormals(Primitive& p) {
+        if (!p.indices.empty()) {
+            auto expand = [&](auto& values) {
+                if (values.empty())
+                    return;
+                std::remove_reference_t<decltype(values)> out;
+                out.reserve(p.indices.size());
+                for (uint32_t i : p.indices)
+                    out.push_back(values[i]);
+                values = std::move(out);
+            };
+            expand(p.positions);
+            expand(p.tangents);
+            expand(p.texcoords[0]);
+            expand(p.texcoords[1]);
+            expand(p.colors);
+            if (p.influenceSets > 0) { // influenceSets entries per vertex
+                std::vector<SkinInfluence> out;
+                out.reserve(p.indices.size() * p.influenceSets);
+                for (uint32_t i : p.indices)
+                    for (uint32_t s = 0; s < p.influenceSets; ++s)
+                        out.push_back(p.influences[size_t(i) * p.influenceSets + s]);
+                p.influences = std::move(out);
+            }
+            for (auto& t : p.targets) {
+                expand(t.positions);
+                expand(t.normals);
+                expand(t.tangents);
+            }
+            p.indices.clear();
+        }
+        p.normals.resize(p.positions.size());
+        for (size_t i = 0; i + 2 < p.positions.size(); i += 3) {
+            const glm::vec3 e1 = p.positions[i + 1] - p.positions[i];
+            const glm::vec3 e2 = p.positions[i + 2] - p.positions[i];
+            const glm::vec3 c = glm::cross(e1, e2);
+            const float len = glm::length(c);
+            const glm::vec3 normal = len > 0.0f ? c / len : glm::vec3(0.0f, 0.0f, 1.0f);
+            p.normals[i] = p.normals[i + 1] = p.normals[i + 2] = normal;
+        }
+        p.normalsGenerated = true;
+    }
+
+    const tinygltf::Model& mModel;
+    const AccessorReader& mAccessors;
+    const std::vector<Material>& mMaterials;
+    std::vector<std::string>& mWarnings;
+};
+
+} // namespace
+
+std::vector<Mesh> importMeshes(const tinygltf::Model& model, const AccessorReader& accessors,
+                               const std::vector<Material>& materials,
+                               std::vector<std::string>& warnings) {
+    return MeshImporter(model, accessors, materials, warnings).run();
+}
+
+} // namespace penumbra
