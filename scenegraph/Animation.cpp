@@ -133,6 +133,34 @@ glm::dquat AnimationSampler::sampleRotation(double t) const {
     return normalizedOrIdentity(glm::dquat(v[3], v[0], v[1], v[2]));
 }
 
+bool sampleChannel(const Animation& animation, const AnimationChannel& channel, double time,
+                   ChannelTarget target) {
+    const AnimationSampler& sampler = animation.samplers[channel.sampler];
+    if (channel.path == AnimationPath::Weights) {
+        if (!target.weights)
+            return false;
+        target.weights->resize(sampler.components);
+        sampler.sample(time, *target.weights);
+        return true;
+    }
+    if (!target.trs)
+        return false;
+    switch (channel.path) {
+    case AnimationPath::Translation:
+        target.trs->translation = sampler.sampleVec3(time);
+        break;
+    case AnimationPath::Rotation:
+        target.trs->rotation = sampler.sampleRotation(time);
+        break;
+    case AnimationPath::Scale:
+        target.trs->scale = sampler.sampleVec3(time);
+        break;
+    case AnimationPath::Weights:
+        break; // handled above
+    }
+    return true;
+}
+
 double Animation::startTime() const {
     double start = std::numeric_limits<double>::infinity();
     for (const auto& s : samplers)

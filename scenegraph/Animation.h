@@ -5,6 +5,7 @@
 // Hermite spline whose tangents are scaled by the key interval; times outside the keys clamp.
 
 #include "Ids.h"
+#include "Transform.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -51,5 +52,19 @@ struct Animation {
     double endTime() const;
     double duration() const { return endTime() - startTime(); }
 };
+
+// Where sampleChannel() writes: either part may be null, and a channel whose part is null is
+// skipped.
+struct ChannelTarget {
+    Transform* trs = nullptr;              // translation, rotation and scale channels
+    std::vector<float>* weights = nullptr; // weights channels
+};
+
+// The one place a channel is sampled (Scene::update() and Scene's evaluate* functions all come
+// here): at `time`, a translation, rotation or scale channel replaces that part of *target.trs;
+// a weights channel resizes *target.weights to the sampler's target count (no allocation when
+// it already has that size) and fills it. Returns whether it wrote anything.
+bool sampleChannel(const Animation& animation, const AnimationChannel& channel, double time,
+                   ChannelTarget target);
 
 } // namespace penumbra

@@ -154,25 +154,12 @@ void Scene::setPlayingAnimations(std::vector<AnimationId> ids) {
 
 void Scene::applyAnimation(const Animation& animation, double time) {
     for (const AnimationChannel& channel : animation.channels) {
-        const AnimationSampler& sampler = animation.samplers[channel.sampler];
         const size_t i = channel.node.index();
         Node& node = mNodes[i];
         Transform trs = node.trs;
-        switch (channel.path) {
-        case AnimationPath::Translation:
-            trs.translation = sampler.sampleVec3(time);
-            break;
-        case AnimationPath::Rotation:
-            trs.rotation = sampler.sampleRotation(time);
-            break;
-        case AnimationPath::Scale:
-            trs.scale = sampler.sampleVec3(time);
-            break;
-        case AnimationPath::Weights:
-            node.weights.resize(sampler.components);
-            sampler.sample(time, node.weights);
+        sampleChannel(animation, channel, time, {&trs, &node.weights});
+        if (channel.path == AnimationPath::Weights)
             continue;
-        }
         // Only a real change dirties the subtree: clamped or constant keys cost nothing.
         if (trs.translation != node.trs.translation || trs.rotation != node.trs.rotation ||
             trs.scale != node.trs.scale || node.matrix) {
@@ -229,22 +216,9 @@ void Scene::evaluateWorldMatrices(double time, std::vector<glm::dmat4>& out) con
         trs[i] = mNodes[i].trs;
     auto apply = [&](const Animation& animation) {
         for (const AnimationChannel& channel : animation.channels) {
-            const AnimationSampler& sampler = animation.samplers[channel.sampler];
             const size_t i = channel.node.index();
-            switch (channel.path) {
-            case AnimationPath::Translation:
-                trs[i].translation = sampler.sampleVec3(time);
-                break;
-            case AnimationPath::Rotation:
-                trs[i].rotation = sampler.sampleRotation(time);
-                break;
-            case AnimationPath::Scale:
-                trs[i].scale = sampler.sampleVec3(time);
-                break;
-            case AnimationPath::Weights:
-                continue;
-            }
-            animated[i] = 1;
+            if (sampleChannel(animation, channel, time, {&trs[i], nullptr}))
+                animated[i] = 1;
         }
     };
     forEachPlayingAnimation(apply);
@@ -299,14 +273,8 @@ void Scene::evaluateWeights(double time, std::vector<std::vector<float>>& out) c
     for (size_t i = 0; i < mNodes.size(); ++i)
         out[i] = mNodes[i].weights;
     auto apply = [&](const Animation& animation) {
-        for (const AnimationChannel& channel : animation.channels) {
-            if (channel.path != AnimationPath::Weights)
-                continue;
-            const AnimationSampler& sampler = animation.samplers[channel.sampler];
-            std::vector<float>& weights = out[channel.node.index()];
-            weights.resize(sampler.components);
-            sampler.sample(time, weights);
-        }
+        for (const AnimationChannel& channel : animation.channels)
+            sampleChannel(animation, channel, time, {nullptr, &out[channel.node.index()]});
     };
     forEachPlayingAnimation(apply);
 }

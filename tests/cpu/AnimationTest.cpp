@@ -126,3 +126,73 @@ TEST_CASE("Scene::update applies channels to nodes and tracks the previous frame
     CHECK(scene.worldMatrix(n)[3].x == doctest::Approx(5.0));
     CHECK(scene.previousWorldMatrix(n)[3].x == doctest::Approx(5.0));
 }
+
+TEST_CASE("sampleChannel: each path and interpolation writes its part, hand-computed values") {
+    Animation anim;
+    // 0: LINEAR translation, keys (0,0,0) at 0 and (4,2,0) at 2.
+    anim.samplers.push_back(vec3Sampler(Interpolation::Linear, {0, 2}, {0, 0, 0, 4, 2, 0}));
+    // 1: STEP scale, keys (1,1,1) at 0 and (2,3,4) at 1.
+    anim.samplers.push_back(vec3Sampler(Interpolation::Step, {0, 1}, {1, 1, 1, 2, 3, 4}));
+    // 2: LINEAR rotation from identity to 90 degrees about z.
+    anim.samplers.push_back(rotationSampler(
+        {glm::dquat(1, 0, 0, 0), glm::angleAxis(glm::half_pi<double>(), glm::dvec3(0, 0, 1))},
+        Interpolation::Linear));
+    // 3: CUBICSPLINE weights of two targets over [0, 2]; per key in-tangent, value, out-tangent.
+    AnimationSampler weights;
+    weights.interpolation = Interpolation::CubicSpline;
+    weights.components = 2;
+    weights.times = {0, 2};
+    weights.values = {0, 0, 0, 0, 1, 0,  // key 0: value (0, 0), out-tangent (1, 0)
+                      0, 0, 1, 2, 0, 0}; // key 1: value (1, 2)
+    anim.samplers.push_back(weights);
+    // 4: CUBICSPLINE translation over [0, 1]: value (0,0,0) out (3,0,0), then value (1,0,0).
+    anim.samplers.push_back(vec3Sampler(Interpolation::CubicSpline, {0, 1},
+                                        {0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0}));
+    const NodeId n{0u};
+    anim.channels = {{0, n, AnimationPath::Translation},
+                     {1, n, AnimationPath::Scale},
+                     {2, n, AnimationPath::Rotation},
+                     {3, n, AnimationPath::Weights},
+                     {4, n, AnimationPath::Translation}};
+
+    Transform trs;
+    std::vector<float> w;
+    CHECK(sampleChannel(anim, anim.channels[0], 0.5, {&trs, &w}));
+    CHECK(trs.translation == glm::dvec3(1, 0.5, 0)); // a quarter of the way
+    CHECK(trs.scale == glm::dvec3(1, 1, 1));         // the other parts are left alone
+    CHECK(trs.rotation == glm::dquat(1, 0, 0, 0));
+    CHECK(w.empty());
+
+    CHECK(sampleChannel(anim, anim.channels[1], 0.999, {&trs, nullptr}));
+    CHECK(trs.scale == glm::dvec3(1, 1, 1)); // STEP holds key 0 until key 1's time
+    CHECK(sampleChannel(anim, anim.channels[1], 1.0, {&trs, nullptr}));
+    CHECK(trs.scale == glm::dvec3(2, 3, 4));
+
+    CHECK(sampleChannel(anim, anim.channels[2], 0.5, {&trs, nullptr}));
+    CHECK(trs.rotation.w == doctest::Approx(std::cos(glm::pi<double>() / 8))); // 45 degrees
+    CHECK(trs.rotation.z == doctest::Approx(std::sin(glm::pi<double>() / 8)));
+    CHECK(trs.rotation.x == 0.0);
+    CHECK(trs.rotation.y == 0.0);
+
+    // Hermite at u = 1/2, dt = 2: h00 = h01 = 1/2, h10 = 1/8, h11 = -1/8, so
+    // value = 1/2 (0,0) + 1/8 * 2 * (1,0) + 1/2 (1,2) - 1/8 * 2 * (0,0) = (0.75, 1).
+    const Transform before = trs;
+    CHECK(sampleChannel(anim, anim.channels[3], 1.0, {&trs, &w}));
+    REQUIRE(w.size() == 2);
+    CHECK(w[0] == doctest::Approx(0.75));
+    CHECK(w[1] == doctest::Approx(1.0));
+    CHECK(trs.translation == before.translation); // a weights channel leaves the TRS alone
+    CHECK(trs.scale == before.scale);
+
+    // u = 1/2, dt = 1: x = 1/8 * 3 + 1/2 * 1 = 0.875.
+    CHECK(sampleChannel(anim, anim.channels[4], 0.5, {&trs, nullptr}));
+    CHECK(trs.translation.x == doctest::Approx(0.875));
+    CHECK(trs.translation.y == 0.0);
+
+    // A channel whose part is not given is skipped and says so.
+    std::vector<float> untouched = {7.0f};
+    CHECK_FALSE(sampleChannel(anim, anim.channels[3], 1.0, {&trs, nullptr}));
+    CHECK_FALSE(sampleChannel(anim, anim.channels[0], 1.0, {nullptr, &untouched}));
+    CHECK(untouched == std::vector<float>{7.0f});
+    CHECK(trs.translation.x == doctest::Approx(0.875));
+}
