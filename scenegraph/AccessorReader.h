@@ -19,13 +19,13 @@ public:
         : mModel(model), mLimits(limits) {}
 
     // Components per element of accessor `index` (1 for SCALAR ... 16 for MAT4).
-    int components(int index, const std::string& where) const;
+    [[nodiscard]] int components(int index, const std::string& where) const;
     size_t count(int index, const std::string& where) const;
 
     // Every element as `expectedComponents` floats; integer data is converted as glTF says
     // (normalized: c / max, clamped at -1 for signed types; otherwise the plain value).
-    std::vector<float> readFloats(int index, int expectedComponents,
-                                  const std::string& where) const;
+    [[nodiscard]] std::vector<float> readFloats(int index, int expectedComponents,
+                                                const std::string& where) const;
     // Throws when an element of `values` (this accessor's elements, as readFloats returned
     // them) lies outside the accessor's declared min/max, for accessors whose bounds the
     // loader uses (POSITION: the primitive's bounding box, hence culling, shadow fitting and
@@ -34,7 +34,7 @@ public:
     void checkDeclaredBounds(int index, std::span<const float> values,
                              const std::string& where) const;
     // An index accessor (unsigned byte, short or int scalars).
-    std::vector<uint32_t> readIndices(int index, const std::string& where) const;
+    [[nodiscard]] std::vector<uint32_t> readIndices(int index, const std::string& where) const;
 
 private:
     const tinygltf::Accessor& accessor(int index, const std::string& where) const;

@@ -14,13 +14,14 @@ std::string percentDecode(const std::string& uri);
 
 // Empty when `uri` may be read (a data: URI, or a relative path that does not climb above the
 // folder it is resolved in); otherwise what is wrong with it.
-std::string uriRefusal(const std::string& uri);
+[[nodiscard]] std::string uriRefusal(const std::string& uri);
 
 // True when `path`, with symbolic links resolved, lies inside `folder`.
-bool isInsideFolder(const std::filesystem::path& path, const std::filesystem::path& folder);
+[[nodiscard]] bool isInsideFolder(const std::filesystem::path& path,
+                                  const std::filesystem::path& folder);
 
 // The whole file. Throws LoadError ("file not found", "is not a regular file", its size against
 // `maxBytes`, a failed read) without the path: the caller's message names it.
-std::vector<uint8_t> readFile(const std::filesystem::path& path, size_t maxBytes);
+[[nodiscard]] std::vector<uint8_t> readFile(const std::filesystem::path& path, size_t maxBytes);
 
 } // namespace penumbra

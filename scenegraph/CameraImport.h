@@ -11,6 +11,6 @@ namespace penumbra {
 
 // Every camera of the model. Throws LoadError naming the camera and the values for an unknown
 // type, a yfov outside (0, pi), znear/zfar that give no depth range or a zero xmag/ymag.
-std::vector<Camera> importCameras(const tinygltf::Model& model);
+[[nodiscard]] std::vector<Camera> importCameras(const tinygltf::Model& model);
 
 } // namespace penumbra

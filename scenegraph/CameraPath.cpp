@@ -59,50 +59,50 @@ CameraKeyframe keyframeFromWorldMatrix(double time, const glm::dmat4& cameraToWo
     return key;
 }
 
-std::optional<CameraPath> CameraPath::create(std::vector<CameraKeyframe> keys,
-                                             CameraPathOptions options, std::string& error) {
-    auto fail = [&](const std::string& message) {
-        error = message;
-        return std::nullopt;
-    };
+namespace {
+
+// Checks the keys and options CameraPath::create() is given and resolves each key's
+// orientation (from its look-at target, or its rotation normalised); "" or the problem.
+[[nodiscard]] std::string prepareKeyframes(std::vector<CameraKeyframe>& keys,
+                                           const CameraPathOptions& options) {
     if (keys.size() < 2)
-        return fail("a camera path needs at least 2 keyframes, got " + std::to_string(keys.size()));
+        return "a camera path needs at least 2 keyframes, got " + std::to_string(keys.size());
     for (size_t i = 0; i < keys.size(); ++i) {
         CameraKeyframe& key = keys[i];
         const std::string where = "keyframe " + std::to_string(i) + ": ";
         if (!std::isfinite(key.time))
-            return fail(where + "time is not a finite number");
+            return where + "time is not a finite number";
         if (i > 0 && !(key.time > keys[i - 1].time))
-            return fail(where + "time " + std::to_string(key.time) + " is not after keyframe " +
-                        std::to_string(i - 1) + "'s " + std::to_string(keys[i - 1].time));
+            return where + "time " + std::to_string(key.time) + " is not after keyframe " +
+                   std::to_string(i - 1) + "'s " + std::to_string(keys[i - 1].time);
         if (!finite(key.position))
-            return fail(where + "position is not finite");
+            return where + "position is not finite";
         if (!(key.yfov > 0.0 && key.yfov < kPi))
-            return fail(where + "yfov " + std::to_string(key.yfov) + " is outside (0, pi) radians");
+            return where + "yfov " + std::to_string(key.yfov) + " is outside (0, pi) radians";
         if (key.target) {
             std::optional<glm::dquat> q = lookAtOrientation(key.position, *key.target, key.up);
             if (!q)
-                return fail(where + "target " + vec(*key.target) +
-                            " coincides with the position or lies along up " + vec(key.up));
+                return where + "target " + vec(*key.target) +
+                       " coincides with the position or lies along up " + vec(key.up);
             key.orientation = *q;
         } else {
             if (options.orientation == OrientationBlend::LookAt)
-                return fail(where + "orientation \"look-at\" needs a target on every keyframe");
+                return where + "orientation \"look-at\" needs a target on every keyframe";
             const double norm = glm::length(key.orientation);
             if (!(norm > 1e-6) || !std::isfinite(norm))
-                return fail(where + "rotation is not a non-zero quaternion");
+                return where + "rotation is not a non-zero quaternion";
             key.orientation /= norm;
         }
     }
     const double duration = keys.back().time - keys.front().time;
     if (options.easeIn < 0.0 || options.easeOut < 0.0 ||
         options.easeIn + options.easeOut > duration + 1e-12)
-        return fail("easeIn " + std::to_string(options.easeIn) + " + easeOut " +
-                    std::to_string(options.easeOut) + " must be >= 0 and fit the duration " +
-                    std::to_string(duration));
+        return "easeIn " + std::to_string(options.easeIn) + " + easeOut " +
+               std::to_string(options.easeOut) + " must be >= 0 and fit the duration " +
+               std::to_string(duration);
     if (!(options.znear > 0.0) || !(options.zfar > options.znear))
-        return fail("znear " + std::to_string(options.znear) + " and zfar " +
-                    std::to_string(options.zfar) + " must satisfy 0 < znear < zfar");
+        return "znear " + std::to_string(options.znear) + " and zfar " +
+               std::to_string(options.zfar) + " must satisfy 0 < znear < zfar";
     if (options.ends == PathEnds::Loop) {
         const CameraKeyframe& a = keys.front();
         const CameraKeyframe& b = keys.back();
@@ -112,11 +112,21 @@ std::optional<CameraPath> CameraPath::create(std::vector<CameraKeyframe> keys,
         const bool sameTarget =
             !a.target || !b.target || glm::length(*a.target - *b.target) <= 1e-6 * scale;
         if (!samePosition || !sameRotation || !sameTarget || std::abs(a.yfov - b.yfov) > 1e-9)
-            return fail("keyframe " + std::to_string(keys.size() - 1) +
-                        ": a looping path must end where it starts (the last keyframe repeats "
-                        "the first's position, orientation or target, and yfov)");
+            return "keyframe " + std::to_string(keys.size() - 1) +
+                   ": a looping path must end where it starts (the last keyframe repeats "
+                   "the first's position, orientation or target, and yfov)";
     }
+    return {};
+}
 
+} // namespace
+
+std::optional<CameraPath> CameraPath::create(std::vector<CameraKeyframe> keys,
+                                             CameraPathOptions options, std::string& error) {
+    if (std::string problem = prepareKeyframes(keys, options); !problem.empty()) {
+        error = std::move(problem);
+        return std::nullopt;
+    }
     CameraPath path;
     path.mOptions = options;
     const auto ends = options.ends == PathEnds::Loop ? CatmullRomSpline::Ends::Closed

@@ -67,7 +67,8 @@ struct CameraPose {
 
 // The orientation of a camera at `position` looking at `target`; nullopt when the two coincide
 // or the view direction is parallel to `up`.
-std::optional<glm::dquat> lookAtOrientation(glm::dvec3 position, glm::dvec3 target, glm::dvec3 up);
+[[nodiscard]] std::optional<glm::dquat> lookAtOrientation(glm::dvec3 position, glm::dvec3 target,
+                                                          glm::dvec3 up);
 
 // A keyframe at a camera's current view (the viewer's "add keyframe"): position and rotation
 // of a camera-to-world matrix (scale, if any, is divided out).
@@ -78,8 +79,8 @@ public:
     // Checks the keys (at least 2, strictly increasing times, field of view in (0, pi), look-at
     // targets away from their positions, loops closed, eases that fit) and builds the splines
     // and the arc-length table. On failure returns nullopt and says which keyframe and field.
-    static std::optional<CameraPath> create(std::vector<CameraKeyframe> keys,
-                                            CameraPathOptions options, std::string& error);
+    [[nodiscard]] static std::optional<CameraPath>
+    create(std::vector<CameraKeyframe> keys, CameraPathOptions options, std::string& error);
 
     CameraPose sample(double time) const;
 

@@ -15,12 +15,13 @@
 namespace penumbra {
 
 // `source` names the text in errors (a file name).
-std::optional<CameraPath> parseCameraPath(const std::string& text, const std::string& source,
-                                          std::string& error);
-std::optional<CameraPath> loadCameraPath(const std::filesystem::path& file, std::string& error);
+[[nodiscard]] std::optional<CameraPath>
+parseCameraPath(const std::string& text, const std::string& source, std::string& error);
+[[nodiscard]] std::optional<CameraPath> loadCameraPath(const std::filesystem::path& file,
+                                                       std::string& error);
 
 // Look-at keyframes keep their target, the others write their rotation. Returns "" or the error.
 std::string cameraPathToJson(const CameraPath& path);
-std::string saveCameraPath(const std::filesystem::path& file, const CameraPath& path);
+[[nodiscard]] std::string saveCameraPath(const std::filesystem::path& file, const CameraPath& path);
 
 } // namespace penumbra

@@ -18,7 +18,7 @@ struct DataUri {
 };
 
 // `uri` must start with "data:". `maxBytes` bounds the decoded size.
-DataUri decodeDataUri(const std::string& uri, size_t maxBytes);
+[[nodiscard]] DataUri decodeDataUri(const std::string& uri, size_t maxBytes);
 
 // Standard base64 with padding (RFC 4648), for the tools and tests that write data URIs.
 std::string encodeBase64(std::span<const uint8_t> bytes);

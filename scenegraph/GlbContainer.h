@@ -20,6 +20,7 @@ struct GlbChunks {
 
 // Throws LoadError for a broken container; appends warnings for what the validator only warns
 // about. The chunks point into `bytes`.
-GlbChunks splitGlb(const std::vector<uint8_t>& bytes, std::vector<std::string>& warnings);
+[[nodiscard]] GlbChunks splitGlb(const std::vector<uint8_t>& bytes,
+                                 std::vector<std::string>& warnings);
 
 } // namespace penumbra

@@ -63,7 +63,9 @@ Scene importModel(const tinygltf::Model& model, const LoadOptions& options,
         if (size_t(model.defaultScene) >= scene.sceneRoots.size())
             throw LoadError("scene " + std::to_string(model.defaultScene) +
                             " (the default) does not exist");
-        scene.setActiveScene(size_t(model.defaultScene));
+        if (std::string problem = scene.setActiveScene(size_t(model.defaultScene));
+            !problem.empty())
+            throw LoadError(problem); // not reached: the index was checked above
     }
     return scene;
 }

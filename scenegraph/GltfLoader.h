@@ -39,16 +39,16 @@ struct LoadReport {
     std::vector<std::string> warnings; // each prefixed with the file name
 };
 
-std::optional<Scene> loadGltf(const std::filesystem::path& path, LoadReport& report,
-                              const LoadOptions& options = {});
+[[nodiscard]] std::optional<Scene> loadGltf(const std::filesystem::path& path, LoadReport& report,
+                                            const LoadOptions& options = {});
 
 // The same from bytes already in memory (an embedded asset, a network payload, a fuzzer's
 // input). External URIs resolve inside `folder`; `name` (its extension tells .glb from .gltf
 // when the magic is damaged) prefixes the messages.
-std::optional<Scene> loadGltfFromMemory(std::span<const uint8_t> bytes,
-                                        const std::filesystem::path& folder,
-                                        const std::string& name, LoadReport& report,
-                                        const LoadOptions& options = {});
+[[nodiscard]] std::optional<Scene> loadGltfFromMemory(std::span<const uint8_t> bytes,
+                                                      const std::filesystem::path& folder,
+                                                      const std::string& name, LoadReport& report,
+                                                      const LoadOptions& options = {});
 
 // The extensions the loader understands (all others are reported as unsupported).
 const std::vector<std::string>& supportedExtensions();

@@ -30,10 +30,8 @@ uint64_t unsignedMember(const nlohmann::json& object, const char* key, uint64_t 
     return it->get<uint64_t>();
 }
 
-} // namespace
-
-nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const LoadLimits& limits,
-                            std::vector<std::string>& warnings) {
+// The document, or a LoadError with nlohmann's message less its "[json.exception...]" tag.
+nlohmann::json parseJson(std::string_view text) {
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(text.begin(), text.end());
@@ -50,7 +48,12 @@ nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const L
     }
     if (!doc.is_object())
         throw LoadError("the JSON top level is not an object");
+    return doc;
+}
 
+// asset.version is 2.x; every required extension is supported (unsupported optional ones are
+// warnings).
+void checkAssetAndExtensions(const nlohmann::json& doc, std::vector<std::string>& warnings) {
     const auto asset = doc.find("asset");
     if (asset == doc.end() || !asset->is_object() || !asset->contains("version") ||
         !(*asset)["version"].is_string())
@@ -69,23 +72,23 @@ nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const L
             if (e.is_string() && !isSupported(e.get<std::string>()))
                 warnings.push_back("extension " + e.get<std::string>() +
                                    " is not supported and is ignored");
+}
 
-    auto array = [&](const char* key) -> const nlohmann::json& {
-        static const nlohmann::json empty = nlohmann::json::array();
-        const auto it = doc.find(key);
-        if (it == doc.end())
-            return empty;
-        if (!it->is_array())
-            throw LoadError(std::string(key) + " is not an array");
-        return *it;
-    };
+// The top-level array `key`, empty when absent; throws when it is not an array.
+const nlohmann::json& topArray(const nlohmann::json& doc, const char* key) {
+    static const nlohmann::json empty = nlohmann::json::array();
+    const auto it = doc.find(key);
+    if (it == doc.end())
+        return empty;
+    if (!it->is_array())
+        throw LoadError(std::string(key) + " is not an array");
+    return *it;
+}
 
-    const auto& nodes = array("nodes");
-    if (nodes.size() > limits.maxNodes)
-        throw LoadError(std::to_string(nodes.size()) + " nodes exceed the limit of " +
-                        std::to_string(limits.maxNodes));
-
-    const auto& buffers = array("buffers");
+// Each buffer's byteLength within the limit and its uri allowed (or, for a GLB's first
+// buffer, within the BIN chunk); returns the byteLengths.
+std::vector<uint64_t> checkBuffers(const nlohmann::json& buffers, const GlbChunks* glb,
+                                   const LoadLimits& limits) {
     std::vector<uint64_t> bufferLengths;
     for (size_t i = 0; i < buffers.size(); ++i) {
         const std::string where = "buffer " + std::to_string(i);
@@ -113,8 +116,11 @@ nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const L
         // fallback); the spec allows it, and it is an error only if something reads it.
         bufferLengths.push_back(length);
     }
+    return bufferLengths;
+}
 
-    const auto& views = array("bufferViews");
+// Each bufferView inside its buffer, with a byteStride glTF allows.
+void checkBufferViews(const nlohmann::json& views, const std::vector<uint64_t>& bufferLengths) {
     for (size_t i = 0; i < views.size(); ++i) {
         const std::string where = "bufferView " + std::to_string(i);
         const auto& v = views[i];
@@ -139,8 +145,10 @@ nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const L
             throw LoadError(where + ": byteStride " + std::to_string(stride) +
                             " is not a multiple of 4");
     }
+}
 
-    const auto& accessors = array("accessors");
+// Each accessor's count within the limit (before anything is allocated for it).
+void checkAccessors(const nlohmann::json& accessors, const LoadLimits& limits) {
     for (size_t i = 0; i < accessors.size(); ++i) {
         const std::string where = "accessor " + std::to_string(i);
         if (!accessors[i].is_object())
@@ -150,8 +158,10 @@ nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const L
             throw LoadError(where + ": count " + std::to_string(count) + " exceeds the limit of " +
                             std::to_string(limits.maxAccessorElements));
     }
+}
 
-    const auto& images = array("images");
+// Each image's uri allowed and its bufferView in range.
+void checkImages(const nlohmann::json& images, size_t viewCount) {
     for (size_t i = 0; i < images.size(); ++i) {
         const std::string where = "image " + std::to_string(i);
         const auto& img = images[i];
@@ -164,9 +174,26 @@ nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const L
                 throw LoadError(where + ": refusing uri '" + uri->get<std::string>() + "': " + why);
         }
         const uint64_t view = unsignedMember(img, "bufferView", UINT64_MAX, where);
-        if (view != UINT64_MAX && view >= views.size())
+        if (view != UINT64_MAX && view >= viewCount)
             throw LoadError(where + ": bufferView " + std::to_string(view) + " does not exist");
     }
+}
+
+} // namespace
+
+nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const LoadLimits& limits,
+                            std::vector<std::string>& warnings) {
+    nlohmann::json doc = parseJson(text);
+    checkAssetAndExtensions(doc, warnings);
+    const auto& nodes = topArray(doc, "nodes");
+    if (nodes.size() > limits.maxNodes)
+        throw LoadError(std::to_string(nodes.size()) + " nodes exceed the limit of " +
+                        std::to_string(limits.maxNodes));
+    const std::vector<uint64_t> bufferLengths = checkBuffers(topArray(doc, "buffers"), glb, limits);
+    const auto& views = topArray(doc, "bufferViews");
+    checkBufferViews(views, bufferLengths);
+    checkAccessors(topArray(doc, "accessors"), limits);
+    checkImages(topArray(doc, "images"), views.size());
     return doc;
 }
 

@@ -18,7 +18,8 @@ namespace penumbra {
 
 // Throws LoadError for fatal problems; appends warnings (unsupported optional extensions).
 // Returns the parsed document.
-nlohmann::json precheckJson(std::string_view json, const GlbChunks* glb, const LoadLimits& limits,
-                            std::vector<std::string>& warnings);
+[[nodiscard]] nlohmann::json precheckJson(std::string_view json, const GlbChunks* glb,
+                                          const LoadLimits& limits,
+                                          std::vector<std::string>& warnings);
 
 } // namespace penumbra

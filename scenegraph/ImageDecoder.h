@@ -19,6 +19,7 @@ struct DecodedImage {
 // (unless headerOnly) to 8-bit RGBA with straight (unassociated) alpha: gray becomes RGB, a
 // missing alpha becomes opaque. Colour values are kept as stored; gamma and ICC chunks are
 // ignored, as glTF requires.
-DecodedImage decodeImage(const uint8_t* bytes, size_t size, size_t maxPixels, bool headerOnly);
+[[nodiscard]] DecodedImage decodeImage(const uint8_t* bytes, size_t size, size_t maxPixels,
+                                       bool headerOnly);
 
 } // namespace penumbra

@@ -16,7 +16,8 @@ namespace penumbra {
 
 // Empty when the node has no EXT_mesh_gpu_instancing. Throws LoadError (naming the node and the
 // attribute) for accessors of different counts, the wrong type or non-finite values.
-std::vector<glm::dmat4> importInstances(const tinygltf::Node& node, const AccessorReader& accessors,
-                                        const std::string& where);
+[[nodiscard]] std::vector<glm::dmat4> importInstances(const tinygltf::Node& node,
+                                                      const AccessorReader& accessors,
+                                                      const std::string& where);
 
 } // namespace penumbra

@@ -12,6 +12,6 @@ namespace penumbra {
 // Every light of the model. Throws LoadError naming the light and the values for an unknown
 // type, a negative or non-finite intensity or spot cone angles outside 0 <= inner <= outer <=
 // pi/2.
-std::vector<Light> importLights(const tinygltf::Model& model);
+[[nodiscard]] std::vector<Light> importLights(const tinygltf::Model& model);
 
 } // namespace penumbra

@@ -16,9 +16,9 @@ namespace penumbra {
 // and specular colour, linear for the rest, Mixed when both). Throws LoadError naming the
 // material and the slot for a texture that does not exist or an extension's texture index
 // that is not one; unsupported values are warnings.
-std::vector<Material> importMaterials(const tinygltf::Model& model,
-                                      const std::vector<Texture>& textures,
-                                      std::vector<Image>& images,
-                                      std::vector<std::string>& warnings);
+[[nodiscard]] std::vector<Material> importMaterials(const tinygltf::Model& model,
+                                                    const std::vector<Texture>& textures,
+                                                    std::vector<Image>& images,
+                                                    std::vector<std::string>& warnings);
 
 } // namespace penumbra

@@ -16,8 +16,9 @@ namespace penumbra {
 // Every mesh of the model; a primitive without POSITION is skipped with a warning. Throws
 // LoadError naming mesh, primitive and attribute for a count other than POSITION's, a
 // non-finite position, an index past the vertex count or a material that does not exist.
-std::vector<Mesh> importMeshes(const tinygltf::Model& model, const AccessorReader& accessors,
-                               const std::vector<Material>& materials,
-                               std::vector<std::string>& warnings);
+[[nodiscard]] std::vector<Mesh> importMeshes(const tinygltf::Model& model,
+                                             const AccessorReader& accessors,
+                                             const std::vector<Material>& materials,
+                                             std::vector<std::string>& warnings);
 
 } // namespace penumbra

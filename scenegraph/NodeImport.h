@@ -18,6 +18,7 @@ namespace penumbra {
 void importNodes(const tinygltf::Model& model, const AccessorReader& accessors, Scene& scene);
 
 // Every glTF scene of the model; throws LoadError for a listed node at or beyond `nodeCount`.
-std::vector<SceneRoots> importSceneRoots(const tinygltf::Model& model, size_t nodeCount);
+[[nodiscard]] std::vector<SceneRoots> importSceneRoots(const tinygltf::Model& model,
+                                                       size_t nodeCount);
 
 } // namespace penumbra

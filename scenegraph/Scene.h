@@ -106,7 +106,7 @@ public:
     // Which glTF scene is shown (the file's "scene", else 0). Switching rebuilds the update
     // order and starts a new history.
     size_t activeScene() const { return mActiveScene; }
-    std::string setActiveScene(size_t index);
+    [[nodiscard]] std::string setActiveScene(size_t index);
 
     // Nodes of the active scene, every parent before its children (the update order).
     const std::vector<NodeId>& activeNodes() const { return mActiveOrder; }
@@ -123,7 +123,7 @@ public:
     // Checks the hierarchy (no cycles, one parent per node, ids in range) and builds the update
     // order for the active scene; returns an empty string or what is wrong. The loader calls
     // it; code that builds scenes by hand calls it once after adding nodes.
-    std::string finalize();
+    [[nodiscard]] std::string finalize();
 
     size_t triangleCount() const; // triangles drawn by the active scene (instanced meshes count)
 

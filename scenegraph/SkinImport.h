@@ -14,8 +14,8 @@ namespace penumbra {
 
 // Every skin of the model; joints and skeleton checked against `nodeCount`, the inverse bind
 // matrices' accessor against the joint count.
-std::vector<Skin> importSkins(const tinygltf::Model& model, const AccessorReader& accessors,
-                              size_t nodeCount);
+[[nodiscard]] std::vector<Skin> importSkins(const tinygltf::Model& model,
+                                            const AccessorReader& accessors, size_t nodeCount);
 
 // Reads every JOINTS_n/WEIGHTS_n pair of `src` into p.influences (p.positions already read). Throws
 // LoadError naming the attribute for a missing partner, a count other than POSITION's, a joint

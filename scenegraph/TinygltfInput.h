@@ -44,8 +44,8 @@ std::string resourceName(const std::string& path, const std::string& folder);
 // Resolves the GLB BIN chunk, buffers without data and data URIs in `doc` (checked by
 // precheckJson) and rewrites it for tinygltf. Throws LoadError for a buffer whose data URI
 // does not decode or is shorter than its byteLength; an image's is a warning (drawn without it).
-TinygltfInput prepareTinygltfInput(nlohmann::json doc, const GlbChunks* glb,
-                                   const LoadLimits& limits);
+[[nodiscard]] TinygltfInput prepareTinygltfInput(nlohmann::json doc, const GlbChunks* glb,
+                                                 const LoadLimits& limits);
 
 // Puts back into the parsed model what prepareTinygltfInput() took out.
 void restoreAfterParse(TinygltfInput& input, tinygltf::Model& model);

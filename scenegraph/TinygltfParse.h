@@ -19,7 +19,9 @@ namespace penumbra {
 // The parsed model (restoreAfterParse() not yet applied); external URIs resolve in `folder`.
 // tinygltf's warnings are appended line by line; its errors throw one LoadError, lines joined
 // by "; ".
-tinygltf::Model parseWithTinygltf(TinygltfInput& input, const std::filesystem::path& folder,
-                                  const LoadOptions& options, std::vector<std::string>& warnings);
+[[nodiscard]] tinygltf::Model parseWithTinygltf(TinygltfInput& input,
+                                                const std::filesystem::path& folder,
+                                                const LoadOptions& options,
+                                                std::vector<std::string>& warnings);
 
 } // namespace penumbra

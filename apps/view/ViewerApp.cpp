@@ -482,7 +482,7 @@ int ViewerApp::run() {
         return 1;
     if (!mScene) { // nothing to show yet: an empty scene until a file is dropped or opened
         mScene = std::make_unique<Scene>();
-        mScene->finalize();
+        (void)mScene->finalize(); // a scene without nodes has nothing finalize() can refuse
     }
     if (mOptions.camera >= int(mCameraNodes.size()) && !mCameraNodes.empty())
         mState.report(true, "--camera " + std::to_string(mOptions.camera) + " but the scene has " +

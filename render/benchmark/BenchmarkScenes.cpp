@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <stdexcept>
 
 namespace penumbra {
 
@@ -258,7 +259,9 @@ void addLightRing(Scene& scene, size_t count) {
         scene.sceneRoots[scene.activeScene() < scene.sceneRoots.size() ? scene.activeScene() : 0]
             .roots.push_back(id);
     }
-    scene.finalize();
+    // The ring only adds root nodes with lights, so the hierarchy stays valid.
+    if (std::string problem = scene.finalize(); !problem.empty())
+        throw std::logic_error("addLightRing(): " + problem);
 }
 
 } // namespace penumbra
@@ -394,7 +397,8 @@ Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
     cameraNode.matrix = glm::inverse(view);
     scene.sceneRoots.front().roots.push_back(scene.addNode(cameraNode));
 
-    scene.finalize();
+    if (std::string problem = scene.finalize(); !problem.empty())
+        throw std::logic_error("buildCityScene(): " + problem); // a bug in the generator above
     summary.extent = kCityCell * double(std::max(columns, rows));
     if (info)
         *info = summary;

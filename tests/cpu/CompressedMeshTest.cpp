@@ -36,7 +36,9 @@ Primitive loadPrimitive(const fs::path& path) {
 std::string errorFor(const std::string& json) {
     const std::vector<uint8_t> bytes(json.begin(), json.end());
     LoadReport report;
-    loadGltfFromMemory(bytes, kCompressed, "variant.gltf", report);
+    const std::optional<Scene> scene =
+        loadGltfFromMemory(bytes, kCompressed, "variant.gltf", report);
+    CHECK(scene.has_value() == report.error.empty()); // a scene exactly when there is no error
     return report.error;
 }
 

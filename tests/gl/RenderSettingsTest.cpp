@@ -50,7 +50,7 @@ TEST_SUITE("gl") {
     TEST_CASE("the renderer refuses settings out of range with the reason") {
         test::requireGlContext();
         Scene scene;
-        scene.finalize();
+        REQUIRE(scene.finalize() == "");
         scene.update(0.0);
         RenderSettings settings;
         settings.motionBlur.samples = 0;

@@ -8,6 +8,7 @@
 // TEXCOORD_0 attributes only; anything else is refused.
 
 #include "scenegraph/DataUri.h"
+#include "scenegraph/GltfConstants.h"
 
 #include "common/CommandLine.h"
 
@@ -90,8 +91,11 @@ public:
         return t == "SCALAR" ? 1 : t == "VEC2" ? 2 : t == "VEC3" ? 3 : t == "VEC4" ? 4 : 0;
     }
     static size_t elementSize(const json& a) {
-        const int c = a.at("componentType");
-        return components(a) * (c == 5126 || c == 5125 ? 4 : c == 5123 ? 2 : 0);
+        using penumbra::gltf::ComponentType;
+        const auto c = ComponentType(a.at("componentType").get<int>());
+        return components(a) * (c == ComponentType::Float || c == ComponentType::UnsignedInt ? 4
+                                : c == ComponentType::UnsignedShort                          ? 2
+                                                                                             : 0);
     }
 
     json doc;
@@ -117,7 +121,8 @@ json compressDraco(const Source& src, std::vector<uint8_t>& bin) {
                                       ? draco::GeometryAttribute::TEX_COORD
                                       : throw std::runtime_error("unsupported attribute " + name);
                 json& a = out["accessors"][accessor.get<size_t>()];
-                if (a["componentType"] != 5126 || a["count"] != n)
+                if (a["componentType"] != int(penumbra::gltf::ComponentType::Float) ||
+                    a["count"] != n)
                     throw std::runtime_error(name + " must be float with POSITION's count");
                 const std::vector<uint8_t> data = src.bytes(accessor);
                 const int comps = int(Source::components(a));
@@ -135,7 +140,8 @@ json compressDraco(const Source& src, std::vector<uint8_t>& bin) {
             }
             json& indices = out["accessors"][prim["indices"].get<size_t>()];
             const std::vector<uint8_t> data = src.bytes(prim["indices"]);
-            const bool wide = indices["componentType"] == 5125;
+            const bool wide =
+                indices["componentType"] == int(penumbra::gltf::ComponentType::UnsignedInt);
             for (size_t f = 0; f < indices["count"].get<size_t>() / 3; ++f) {
                 draco::Mesh::Face face;
                 for (int c = 0; c < 3; ++c) {
