@@ -19,6 +19,7 @@ add_library(scenegraph
     ImageDecoder.cpp
     InstancingImport.cpp
     LightImport.cpp
+    LoadProgress.cpp
     Material.cpp
     MaterialImport.cpp
     MeshDecompression.cpp

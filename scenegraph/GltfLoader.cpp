@@ -48,7 +48,11 @@ Scene importModel(const tinygltf::Model& model, const LoadOptions& options,
     scene.images = importImages(model);
     scene.textures = importTextures(model, scene.images.size(), warnings);
     scene.materials = importMaterials(model, scene.textures, scene.images, warnings);
-    scene.meshes = importMeshes(model, accessors, scene.materials, warnings);
+    if (options.progress)
+        options.progress->begin(LoadStage::BuildingMeshes, model.meshes.size());
+    scene.meshes = importMeshes(model, accessors, scene.materials, warnings, options.progress);
+    if (options.progress)
+        options.progress->begin(LoadStage::Finishing, 0);
     scene.cameras = importCameras(model);
     scene.lights = importLights(model);
     importNodes(model, accessors, scene);
@@ -95,6 +99,11 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
     nlohmann::json doc =
         precheckJson(chunks.json, isGlb ? &chunks : nullptr, options.limits, warnings);
     checkReferences(doc);
+    if (options.progress) {
+        const auto images = doc.find("images");
+        options.progress->begin(LoadStage::DecodingImages,
+                                images != doc.end() && images->is_array() ? images->size() : 0);
+    }
     TinygltfInput input =
         prepareTinygltfInput(std::move(doc), isGlb ? &chunks : nullptr, options.limits);
 
@@ -108,9 +117,11 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
 // warnings with the file name.
 template <typename Load>
 std::optional<Scene> reported(const std::string& name, const std::string& fileName,
-                              LoadReport& report, Load&& load) {
+                              LoadReport& report, const LoadOptions& options, Load&& load) {
     std::vector<std::string> warnings;
     std::optional<Scene> scene;
+    if (options.progress)
+        options.progress->begin(LoadStage::Reading, 0);
     try {
         scene = load(warnings);
     } catch (const LoadError& e) {
@@ -122,6 +133,8 @@ std::optional<Scene> reported(const std::string& name, const std::string& fileNa
     }
     for (auto& w : warnings)
         report.warnings.push_back(fileName + ": " + w);
+    if (options.progress)
+        options.progress->begin(LoadStage::Done, 0);
     return scene;
 }
 
@@ -129,7 +142,7 @@ std::optional<Scene> reported(const std::string& name, const std::string& fileNa
 
 std::optional<Scene> loadGltf(const std::filesystem::path& path, LoadReport& report,
                               const LoadOptions& options) {
-    return reported(path.string(), path.filename().string(), report, [&](auto& warnings) {
+    return reported(path.string(), path.filename().string(), report, options, [&](auto& warnings) {
         const std::vector<uint8_t> bytes = readFile(path, options.limits.maxFileBytes);
         std::error_code ec;
         return loadFromBytes(bytes, path.extension() == ".glb",
@@ -141,7 +154,7 @@ std::optional<Scene> loadGltfFromMemory(std::span<const uint8_t> bytes,
                                         const std::filesystem::path& folder,
                                         const std::string& name, LoadReport& report,
                                         const LoadOptions& options) {
-    return reported(name, name, report, [&](auto& warnings) {
+    return reported(name, name, report, options, [&](auto& warnings) {
         if (bytes.size() > options.limits.maxFileBytes)
             throw LoadError(std::to_string(bytes.size()) + " bytes exceed the limit of " +
                             std::to_string(options.limits.maxFileBytes));

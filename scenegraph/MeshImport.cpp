@@ -3,6 +3,7 @@
 #include "GltfConstants.h"
 #include "LoadError.h"
 #include "PosedBounds.h"
+#include "ProgressStep.h"
 #include "SkinImport.h"
 #include "TangentGenerator.h"
 
@@ -15,12 +16,15 @@ namespace {
 class MeshImporter {
 public:
     MeshImporter(const tinygltf::Model& model, const AccessorReader& accessors,
-                 const std::vector<Material>& materials, std::vector<std::string>& warnings)
-        : mModel(model), mAccessors(accessors), mMaterials(materials), mWarnings(warnings) {}
+                 const std::vector<Material>& materials, std::vector<std::string>& warnings,
+                 LoadProgress* progress)
+        : mModel(model), mAccessors(accessors), mMaterials(materials), mWarnings(warnings),
+          mProgress(progress) {}
 
     std::vector<Mesh> run() {
         std::vector<Mesh> meshes;
         for (size_t m = 0; m < mModel.meshes.size(); ++m) {
+            stepProgress(mProgress);
             const auto& src = mModel.meshes[m];
             Mesh mesh;
             mesh.name = src.name;
@@ -239,14 +243,15 @@ private:
     const AccessorReader& mAccessors;
     const std::vector<Material>& mMaterials;
     std::vector<std::string>& mWarnings;
+    LoadProgress* mProgress;
 };
 
 } // namespace
 
 std::vector<Mesh> importMeshes(const tinygltf::Model& model, const AccessorReader& accessors,
                                const std::vector<Material>& materials,
-                               std::vector<std::string>& warnings) {
-    return MeshImporter(model, accessors, materials, warnings).run();
+                               std::vector<std::string>& warnings, LoadProgress* progress) {
+    return MeshImporter(model, accessors, materials, warnings, progress).run();
 }
 
 } // namespace penumbra

@@ -4,6 +4,7 @@
 #include "GltfConstants.h"
 #include "ImageDecoder.h"
 #include "LoadError.h"
+#include "ProgressStep.h"
 
 #include <algorithm>
 
@@ -72,6 +73,12 @@ bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsi
 bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
                    const unsigned char* bytes, int size, void* user) {
     const auto* ctx = static_cast<CallbackContext*>(user);
+    if (LoadProgress* progress = ctx->options->progress) {
+        // Not thrown through tinygltf: parseWithTinygltf() turns the failed parse into the error.
+        if (progress->cancelRequested())
+            return false;
+        progress->step();
+    }
     if (index >= 0 && size_t(index) < ctx->input->imageError.size() &&
         !ctx->input->imageError[size_t(index)].empty()) {
         ctx->warnings->push_back("image " + std::to_string(index) + ": " +
@@ -138,6 +145,7 @@ tinygltf::Model parseWithTinygltf(TinygltfInput& input, const std::filesystem::p
                                              unsigned(input.json.size()), baseDir);
     for (auto& line : splitLines(warn))
         warnings.push_back(line);
+    stopIfCancelled(options.progress);
     if (!ok) {
         std::string message;
         for (const auto& l : splitLines(err))

@@ -9,6 +9,7 @@ add_executable(penumbra-cpu-tests
     GltfConstantsTest.cpp
     LoaderAgreementTest.cpp
     LoaderErrorsTest.cpp
+    LoadProgressTest.cpp
     PhongMappingTest.cpp
     MaterialExtensionsTest.cpp
     SceneAssemblyTest.cpp
