@@ -532,7 +532,7 @@ int ViewerApp::run() {
         return 1;
     if (!mScene) { // nothing to show yet: an empty scene until a file arrives
         mScene = std::make_unique<Scene>();
-        mScene->finalize();
+        (void)mScene->finalize(); // a scene without nodes has nothing finalize() can refuse
     }
 
     int exitCode = 0;
