@@ -47,38 +47,6 @@ GpuLight packLight(const PhongLight& light, const LightShadow& shadow, const Fra
     return gpu;
 }
 
-FrameContext makeFrame(const Scene& scene, const CameraView& camera, int width, int height,
-                       bool reversedZ) {
-    FrameContext frame;
-    frame.width = width;
-    frame.height = height;
-    frame.cameraPosition = camera.position();
-    frame.view = camera.view();
-    frame.previousView = camera.previousView();
-    frame.reversedZ = reversedZ;
-    // The image's own aspect wins over the file's aspectRatio, so nothing is stretched.
-    const double aspect = double(width) / double(height);
-    auto projectionOf = [&](Camera projection) {
-        projection.aspectRatio = 0.0;
-        return reversedZ ? projection.reversedZProjection(aspect) : projection.projection(aspect);
-    };
-    frame.projection = projectionOf(camera.camera);
-    frame.previousProjection = projectionOf(camera.previousCamera.value_or(camera.camera));
-    frame.nearPlane = camera.camera.znear;
-    // The visible slice ends at the scene's far side (infinite projections included).
-    double far = camera.camera.zfar;
-    const Aabb bounds = scene.worldBounds();
-    if (!bounds.empty()) {
-        const double sceneFar =
-            glm::length(bounds.center() - frame.cameraPosition) + glm::length(bounds.size()) * 0.5;
-        far = std::min(far, std::max(sceneFar, frame.nearPlane * 2.0));
-    }
-    if (!std::isfinite(far))
-        far = frame.nearPlane * 1000.0;
-    frame.farPlane = far;
-    return frame;
-}
-
 RgbaImageF readFloat(const GlTexture& texture, int width, int height) {
     RgbaImageF image;
     image.width = width;

@@ -25,6 +25,7 @@ struct BenchOptions {
     size_t cityBuildings = 10'000, cityLights = 256;
     bool cityVisibleOnly = false;
     bool cityTables = false;           // run only the city's scaling tables (CityTables.h)
+    bool cityLightLists = false;       // only the lights walked per fragment (CityLightLists.h)
     size_t cityFullLoopMax = 16;       // lights table: also the loop over every light up to this
     size_t cityMaxBuildings = 100'000; // buildings table: the largest city measured
 };

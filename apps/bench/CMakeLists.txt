@@ -4,6 +4,7 @@ add_executable(penumbra-bench
     main.cpp
     BenchConfig.cpp
     BenchmarkRun.cpp
+    CityLightLists.cpp
     CityTables.cpp
     QualityProbe.cpp
 )

@@ -6,6 +6,7 @@
 //     penumbra-bench --smoke -o /tmp/bench                                 # one tiny config
 
 #include "BenchmarkRun.h"
+#include "CityLightLists.h"
 
 #include "common/CommandLine.h"
 #include "common/SettingsOptions.h"
@@ -75,6 +76,10 @@ int main(int argc, char** argv) {
     app.add_flag("--city-tables", options.cityTables,
                  "only the city's scaling tables (lights 0..1024 at --city-buildings, buildings "
                  "1k..--city-max-buildings with culling on/off and visible-only), as Markdown");
+    app.add_flag("--city-light-lists", options.cityLightLists,
+                 "only count, per fragment of the city's street view, the lights the clustered "
+                 "lists hand the main pass against those reaching it (16..1024 lights, no GL, "
+                 "no timing), as Markdown");
     app.add_option("--city-full-loop-max", options.cityFullLoopMax,
                    "lights table: also measure the unclustered loop up to this many lights")
         ->capture_default_str()
@@ -98,5 +103,7 @@ int main(int argc, char** argv) {
         options.frames = 2;
         options.accumulationFrames = 8;
     }
+    if (options.cityLightLists)
+        return runCityLightLists(options);
     return runBenchmark(options);
 }

@@ -3,6 +3,7 @@
 // frame ago (for velocity). Built from a camera node (history from the scene graph) or
 // by framing the scene's bounds (a still camera: previous == current).
 
+#include "render/core/FrameContext.h"
 #include "scenegraph/Camera.h"
 #include "scenegraph/Scene.h"
 
@@ -35,5 +36,11 @@ struct CameraView {
         previousCamera.reset();
     }
 };
+
+// The frame's camera values as the renderer uses them: the image's aspect wins over the camera's
+// aspectRatio, and the far plane ends at the scene's far side (finite even for an infinite
+// projection). GL-free, so references and measurements see the frame the renderer draws.
+FrameContext makeFrame(const Scene& scene, const CameraView& camera, int width, int height,
+                       bool reversedZ);
 
 } // namespace penumbra

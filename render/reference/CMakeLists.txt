@@ -1,9 +1,13 @@
-# Ground truth for the renderer's approximations, GL-free: the shadow reference ray-casts the
-# scene with Intel Embree 3 (libembree-dev); the error metrics compare read-back images with
-# references. The accumulated motion-blur reference needs the Renderer and lives in render/.
+# Ground truth for the renderer's approximations, GL-free: the shadow reference and the surface
+# points ray-cast the scene with Intel Embree 3 (libembree-dev; EmbreeScene.h); the light-list
+# coverage counts the lights the clustered lists hand each fragment against those reaching it;
+# the error metrics compare read-back images with references. The accumulated motion-blur reference needs the Renderer and lives in render/.
 add_library(render_reference
+    EmbreeScene.cpp
     ErrorMetrics.cpp
+    LightListCoverage.cpp
     ShadowReference.cpp
+    SurfacePoints.cpp
 )
 target_include_directories(render_reference PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(render_reference

@@ -1,13 +1,11 @@
 #include "render/reference/ShadowReference.h"
 
-#include <embree3/rtcore.h>
+#include "render/reference/EmbreeScene.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <memory>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -15,118 +13,6 @@
 namespace penumbra {
 
 namespace {
-
-// Embree reports errors through a callback; the first one is kept and thrown after the call.
-struct ErrorSink {
-    std::mutex mutex; // the tracing threads may report at once
-    std::string message;
-};
-
-void onEmbreeError(void* user, RTCError code, const char* text) {
-    auto* sink = static_cast<ErrorSink*>(user);
-    std::lock_guard lock(sink->mutex);
-    if (sink->message.empty())
-        sink->message = "Embree error " + std::to_string(int(code)) + ": " + (text ? text : "");
-}
-
-struct DeviceDeleter {
-    void operator()(RTCDeviceTy* device) const { rtcReleaseDevice(device); }
-};
-struct SceneDeleter {
-    void operator()(RTCSceneTy* scene) const { rtcReleaseScene(scene); }
-};
-using DeviceHandle = std::unique_ptr<RTCDeviceTy, DeviceDeleter>;
-using SceneHandle = std::unique_ptr<RTCSceneTy, SceneDeleter>;
-
-// The triangles of one drawn primitive in camera-relative float coordinates; the buffers are
-// Embree's own (alive as long as the scene).
-struct TriangleSet {
-    const glm::vec3* vertices = nullptr;
-    const glm::uvec3* triangles = nullptr;
-};
-
-void check(const ErrorSink& sink, const char* where) {
-    if (!sink.message.empty())
-        throw std::runtime_error(std::string("traceShadowReference(): ") + where + ": " +
-                                 sink.message);
-}
-
-// One geometry per (mesh node, triangle primitive), vertices transformed in double precision
-// by the node's world matrix and moved by -cameraPosition before the conversion to float, as
-// the renderer's vertex stage sees them.
-std::vector<TriangleSet> buildScene(RTCDevice device, RTCScene rtcScene, const Scene& scene,
-                                    const glm::dvec3& cameraPosition, ErrorSink& sink) {
-    std::vector<TriangleSet> sets;
-    for (NodeId id : scene.meshNodes()) {
-        const Mesh& mesh = scene.meshes[scene.node(id).mesh.index()];
-        const glm::dmat4 toRelative =
-            glm::translate(glm::dmat4(1.0), -cameraPosition) * scene.worldMatrix(id);
-        for (const Primitive& primitive : mesh.primitives) {
-            const size_t triangleCount = primitive.triangleCount();
-            if (triangleCount == 0)
-                continue;
-            RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-            check(sink, "rtcNewGeometry");
-            auto* vertices = static_cast<glm::vec3*>(
-                rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                        sizeof(glm::vec3), primitive.positions.size()));
-            auto* triangles = static_cast<glm::uvec3*>(
-                rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                        sizeof(glm::uvec3), triangleCount));
-            check(sink, "rtcSetNewGeometryBuffer");
-            for (size_t v = 0; v < primitive.positions.size(); ++v)
-                vertices[v] = glm::vec3(toRelative * glm::dvec4(primitive.positions[v], 1.0));
-            const uint32_t last = uint32_t(primitive.positions.size() - 1);
-            for (size_t t = 0; t < triangleCount; ++t) {
-                glm::uvec3 tri =
-                    primitive.indices.empty()
-                        ? glm::uvec3(3 * t, 3 * t + 1, 3 * t + 2)
-                        : glm::uvec3(primitive.indices[3 * t], primitive.indices[3 * t + 1],
-                                     primitive.indices[3 * t + 2]);
-                // The loader validates indices; clamp anyway so a bad one cannot read outside.
-                triangles[t] = glm::min(tri, glm::uvec3(last));
-            }
-            rtcCommitGeometry(geometry);
-            const unsigned geometryId = rtcAttachGeometry(rtcScene, geometry);
-            rtcReleaseGeometry(geometry);
-            check(sink, "rtcAttachGeometry");
-            if (geometryId >= sets.size())
-                sets.resize(geometryId + 1);
-            sets[geometryId] = {vertices, triangles};
-        }
-    }
-    rtcCommitScene(rtcScene);
-    check(sink, "rtcCommitScene");
-    return sets;
-}
-
-// A primary ray for a point of the image (pixel units, y down), in camera-relative space:
-// the inverse of the renderer's projection (makeFrame) applied to the NDC point.
-struct PrimaryRays {
-    glm::dmat4 cameraRotation; // camera world without its translation (camera-relative)
-    glm::dmat4 projection;
-    bool perspective = true;
-    int width = 0, height = 0;
-    float tnear = 0.0f, tfar = 0.0f;
-
-    void make(double px, double py, glm::vec3& origin, glm::vec3& direction) const {
-        const double ndcX = px / width * 2.0 - 1.0;
-        const double ndcY = 1.0 - py / height * 2.0;
-        glm::dvec4 o, d;
-        if (perspective) {
-            // clip.x = P00 x + P20 z, clip.w = -z: on the plane z = -1, x = (ndc.x + P20) / P00.
-            o = glm::dvec4(0.0, 0.0, 0.0, 1.0);
-            d = glm::dvec4((ndcX + projection[2][0]) / projection[0][0],
-                           (ndcY + projection[2][1]) / projection[1][1], -1.0, 0.0);
-        } else {
-            o = glm::dvec4((ndcX - projection[3][0]) / projection[0][0],
-                           (ndcY - projection[3][1]) / projection[1][1], 0.0, 1.0);
-            d = glm::dvec4(0.0, 0.0, -1.0, 0.0);
-        }
-        origin = glm::vec3(cameraRotation * o);
-        direction = glm::vec3(cameraRotation * d);
-    }
-};
 
 struct LightRay {
     glm::vec3 direction{0.0f}; // unit, towards the light
@@ -163,32 +49,9 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
                                     std::to_string(height) + " with " +
                                     std::to_string(options.samplesPerAxis) +
                                     " samples per axis: all must be >= 1");
-    ErrorSink sink;
-    DeviceHandle device(rtcNewDevice(nullptr));
-    if (!device)
-        throw std::runtime_error("traceShadowReference(): rtcNewDevice failed (error " +
-                                 std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
-    rtcSetDeviceErrorFunction(device.get(), onEmbreeError, &sink);
-    SceneHandle rtcScene(rtcNewScene(device.get()));
-    check(sink, "rtcNewScene");
-    rtcSetSceneFlags(rtcScene.get(), RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(rtcScene.get(), RTC_BUILD_QUALITY_HIGH);
+    const EmbreeScene rtc(scene, camera.position(), "traceShadowReference()");
     const glm::dvec3 cameraPosition = camera.position();
-    const std::vector<TriangleSet> sets =
-        buildScene(device.get(), rtcScene.get(), scene, cameraPosition, sink);
-
-    PrimaryRays primary;
-    primary.cameraRotation = camera.world;
-    primary.cameraRotation[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
-    Camera projection = camera.camera;
-    projection.aspectRatio = 0.0; // the image's aspect wins, as in Renderer's makeFrame
-    primary.projection = projection.projection(double(width) / double(height));
-    primary.perspective = camera.camera.type == Camera::Type::Perspective;
-    primary.width = width;
-    primary.height = height;
-    primary.tnear = float(camera.camera.znear);
-    primary.tfar = camera.camera.infiniteFar() ? std::numeric_limits<float>::infinity()
-                                               : float(camera.camera.zfar);
+    const PrimaryRays primary(camera, width, height);
 
     std::vector<glm::vec3> lightPositions;
     for (const PhongLight& light : lights)
@@ -218,35 +81,13 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
                     for (int sx = 0; sx < n; ++sx) {
                         glm::vec3 origin, direction;
                         primary.make(x + (sx + 0.5) / n, y + (sy + 0.5) / n, origin, direction);
-                        RTCRayHit rayHit{};
-                        rayHit.ray.org_x = origin.x;
-                        rayHit.ray.org_y = origin.y;
-                        rayHit.ray.org_z = origin.z;
-                        rayHit.ray.dir_x = direction.x;
-                        rayHit.ray.dir_y = direction.y;
-                        rayHit.ray.dir_z = direction.z;
-                        rayHit.ray.tnear = primary.tnear;
-                        rayHit.ray.tfar = primary.tfar;
-                        rayHit.ray.mask = ~0u;
-                        rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                        rtcIntersect1(rtcScene.get(), &context, &rayHit);
+                        const std::optional<SurfaceHit> hit =
+                            rtc.intersect(context, origin, direction, primary.tnear, primary.tfar);
                         ++primaryRays;
-                        if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+                        if (!hit)
                             continue;
                         ++hits;
-                        // The hit from the triangle's own vertices and barycentrics, more exact
-                        // than origin + t * direction far from the camera.
-                        const TriangleSet& set = sets[rayHit.hit.geomID];
-                        const glm::uvec3 tri = set.triangles[rayHit.hit.primID];
-                        const glm::vec3 a = set.vertices[tri.x], b = set.vertices[tri.y],
-                                        c = set.vertices[tri.z];
-                        const float u = rayHit.hit.u, v = rayHit.hit.v;
-                        const glm::vec3 point = a * (1.0f - u - v) + b * u + c * v;
-                        glm::vec3 normal = glm::cross(b - a, c - a);
-                        const float length = glm::length(normal);
-                        normal = length > 0.0f ? normal / length : -glm::normalize(direction);
-                        if (glm::dot(normal, direction) > 0.0f)
-                            normal = -normal; // the side the camera sees
+                        const glm::vec3 point = hit->point, normal = hit->normal;
                         const float scale = std::max(
                             {std::abs(point.x), std::abs(point.y), std::abs(point.z), 1e-4f});
                         for (size_t l = 0; l < lights.size(); ++l) {
@@ -258,23 +99,14 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
                             // triangle it starts on.
                             const glm::vec3 start = point + (cosine >= 0.0f ? normal : -normal) *
                                                                 (options.relativeOffset * scale);
-                            RTCRay ray{};
-                            ray.org_x = start.x;
-                            ray.org_y = start.y;
-                            ray.org_z = start.z;
-                            ray.dir_x = toLight.direction.x;
-                            ray.dir_y = toLight.direction.y;
-                            ray.dir_z = toLight.direction.z;
-                            ray.tnear = 0.0f;
-                            ray.tfar =
+                            const float tfar =
                                 std::isinf(toLight.distance)
                                     ? toLight.distance
                                     : glm::length(lightPositions[l] - start) * (1.0f - 1e-6f);
-                            ray.mask = ~0u;
-                            rtcOccluded1(rtcScene.get(), &context, &ray);
+                            const bool blocked =
+                                rtc.occluded(context, start, toLight.direction, 0.0f, tfar);
                             ++shadowRays;
-                            // Embree sets tfar to -inf when the ray is blocked.
-                            if (ray.tfar >= 0.0f)
+                            if (!blocked)
                                 lit[l] += 1.0f;
                         }
                     }
@@ -297,7 +129,7 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
     work();
     for (std::thread& thread : threads)
         thread.join();
-    check(sink, "rtcIntersect1/rtcOccluded1");
+    rtc.check("rtcIntersect1/rtcOccluded1");
     out.primaryRays = primaryCount;
     out.shadowRays = shadowCount;
     return out;
