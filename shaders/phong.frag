@@ -349,6 +349,8 @@ void main() {
 #ifdef CLUSTERED_LIGHTS
     LightCursor cursor = clusterLights();
     for (int i = nextLight(cursor); i >= 0; i = nextLight(cursor)) {
+        if (!mayReach(i))
+            continue; // listed, but out of range here
 #else
     for (int i = 0; i < kLightCount; ++i) {
 #endif

@@ -10,6 +10,10 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kDepthMargin = 1e-3; // slices grow by 0.1% of their depth either way
+// The shader's sphere test: ranges grow by 0.1%, far past the float rounding of its squared
+// distance (a few 1e-7), so a light it skips is beyond its range in incidence()'s own
+// arithmetic too.
+constexpr double kSphereMargin = 1e-3;
 
 } // namespace
 
@@ -34,42 +38,66 @@ void LightClusters::build(const FrameContext& frame, std::span<const Light> ligh
     mOx = frame.projection[2][0];
     mSy = frame.projection[1][1];
     mOy = frame.projection[2][1];
+    // The edge tiles end a pixel past the screen too: no fragment lies beyond it, and an open
+    // edge tile's cell would take every light on that side (the walls beside a street camera).
     for (int i = 0; i < kTilesX; ++i) {
-        mColumnLow[i] = i == 0 ? -kInfinity : 2.0 * double(i * mTileSize.x - 1) / mWidth - 1.0;
-        mColumnHigh[i] =
-            i == kTilesX - 1 ? kInfinity : 2.0 * double((i + 1) * mTileSize.x + 1) / mWidth - 1.0;
+        mColumnLow[i] = 2.0 * double(i * mTileSize.x - 1) / mWidth - 1.0;
+        mColumnHigh[i] = 2.0 * double((i + 1) * mTileSize.x + 1) / mWidth - 1.0;
     }
     for (int i = 0; i < kTilesY; ++i) {
-        mRowLow[i] = i == 0 ? -kInfinity : 2.0 * double(i * mTileSize.y - 1) / mHeight - 1.0;
-        mRowHigh[i] =
-            i == kTilesY - 1 ? kInfinity : 2.0 * double((i + 1) * mTileSize.y + 1) / mHeight - 1.0;
+        mRowLow[i] = 2.0 * double(i * mTileSize.y - 1) / mHeight - 1.0;
+        mRowHigh[i] = 2.0 * double((i + 1) * mTileSize.y + 1) / mHeight - 1.0;
+    }
+
+    // Each cell's view-space box: view x = d (ndc + ox) / sx at depth d = -z (y alike), over
+    // the slice's depths and the tile's grown NDC bounds.
+    for (int z = 0; z < kSlices; ++z) {
+        const double low = z == 0 ? 0.0 : mNear * std::exp(z / mSliceScale) * (1.0 - kDepthMargin);
+        const double high = z == kSlices - 1
+                                ? kInfinity
+                                : mNear * std::exp((z + 1) / mSliceScale) * (1.0 + kDepthMargin);
+        mSliceLow[z] = low;
+        mSliceHigh[z] = high;
+        for (int x = 0; x < kTilesX; ++x)
+            mCellX[z * kTilesX + x] =
+                scaledRange((mColumnLow[x] + mOx) / mSx, (mColumnHigh[x] + mOx) / mSx, low, high);
+        for (int y = 0; y < kTilesY; ++y)
+            mCellY[z * kTilesY + y] =
+                scaledRange((mRowLow[y] + mOy) / mSy, (mRowHigh[y] + mOy) / mSy, low, high);
     }
 
     // Each ranged light's reach; a light that reaches every cluster (or has no range) goes to
     // the unranged list instead, listed once rather than in every cluster.
     mReach.resize(lights.size());
+    mSpheres.resize(lights.size());
     mGlobalCount = 0;
     for (size_t i = 0; i < lights.size(); ++i) {
         const Light& light = lights[i];
         Reach& reach = mReach[i];
         reach = Reach{};
+        const double grownRange = light.range * (1.0 + kSphereMargin);
+        mSpheres[i] = glm::vec4(glm::vec3(light.position),
+                                light.range > 0.0 ? float(grownRange * grownRange) : -1.0f);
         if (!(light.range > 0.0)) {
             reach.global = true;
             ++mGlobalCount;
             continue;
         }
-        const glm::dvec3 centre = glm::dvec3(mView * glm::dvec4(light.position, 1.0));
+        reach.centre = glm::dvec3(mView * glm::dvec4(light.position, 1.0));
         // Grown past the shader's float rounding of the distance and the light's position.
-        const double radius = light.range * (1.0 + 1e-4) + 1e-5 * glm::length(light.position);
-        reach.z = slices(-centre.z, radius);
+        reach.radius = light.range * (1.0 + 1e-4) + 1e-5 * glm::length(light.position);
+        reach.z = slices(-reach.centre.z, reach.radius);
         if (reach.z.first > reach.z.last)
             continue;
-        reach.x = columns(centre, radius);
-        reach.y = rows(centre, radius);
-        const bool everywhere = reach.z.first == 0 && reach.z.last == kSlices - 1 &&
-                                reach.x.first == 0 && reach.x.last == kTilesX - 1 &&
-                                reach.y.first == 0 && reach.y.last == kTilesY - 1;
-        if (everywhere) {
+        reach.x = columns(reach.centre, reach.radius);
+        reach.y = rows(reach.centre, reach.radius);
+        const bool spansEverything = reach.z.first == 0 && reach.z.last == kSlices - 1 &&
+                                     reach.x.first == 0 && reach.x.last == kTilesX - 1 &&
+                                     reach.y.first == 0 && reach.y.last == kTilesY - 1;
+        int reached = 0;
+        if (spansEverything)
+            forEachCluster(reach, [&](int) { ++reached; });
+        if (reached == kClusterCount) {
             reach = Reach{};
             reach.global = true;
             ++mGlobalCount;
@@ -82,12 +110,6 @@ void LightClusters::build(const FrameContext& frame, std::span<const Light> ligh
         if (mReach[i].global)
             mData[global++] = uint32_t(i);
     }
-    auto forEachCluster = [](const Reach& reach, auto&& f) {
-        for (int z = reach.z.first; z <= reach.z.last; ++z)
-            for (int y = reach.y.first; y <= reach.y.last; ++y)
-                for (int x = reach.x.first; x <= reach.x.last; ++x)
-                    f((z * kTilesY + y) * kTilesX + x);
-    };
     for (const Reach& reach : mReach)
         forEachCluster(reach, [&](int cluster) { ++mData[2 * size_t(cluster) + 1]; });
     uint32_t offset = globalOffset() + mGlobalCount;
@@ -105,6 +127,17 @@ void LightClusters::build(const FrameContext& frame, std::span<const Light> ligh
     }
 }
 
+// The range of a * d over a between a0 and a1 (either order, may be infinite) and d in
+// [dLow, dHigh] (0 <= dLow, dHigh may be infinite): a bilinear function, so its extremes are
+// at the corners; a product with a 0 factor is 0 (the cell's extent at the eye).
+LightClusters::Interval LightClusters::scaledRange(double a0, double a1, double dLow,
+                                                   double dHigh) {
+    auto product = [](double a, double d) { return a == 0.0 || d == 0.0 ? 0.0 : a * d; };
+    const double corners[4] = {product(a0, dLow), product(a0, dHigh), product(a1, dLow),
+                               product(a1, dHigh)};
+    return {*std::min_element(corners, corners + 4), *std::max_element(corners, corners + 4)};
+}
+
 // A sphere in front of the eye reaches NDC x >= n where sx x + (ox + n) z >= 0 somewhere in it,
 // i.e. where that plane's signed distance of the centre exceeds -radius (and likewise <= n).
 // A sphere that reaches the eye's plane projects without bound: every column.
@@ -112,12 +145,10 @@ LightClusters::Span LightClusters::columns(const glm::dvec3& c, double radius) c
     if (c.z + radius >= 0.0)
         return {0, kTilesX - 1};
     auto reachesAbove = [&](double n) {
-        return std::isinf(n) ||
-               mSx * c.x + (mOx + n) * c.z + radius * std::hypot(mSx, mOx + n) >= 0.0;
+        return mSx * c.x + (mOx + n) * c.z + radius * std::hypot(mSx, mOx + n) >= 0.0;
     };
     auto reachesBelow = [&](double n) {
-        return std::isinf(n) ||
-               mSx * c.x + (mOx + n) * c.z - radius * std::hypot(mSx, mOx + n) <= 0.0;
+        return mSx * c.x + (mOx + n) * c.z - radius * std::hypot(mSx, mOx + n) <= 0.0;
     };
     Span span{kTilesX, -1};
     for (int i = 0; i < kTilesX; ++i) {
@@ -133,12 +164,10 @@ LightClusters::Span LightClusters::rows(const glm::dvec3& c, double radius) cons
     if (c.z + radius >= 0.0)
         return {0, kTilesY - 1};
     auto reachesAbove = [&](double n) {
-        return std::isinf(n) ||
-               mSy * c.y + (mOy + n) * c.z + radius * std::hypot(mSy, mOy + n) >= 0.0;
+        return mSy * c.y + (mOy + n) * c.z + radius * std::hypot(mSy, mOy + n) >= 0.0;
     };
     auto reachesBelow = [&](double n) {
-        return std::isinf(n) ||
-               mSy * c.y + (mOy + n) * c.z - radius * std::hypot(mSy, mOy + n) <= 0.0;
+        return mSy * c.y + (mOy + n) * c.z - radius * std::hypot(mSy, mOy + n) <= 0.0;
     };
     Span span{kTilesY, -1};
     for (int i = 0; i < kTilesY; ++i) {

@@ -208,6 +208,18 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
         glNamedBufferSubData(mClusterBuffer.id(), 0, GLsizeiptr(data.size() * sizeof(uint32_t)),
                              data.data());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHT_CLUSTERS, mClusterBuffer.id());
+        const std::vector<glm::vec4>& spheres = in.clusters->spheres();
+        if (spheres.size() > mSphereCapacity || !mSphereBuffer) {
+            mSphereCapacity = std::max(spheres.size() + spheres.size() / 2, size_t(256));
+            mSphereBuffer = GlBuffer::create();
+            mSphereBuffer.label("light spheres");
+            glNamedBufferData(mSphereBuffer.id(), GLsizeiptr(mSphereCapacity * sizeof(glm::vec4)),
+                              nullptr, GL_DYNAMIC_DRAW);
+        }
+        if (!spheres.empty())
+            glNamedBufferSubData(mSphereBuffer.id(), 0,
+                                 GLsizeiptr(spheres.size() * sizeof(glm::vec4)), spheres.data());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHT_SPHERES, mSphereBuffer.id());
     }
 
     for (size_t i = 0; i < in.shadows.maps2D.size(); ++i) {

@@ -111,6 +111,8 @@ private:
     size_t mLightCapacity = 0;
     GlBuffer mClusterBuffer;
     size_t mClusterCapacity = 0; // uints
+    GlBuffer mSphereBuffer;      // LightClusters::spheres()
+    size_t mSphereCapacity = 0;  // vec4s
     // Per 2D map: constant bias, near, far, 1 for a perspective (spot) map; phong.frag's
     // uShadowDepth, a uniform (not the light buffer) because the fragment stage reads it per map.
     glm::vec4 mShadowDepth[MAX_SHADOW_MAPS_2D];

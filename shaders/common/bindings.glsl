@@ -16,8 +16,10 @@
 #define BUFFER_MORPH_TARGETS 3
 #define BUFFER_MORPH_WEIGHTS 4
 #define BUFFER_INSTANCES 5
-// Clustered light lists (render/core/LightClusters.h), CLUSTERED_LIGHTS variants only.
+// Clustered light lists and the lights' range spheres (render/core/LightClusters.h),
+// CLUSTERED_LIGHTS variants only.
 #define BUFFER_LIGHT_CLUSTERS 6
+#define BUFFER_LIGHT_SPHERES 7
 
 #define TEXTURE_BASE_COLOR 0
 #define TEXTURE_EMISSIVE 1

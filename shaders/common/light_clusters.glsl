@@ -7,6 +7,11 @@ layout(std430, binding = BUFFER_LIGHT_CLUSTERS) readonly buffer LightClusters {
     uint clusterData[];
 };
 
+// Per light: xyz its position, w its range grown by 0.1%, squared (-1: no range).
+layout(std430, binding = BUFFER_LIGHT_SPHERES) readonly buffer LightSpheres {
+    vec4 lightSpheres[];
+};
+
 uniform ivec3 uClusterGrid;    // tiles across, tiles up, depth slices
 uniform ivec2 uClusterTile;    // tile size in pixels
 uniform vec2 uClusterDepth;    // 1 / first slice depth, slices per unit of log depth
@@ -44,4 +49,13 @@ int nextLight(inout LightCursor cursor) {
     }
     ++cursor.local;
     return int(l);
+}
+
+// False when vPosition lies outside light i's grown range sphere: incidence() would find the
+// range window 0 there (d > range), so skipping the light changes no bit of the sum, and costs
+// 16 bytes instead of the 192-byte Light.
+bool mayReach(int i) {
+    vec4 sphere = lightSpheres[i];
+    vec3 d = sphere.xyz - vPosition;
+    return sphere.w < 0.0 || dot(d, d) <= sphere.w;
 }

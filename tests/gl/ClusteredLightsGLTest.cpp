@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 using namespace penumbra;
 using namespace penumbra::test;
@@ -114,6 +115,15 @@ TEST_SUITE("gl") {
         MESSAGE("clustered vs full loop: max difference " << maxDifference << ", " << differing
                                                           << " channels differ");
         CHECK(maxDifference <= 1);
+        // The same terms in the same order (lights skipped only where their range window is
+        // 0): the HDR sums are bit-identical.
+        REQUIRE(full.hdr.pixels.size() == clustered.hdr.pixels.size());
+        size_t differingHdr = 0;
+        for (size_t i = 0; i < full.hdr.pixels.size(); ++i)
+            differingHdr +=
+                std::memcmp(&full.hdr.pixels[i], &clustered.hdr.pixels[i], sizeof(float)) != 0 ? 1
+                                                                                               : 0;
+        CHECK(differingHdr == 0);
         // The lamps light the scene: without them it is darker (the test sees their light).
         const Frame unlit = renderFrame(makeLitStreet(0), clusterSettings(0));
         double lit = 0.0, dark = 0.0;

@@ -1,7 +1,9 @@
 // The clustered light lists' assignment (render/core/LightClusters.h), on the CPU: against a
-// brute-force test of every light against every cluster's six planes (built independently from
-// the cluster's corner points), and for points sampled inside each light's range, the cluster
-// the shader's lookup picks must list the light.
+// brute-force test of every light against every cluster's cell (the exact distance from the
+// light to the cell, built independently from the cell's corner points: no light that reaches a
+// cell may be missing; none may be listed outside the cell's six planes grown by the margins),
+// and for points sampled inside each light's range, the cluster the shader's lookup picks must
+// list the light.
 
 #include "render/core/LightClusters.h"
 
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace penumbra;
@@ -92,6 +95,79 @@ bool sphereTouches(const Cell& cell, glm::dvec3 centre, double radius) {
     });
 }
 
+// A cluster's cell as its eight corners in view space (index ix + 2 iy + 4 iz): the tile's
+// pixel rectangle at the slice's two depths (the first slice from the eye, the last to 1e6).
+std::array<glm::dvec3, 8> cornersOf(const FrameContext& frame, const LightClusters& clusters, int x,
+                                    int y, int z) {
+    const glm::ivec2 tile = clusters.tileSize();
+    const double p00 = frame.projection[0][0], p11 = frame.projection[1][1];
+    const double n = frame.nearPlane, f = frame.farPlane;
+    const double depths[2] = {z == 0 ? 0.0
+                                     : n * std::pow(f / n, double(z) / LightClusters::kSlices),
+                              z == LightClusters::kSlices - 1
+                                  ? 1e6
+                                  : n * std::pow(f / n, double(z + 1) / LightClusters::kSlices)};
+    std::array<glm::dvec3, 8> corners;
+    for (int i = 0; i < 8; ++i) {
+        const double px = (x + (i & 1)) * tile.x, py = (y + ((i >> 1) & 1)) * tile.y;
+        const double nx = 2.0 * px / frame.width - 1.0, ny = 2.0 * py / frame.height - 1.0;
+        corners[size_t(i)] = depths[i >> 2] * glm::dvec3(nx / p00, ny / p11, -1.0);
+    }
+    return corners;
+}
+
+double segmentDistance(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
+    const glm::dvec3 ab = b - a;
+    const double length2 = glm::dot(ab, ab);
+    const double t = length2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (a + t * ab));
+}
+
+// The exact distance from p to the convex cell (0 inside): outside, the distance to the
+// nearest face, a planar quad (its plane when p projects inside it, else its edges).
+double cellDistance(const std::array<glm::dvec3, 8>& c, glm::dvec3 p) {
+    static constexpr int kFaces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                         {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+    glm::dvec3 centroid(0.0);
+    for (const glm::dvec3& corner : c)
+        centroid += corner / 8.0;
+    bool inside = true;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& face : kFaces) {
+        const glm::dvec3 q[4] = {c[size_t(face[0])], c[size_t(face[1])], c[size_t(face[2])],
+                                 c[size_t(face[3])]};
+        for (int k = 0; k < 4; ++k)
+            nearest = std::min(nearest, segmentDistance(p, q[k], q[(k + 1) % 4]));
+        // Newell's normal: also right for the first slice's side faces, triangles whose two
+        // near corners are both the eye.
+        glm::dvec3 normal(0.0);
+        for (int k = 0; k < 4; ++k)
+            normal += glm::cross(q[k], q[(k + 1) % 4]);
+        if (glm::length(normal) < 1e-12)
+            continue; // collapsed to a point (the first slice's near face): its edges cover it
+        normal = glm::normalize(normal);
+        const glm::dvec3 anchor = q[2]; // never the eye
+        if (glm::dot(normal, centroid - anchor) > 0.0)
+            normal = -normal; // outwards
+        const double height = glm::dot(normal, p - anchor);
+        inside = inside && height <= 0.0;
+        const glm::dvec3 projected = p - height * normal;
+        // Inside the quad: on the same side of all four edges (either winding).
+        bool left = true, right = true;
+        for (int k = 0; k < 4; ++k) {
+            const glm::dvec3 edge = q[(k + 1) % 4] - q[k];
+            const double side = glm::dot(glm::cross(edge, projected - q[k]), normal);
+            const double tolerance = 1e-9 * glm::dot(edge, edge);
+            left = left && side >= -tolerance;
+            right = right && side <= tolerance;
+        }
+        const bool within = left || right;
+        if (within)
+            nearest = std::min(nearest, std::abs(height));
+    }
+    return inside ? 0.0 : nearest;
+}
+
 bool inList(std::span<const uint32_t> lights, uint32_t light) {
     return std::find(lights.begin(), lights.end(), light) != lights.end();
 }
@@ -124,7 +200,7 @@ std::vector<LightClusters::Light> randomLights(const FrameContext& frame, size_t
 
 TEST_SUITE("render_core") {
 
-    TEST_CASE("light clusters: assignment matches a brute-force sphere/cell test") {
+    TEST_CASE("light clusters: assignment matches a brute-force sphere/cell distance test") {
         for (glm::ivec2 size : {glm::ivec2(160, 90), glm::ivec2(1280, 720), glm::ivec2(101, 67)}) {
             CAPTURE(size.x);
             const FrameContext frame = clusterFrame(size.x, size.y);
@@ -151,6 +227,7 @@ TEST_SUITE("render_core") {
                         for (uint32_t light : list)
                             CHECK_FALSE(inList(clusters.globalLights(), light));
                         const Cell exact = cellOf(frame, clusters, x, y, z, 0.0, 0.0);
+                        const auto corners = cornersOf(frame, clusters, x, y, z);
                         const Cell loose = cellOf(frame, clusters, x, y, z, 2.0, 2e-3);
                         for (uint32_t i = 0; i < lights.size(); ++i) {
                             if (!(lights[i].range > 0.0))
@@ -159,7 +236,9 @@ TEST_SUITE("render_core") {
                                 glm::dvec3(view * glm::dvec4(lights[i].position, 1.0));
                             const bool assignedHere = inList(list, i);
                             assigned += assignedHere ? 1 : 0;
-                            const bool touches = sphereTouches(exact, c, lights[i].range);
+                            // The planes first: a sphere wholly outside one misses the cell.
+                            const bool touches = sphereTouches(exact, c, lights[i].range) &&
+                                                 cellDistance(corners, c) <= lights[i].range;
                             tight += touches ? 1 : 0;
                             missing += touches && !listed(clusters, cluster, i) ? 1 : 0;
                             // Spheres across the eye's plane go to every tile of their slices.
@@ -175,6 +254,8 @@ TEST_SUITE("render_core") {
             CHECK(extra == 0);
             CHECK(tight > 1000); // the test exercises many pairs
             CHECK(assigned >= tight);
+            // The box test lists within 5% of the pairs the exact distance finds (2% here).
+            CHECK(double(assigned) <= 1.05 * double(tight));
         }
     }
 
@@ -217,22 +298,73 @@ TEST_SUITE("render_core") {
         std::vector<LightClusters::Light> lights(3);
         lights[0].position = glm::dvec3(0.0, 3.0, 0.0); // above the camera, reaching past far
         lights[0].range = 1000.0;
-        lights[1].position = glm::dvec3(0.0, 0.0, 0.0); // unranged
-        lights[2].position = glm::dvec3(-20.0, 0.0, -30.0);
+        lights[1].position = glm::dvec3(0.0, 0.0, 0.0);   // unranged
+        lights[2].position = glm::dvec3(5.0, 0.0, -30.0); // on screen
         lights[2].range = 5.0;
         LightClusters clusters;
         clusters.build(frame, lights);
         const auto global = clusters.globalLights();
         CHECK(std::vector<uint32_t>(global.begin(), global.end()) == std::vector<uint32_t>{0, 1});
-        size_t withSmall = 0;
-        for (int cluster = 0; cluster < LightClusters::kClusterCount; ++cluster) {
-            const auto list = clusters.clusterLights(cluster);
-            CHECK((list.empty() || (list.size() == 1 && list[0] == 2)));
-            withSmall += list.size();
-        }
-        CHECK(withSmall > 0);
-        CHECK(withSmall < 40); // a 5 m sphere 36 m away covers few clusters
+        size_t withSmall = 0, reachedBySmall = 0;
+        const glm::dvec3 small = glm::dvec3(frame.view * frame.fromCameraRelative() *
+                                            glm::dvec4(lights[2].position, 1.0));
+        for (int z = 0; z < LightClusters::kSlices; ++z)
+            for (int y = 0; y < LightClusters::kTilesY; ++y)
+                for (int x = 0; x < LightClusters::kTilesX; ++x) {
+                    const auto list = clusters.clusterLights(
+                        (z * LightClusters::kTilesY + y) * LightClusters::kTilesX + x);
+                    CHECK((list.empty() || (list.size() == 1 && list[0] == 2)));
+                    withSmall += list.size();
+                    reachedBySmall +=
+                        cellDistance(cornersOf(frame, clusters, x, y, z), small) <= 5.0 ? 1 : 0;
+                }
+        // A 5 m sphere 30 m away reaches a few dozen clusters; the box test lists at most a
+        // fifth more than its exact distance to the cells.
+        CHECK(reachedBySmall > 10);
+        CHECK(withSmall >= reachedBySmall);
+        CHECK(withSmall <= reachedBySmall + reachedBySmall / 5);
         CHECK(clusters.data().size() == size_t(2 * LightClusters::kClusterCount) + 2 + withSmall);
+    }
+
+    TEST_CASE("light clusters: a light beside the screen reaches no cluster") {
+        // The edge tiles end at the screen: a sphere off its left side, at the depth of the
+        // walls beside a street camera, is listed nowhere (an open edge tile took it).
+        const FrameContext frame = clusterFrame(320, 180);
+        const glm::dmat4 toWorld = glm::inverse(frame.view * frame.fromCameraRelative());
+        std::vector<LightClusters::Light> lights(2);
+        lights[0].position = glm::dvec3(toWorld * glm::dvec4(-20.0, 0.0, -10.0, 1.0));
+        lights[0].range = 5.0;
+        lights[1].position = glm::dvec3(toWorld * glm::dvec4(0.0, 0.0, -10.0, 1.0));
+        lights[1].range = 5.0; // in front: listed
+        LightClusters clusters;
+        clusters.build(frame, lights);
+        size_t beside = 0, ahead = 0;
+        for (int cluster = 0; cluster < LightClusters::kClusterCount; ++cluster) {
+            beside += inList(clusters.clusterLights(cluster), 0) ? 1 : 0;
+            ahead += inList(clusters.clusterLights(cluster), 1) ? 1 : 0;
+        }
+        CHECK(beside == 0);
+        CHECK(ahead > 0);
+        CHECK(clusters.globalCount() == 0);
+    }
+
+    TEST_CASE("light clusters: the spheres hold each light's float position and grown range") {
+        const FrameContext frame = clusterFrame(160, 90);
+        std::vector<LightClusters::Light> lights(3);
+        lights[0].position = glm::dvec3(glm::vec3(1.25f, -0.5f, -7.0f));
+        lights[0].range = 4.0;
+        lights[1].position = glm::dvec3(0.3, 0.7, 0.1); // unranged
+        lights[2].position = glm::dvec3(glm::vec3(-3.0f, 2.0f, -30.0f));
+        lights[2].range = 10.0;
+        LightClusters clusters;
+        clusters.build(frame, lights);
+        const auto& spheres = clusters.spheres();
+        REQUIRE(spheres.size() == 3);
+        CHECK(glm::vec3(spheres[0]) == glm::vec3(1.25f, -0.5f, -7.0f));
+        CHECK(spheres[0].w == doctest::Approx(16.032016).epsilon(1e-6)); // (4 * 1.001)^2
+        CHECK(spheres[1].w == -1.0f);
+        CHECK(glm::vec3(spheres[2]) == glm::vec3(-3.0f, 2.0f, -30.0f));
+        CHECK(spheres[2].w == doctest::Approx(100.2001).epsilon(1e-6));
     }
 
     TEST_CASE("light clusters: orthographic frames are not clustered") {
