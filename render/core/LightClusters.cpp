@@ -75,9 +75,12 @@ void LightClusters::build(const FrameContext& frame, std::span<const Light> ligh
         const Light& light = lights[i];
         Reach& reach = mReach[i];
         reach = Reach{};
+        // (A squared range past float's reach is never skipped, as an unranged light.)
         const double grownRange = light.range * (1.0 + kSphereMargin);
-        mSpheres[i] = glm::vec4(glm::vec3(light.position),
-                                light.range > 0.0 ? float(grownRange * grownRange) : -1.0f);
+        const double grownRange2 = grownRange * grownRange;
+        const bool skippable =
+            light.range > 0.0 && grownRange2 <= double(std::numeric_limits<float>::max());
+        mSpheres[i] = glm::vec4(glm::vec3(light.position), skippable ? float(grownRange2) : -1.0f);
         if (!(light.range > 0.0)) {
             reach.global = true;
             ++mGlobalCount;

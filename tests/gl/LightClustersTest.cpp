@@ -350,16 +350,19 @@ TEST_SUITE("render_core") {
 
     TEST_CASE("light clusters: the spheres hold each light's float position and grown range") {
         const FrameContext frame = clusterFrame(160, 90);
-        std::vector<LightClusters::Light> lights(3);
+        std::vector<LightClusters::Light> lights(4);
         lights[0].position = glm::dvec3(glm::vec3(1.25f, -0.5f, -7.0f));
         lights[0].range = 4.0;
         lights[1].position = glm::dvec3(0.3, 0.7, 0.1); // unranged
         lights[2].position = glm::dvec3(glm::vec3(-3.0f, 2.0f, -30.0f));
         lights[2].range = 10.0;
+        lights[3].position = glm::dvec3(0.0, 0.0, -5.0);
+        lights[3].range = 1e30; // its square is past float: never skipped
         LightClusters clusters;
         clusters.build(frame, lights);
         const auto& spheres = clusters.spheres();
-        REQUIRE(spheres.size() == 3);
+        REQUIRE(spheres.size() == 4);
+        CHECK(spheres[3].w == -1.0f);
         CHECK(glm::vec3(spheres[0]) == glm::vec3(1.25f, -0.5f, -7.0f));
         CHECK(spheres[0].w == doctest::Approx(16.032016).epsilon(1e-6)); // (4 * 1.001)^2
         CHECK(spheres[1].w == -1.0f);
