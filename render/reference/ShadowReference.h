@@ -8,8 +8,8 @@
 //     ShadowAgreement a = compareShadows(renderer.readShadowFactors(), reference);
 //
 // Primary rays use the renderer's projection exactly (the image's aspect wins over the camera's
-// aspectRatio, as in makeFrame, render/core/CameraView.h); visibility rays go from each hit towards each light
-// (directional: along the light's direction, unbounded; point and spot: to the light's
+// aspectRatio, as in makeFrame, render/core/CameraView.h); visibility rays go from each hit towards
+// each light (directional: along the light's direction, unbounded; point and spot: to the light's
 // position). docs/references.md gives the conventions and how far they are trusted.
 
 #include "render/core/CameraView.h"
