@@ -3,7 +3,9 @@
 add_executable(penumbra-bench
     main.cpp
     BenchConfig.cpp
+    BlurFront.cpp
     BenchmarkRun.cpp
+    CascadeTable.cpp
     CityLightLists.cpp
     CityTables.cpp
     QualityProbe.cpp

@@ -17,7 +17,8 @@ std::string shadingKey(const RenderSettings& s) {
     const ShadowSettings& sh = s.shadows;
     key << s.width << "x" << s.height << " shadows " << sh.enabled << " " << sh.mapSize << " "
         << int(sh.pcf) << " " << sh.constantBias << " " << sh.slopeBias << " " << sh.slopeBiasUnits
-        << " " << sh.normalOffset << " " << sh.poissonRadius << " " << sh.adaptivePcf;
+        << " " << sh.normalOffset << " " << sh.poissonRadius << " " << sh.adaptivePcf << " "
+        << sh.cascades << " " << sh.cascadeSplitLambda;
     return key.str();
 }
 
@@ -33,6 +34,16 @@ QualityProbe::QualityProbe(Renderer& renderer, Scene& scene, CameraSource camera
       mReferences(std::make_unique<References>()) {}
 
 QualityProbe::~QualityProbe() = default;
+
+RgbaImageF QualityProbe::velocity(const RenderSettings& settings) {
+    const double dt = 1.0 / mFrame.fps;
+    const double aspect = double(settings.width) / double(settings.height);
+    mScene.resetHistory();
+    mScene.update(mFrame.time - dt);
+    mScene.update(mFrame.time);
+    mRenderer.render(mScene, mCamera.viewAt(mScene, mFrame.time, dt, aspect), settings);
+    return mRenderer.readVelocity();
+}
 
 Quality QualityProbe::evaluate(const RenderSettings& settings, bool withPsnr) {
     const double dt = 1.0 / mFrame.fps;

@@ -65,14 +65,25 @@ bool sphereTouchesBox(const glm::dvec3& centre, double radius, const Aabb& box) 
     return glm::dot(d, d) <= radius * radius;
 }
 
+// Does a caster's world box lie wholly outside `reach`? An empty or non-finite box never does.
+bool outsideBox(const Aabb& reach, const Aabb& bounds) {
+    if (bounds.empty())
+        return false;
+    return glm::any(glm::lessThan(bounds.max, reach.min)) ||
+           glm::any(glm::greaterThan(bounds.min, reach.max));
+}
+
 // Does a caster (model-space bounds) cover no texel of a light's map? True when its box's eight
 // corners all lie beyond one side plane of the light's clip volume (x > w, x < -w, y > w,
 // y < -w) or behind the light (w < 0): each is a half-space, so the whole box, and the
 // primitive inside it, is clipped away. Depth clamping removes only the near and far planes.
-bool outsideLightClip(const glm::dmat4& modelToClip, const Aabb& bounds) {
+// `farPlaneCulls` (cube faces): also beyond the far plane, with a margin far above float
+// rounding: depth clamping would write it at the cleared depth 1, which changes no texel.
+bool outsideLightClip(const glm::dmat4& modelToClip, const Aabb& bounds,
+                      bool farPlaneCulls = false) {
     if (bounds.empty())
         return false;
-    int outside[5] = {0, 0, 0, 0, 0};
+    int outside[6] = {0, 0, 0, 0, 0, 0};
     for (int c = 0; c < 8; ++c) {
         const glm::dvec4 p = modelToClip * glm::dvec4(c & 1 ? bounds.max.x : bounds.min.x,
                                                       c & 2 ? bounds.max.y : bounds.min.y,
@@ -82,6 +93,7 @@ bool outsideLightClip(const glm::dmat4& modelToClip, const Aabb& bounds) {
         outside[2] += p.y > p.w;
         outside[3] += p.y < -p.w;
         outside[4] += p.w < 0.0;
+        outside[5] += farPlaneCulls && p.z > p.w * 1.001 && p.w > 0.0;
     }
     for (int count : outside) {
         if (count == 8)
@@ -124,11 +136,45 @@ ShadowPass::DepthMap& ShadowPass::map(std::vector<DepthMap>& maps, size_t slot, 
     return depthMap;
 }
 
-const ShadowPass::DeformedProgram& ShadowPass::deformedProgram(const DrawItem& item,
-                                                               bool alphaTested) {
+void ShadowPass::reserveCubeArray(size_t layers, int size) {
+    if (mCubeArray.texture && mCubeArray.size == size && mCubeArray.layers.size() >= layers)
+        return;
+    const GLenum format = GL_DEPTH_COMPONENT24;
+    mCubeArray = CubeArray{};
+    mCubeArray.size = size;
+    mCubeArray.bytes = size_t(size) * size_t(size) * 6 * layers * bytesPerTexel(format);
+    mCubeArray.texture = GlTexture::create(GL_TEXTURE_CUBE_MAP_ARRAY);
+    mCubeArray.texture.label("shadow-cube-array");
+    glTextureStorage3D(mCubeArray.texture.id(), 1, format, size, size, GLsizei(6 * layers));
+    mCubeArray.layers.resize(layers);
+    for (size_t layer = 0; layer < layers; ++layer) {
+        DepthMap& cube = mCubeArray.layers[layer];
+        cube.size = size;
+        for (int face = 0; face < 6; ++face) {
+            GlFramebuffer fbo = GlFramebuffer::create();
+            glNamedFramebufferTextureLayer(fbo.id(), GL_DEPTH_ATTACHMENT, mCubeArray.texture.id(),
+                                           0, GLint(layer * 6) + face);
+            glNamedFramebufferDrawBuffer(fbo.id(), GL_NONE);
+            glNamedFramebufferReadBuffer(fbo.id(), GL_NONE);
+            cube.framebuffers.push_back(std::move(fbo));
+        }
+    }
+}
+
+void ShadowPass::DepthUniforms::locate(const Program& program) {
+    lightModelViewProjection = program.location("uLightModelViewProjection");
+    baseAlpha = program.location("uBaseAlpha");
+    hasBaseColorTexture = program.location("uHasBaseColorTexture");
+    baseColorTexcoord = program.location("uBaseColorTexcoord");
+    baseColorTransform = program.location("uBaseColorTransform");
+    hasColors = program.location("uHasColors");
+    alphaCutoff = program.location("uAlphaCutoff");
+}
+
+const ShadowPass::DepthProgram& ShadowPass::depthProgram(const DrawItem& item, bool alphaTested) {
     const int index = (item.skin.valid() ? 1 : 0) | (item.morphed ? 2 : 0) |
                       (item.instanceCount > 0 ? 4 : 0) | (alphaTested ? 8 : 0);
-    DeformedProgram& entry = mDeformedPrograms[index];
+    DepthProgram& entry = mDepthPrograms[index];
     if (entry.program)
         return entry;
     std::vector<ShaderDefine> defines;
@@ -141,19 +187,18 @@ const ShadowPass::DeformedProgram& ShadowPass::deformedProgram(const DrawItem& i
     if (index & 8)
         defines.push_back({"ALPHA_TEST", ""});
     entry.program = &mShaders.get("shadow_depth.vert", "shadow_depth.frag", defines);
+    entry.depth.locate(*entry.program);
     entry.uniforms.locate(entry.program->id());
     return entry;
 }
 
 void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
                              const glm::dmat4& lightViewProjection, GLuint fbo, int size,
-                             bool skipUnneededWork) {
-    const Program& opaque = mShaders.get("shadow_depth.vert", "shadow_depth.frag", {});
-    const Program& cutout =
-        mShaders.get("shadow_depth.vert", "shadow_depth.frag", {{"ALPHA_TEST", ""}});
+                             bool skipUnneededWork, const Aabb* cubeReach,
+                             glm::ivec2 tileOrigin) {
     ++mOut.depthRenders;
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, size, size);
+    glViewport(tileOrigin.x, tileOrigin.y, size, size);
     const float one = 1.0f;
     glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
     // Opaque casters first, then the alpha-tested ones: one program switch at most. A depth-only
@@ -165,34 +210,39 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
             const bool alphaTested = material.alphaMode != AlphaMode::Opaque;
             if (alphaTested != (pass == 1))
                 continue;
-            const glm::dmat4 modelToClip = lightViewProjection * item.world;
-            if (skipUnneededWork && outsideLightClip(modelToClip, item.localBounds))
+            if (skipUnneededWork && cubeReach && outsideBox(*cubeReach, item.worldBounds))
                 continue;
-            const DeformedProgram* deformed =
-                item.deformed() ? &deformedProgram(item, alphaTested) : nullptr;
-            const Program& program = deformed ? *deformed->program : alphaTested ? cutout : opaque;
+            const glm::dmat4 modelToClip = lightViewProjection * item.world;
+            if (skipUnneededWork &&
+                outsideLightClip(modelToClip, item.localBounds, cubeReach != nullptr))
+                continue;
+            const DepthProgram& entry = depthProgram(item, alphaTested);
+            const Program& program = *entry.program;
+            const DepthUniforms& u = entry.depth;
             if (&program != mCurrentProgram) {
                 program.use();
                 mCurrentProgram = &program;
                 ++mOut.programSwitches;
             }
-            program.set("uLightModelViewProjection", toFloat(modelToClip));
+            const glm::mat4 matrix = toFloat(modelToClip);
+            glUniformMatrix4fv(u.lightModelViewProjection, 1, GL_FALSE, glm::value_ptr(matrix));
             if (alphaTested) {
                 const TextureRef& base = material.baseColorTexture;
                 const GLuint texture = base.valid() ? gpuScene.texture(base.texture, true) : 0;
-                program.set("uBaseAlpha", material.baseColorFactor.a);
-                program.set("uHasBaseColorTexture", texture != 0 ? 1 : 0);
-                program.set("uBaseColorTexcoord", int(base.texCoord));
-                program.set("uBaseColorTransform", base.transform.matrix());
-                program.set("uHasColors", primitive.hasColors ? 1 : 0);
+                const glm::mat3 transform = base.transform.matrix();
+                glUniform1f(u.baseAlpha, material.baseColorFactor.a);
+                glUniform1i(u.hasBaseColorTexture, texture != 0 ? 1 : 0);
+                glUniform1i(u.baseColorTexcoord, int(base.texCoord));
+                glUniformMatrix3fv(u.baseColorTransform, 1, GL_FALSE, glm::value_ptr(transform));
+                glUniform1i(u.hasColors, primitive.hasColors ? 1 : 0);
                 // Blended surfaces cast where they are at least half opaque.
-                program.set("uAlphaCutoff",
+                glUniform1f(u.alphaCutoff,
                             material.alphaMode == AlphaMode::Mask ? material.alphaCutoff : 0.5f);
                 glBindTextureUnit(TEXTURE_BASE_COLOR, texture);
                 glBindSampler(TEXTURE_BASE_COLOR, texture ? gpuScene.sampler(base.texture) : 0);
             }
-            if (deformed) {
-                DeformationBuffers::bindDraw(program.id(), deformed->uniforms, item, gpuScene);
+            if (item.deformed()) {
+                DeformationBuffers::bindDraw(program.id(), entry.uniforms, item, gpuScene);
                 DeformationBuffers::draw(item);
                 ++mOut.draws;
                 continue;
@@ -207,13 +257,80 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
     }
 }
 
+ShadowPass::CascadeAtlas& ShadowPass::cascadeAtlas(int size, int count) {
+    CascadeAtlas& atlas = mCascadeAtlas;
+    if (atlas.texture && atlas.size == size && atlas.count == count)
+        return atlas;
+    const CascadeTile layout = cascadeTile(0, count);
+    const GLenum format = GL_DEPTH_COMPONENT24;
+    atlas = CascadeAtlas{};
+    atlas.size = size;
+    atlas.count = count;
+    atlas.bytes = size_t(layout.columns) * size_t(layout.rows) * size_t(size) * size_t(size) *
+                  bytesPerTexel(format);
+    atlas.texture = GlTexture::create(GL_TEXTURE_2D);
+    atlas.texture.label("shadow-cascades");
+    glTextureStorage2D(atlas.texture.id(), 1, format, layout.columns * size, layout.rows * size);
+    atlas.framebuffer = GlFramebuffer::create();
+    glNamedFramebufferTexture(atlas.framebuffer.id(), GL_DEPTH_ATTACHMENT, atlas.texture.id(), 0);
+    glNamedFramebufferDrawBuffer(atlas.framebuffer.id(), GL_NONE);
+    glNamedFramebufferReadBuffer(atlas.framebuffer.id(), GL_NONE);
+    return atlas;
+}
+
+CascadeLookup ShadowPass::renderCascades(const Inputs& in, const PhongLight& light, int size,
+                                         double texelOffset, LightShadow& shadow) {
+    const int count = std::clamp(in.settings.cascades, 1, kMaxShadowCascades);
+    const glm::dmat4 cameraWorld = glm::inverse(in.frame.view);
+    // Every tap of the filter around a point of the slice, moved by its normal offset, must
+    // read inside the cascade's tile.
+    const int margin = int(std::ceil(texelOffset + filterReach(in.settings)));
+    const ShadowCascades cascades = fitShadowCascades(
+        -glm::dvec3(light.position), in.draws.casterBounds, cameraWorld, in.frame.projection,
+        in.frame.nearPlane, in.frame.farPlane, count, in.settings.cascadeSplitLambda, size, margin);
+    CascadeAtlas& atlas = cascadeAtlas(size, count);
+    bool render = !in.skipUnneededWork || !atlas.rendered;
+    for (int c = 0; c < count; ++c) {
+        const ShadowProjection& p = cascades.cascades[size_t(c)].projection;
+        const MapKey key{
+            p.viewProjection(),         p.nearPlane,      p.farPlane, in.settings.slopeBias,
+            in.settings.slopeBiasUnits, mCasterGeneration};
+        render = render || !(atlas.keys[size_t(c)] == key);
+        atlas.keys[size_t(c)] = key;
+    }
+    atlas.rendered = true;
+    ++(render ? mOut.mapsRendered : mOut.mapsReused);
+    if (render) {
+        // The viewport is the tile, so GL's clipping keeps each cascade's triangles inside it;
+        // the scissor keeps renderDepth's clear there too.
+        glEnable(GL_SCISSOR_TEST);
+        for (int c = 0; c < count; ++c) {
+            const CascadeTile tile = cascadeTile(c, count);
+            const glm::ivec2 origin(tile.column * size, tile.row * size);
+            glScissor(origin.x, origin.y, size, size);
+            renderDepth(in.gpuScene, in.draws,
+                        cascades.cascades[size_t(c)].projection.viewProjection(),
+                        atlas.framebuffer.id(), size, in.skipUnneededWork, nullptr, origin);
+        }
+        glDisable(GL_SCISSOR_TEST);
+    }
+    const ShadowProjection& first = cascades.cascades[0].projection;
+    // The main pass gets the light view (shared by the cascades) in shadow.matrix; each
+    // cascade's offset and window are applied per fragment (shaders/common/shadow_cascades.glsl).
+    shadow.matrix = toFloat(first.view * in.frame.fromCameraRelative());
+    shadow.normalOffset = 0.0f;
+    shadow.nearPlane = float(first.nearPlane);
+    shadow.farPlane = float(first.farPlane);
+    return cascadeLookup(cascades, texelOffset, -glm::dvec3(cameraWorld[2]));
+}
+
 size_t ShadowPass::allocatedBytes() const {
-    size_t bytes = 0;
+    size_t bytes = mCascadeAtlas.texture ? mCascadeAtlas.bytes : 0;
     for (const auto* maps : {&m2D, &mCubes}) {
         for (const DepthMap& depthMap : *maps)
             bytes += depthMap.texture ? depthMap.bytes : 0;
     }
-    return bytes;
+    return bytes + (mCubeArray.texture ? mCubeArray.bytes : 0);
 }
 
 void ShadowPass::updateCasters(const DrawList& draws) {
@@ -237,14 +354,56 @@ bool ShadowPass::needsRender(DepthMap& depthMap, const MapKey& key, bool skipUnn
     return !reuse;
 }
 
+size_t ShadowPass::selectPointShadows(const Inputs& in, const Aabb& viewBounds) {
+    mPointShadow.assign(in.lights.size(), 0);
+    mPointCandidates.clear();
+    for (size_t i = 0; i < in.lights.size(); ++i) {
+        const LightId id = in.lightIds[i];
+        const PhongLight& phong = in.lights[i];
+        if (phong.type != LightType::Point ||
+            (id.valid() && !in.scene.lights[id.index()].castsShadows))
+            continue;
+        // Beyond its range a light adds exactly nothing, as for the spot lights in execute().
+        const glm::dvec3 position(phong.position);
+        const bool visible = phong.range <= 0.0f ||
+                             sphereTouchesBox(position, double(phong.range) * 1.01, viewBounds);
+        if (in.skipUnneededWork && !visible) {
+            ++mOut.culledLights;
+            continue;
+        }
+        mPointCandidates.push_back({i, visible, glm::length(position - in.frame.cameraPosition)});
+    }
+    const size_t budget = size_t(std::max(in.settings.maxPointShadows, 0));
+    if (mPointCandidates.size() > budget) {
+        // Without --no-skip the invisible ones are already gone; with it they come last, so both
+        // pick the same visible lights. std::sort: the key is unique (the light index).
+        std::sort(mPointCandidates.begin(), mPointCandidates.end(),
+                  [](const PointCandidate& a, const PointCandidate& b) {
+                      if (a.visible != b.visible)
+                          return a.visible;
+                      if (a.distance != b.distance)
+                          return a.distance < b.distance;
+                      return a.light < b.light;
+                  });
+        mOut.droppedLights += mPointCandidates.size() - budget;
+        mPointCandidates.resize(budget);
+    }
+    for (const PointCandidate& candidate : mPointCandidates)
+        mPointShadow[candidate.light] = 1;
+    return mPointCandidates.size();
+}
+
 const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     DebugGroup group("Shadow Pass");
     Outputs& out = mOut;
     out.shadows.assign(in.lights.size(), LightShadow{});
     out.maps2D.clear();
     out.cubes.clear();
+    out.cubeArray = 0;
+    out.cubeArrayLayers = 0;
     out.droppedLights = out.culledLights = 0;
     out.mapsRendered = out.mapsReused = out.depthRenders = out.draws = out.programSwitches = 0;
+    out.cascades = CascadeLookup{};
     mCurrentProgram = nullptr;
     out.sampler = in.settings.pcf == PcfMode::Hardware2x2 || in.settings.pcf == PcfMode::Poisson
                       ? mLinearSampler.id()
@@ -276,18 +435,49 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     updateCasters(in.draws);
     if (in.deformation && in.draws.anyDeformed)
         in.deformation->bindFrame();
-    size_t next2D = 0, nextCube = 0;
-    for (size_t i = 0; i < in.lights.size(); ++i) {
-        // An invalid id is the renderer's default light, which always casts.
+    const size_t pointShadows = selectPointShadows(in, viewBounds);
+    const bool cubeArray = pointShadows > MAX_SHADOW_CUBES;
+    if (cubeArray) {
+        int largest = 1;
+        for (size_t i = 0; i < in.lights.size(); ++i) {
+            const LightId id = in.lightIds[i];
+            if (mPointShadow[i])
+                largest =
+                    std::max(largest, in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX));
+        }
+        reserveCubeArray(pointShadows, std::clamp(largest, 1, 8192));
+        out.cubeArray = mCubeArray.texture.id();
+        out.cubeArrayLayers = pointShadows;
+    }
+    // An invalid id is the renderer's default light, which always casts.
+    auto casts = [&](size_t i) {
         const LightId id = in.lightIds[i];
-        if (id.valid() && !in.scene.lights[id.index()].castsShadows)
+        return !id.valid() || in.scene.lights[id.index()].castsShadows;
+    };
+    // With cascades the first casting directional light goes first, so it gets 2D slot 0.
+    size_t cascaded = SIZE_MAX;
+    for (size_t i = 0; in.settings.cascades > 1 && cascaded == SIZE_MAX && i < in.lights.size();
+         ++i) {
+        if (in.lights[i].type == LightType::Directional && casts(i))
+            cascaded = i;
+    }
+    if (cascaded == SIZE_MAX && mCascadeAtlas.texture)
+        mCascadeAtlas = CascadeAtlas{}; // cascades turned off: free the atlas
+    size_t next2D = 0, nextCube = 0;
+    for (size_t k = 0; k < in.lights.size(); ++k) {
+        const size_t i = cascaded == SIZE_MAX ? k : k == 0 ? cascaded : k <= cascaded ? k - 1 : k;
+        const LightId id = in.lightIds[i];
+        if (!casts(i))
             continue;
         const PhongLight& phong = in.lights[i];
+        // Point lights: selectPointShadows() chose them (and counted the rest).
+        if (phong.type == LightType::Point && !mPointShadow[i])
+            continue;
         // Beyond its range a light adds exactly nothing (the range window is 0 there), so one
         // whose range sphere misses the view frustum's bounds shadows no visible pixel. The
         // sphere grows by 1% so float rounding in the shader cannot light a pixel the test
         // called unlit.
-        if (in.skipUnneededWork && phong.type != LightType::Directional && phong.range > 0.0f &&
+        if (in.skipUnneededWork && phong.type == LightType::Spot && phong.range > 0.0f &&
             !sphereTouchesBox(glm::dvec3(phong.position), double(phong.range) * 1.01, viewBounds)) {
             ++out.culledLights;
             continue;
@@ -300,35 +490,44 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
         // normal keeps every tap of the kernel in front of its own surface (normalOffset >= 1).
         const double texelOffset = in.settings.normalOffset * filterReach(in.settings);
         if (phong.type == LightType::Point) {
-            if (nextCube >= MAX_SHADOW_CUBES) {
-                ++out.droppedLights;
-                continue;
-            }
             const glm::dvec3 position(phong.position);
             glm::dvec2 range = depthRangeAround(position, in.draws.casterBounds);
             if (phong.range > 0.0f)
                 range.y = std::min(range.y, double(phong.range));
             range.x = std::min(range.x, range.y * 0.5);
-            const auto faces = cubeShadowFaces(position, range.x, range.y, size);
-            DepthMap& depthMap = map(mCubes, nextCube, size, true);
+            const int faceSize = cubeArray ? mCubeArray.size : size;
+            const auto faces = cubeShadowFaces(position, range.x, range.y, faceSize);
+            DepthMap& depthMap =
+                cubeArray ? mCubeArray.layers[nextCube] : map(mCubes, nextCube, size, true);
             const MapKey key{
                 faces[0].viewProjection(),  range.x,          range.y, in.settings.slopeBias,
                 in.settings.slopeBiasUnits, mCasterGeneration};
             if (needsRender(depthMap, key, in.skipUnneededWork)) {
+                // The six faces fill the cube of half-side far around the light (with a margin).
+                const glm::dvec3 reach(range.y * 1.01);
+                const Aabb cubeReach{position - reach, position + reach};
                 for (size_t face = 0; face < 6; ++face)
                     renderDepth(in.gpuScene, in.draws, faces[face].viewProjection(),
-                                depthMap.framebuffers[face].id(), size, in.skipUnneededWork);
+                                depthMap.framebuffers[face].id(), faceSize, in.skipUnneededWork,
+                                &cubeReach);
             }
             shadow.slot = int(nextCube++);
             shadow.cube = true;
             shadow.normalOffset = float(texelOffset * faces[0].texelWorldSize);
             shadow.nearPlane = float(range.x);
             shadow.farPlane = float(range.y);
-            out.cubes.push_back(depthMap.texture.id());
+            if (!cubeArray)
+                out.cubes.push_back(depthMap.texture.id());
             continue;
         }
         if (next2D >= MAX_SHADOW_MAPS_2D) {
             ++out.droppedLights;
+            continue;
+        }
+        if (i == cascaded) {
+            out.cascades = renderCascades(in, phong, size, texelOffset, shadow);
+            shadow.slot = int(next2D++);
+            out.maps2D.push_back(mCascadeAtlas.texture.id());
             continue;
         }
         ShadowProjection projection;
