@@ -6,6 +6,7 @@ add_executable(penumbra-bench
     BlurFront.cpp
     BenchmarkRun.cpp
     CascadeTable.cpp
+    CityLightLists.cpp
     CityTables.cpp
     QualityProbe.cpp
 )
