@@ -320,34 +320,53 @@ void plot(const Chart& chart, const std::filesystem::path& png) {
 
 } // namespace
 
-int runBenchmark(const BenchOptions& options) {
-    std::string error;
-    auto context = EglContext::tryCreate({.deviceIndex = options.device}, error);
-    if (!context || !(error = loadGlFunctions()).empty()) {
-        std::cerr << "penumbra-bench: " << error << "\n";
-        return 1;
+namespace {
+
+const std::vector<std::string> kSummaryColumns = {
+    "knob",       "value",      "shadow_ms", "main_ms", "blur_ms",           "gpu_ms",
+    "gpu_p10_ms", "gpu_p90_ms", "wall_ms",   "ratio",   "misclassified_pct", "shadow_rmse",
+    "psnr_db"};
+const std::vector<std::string> kScalingColumns = {
+    "scene",   "value",   "lights",     "triangles", "width",      "height",     "shadow_ms",
+    "main_ms", "blur_ms", "display_ms", "gpu_ms",    "gpu_p10_ms", "gpu_p90_ms", "wall_ms"};
+
+// What every section adds to: the result table (through Run) and the Markdown report.
+struct Session {
+    const BenchOptions& options;
+    Renderer& renderer;
+    Run run;
+    std::ostringstream markdown;
+
+    Session(const BenchOptions& o, Renderer& r) : options(o), renderer(r), run(o, r) {}
+
+    // A Markdown heading and the section's rows (the last rows.size() measured).
+    void writeSection(const std::string& heading, const std::vector<Run::Row>& rows,
+                      const std::vector<std::string>& columns) {
+        markdown << "\n### " << heading << "\n\n";
+        run.writeLastRows(markdown, rows.size(), columns);
     }
+};
+
+// Prints what is wrong and returns false when the output folder cannot be made or the sample
+// folder does not exist.
+bool checkFolders(const BenchOptions& options) {
     std::error_code ec;
     std::filesystem::create_directories(options.output, ec);
     if (ec) {
         std::cerr << "penumbra-bench: cannot create " << options.output.string() << ": "
                   << ec.message() << "\n";
-        return 1;
+        return false;
     }
     if (!options.samples.empty() && !std::filesystem::is_directory(options.samples)) {
         std::cerr << "penumbra-bench: the sample folder " << options.samples.string()
                   << " does not exist\n";
-        return 1;
+        return false;
     }
-    const std::string rendererName = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    const std::string glVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    std::cout << "renderer: " << rendererName << " (" << glVersion << ")\n";
+    return true;
+}
 
-    Renderer renderer;
-    if (options.cityTables)
-        return runCityTables(options, renderer);
-    Run run(options, renderer);
-    std::ostringstream markdown;
+void writeReportHeader(std::ostream& markdown, const BenchOptions& options,
+                       const std::string& rendererName, const std::string& glVersion) {
     markdown << "# penumbra-bench results\n\nRenderer: `" << rendererName << "`, OpenGL `"
              << glVersion << "`. " << options.width << "x" << options.height << ", "
              << options.warmupFrames << " warm-up + " << options.frames
@@ -355,241 +374,307 @@ int runBenchmark(const BenchOptions& options) {
              << options.fps << " fps, motion-blur reference K = " << options.accumulationFrames
              << ". Times are medians (GPU: timestamp queries per "
              << "pass; ratio: frame GPU time over the plain Phong frame of the same scene).\n";
+}
 
-    const std::vector<std::string> summaryColumns = {
-        "knob",       "value",      "shadow_ms", "main_ms", "blur_ms",           "gpu_ms",
-        "gpu_p10_ms", "gpu_p90_ms", "wall_ms",   "ratio",   "misclassified_pct", "shadow_rmse",
-        "psnr_db"};
-    auto writeSection = [&](const std::string& heading, const std::vector<Run::Row>& rows,
-                            const std::vector<std::string>& columns) {
-        markdown << "\n### " << heading << "\n\n";
-        run.writeLastRows(markdown, rows.size(), columns);
+// One knob at a time around the defaults, with the shadow and blur Pareto charts.
+void sweepKnobs(Session& session, BenchScene& bench, QualityProbe& probe, double baselineGpu) {
+    const BenchOptions& options = session.options;
+    std::vector<Run::Row> rows;
+    for (const BenchConfig& config : knobSweep(session.run.base())) {
+        if (options.smoke && config.knob != "defaults" && config.value != "shutter")
+            continue;
+        rows.push_back(session.run.measure(bench, config, &probe, baselineGpu));
+    }
+    session.writeSection("Knob sweep (one knob at a time around the defaults)", rows,
+                         kSummaryColumns);
+    plot(paretoChart("Shadows: " + bench.name, "misclassified pixels (%)", rows, misclassified,
+                     false, {"shadows", "depth"}),
+         options.output / ("pareto-shadows-" + bench.name + ".png"));
+    plot(paretoChart("Motion blur: " + bench.name, "PSNR vs accumulated reference (dB)", rows, psnr,
+                     true, {"motionBlur"}),
+         options.output / ("pareto-blur-" + bench.name + ".png"));
+}
+
+// The bundled scene only: the candidates the presets were chosen from, with their charts.
+void measurePresetCandidates(Session& session, BenchScene& bench, QualityProbe& probe,
+                             double baselineGpu) {
+    std::vector<Run::Row> rows;
+    for (const BenchConfig& config : presetCandidates(session.run.base()))
+        rows.push_back(session.run.measure(bench, config, &probe, baselineGpu));
+    session.writeSection("Preset candidates (map size / PCF / blur samples)", rows,
+                         kSummaryColumns);
+    plot(paretoChart("Preset candidates (bundled scene): shadows", "misclassified pixels (%)", rows,
+                     misclassified, false, {}),
+         session.options.output / "pareto-candidates-shadows.png");
+    plot(paretoChart("Preset candidates (bundled scene): blur", "PSNR (dB)", rows, psnr, true, {}),
+         session.options.output / "pareto-candidates-blur.png");
+}
+
+// The target for the balanced preset on the bundled scene, in the report and on stdout.
+void reportBalancedTarget(Session& session, const Run::Row& balanced) {
+    const bool met = balanced.ratio <= 1.5 && balanced.quality.misclassifiedPercent <= 0.5 &&
+                     balanced.quality.psnrDb >= 38.0;
+    session.markdown << "\nBalanced-preset target (frame <= 1.5x plain Phong, <= 0.5% "
+                        "misclassified, >= 38 dB): **"
+                     << (met ? "met" : "not met") << "** (x" << formatNumber(balanced.ratio, 2)
+                     << ", " << formatNumber(balanced.quality.misclassifiedPercent, 3) << "%, "
+                     << formatNumber(balanced.quality.psnrDb, 1) << " dB).\n";
+    std::cout << "balanced target " << (met ? "met" : "not met") << "\n";
+}
+
+void measurePresets(Session& session, BenchScene& bench, QualityProbe& probe, double baselineGpu) {
+    if (bench.name == "demo")
+        measurePresetCandidates(session, bench, probe, baselineGpu);
+    // llvmpipe's speed drifts by 10-20% over a long run: the presets are read against a
+    // baseline measured again right before them.
+    const RenderSettings base = session.run.base();
+    std::vector<Run::Row> rows;
+    rows.push_back(session.run.measure(
+        bench, {"preset", "effects", "off (plain Phong, again)", baselineSettings(base)}, &probe,
+        0.0));
+    const double presetBaseline = rows.front().measurement.gpuTotal.median;
+    for (const BenchConfig& config : namedPresets(base))
+        rows.push_back(session.run.measure(bench, config, &probe, presetBaseline));
+    session.writeSection("Presets (ratio: to the plain Phong frame measured just before)", rows,
+                         kSummaryColumns);
+    if (bench.name == "demo")
+        reportBalancedTarget(session, rows[2]);
+}
+
+// Still frames with and without skipping unneeded work, with and without a casting light.
+// Ratios here are to the bare main pass on a still frame (the first row).
+void measureWorkSkipping(Session& session, BenchScene& bench) {
+    const RenderSettings base = session.run.base();
+    std::vector<Run::Row> rows;
+    auto still = [&](std::string knob, std::string value, RenderSettings settings,
+                     double reference) {
+        BenchConfig config{"skipping", std::move(knob), std::move(value), settings};
+        config.moving = false;
+        config.measureQuality = false;
+        rows.push_back(session.run.measure(bench, config, nullptr, reference));
+        return rows.back().measurement.gpuTotal.median;
     };
-
-    for (const std::string& name : options.scenes) {
-        auto bench = loadScene(name, options, error);
-        if (!bench) {
-            std::cerr << "penumbra-bench: scene " << name << ": " << error << "\n";
-            return 1;
-        }
-        std::cout << "scene " << name << ": " << bench->description << "\n";
-        markdown << "\n## Scene `" << name << "`: " << bench->description << "\n";
-        renderer.forgetScene();
-        QualityProbe probe(renderer, bench->scene, bench->camera,
-                           {options.time, options.fps, options.accumulationFrames});
-        const RenderSettings base = run.base();
-        const Run::Row baseline = run.measure(
-            *bench, {"baseline", "effects", "off (plain Phong)", baselineSettings(base)}, &probe,
-            0.0);
-        const double baselineGpu = baseline.measurement.gpuTotal.median;
-
-        std::vector<Run::Row> rows;
-        if (wants(options.sections, "sweep")) {
-            rows.clear();
-            for (const BenchConfig& config : knobSweep(base)) {
-                if (options.smoke && config.knob != "defaults" && config.value != "shutter")
-                    continue;
-                rows.push_back(run.measure(*bench, config, &probe, baselineGpu));
-            }
-            writeSection("Knob sweep (one knob at a time around the defaults)", rows,
-                         summaryColumns);
-            plot(paretoChart("Shadows: " + name, "misclassified pixels (%)", rows, misclassified,
-                             false, {"shadows", "depth"}),
-                 options.output / ("pareto-shadows-" + name + ".png"));
-            plot(paretoChart("Motion blur: " + name, "PSNR vs accumulated reference (dB)", rows,
-                             psnr, true, {"motionBlur"}),
-                 options.output / ("pareto-blur-" + name + ".png"));
-        }
-        if (wants(options.sections, "presets")) {
-            if (name == "demo") {
-                rows.clear();
-                for (const BenchConfig& config : presetCandidates(base))
-                    rows.push_back(run.measure(*bench, config, &probe, baselineGpu));
-                writeSection("Preset candidates (map size / PCF / blur samples)", rows,
-                             summaryColumns);
-                plot(paretoChart("Preset candidates (bundled scene): shadows",
-                                 "misclassified pixels (%)", rows, misclassified, false, {}),
-                     options.output / "pareto-candidates-shadows.png");
-                plot(paretoChart("Preset candidates (bundled scene): blur", "PSNR (dB)", rows, psnr,
-                                 true, {}),
-                     options.output / "pareto-candidates-blur.png");
-            }
-            // llvmpipe's speed drifts by 10-20% over a long run: the presets are read against a
-            // baseline measured again right before them.
-            rows.clear();
-            rows.push_back(run.measure(
-                *bench, {"preset", "effects", "off (plain Phong, again)", baselineSettings(base)},
-                &probe, 0.0));
-            const double presetBaseline = rows.front().measurement.gpuTotal.median;
-            for (const BenchConfig& config : namedPresets(base))
-                rows.push_back(run.measure(*bench, config, &probe, presetBaseline));
-            writeSection("Presets (ratio: to the plain Phong frame measured just before)", rows,
-                         summaryColumns);
-            if (name == "demo") {
-                // The target for the balanced preset on the bundled scene.
-                const Run::Row& balanced = rows[2];
-                const bool met = balanced.ratio <= 1.5 &&
-                                 balanced.quality.misclassifiedPercent <= 0.5 &&
-                                 balanced.quality.psnrDb >= 38.0;
-                markdown << "\nBalanced-preset target (frame <= 1.5x plain Phong, <= 0.5% "
-                            "misclassified, >= 38 dB): **"
-                         << (met ? "met" : "not met") << "** (x" << formatNumber(balanced.ratio, 2)
-                         << ", " << formatNumber(balanced.quality.misclassifiedPercent, 3) << "%, "
-                         << formatNumber(balanced.quality.psnrDb, 1) << " dB).\n";
-                std::cout << "balanced target " << (met ? "met" : "not met") << "\n";
-            }
-        }
-        if (wants(options.sections, "skipping")) {
-            // Ratios here are to the bare main pass on a still frame (the first row).
-            rows.clear();
-            auto still = [&](std::string knob, std::string value, RenderSettings settings,
-                             double reference) {
-                BenchConfig config{"skipping", std::move(knob), std::move(value), settings};
-                config.moving = false;
-                config.measureQuality = false;
-                rows.push_back(run.measure(*bench, config, nullptr, reference));
-                return rows.back().measurement.gpuTotal.median;
-            };
-            RenderSettings noSkipping = base;
-            noSkipping.skipUnneededWork = false;
-            const double bare = still("main pass alone", "still frame", baselineSettings(base), 0);
-            still("all effects, skipping on", "still frame", base, bare);
-            still("all effects, skipping off", "still frame", noSkipping, bare);
-            std::vector<bool> casts;
-            for (Light& light : bench->scene.lights) {
-                casts.push_back(light.castsShadows);
-                light.castsShadows = false;
-            }
-            RenderSettings noDefaultLight = base;
-            noDefaultLight.defaultLight = false; // a scene without lights stays without
-            renderer.forgetScene();
-            // The no-caster frame runs exactly the bare frame's passes, so its ratio is all
-            // drift unless the bare frame is measured again right before it (llvmpipe's speed
-            // drifts by 10-20% over a run).
-            const double bareAgain =
-                still("main pass alone, again", "still frame", baselineSettings(base), 0);
-            still("all effects, skipping on", "no casting light, still", noDefaultLight, bareAgain);
-            RenderSettings noDefaultLightNoSkipping = noDefaultLight;
-            noDefaultLightNoSkipping.skipUnneededWork = false;
-            still("all effects, skipping off", "no casting light, still", noDefaultLightNoSkipping,
-                  bareAgain);
-            for (size_t i = 0; i < casts.size(); ++i)
-                bench->scene.lights[i].castsShadows = casts[i];
-            renderer.forgetScene();
-            writeSection("Work skipping (ratio: to the bare main pass on the same still frame, "
+    RenderSettings noSkipping = base;
+    noSkipping.skipUnneededWork = false;
+    const double bare = still("main pass alone", "still frame", baselineSettings(base), 0);
+    still("all effects, skipping on", "still frame", base, bare);
+    still("all effects, skipping off", "still frame", noSkipping, bare);
+    std::vector<bool> casts;
+    for (Light& light : bench.scene.lights) {
+        casts.push_back(light.castsShadows);
+        light.castsShadows = false;
+    }
+    RenderSettings noDefaultLight = base;
+    noDefaultLight.defaultLight = false; // a scene without lights stays without
+    session.renderer.forgetScene();
+    // The no-caster frame runs exactly the bare frame's passes, so its ratio is all
+    // drift unless the bare frame is measured again right before it (llvmpipe's speed
+    // drifts by 10-20% over a run).
+    const double bareAgain =
+        still("main pass alone, again", "still frame", baselineSettings(base), 0);
+    still("all effects, skipping on", "no casting light, still", noDefaultLight, bareAgain);
+    RenderSettings noDefaultLightNoSkipping = noDefaultLight;
+    noDefaultLightNoSkipping.skipUnneededWork = false;
+    still("all effects, skipping off", "no casting light, still", noDefaultLightNoSkipping,
+          bareAgain);
+    for (size_t i = 0; i < casts.size(); ++i)
+        bench.scene.lights[i].castsShadows = casts[i];
+    session.renderer.forgetScene();
+    session.writeSection("Work skipping (ratio: to the bare main pass on the same still frame, "
                          "measured again before the no-caster rows)",
                          rows,
                          {"knob", "value", "shadow_ms", "main_ms", "blur_ms", "display_ms",
                           "gpu_ms", "wall_ms", "ratio", "frame_over_main", "shadow_maps_rendered",
                           "blur_ran", "allocs_per_frame"});
-        }
+}
+
+// Every per-scene section the options ask for, after the scene's plain Phong baseline. Prints
+// what failed and returns false when the scene does not load.
+bool benchmarkScene(Session& session, const std::string& name) {
+    const BenchOptions& options = session.options;
+    std::string error;
+    auto bench = loadScene(name, options, error);
+    if (!bench) {
+        std::cerr << "penumbra-bench: scene " << name << ": " << error << "\n";
+        return false;
     }
+    std::cout << "scene " << name << ": " << bench->description << "\n";
+    session.markdown << "\n## Scene `" << name << "`: " << bench->description << "\n";
+    session.renderer.forgetScene();
+    QualityProbe probe(session.renderer, bench->scene, bench->camera,
+                       {options.time, options.fps, options.accumulationFrames});
+    const Run::Row baseline = session.run.measure(
+        *bench, {"baseline", "effects", "off (plain Phong)", baselineSettings(session.run.base())},
+        &probe, 0.0);
+    const double baselineGpu = baseline.measurement.gpuTotal.median;
+    if (wants(options.sections, "sweep"))
+        sweepKnobs(session, *bench, probe, baselineGpu);
+    if (wants(options.sections, "presets"))
+        measurePresets(session, *bench, probe, baselineGpu);
+    if (wants(options.sections, "skipping"))
+        measureWorkSkipping(session, *bench);
+    return true;
+}
 
-    if (wants(options.sections, "scaling")) {
-        markdown << "\n## Scaling (defaults, moving frames)\n";
-        auto scalingChart = [&](const std::string& title, const std::string& xLabel,
-                                const std::vector<std::pair<double, Measurement>>& points) {
-            Chart chart;
-            chart.title = title;
-            chart.xLabel = xLabel;
-            chart.yLabel = "GPU ms per frame (median)";
-            chart.logX = chart.logY = true;
-            // The blur is gathered inside the display pass (MotionBlurSettings::fuseWithDisplay).
-            for (const char* pass : {"shadow", "main", "display"}) {
-                ChartSeries series{
-                    std::string(pass) == "display" ? "display + blur" : pass, {}, true, false};
-                for (const auto& [x, m] : points) {
-                    if (m.passTime(pass).median > 0.0)
-                        series.points.push_back({x, m.passTime(pass).median, ""});
-                }
-                chart.series.push_back(series);
-            }
-            ChartSeries total{"frame", {}, true, false};
-            for (const auto& [x, m] : points)
-                total.points.push_back({x, m.gpuTotal.median, ""});
-            chart.series.push_back(total);
-            return chart;
-        };
-        const std::vector<std::string> scalingColumns = {
-            "scene",  "value",      "lights",     "triangles", "width",
-            "height", "shadow_ms",  "main_ms",    "blur_ms",   "display_ms",
-            "gpu_ms", "gpu_p10_ms", "gpu_p90_ms", "wall_ms"};
-
-        std::vector<std::pair<double, Measurement>> points;
-        std::vector<Run::Row> rows;
-        for (size_t lights : {1, 2, 4, 8, 16, 32, 64}) {
-            auto bench = loadScene("demo", options, error);
-            if (!bench) {
-                std::cerr << "penumbra-bench: " << error << "\n";
-                return 1;
-            }
-            addLightRing(bench->scene, lights);
-            renderer.forgetScene();
-            BenchConfig config{"scaling-lights", "ring lights", std::to_string(lights), run.base()};
-            config.measureQuality = false;
-            rows.push_back(run.measure(*bench, config, nullptr, 0.0));
-            points.emplace_back(double(rows.back().measurement.lastFrame.lightCount),
-                                rows.back().measurement);
+// GPU time per pass and per frame against `xLabel`, both axes logarithmic.
+Chart scalingChart(const std::string& title, const std::string& xLabel,
+                   const std::vector<std::pair<double, Measurement>>& points) {
+    Chart chart;
+    chart.title = title;
+    chart.xLabel = xLabel;
+    chart.yLabel = "GPU ms per frame (median)";
+    chart.logX = chart.logY = true;
+    // The blur is gathered inside the display pass (MotionBlurSettings::fuseWithDisplay).
+    for (const char* pass : {"shadow", "main", "display"}) {
+        ChartSeries series{
+            std::string(pass) == "display" ? "display + blur" : pass, {}, true, false};
+        for (const auto& [x, m] : points) {
+            if (m.passTime(pass).median > 0.0)
+                series.points.push_back({x, m.passTime(pass).median, ""});
         }
-        markdown << "\n### Lights (the bundled scene's 2 shadowed lights plus a ring of "
-                    "unshadowed point lights)\n\n";
-        run.writeLastRows(markdown, rows.size(), scalingColumns);
-        plot(scalingChart("Cost against lights (bundled scene)", "lights", points),
-             options.output / "scaling-lights.png");
-
-        if (!options.samples.empty()) {
-            points.clear();
-            rows.clear();
-            for (size_t budget : {10'000, 30'000, 100'000, 300'000, 1'000'000}) {
-                BenchOptions sized = options;
-                sized.stressTriangles = budget;
-                auto bench = loadScene("stress", sized, error);
-                if (!bench) {
-                    std::cerr << "penumbra-bench: " << error << "\n";
-                    return 1;
-                }
-                renderer.forgetScene();
-                BenchConfig config{"scaling-triangles", "triangle budget", std::to_string(budget),
-                                   run.base()};
-                config.measureQuality = false;
-                rows.push_back(run.measure(*bench, config, nullptr, 0.0));
-                points.emplace_back(double(bench->scene.triangleCount()), rows.back().measurement);
-            }
-            markdown << "\n### Triangles (the stress grid at several budgets)\n\n";
-            run.writeLastRows(markdown, rows.size(), scalingColumns);
-            plot(scalingChart("Cost against triangles (stress grid)", "triangles", points),
-                 options.output / "scaling-triangles.png");
-        }
-
-        points.clear();
-        rows.clear();
-        auto bench = loadScene("demo", options, error);
-        renderer.forgetScene();
-        for (const auto& [w, h] : std::vector<std::pair<int, int>>{
-                 {640, 360}, {1280, 720}, {1920, 1080}, {3840, 2160}}) {
-            BenchConfig config{"scaling-resolution", "resolution",
-                               std::to_string(w) + "x" + std::to_string(h), run.base()};
-            config.settings.width = w;
-            config.settings.height = h;
-            config.measureQuality = false;
-            rows.push_back(run.measure(*bench, config, nullptr, 0.0));
-            points.emplace_back(double(w) * double(h), rows.back().measurement);
-        }
-        markdown << "\n### Resolution (the bundled scene)\n\n";
-        run.writeLastRows(markdown, rows.size(), scalingColumns);
-        plot(scalingChart("Cost against resolution (bundled scene)", "pixels", points),
-             options.output / "scaling-resolution.png");
+        chart.series.push_back(series);
     }
+    ChartSeries total{"frame", {}, true, false};
+    for (const auto& [x, m] : points)
+        total.points.push_back({x, m.gpuTotal.median, ""});
+    chart.series.push_back(total);
+    return chart;
+}
 
-    const std::filesystem::path csv = options.output / "results.csv";
+// The rows and chart of one scaling table.
+void writeScaling(Session& session, const std::string& heading, const std::vector<Run::Row>& rows,
+                  const Chart& chart, const std::string& png) {
+    session.markdown << "\n### " << heading << "\n\n";
+    session.run.writeLastRows(session.markdown, rows.size(), kScalingColumns);
+    plot(chart, session.options.output / png);
+}
+
+bool measureLightScaling(Session& session) {
+    std::vector<std::pair<double, Measurement>> points;
+    std::vector<Run::Row> rows;
+    for (size_t lights : {1, 2, 4, 8, 16, 32, 64}) {
+        std::string error;
+        auto bench = loadScene("demo", session.options, error);
+        if (!bench) {
+            std::cerr << "penumbra-bench: " << error << "\n";
+            return false;
+        }
+        addLightRing(bench->scene, lights);
+        session.renderer.forgetScene();
+        BenchConfig config{"scaling-lights", "ring lights", std::to_string(lights),
+                           session.run.base()};
+        config.measureQuality = false;
+        rows.push_back(session.run.measure(*bench, config, nullptr, 0.0));
+        points.emplace_back(double(rows.back().measurement.lastFrame.lightCount),
+                            rows.back().measurement);
+    }
+    writeScaling(session,
+                 "Lights (the bundled scene's 2 shadowed lights plus a ring of unshadowed point "
+                 "lights)",
+                 rows, scalingChart("Cost against lights (bundled scene)", "lights", points),
+                 "scaling-lights.png");
+    return true;
+}
+
+bool measureTriangleScaling(Session& session) {
+    std::vector<std::pair<double, Measurement>> points;
+    std::vector<Run::Row> rows;
+    for (size_t budget : {10'000, 30'000, 100'000, 300'000, 1'000'000}) {
+        BenchOptions sized = session.options;
+        sized.stressTriangles = budget;
+        std::string error;
+        auto bench = loadScene("stress", sized, error);
+        if (!bench) {
+            std::cerr << "penumbra-bench: " << error << "\n";
+            return false;
+        }
+        session.renderer.forgetScene();
+        BenchConfig config{"scaling-triangles", "triangle budget", std::to_string(budget),
+                           session.run.base()};
+        config.measureQuality = false;
+        rows.push_back(session.run.measure(*bench, config, nullptr, 0.0));
+        points.emplace_back(double(bench->scene.triangleCount()), rows.back().measurement);
+    }
+    writeScaling(session, "Triangles (the stress grid at several budgets)", rows,
+                 scalingChart("Cost against triangles (stress grid)", "triangles", points),
+                 "scaling-triangles.png");
+    return true;
+}
+
+bool measureResolutionScaling(Session& session) {
+    std::vector<std::pair<double, Measurement>> points;
+    std::vector<Run::Row> rows;
+    std::string error;
+    auto bench = loadScene("demo", session.options, error);
+    if (!bench) {
+        std::cerr << "penumbra-bench: " << error << "\n";
+        return false;
+    }
+    session.renderer.forgetScene();
+    for (const auto& [w, h] :
+         std::vector<std::pair<int, int>>{{640, 360}, {1280, 720}, {1920, 1080}, {3840, 2160}}) {
+        BenchConfig config{"scaling-resolution", "resolution",
+                           std::to_string(w) + "x" + std::to_string(h), session.run.base()};
+        config.settings.width = w;
+        config.settings.height = h;
+        config.measureQuality = false;
+        rows.push_back(session.run.measure(*bench, config, nullptr, 0.0));
+        points.emplace_back(double(w) * double(h), rows.back().measurement);
+    }
+    writeScaling(session, "Resolution (the bundled scene)", rows,
+                 scalingChart("Cost against resolution (bundled scene)", "pixels", points),
+                 "scaling-resolution.png");
+    return true;
+}
+
+// Defaults on moving frames against lights, triangles (with the samples only) and resolution.
+bool measureScaling(Session& session) {
+    session.markdown << "\n## Scaling (defaults, moving frames)\n";
+    if (!measureLightScaling(session))
+        return false;
+    if (!session.options.samples.empty() && !measureTriangleScaling(session))
+        return false;
+    return measureResolutionScaling(session);
+}
+
+void writeResults(Session& session) {
+    const std::filesystem::path csv = session.options.output / "results.csv";
     std::ofstream(csv) << [&] {
         std::ostringstream out;
-        run.table().writeCsv(out);
+        session.run.table().writeCsv(out);
         return out.str();
     }();
-    std::ofstream(options.output / "results.md") << markdown.str();
-    std::cout << "wrote " << csv.string() << " and " << (options.output / "results.md").string()
-              << "\n";
+    const std::filesystem::path md = session.options.output / "results.md";
+    std::ofstream(md) << session.markdown.str();
+    std::cout << "wrote " << csv.string() << " and " << md.string() << "\n";
+}
+
+} // namespace
+
+int runBenchmark(const BenchOptions& options) {
+    std::string error;
+    auto context = EglContext::tryCreate({.deviceIndex = options.device}, error);
+    if (!context || !(error = loadGlFunctions()).empty()) {
+        std::cerr << "penumbra-bench: " << error << "\n";
+        return 1;
+    }
+    if (!checkFolders(options))
+        return 1;
+    const std::string rendererName = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string glVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    std::cout << "renderer: " << rendererName << " (" << glVersion << ")\n";
+
+    Renderer renderer;
+    if (options.cityTables)
+        return runCityTables(options, renderer);
+    Session session(options, renderer);
+    writeReportHeader(session.markdown, options, rendererName, glVersion);
+    for (const std::string& name : options.scenes)
+        if (!benchmarkScene(session, name))
+            return 1;
+    if (wants(options.sections, "scaling") && !measureScaling(session))
+        return 1;
+    writeResults(session);
     return 0;
 }
 
