@@ -4,7 +4,8 @@
 #   PREFIX/include/penumbra/{scenegraph,render,shaders/common}/...
 #   PREFIX/lib/libscenegraph.a, librender*.a
 #   PREFIX/lib/cmake/Penumbra/                   find_package(Penumbra): Penumbra::scenegraph,
-#                                                Penumbra::render, penumbra_add_scene_suite()
+#                                                Penumbra::render, Penumbra::render_image,
+#                                                penumbra_add_scene_suite()
 # and `cpack -G DEB` (in the build folder) packs the same tree into a Debian package.
 include(CMakePackageConfigHelpers)
 
@@ -13,7 +14,7 @@ set(penumbra_data_dir "${CMAKE_INSTALL_DATADIR}/penumbra")
 
 set(penumbra_libraries scenegraph)
 if(PENUMBRA_BUILD_RENDERER)
-    list(APPEND penumbra_libraries render_core render_platform render)
+    list(APPEND penumbra_libraries render_image render_core render_platform render)
 endif()
 foreach(library IN LISTS penumbra_libraries)
     set_target_properties(${library} PROPERTIES EXPORT_NAME ${library})

@@ -10,9 +10,9 @@
 // Sub-frame i of K is at open + (i + 0.5) (close - open) / K, the interval centred on t as in
 // render/core/ShutterMotion.h. docs/references.md has the convention and the measured error.
 
-#include "render/Image.h"
 #include "render/core/CameraView.h"
 #include "render/core/RenderSettings.h"
+#include "render/image/Image.h"
 
 #include <functional>
 

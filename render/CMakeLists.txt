@@ -1,7 +1,10 @@
-# The renderer. Three libraries, so each dependency edge is visible on the link line:
+# The renderer. Four libraries, so each dependency edge is visible on the link line:
+#   render_image     GL-free images: RGBA types and image files (OpenImageIO), in image/
 #   render_core      GL-free helpers (shader text with #include/#line, settings, framing math)
 #   render_platform  GL contexts (EGL headless, GLFW windowed) and GLEW entry-point loading
 #   render           GL objects, passes and the Renderer; depends on scenegraph and render_core
+add_subdirectory(image)
+
 add_library(render_core
     core/CameraView.cpp
     core/PeerComparison.cpp
@@ -16,7 +19,7 @@ add_library(render_core
 )
 target_include_directories(render_core PUBLIC
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>" "$<INSTALL_INTERFACE:${PENUMBRA_INSTALL_INCLUDEDIR}>")
-target_link_libraries(render_core PUBLIC scenegraph)
+target_link_libraries(render_core PUBLIC render_image scenegraph)
 
 add_library(render_platform
     platform/EglContext.cpp
@@ -42,7 +45,6 @@ add_library(render
     DeformationBuffers.cpp
     DrawList.cpp
     GpuScene.cpp
-    ImageIo.cpp
     AccumulationReference.cpp
     Renderer.cpp
     RenderTargets.cpp
@@ -50,8 +52,7 @@ add_library(render
 target_include_directories(render PUBLIC
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>" "$<INSTALL_INTERFACE:${PENUMBRA_INSTALL_INCLUDEDIR}>")
 target_link_libraries(render
-    PUBLIC render_core render_platform scenegraph GLEW::GLEW OpenGL::OpenGL
-    PRIVATE OpenImageIO::OpenImageIO)
+    PUBLIC render_core render_image render_platform scenegraph GLEW::GLEW OpenGL::OpenGL)
 # Where ShaderLibrary looks when the caller gives no folder (the source tree's shaders/).
 target_compile_definitions(render PRIVATE PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}")
 add_subdirectory(sequence) # GL-free: camera sources, frame ranges, image comparison, suites

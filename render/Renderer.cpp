@@ -83,13 +83,10 @@ RgbaImageF readFloat(const GlTexture& texture, int width, int height) {
     RgbaImageF image;
     image.width = width;
     image.height = height;
-    std::vector<float> bottomUp(size_t(width) * height * 4);
-    glGetTextureImage(texture.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(bottomUp.size() * sizeof(float)),
-                      bottomUp.data());
-    image.pixels.resize(bottomUp.size());
-    const size_t row = size_t(width) * 4;
-    for (int y = 0; y < height; ++y)
-        std::copy_n(&bottomUp[size_t(height - 1 - y) * row], row, &image.pixels[size_t(y) * row]);
+    image.pixels.resize(size_t(width) * height * 4);
+    glGetTextureImage(texture.id(), 0, GL_RGBA, GL_FLOAT,
+                      GLsizei(image.pixels.size() * sizeof(float)), image.pixels.data());
+    flipRows(image);
     return image;
 }
 
@@ -315,15 +312,11 @@ RgbaImage8 Renderer::readDisplay() const {
     RgbaImage8 image;
     image.width = mTargets.width();
     image.height = mTargets.height();
-    std::vector<uint8_t> bottomUp(size_t(image.width) * image.height * 4);
+    image.pixels.resize(size_t(image.width) * image.height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(mTargets.display.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(bottomUp.size()),
-                      bottomUp.data());
-    image.pixels.resize(bottomUp.size());
-    const size_t row = size_t(image.width) * 4;
-    for (int y = 0; y < image.height; ++y)
-        std::copy_n(&bottomUp[size_t(image.height - 1 - y) * row], row,
-                    &image.pixels[size_t(y) * row]);
+    glGetTextureImage(mTargets.display.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                      GLsizei(image.pixels.size()), image.pixels.data());
+    flipRows(image);
     return image;
 }
 

@@ -12,7 +12,6 @@
 
 #include "render/FrameTimer.h"
 #include "render/GpuLight.h"
-#include "render/Image.h"
 #include "render/RenderTargets.h"
 #include "render/core/CameraView.h"
 #include "render/core/FrameContext.h"
@@ -20,6 +19,7 @@
 #include "render/core/RenderSettings.h"
 #include "render/core/ShutterMotion.h"
 #include "render/gl/ShaderLibrary.h"
+#include "render/image/Image.h"
 
 #include "scenegraph/PhongMapping.h"
 

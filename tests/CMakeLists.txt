@@ -19,6 +19,7 @@ if(PENUMBRA_BUILD_RENDERER AND PENUMBRA_BUILD_GL_TESTS AND EXISTS "${CMAKE_CURRE
     add_subdirectory(view)
 endif()
 if(PENUMBRA_BUILD_RENDERER)
+    add_subdirectory(image) # GL-free, but render/image is built with the renderer
     add_subdirectory(reference) # GL-free, but render/reference is built with the renderer
 endif()
 if(PENUMBRA_BUILD_RENDERER AND PENUMBRA_BUILD_GL_TESTS)

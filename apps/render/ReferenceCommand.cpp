@@ -1,8 +1,8 @@
 #include "ReferenceCommand.h"
 
 #include "render/AccumulationReference.h"
-#include "render/ImageIo.h"
 #include "render/Renderer.h"
+#include "render/image/ImageIo.h"
 #include "render/reference/ErrorMetrics.h"
 #include "render/reference/ShadowReference.h"
 

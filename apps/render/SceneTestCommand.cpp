@@ -4,7 +4,7 @@
 
 #include "SequenceCommand.h"
 
-#include "render/ImageIo.h"
+#include "render/image/ImageIo.h"
 #include "render/sequence/JUnitReport.h"
 #include "render/sequence/SceneTestSuite.h"
 #include "scenegraph/GltfLoader.h"
@@ -66,7 +66,7 @@ Verdict judge(const RgbaImage8& rendered, const std::filesystem::path& reference
               bool update) {
     Verdict verdict;
     if (update) {
-        if (std::string error = writePng(reference, rendered); !error.empty())
+        if (std::string error = writeImage8(reference, rendered); !error.empty())
             return {SceneTestResult::Outcome::Error, error, ""};
         verdict.details = "updated " + reference.string();
         return verdict;
@@ -80,7 +80,7 @@ Verdict judge(const RgbaImage8& rendered, const std::filesystem::path& reference
         return {SceneTestResult::Outcome::Error, error, ""};
     verdict.details = result->summary();
     if (std::string writeError =
-            writePng(heatMap, differenceHeatMap(rendered, *expected, tolerances.pixelThreshold));
+            writeImage8(heatMap, differenceHeatMap(rendered, *expected, tolerances.pixelThreshold));
         !writeError.empty())
         verdict.details += "; " + writeError;
     else
@@ -105,7 +105,7 @@ int exitCode(SceneTestResult::Outcome outcome) {
 int runCompare(SequenceRenderer& frames, double time, const std::string& output,
                const SceneTestOptions& options) {
     const RenderedFrame frame = frames.renderAt(time);
-    if (std::string error = writePng(output, frame.display); !error.empty()) {
+    if (std::string error = writeImage8(output, frame.display); !error.empty()) {
         std::cerr << "error: " << error << "\n";
         return 2;
     }
@@ -197,7 +197,8 @@ int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
             try {
                 const RenderedFrame frame = frames.renderAt(c.times[i]);
                 const std::filesystem::path render = outDir / (c.fileStem(i) + ".png");
-                if (std::string writeError = writePng(render, frame.display); !writeError.empty())
+                if (std::string writeError = writeImage8(render, frame.display);
+                    !writeError.empty())
                     throw std::runtime_error(writeError);
                 const Verdict verdict =
                     judge(frame.display, c.referenceFor(i), outDir / (c.fileStem(i) + ".diff.png"),

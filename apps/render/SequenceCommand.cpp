@@ -4,7 +4,7 @@
 #include "SequenceRenderer.h"
 #include "VideoEncoder.h"
 
-#include "render/ImageIo.h"
+#include "render/image/ImageIo.h"
 #include "render/sequence/FrameSequence.h"
 #include "scenegraph/CameraPathJson.h"
 

@@ -15,12 +15,12 @@
 #include "SceneTestCommand.h"
 #include "SequenceCommand.h"
 
-#include "render/ImageIo.h"
 #include "render/Renderer.h"
 #include "render/core/CameraView.h"
 #include "render/core/RenderPresets.h"
 #include "render/core/RenderSettings.h"
 #include "render/gl/Program.h"
+#include "render/image/ImageIo.h"
 #include "render/platform/EglContext.h"
 #include "render/platform/GlDebugLog.h"
 #include "render/platform/GlLoader.h"

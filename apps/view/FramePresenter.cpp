@@ -2,8 +2,6 @@
 
 #include <GL/glew.h>
 
-#include <cstring>
-
 namespace penumbra {
 
 void FramePresenter::clear(glm::ivec2 framebufferSize) {
@@ -28,16 +26,12 @@ RgbaImage8 FramePresenter::readWindow(glm::ivec2 framebufferSize) const {
     RgbaImage8 image;
     image.width = framebufferSize.x;
     image.height = framebufferSize.y;
-    const size_t rowBytes = size_t(image.width) * 4;
-    std::vector<uint8_t> bottomUp(rowBytes * size_t(image.height));
+    image.pixels.resize(size_t(image.width) * size_t(image.height) * 4);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
-    image.pixels.resize(bottomUp.size());
-    for (int y = 0; y < image.height; ++y)
-        std::memcpy(&image.pixels[size_t(y) * rowBytes],
-                    &bottomUp[size_t(image.height - 1 - y) * rowBytes], rowBytes);
+    glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    flipRows(image);
     for (size_t i = 3; i < image.pixels.size(); i += 4)
         image.pixels[i] = 255; // the window's alpha is whatever the blending left
     return image;

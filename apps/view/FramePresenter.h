@@ -4,7 +4,7 @@
 // The display image stays on the GPU: one blit from the renderer's display framebuffer into the
 // default framebuffer (no read-back to the CPU and upload per frame).
 
-#include "render/Image.h"
+#include "render/image/Image.h"
 
 #include <glm/glm.hpp>
 

@@ -3,9 +3,9 @@
 #include "ImGuiLayer.h"
 #include "PathCamera.h"
 
-#include "render/ImageIo.h"
 #include "render/Renderer.h"
 #include "render/core/SettingsSchema.h"
+#include "render/image/ImageIo.h"
 #include "render/platform/GlLoader.h"
 #include "render/platform/GlfwContext.h"
 #include "scenegraph/CameraPathJson.h"

@@ -4,7 +4,7 @@
 // the background does not dominate. scripts/compare-threejs.sh prints them for every sample
 // model; tests/gl/PeerComparisonGLTest.cpp keeps a handful within bounds.
 
-#include "render/Image.h"
+#include "render/image/Image.h"
 
 #include <cstdint>
 #include <string>

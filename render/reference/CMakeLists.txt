@@ -7,5 +7,5 @@ add_library(render_reference
 )
 target_include_directories(render_reference PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(render_reference
-    PUBLIC render_core scenegraph
+    PUBLIC render_core render_image scenegraph
     PRIVATE embree Threads::Threads)

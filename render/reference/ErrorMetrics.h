@@ -2,8 +2,8 @@
 // How far an image or a shadow-factor image is from its reference (docs/references.md defines
 // each figure). GL-free: it works on read-back images.
 
-#include "render/Image.h"
 #include "render/core/RenderSettings.h"
+#include "render/image/Image.h"
 #include "render/reference/ShadowReference.h"
 
 #include <cstddef>

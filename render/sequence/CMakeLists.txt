@@ -10,5 +10,5 @@ add_library(render_sequence
 )
 target_include_directories(render_sequence PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(render_sequence
-    PUBLIC render_core scenegraph
+    PUBLIC render_core render_image scenegraph
     PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

@@ -1,8 +1,9 @@
 #include "render/sequence/ImageComparison.h"
 
+#include "render/image/ImageIo.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -53,38 +54,7 @@ std::optional<RgbaImage8> readReference(const std::filesystem::path& file, std::
         error = file.string() + ": reference image not found (run with --update to create it)";
         return std::nullopt;
     }
-    auto input = OIIO::ImageInput::open(file.string());
-    if (!input) {
-        error = file.string() + ": cannot read the reference image: " + OIIO::geterror();
-        return std::nullopt;
-    }
-    const OIIO::ImageSpec& spec = input->spec();
-    RgbaImage8 image;
-    image.width = spec.width;
-    image.height = spec.height;
-    image.pixels.assign(size_t(spec.width) * spec.height * 4, 255);
-    const int channels = std::min(spec.nchannels, 4);
-    // Reads into the first `channels` of each RGBA pixel; grey images are spread below.
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, image.pixels.data(), 4)) {
-        error = file.string() + ": cannot read the reference image: " + input->geterror();
-        return std::nullopt;
-    }
-    if (channels < 3)
-        for (size_t i = 0; i < image.pixels.size(); i += 4)
-            image.pixels[i + 1] = image.pixels[i + 2] = image.pixels[i];
-    return image;
-}
-
-std::string writePng(const std::filesystem::path& file, const RgbaImage8& image) {
-    if (file.has_parent_path())
-        std::filesystem::create_directories(file.parent_path());
-    auto output = OIIO::ImageOutput::create(file.string());
-    const OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
-    if (!output || !output->open(file.string(), spec) ||
-        !output->write_image(OIIO::TypeDesc::UINT8, image.pixels.data()) || !output->close())
-        return file.string() +
-               ": cannot write the image: " + (output ? output->geterror() : OIIO::geterror());
-    return {};
+    return readImage8(file, error, "the reference image");
 }
 
 std::optional<ImageComparison> compareImages(const RgbaImage8& rendered,

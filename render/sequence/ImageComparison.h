@@ -7,9 +7,9 @@
 //     auto reference = readReference("ref.png", error);
 //     auto result = compareImages(rendered, *reference, tolerances.pixelThreshold, error);
 //     for (const std::string& failure : result->failures(tolerances)) std::cerr << failure;
-//     writeHeatMap("ref.diff.png", differenceHeatMap(rendered, *reference, 0.1));
+//     writeImage8("ref.diff.png", differenceHeatMap(rendered, *reference, 0.1));
 
-#include "render/Image.h"
+#include "render/image/Image.h"
 
 #include <filesystem>
 #include <optional>
@@ -45,15 +45,17 @@ struct ImageComparison {
     std::string summary() const; // "RMSE 0.0012, PSNR 58.4 dB, max 0.031 at (12, 40), 0.00% > 0.1"
 };
 
-// Any OpenImageIO format, as 8-bit RGBA. nullopt and a message naming the file when it cannot be
-// read (missing, truncated, not an image).
-std::optional<RgbaImage8> readReference(const std::filesystem::path& file, std::string& error);
-std::string writePng(const std::filesystem::path& file, const RgbaImage8& image);
+// readImage8 (render/image/ImageIo.h) for a scene test's reference: nullopt and a message naming
+// the file when it cannot be read ("<file>: cannot read the reference image: ...") or does not
+// exist (which says how to create it).
+[[nodiscard]] std::optional<RgbaImage8> readReference(const std::filesystem::path& file,
+                                                      std::string& error);
 
 // nullopt when the sizes differ (error says both sizes).
-std::optional<ImageComparison> compareImages(const RgbaImage8& rendered,
-                                             const RgbaImage8& reference, double pixelThreshold,
-                                             std::string& error);
+[[nodiscard]] std::optional<ImageComparison> compareImages(const RgbaImage8& rendered,
+                                                           const RgbaImage8& reference,
+                                                           double pixelThreshold,
+                                                           std::string& error);
 
 // The reference dimmed to a quarter of its grey value, with differing pixels coloured by how
 // much they differ: blue (small) over cyan and green to yellow as the difference approaches

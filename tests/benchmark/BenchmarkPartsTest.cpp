@@ -6,12 +6,13 @@
 #include "render/benchmark/ParetoFront.h"
 #include "render/benchmark/ResultTable.h"
 #include "render/benchmark/Statistics.h"
+#include "render/image/ImageIo.h"
 
 #include <doctest/doctest.h>
 
 #include <array>
 #include <cmath>
-#include <fstream>
+#include <optional>
 #include <sstream>
 
 using namespace penumbra;
@@ -72,20 +73,12 @@ TEST_CASE("gnuplot draws the chart into a PNG of the requested size") {
         std::filesystem::path(PENUMBRA_TEST_OUTPUT_DIR) / "benchmark-chart.png";
     std::filesystem::remove(png);
     REQUIRE(plotPng(chart, png, 320, 200) == "");
-    // PNG signature, then the IHDR chunk: width and height as big-endian 32-bit integers.
-    std::ifstream file(png, std::ios::binary);
-    std::array<unsigned char, 24> header{};
-    file.read(reinterpret_cast<char*>(header.data()), header.size());
-    REQUIRE(file.gcount() == 24);
-    CHECK(header[1] == 'P');
-    CHECK(header[2] == 'N');
-    CHECK(header[3] == 'G');
-    auto be32 = [&](size_t at) {
-        return (uint32_t(header[at]) << 24) | (uint32_t(header[at + 1]) << 16) |
-               (uint32_t(header[at + 2]) << 8) | uint32_t(header[at + 3]);
-    };
-    CHECK(be32(16) == 320);
-    CHECK(be32(20) == 200);
+    // Decoded by the project's one image reader: a real PNG of the requested size.
+    std::string error;
+    const std::optional<RgbaImage8> image = readImage8(png, error);
+    REQUIRE_MESSAGE(image, error);
+    CHECK(image->width == 320);
+    CHECK(image->height == 200);
 }
 
 TEST_CASE("a missing gnuplot is reported, not fatal") {

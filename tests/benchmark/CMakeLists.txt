@@ -2,7 +2,8 @@
 # charts, benchmark scenes. gnuplot comes from scripts/setup.sh (gnuplot-nox).
 add_executable(penumbra-benchmark-tests ${PROJECT_SOURCE_DIR}/tests/cpu/main.cpp
     BenchmarkPartsTest.cpp)
-target_link_libraries(penumbra-benchmark-tests PRIVATE render_benchmark doctest::doctest)
+target_link_libraries(penumbra-benchmark-tests PRIVATE render_benchmark render_image
+    doctest::doctest)
 target_compile_definitions(penumbra-benchmark-tests PRIVATE
     PENUMBRA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 if(PENUMBRA_SAMPLE_ASSETS)

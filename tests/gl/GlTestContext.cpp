@@ -25,13 +25,15 @@ EglContext& requireGlContext() {
 
 } // namespace penumbra::test
 
-#include "render/ImageIo.h"
+#include "render/image/ImageIo.h"
 
 #include <cstdlib>
 
 namespace penumbra::test {
 void dumpImage(const std::string& name, const RgbaImage8& image) {
     if (const char* folder = std::getenv("PENUMBRA_TEST_DUMP"))
-        writeImage8(std::filesystem::path(folder) / (name + ".png"), image);
+        if (std::string error = writeImage8(std::filesystem::path(folder) / (name + ".png"), image);
+            !error.empty())
+            MESSAGE("PENUMBRA_TEST_DUMP: " << error);
 }
 } // namespace penumbra::test

@@ -11,7 +11,7 @@
 
 #include "GlTestContext.h"
 
-#include "render/ImageIo.h"
+#include "render/image/ImageIo.h"
 
 #include "scenegraph/GltfLoader.h"
 
@@ -101,8 +101,9 @@ void checkGolden(const GoldenCase& c) {
     MESSAGE(c.name << ": max " << d.max << ", mean " << d.mean);
     if (d.max > kMaxThreshold || d.mean > kMeanThreshold) {
         const auto actual = std::filesystem::temp_directory_path() / (c.name + "-actual.png");
-        writeImage8(actual, image);
-        MESSAGE("wrote the differing frame to " << actual.string());
+        const std::string writeError = writeImage8(actual, image);
+        MESSAGE(
+            (writeError.empty() ? "wrote the differing frame to " + actual.string() : writeError));
     }
     CHECK(d.max <= kMaxThreshold);
     CHECK(d.mean <= kMeanThreshold);

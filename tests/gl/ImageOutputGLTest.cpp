@@ -4,7 +4,7 @@
 #include "GlTestContext.h"
 #include "TestScenes.h"
 
-#include "render/ImageIo.h"
+#include "render/image/ImageIo.h"
 
 #include <doctest/doctest.h>
 

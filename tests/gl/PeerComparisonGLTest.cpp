@@ -8,8 +8,8 @@
 #include "GlTestContext.h"
 #include "PeerScene.h"
 
-#include "render/ImageIo.h"
 #include "render/core/PeerComparison.h"
+#include "render/image/ImageIo.h"
 
 #include "scenegraph/GltfLoader.h"
 

@@ -2,8 +2,8 @@
 // Measurements shared by the numerical-stability GL tests (docs/stability.md): non-finite
 // pixels, image differences and settings for small, plain renders.
 
-#include "render/Image.h"
 #include "render/core/RenderSettings.h"
+#include "render/image/Image.h"
 #include "scenegraph/Material.h"
 
 #include <glm/glm.hpp>

@@ -35,7 +35,8 @@ run(COMMAND ${CMAKE_COMMAND} -S "${CONSUMER_SOURCE}" -B "${consumer}"
     "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}")
 run(COMMAND ${CMAKE_COMMAND} --build "${consumer}" -j 2)
 run(COMMAND "${consumer}/consumer" "${prefix}/share/penumbra/assets/demo/demo.gltf"
-    EXPECT "consumer: [1-9][0-9]* draws, 64x36 image")
+    "${WORK}/consumer/frame.png"
+    EXPECT "consumer: [1-9][0-9]* draws, 64x36 image, read back from ${WORK}/consumer/frame.png")
 # The consumer's suite: one case that matches its reference, one that must fail by a tolerance.
 run(COMMAND ${CMAKE_CTEST_COMMAND} --test-dir "${consumer}" --output-on-failure
     EXPECT "demo/framed [.]+ +Passed.*demo/file-camera [.]+ +Passed.*100% tests passed, 0 tests failed out of 2")

@@ -1,5 +1,10 @@
 # Fails when a file under DIR includes a GL header, or a render/ header outside the GL-free set
-# (render/core/, render/sequence/, render/Image.h), which would pull GL in indirectly.
+# (render/core/, render/sequence/, render/reference/, render/image/), which would pull GL in
+# indirectly. Optional: ALLOWED narrows that set (a regex of render/ subfolders, e.g. "image/"),
+# FORBIDDEN names other include prefixes DIR must not use (e.g. "scenegraph/").
+if(NOT DEFINED ALLOWED)
+    set(ALLOWED "core/|sequence/|reference/|image/")
+endif()
 file(GLOB_RECURSE sources "${DIR}/*.h" "${DIR}/*.cpp")
 list(LENGTH sources count)
 if(count EQUAL 0)
@@ -11,7 +16,9 @@ foreach(file IN LISTS sources)
     foreach(line IN LISTS includes)
         if(line MATCHES "[<\"](GL/|GLFW/|EGL/|GLES|glad|epoxy)")
             list(APPEND offenders "${file}: ${line}")
-        elseif(line MATCHES "[<\"]render/" AND NOT line MATCHES "[<\"]render/(core/|sequence/|reference/|Image\\.h)")
+        elseif(line MATCHES "[<\"]render/" AND NOT line MATCHES "[<\"]render/(${ALLOWED})")
+            list(APPEND offenders "${file}: ${line}")
+        elseif(FORBIDDEN AND line MATCHES "[<\"](${FORBIDDEN})")
             list(APPEND offenders "${file}: ${line}")
         endif()
     endforeach()

@@ -1,6 +1,7 @@
 // The GL-free scene-test parts: metrics and heat map, suite parsing and its errors, JUnit XML,
 // frame ranges and names, and the path camera's previous frame.
 
+#include "render/image/ImageIo.h"
 #include "render/sequence/CameraSource.h"
 #include "render/sequence/FrameSequence.h"
 #include "render/sequence/ImageComparison.h"
@@ -154,7 +155,7 @@ TEST_CASE("png written and read back is the same image") {
     RgbaImage8 image = flat(3, 2, 7);
     image.pixels[5] = 250;
     const auto file = std::filesystem::temp_directory_path() / "penumbra-scenetest-rt.png";
-    REQUIRE(writePng(file, image).empty());
+    REQUIRE(writeImage8(file, image).empty());
     std::string error;
     const auto back = readReference(file, error);
     REQUIRE_MESSAGE(back, error);

@@ -3,7 +3,7 @@
 # compared with penumbra-render's (EGL) of the same camera, size and time. A run that gets no
 # display or context fails; nothing here skips.
 add_executable(penumbra-view-image-compare ImageCompare.cpp)
-target_link_libraries(penumbra-view-image-compare PRIVATE render CLI11::CLI11)
+target_link_libraries(penumbra-view-image-compare PRIVATE render_image CLI11::CLI11)
 
 # The viewer's GL-free parts (clock, camera controller, path recorder, the settings panel's
 # model and widgets), no display needed.

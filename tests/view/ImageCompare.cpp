@@ -8,7 +8,7 @@
 // The first form passes when both limits hold; the second when the mean difference is at
 // least the given value (e.g. "the panel is drawn there").
 
-#include "render/ImageIo.h"
+#include "render/image/ImageIo.h"
 
 #include <CLI/CLI.hpp>
 

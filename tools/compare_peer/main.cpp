@@ -7,8 +7,8 @@
 //     penumbra-compare-peer --sheet sheet.png --columns 2 [--half] a.png b.png ...
 //         tiles equally sized images, row by row (--half: each at half size)
 
-#include "render/ImageIo.h"
 #include "render/core/PeerComparison.h"
+#include "render/image/ImageIo.h"
 
 #include "common/CommandLine.h"
 

@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD 20)
 
 find_package(Penumbra 0.1 REQUIRED)
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE Penumbra::render)
+target_link_libraries(consumer PRIVATE Penumbra::render Penumbra::render_image)
 target_compile_definitions(consumer PRIVATE SHADERS="${Penumbra_SHADER_DIR}")
 
 enable_testing()

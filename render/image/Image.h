@@ -1,5 +1,6 @@
 #pragma once
-// Read-back pixels, rows top to bottom (image-file order, not GL's bottom-up order).
+// Images as the renderer reads them back and the tests compare them: RGBA, rows top to bottom
+// (image-file order, not GL's bottom-up order; flipRows converts).
 
 #include <cstddef>
 #include <cstdint>
@@ -22,5 +23,10 @@ struct RgbaImageF {
 
     const float* at(int x, int y) const { return &pixels[(size_t(y) * width + x) * 4]; }
 };
+
+// Reverses the row order in place: GL reads rows bottom-up, images hold them top-down. Throws
+// std::invalid_argument when pixels.size() is not width * height * 4.
+void flipRows(RgbaImage8& image);
+void flipRows(RgbaImageF& image);
 
 } // namespace penumbra
