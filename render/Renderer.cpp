@@ -125,12 +125,14 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     return render(scene, camera, settings, nullptr);
 }
 
-FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
-                            const RenderSettings& settings, const ShutterMotion* motion) {
+namespace {
+
+// What render() refuses before touching GL: settings out of range, a shutter motion that is
+// missing or does not cover the scene.
+void checkRenderArguments(const Scene& scene, const RenderSettings& settings,
+                          const ShutterMotion* motion, bool shutterVelocity) {
     if (std::string error = settings.validate(); !error.empty())
         throw std::invalid_argument("Renderer::render(): " + error);
-    const bool shutterVelocity =
-        settings.motionBlur.source == VelocitySource::Shutter && settings.motionBlur.enabled;
     if (shutterVelocity && !motion)
         throw std::invalid_argument("Renderer::render(): the velocity source 'shutter' needs the "
                                     "shutter motion (render(..., const ShutterMotion*))");
@@ -141,6 +143,57 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
                                     std::to_string(motion->closeWorld.size()) +
                                     " node matrices, the scene has " +
                                     std::to_string(scene.nodeCount()) + " nodes");
+}
+
+// RenderSettings::defaultLight: a directional light fixed to the camera, its -Z axis along
+// (0.4, -0.6, -1) in camera space (rotation only).
+PhongLight cameraLight(const CameraView& camera) {
+    Light light;
+    light.type = LightType::Directional;
+    light.intensity = 3.0f;
+    const glm::dvec3 d = glm::normalize(glm::dvec3(0.4, -0.6, -1.0));
+    const glm::dmat4 aim = glm::inverse(glm::lookAt(glm::dvec3(0.0), d, glm::dvec3(0, 1, 0)));
+    glm::dmat4 cameraRotation = camera.world;
+    cameraRotation[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
+    return toPhongLight(light, cameraRotation * aim);
+}
+
+void addShadowStats(const ShadowPass::Outputs& shadows, FrameStats& stats) {
+    stats.shadowMaps = shadows.maps2D.size() + shadows.cubes.size();
+    stats.droppedShadowLights = shadows.droppedLights;
+    stats.culledShadowLights = shadows.culledLights;
+    stats.passes.shadow = shadows.depthRenders;
+    stats.shadowDraws = shadows.draws;
+    stats.shadowMapsRendered = shadows.mapsRendered;
+    stats.shadowMapsReused = shadows.mapsReused;
+    stats.programSwitches = shadows.programSwitches;
+}
+
+// The order phong.frag reads: 2D map slot i at i, cube slot i after the 2D maps, then the
+// unshadowed lights in scene order.
+void orderLightsForShader(const std::vector<PhongLight>& lights, const ShadowPass::Outputs& shadows,
+                          const FrameContext& frame, const ShadowSettings& settings,
+                          std::vector<GpuLight>& gpuLights, std::vector<PhongLight>& frameLights) {
+    gpuLights.resize(lights.size());
+    frameLights.resize(lights.size());
+    size_t nextUnshadowed = shadows.maps2D.size() + shadows.cubes.size();
+    for (size_t i = 0; i < lights.size(); ++i) {
+        const LightShadow& shadow = shadows.shadows[i];
+        const size_t at = shadow.slot < 0 ? nextUnshadowed++
+                          : shadow.cube   ? shadows.maps2D.size() + size_t(shadow.slot)
+                                          : size_t(shadow.slot);
+        gpuLights[at] = packLight(lights[i], shadow, frame, settings);
+        frameLights[at] = lights[i];
+    }
+}
+
+} // namespace
+
+FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
+                            const RenderSettings& settings, const ShutterMotion* motion) {
+    const bool shutterVelocity =
+        settings.motionBlur.source == VelocitySource::Shutter && settings.motionBlur.enabled;
+    checkRenderArguments(scene, settings, motion, shutterVelocity);
     if (mUploadedScene != &scene || !mGpuScene) {
         mGpuScene = std::make_unique<GpuScene>(scene);
         mUploadedScene = &scene;
@@ -155,7 +208,55 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     draws.rebuild(*mGpuScene, frame, settings.frustumCulling);
     mDeformation->update(scene, draws, shutterVelocity ? motion : nullptr);
     const DeformationBuffers* deformation = draws.anyDeformed ? mDeformation.get() : nullptr;
+    gatherLights(scene, camera, settings);
 
+    FrameStats stats;
+    stats.drawCount = draws.items.size();
+    stats.outOfView = draws.outOfView;
+    stats.lightCount = mLights.size();
+    stats.skippedPrimitives = mGpuScene->skippedPrimitives();
+
+    // The shadow pass's timer brackets only frames that render a map.
+    const bool timeShadows = anyShadowCaster(scene, settings) || !skip;
+    if (timeShadows)
+        mTimer.begin("shadow");
+    const ShadowPass::Outputs& shadows = mShadowPass->execute(
+        {scene, *mGpuScene, draws, frame, settings.shadows, mLights, mLightIds, skip, deformation});
+    if (timeShadows)
+        mTimer.end();
+    addShadowStats(shadows, stats);
+
+    orderLightsForShader(mLights, shadows, frame, settings.shadows, mGpuLights, mFrameLights);
+    stats.clusteredLights = clusterLights(frame, settings);
+    chooseFramePath(frame, settings, shutterVelocity);
+
+    mTimer.begin("main");
+    // Reversed-Z needs a 0..1 clip depth; only the main pass uses it (the shadow maps keep GL's
+    // -1..1), so it is restored right after.
+    if (frame.reversedZ)
+        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    const ForwardPhongPass::Counts main =
+        mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
+                               shutterVelocity ? motion : nullptr, deformation, mLastFrameDirect,
+                               stats.clusteredLights ? &mClusters : nullptr});
+    if (frame.reversedZ)
+        glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    mTimer.end();
+    stats.passes.main = 1;
+    stats.mainDraws = main.draws;
+    stats.instancesDrawn = main.instances;
+    stats.programSwitches += main.programSwitches;
+
+    blurAndDisplay(frame, settings, stats);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    stats.gpuTimes = mTimer.collect();
+    stats.targetBytes = mTargets.bytes();
+    stats.shadowMapBytes = mShadowPass->allocatedBytes();
+    return stats;
+}
+
+void Renderer::gatherLights(const Scene& scene, const CameraView& camera,
+                            const RenderSettings& settings) {
     mLights.clear();
     mLightIds.clear();
     for (NodeId id : scene.activeNodes()) {
@@ -165,60 +266,20 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         mLights.push_back(toPhongLight(scene.lights[node.light.index()], scene.worldMatrix(id)));
         mLightIds.push_back(node.light);
     }
-
     if (mLights.empty() && settings.defaultLight) {
-        Light light;
-        light.type = LightType::Directional;
-        light.intensity = 3.0f;
-        // Rotation only: the light's -Z axis along (0.4, -0.6, -1) in camera space.
-        const glm::dvec3 d = glm::normalize(glm::dvec3(0.4, -0.6, -1.0));
-        const glm::dmat4 aim = glm::inverse(glm::lookAt(glm::dvec3(0.0), d, glm::dvec3(0, 1, 0)));
-        glm::dmat4 cameraRotation = camera.world;
-        cameraRotation[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
-        mLights.push_back(toPhongLight(light, cameraRotation * aim));
+        mLights.push_back(cameraLight(camera));
         mLightIds.push_back(LightId::invalid()); // not a scene light: casts, default map size
     }
+}
 
-    FrameStats stats;
-    stats.drawCount = draws.items.size();
-    stats.outOfView = draws.outOfView;
-    stats.lightCount = mLights.size();
-    stats.skippedPrimitives = mGpuScene->skippedPrimitives();
+bool Renderer::anyShadowCaster(const Scene& scene, const RenderSettings& settings) const {
+    return settings.shadows.enabled && !mDraws->items.empty() &&
+           std::any_of(mLightIds.begin(), mLightIds.end(), [&](LightId id) {
+               return !id.valid() || scene.lights[id.index()].castsShadows;
+           });
+}
 
-    // The shadow pass's timer brackets only frames that render a map.
-    const bool anyCaster = settings.shadows.enabled && !draws.items.empty() &&
-                           std::any_of(mLightIds.begin(), mLightIds.end(), [&](LightId id) {
-                               return !id.valid() || scene.lights[id.index()].castsShadows;
-                           });
-    if (anyCaster || !skip)
-        mTimer.begin("shadow");
-    const ShadowPass::Outputs& shadows = mShadowPass->execute(
-        {scene, *mGpuScene, draws, frame, settings.shadows, mLights, mLightIds, skip, deformation});
-    if (anyCaster || !skip)
-        mTimer.end();
-    stats.shadowMaps = shadows.maps2D.size() + shadows.cubes.size();
-    stats.droppedShadowLights = shadows.droppedLights;
-    stats.culledShadowLights = shadows.culledLights;
-    stats.passes.shadow = shadows.depthRenders;
-    stats.shadowDraws = shadows.draws;
-    stats.shadowMapsRendered = shadows.mapsRendered;
-    stats.shadowMapsReused = shadows.mapsReused;
-    stats.programSwitches = shadows.programSwitches;
-
-    // The order phong.frag reads: 2D map slot i at i, cube slot i after the 2D maps, then the
-    // unshadowed lights in scene order.
-    mGpuLights.resize(mLights.size());
-    mFrameLights.resize(mLights.size());
-    size_t nextUnshadowed = shadows.maps2D.size() + shadows.cubes.size();
-    for (size_t i = 0; i < mLights.size(); ++i) {
-        const LightShadow& shadow = shadows.shadows[i];
-        const size_t at = shadow.slot < 0 ? nextUnshadowed++
-                          : shadow.cube   ? shadows.maps2D.size() + size_t(shadow.slot)
-                                          : size_t(shadow.slot);
-        mGpuLights[at] = packLight(mLights[i], shadow, frame, settings.shadows);
-        mFrameLights[at] = mLights[i];
-    }
-
+bool Renderer::clusterLights(const FrameContext& frame, const RenderSettings& settings) {
     // Clustered light lists when enough lights have a range (RenderSettings::
     // clusteredLightThreshold); directional and unranged lights are lit everywhere.
     mClusterLights.resize(mGpuLights.size());
@@ -234,8 +295,11 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
                            LightClusters::supports(frame);
     if (clustered)
         mClusters.build(frame, mClusterLights);
-    stats.clusteredLights = clustered;
+    return clustered;
+}
 
+void Renderer::chooseFramePath(const FrameContext& frame, const RenderSettings& settings,
+                               bool shutterVelocity) {
     // No pixel moves when the camera and (for object velocities) every drawn node stand
     // still: every velocity is below the blur's half-pixel threshold, where the blur returns
     // the pixel untouched, so the display may read the unblurred colour instead.
@@ -244,33 +308,19 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     // (Shutter velocities come from the open/close matrices: always blurred.)
     const bool anyMotion =
         shutterVelocity || cameraMoved ||
-        (settings.motionBlur.source == VelocitySource::Object && draws.anyNodeMoved);
-    mLastFrameBlurred = settings.motionBlur.enabled && (anyMotion || !skip);
+        (settings.motionBlur.source == VelocitySource::Object && mDraws->anyNodeMoved);
+    mLastFrameBlurred = settings.motionBlur.enabled && (anyMotion || !settings.skipUnneededWork);
     mBlurredColorReady = false;
     // A frame that does not blur needs no HDR target nor velocity: the main pass writes the
     // display value itself. Blended draws blend in linear colour, so they keep the HDR path.
     mLastFrameDirect = !mLastFrameBlurred && !settings.keepHdr && !settings.shadowFactorOutput &&
-                       draws.firstBlended == draws.items.size();
+                       mDraws->firstBlended == mDraws->items.size();
     mTargets.resize(settings.width, settings.height, settings.depth.format,
                     settings.shadowFactorOutput, !mLastFrameDirect);
+}
 
-    mTimer.begin("main");
-    // Reversed-Z needs a 0..1 clip depth; only the main pass uses it (the shadow maps keep GL's
-    // -1..1), so it is restored right after.
-    if (frame.reversedZ)
-        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-    const ForwardPhongPass::Counts main =
-        mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
-                               shutterVelocity ? motion : nullptr, deformation, mLastFrameDirect,
-                               clustered ? &mClusters : nullptr});
-    if (frame.reversedZ)
-        glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
-    mTimer.end();
-    stats.passes.main = 1;
-    stats.mainDraws = main.draws;
-    stats.instancesDrawn = main.instances;
-    stats.programSwitches += main.programSwitches;
-
+void Renderer::blurAndDisplay(const FrameContext& frame, const RenderSettings& settings,
+                              FrameStats& stats) {
     if (mLastFrameBlurred) {
         mBlurFrame = frame;
         mBlurSettings = settings.motionBlur;
@@ -300,12 +350,6 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         stats.passes.display = 1;
         ++stats.programSwitches;
     }
-
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    stats.gpuTimes = mTimer.collect();
-    stats.targetBytes = mTargets.bytes();
-    stats.shadowMapBytes = mShadowPass->allocatedBytes();
-    return stats;
 }
 
 RgbaImage8 Renderer::readDisplay() const {

@@ -117,6 +117,15 @@ public:
     ShaderLibrary& shaders() { return mShaders; }
 
 private:
+    // The steps of render(), in order; each reads what the ones before left in the members.
+    void gatherLights(const Scene& scene, const CameraView& camera, const RenderSettings& settings);
+    bool anyShadowCaster(const Scene& scene, const RenderSettings& settings) const;
+    bool clusterLights(const FrameContext& frame, const RenderSettings& settings);
+    // Whether the frame blurs and whether its main pass writes the display image directly.
+    void chooseFramePath(const FrameContext& frame, const RenderSettings& settings,
+                         bool shutterVelocity);
+    void blurAndDisplay(const FrameContext& frame, const RenderSettings& settings,
+                        FrameStats& stats);
     void requireHdr(const char* function) const;
 
     ShaderLibrary mShaders;
