@@ -81,6 +81,8 @@ Setting colour(std::string key, std::string cliFlag, std::string jsonKey, std::s
     return s;
 }
 
+// A table, one entry per setting in the panel's order: long by design, since splitting it would
+// scatter the one place that lists every setting.
 std::vector<Setting> makeSchema() {
     using R = RenderSettings;
     std::vector<Setting> all = {

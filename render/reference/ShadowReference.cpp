@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -153,6 +154,138 @@ LightRay towardsLight(const PhongLight& light, const glm::vec3& lightPosition,
     return ray;
 }
 
+PrimaryRays primaryRaysFor(const CameraView& camera, int width, int height) {
+    PrimaryRays primary;
+    primary.cameraRotation = camera.world;
+    primary.cameraRotation[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
+    Camera projection = camera.camera;
+    projection.aspectRatio = 0.0; // the image's aspect wins, as in Renderer's makeFrame
+    primary.projection = projection.projection(double(width) / double(height));
+    primary.perspective = camera.camera.type == Camera::Type::Perspective;
+    primary.width = width;
+    primary.height = height;
+    primary.tnear = float(camera.camera.znear);
+    primary.tfar = camera.camera.infiniteFar() ? std::numeric_limits<float>::infinity()
+                                               : float(camera.camera.zfar);
+    return primary;
+}
+
+// Where a primary ray meets the scene, with the normal of the side the camera sees.
+struct SurfacePoint {
+    glm::vec3 point{0.0f}, normal{0.0f};
+};
+
+// What the tracing threads share (read-only while they run).
+struct Tracer {
+    RTCScene scene = nullptr;
+    const std::vector<TriangleSet>& sets;
+    const PrimaryRays& primary;
+    const std::vector<PhongLight>& lights;
+    const std::vector<glm::vec3>& lightPositions; // camera-relative
+    float relativeOffset = 0.0f;
+
+    bool intersect(RTCIntersectContext& context, const glm::vec3& origin,
+                   const glm::vec3& direction, SurfacePoint& surface) const {
+        RTCRayHit rayHit{};
+        rayHit.ray.org_x = origin.x;
+        rayHit.ray.org_y = origin.y;
+        rayHit.ray.org_z = origin.z;
+        rayHit.ray.dir_x = direction.x;
+        rayHit.ray.dir_y = direction.y;
+        rayHit.ray.dir_z = direction.z;
+        rayHit.ray.tnear = primary.tnear;
+        rayHit.ray.tfar = primary.tfar;
+        rayHit.ray.mask = ~0u;
+        rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(scene, &context, &rayHit);
+        if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+            return false;
+        // The hit from the triangle's own vertices and barycentrics, more exact than
+        // origin + t * direction far from the camera.
+        const TriangleSet& set = sets[rayHit.hit.geomID];
+        const glm::uvec3 tri = set.triangles[rayHit.hit.primID];
+        const glm::vec3 a = set.vertices[tri.x], b = set.vertices[tri.y], c = set.vertices[tri.z];
+        const float u = rayHit.hit.u, v = rayHit.hit.v;
+        surface.point = a * (1.0f - u - v) + b * u + c * v;
+        glm::vec3 normal = glm::cross(b - a, c - a);
+        const float length = glm::length(normal);
+        normal = length > 0.0f ? normal / length : -glm::normalize(direction);
+        if (glm::dot(normal, direction) > 0.0f)
+            normal = -normal; // the side the camera sees
+        surface.normal = normal;
+        return true;
+    }
+
+    // Whether nothing blocks light `l` from `surface`; `cosine` is N.L, which side of the
+    // surface the shadow ray starts on.
+    bool unoccluded(RTCIntersectContext& context, const SurfacePoint& surface, size_t l,
+                    const LightRay& toLight, float cosine) const {
+        const glm::vec3& point = surface.point;
+        const float scale =
+            std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z), 1e-4f});
+        // Off the surface on the light's side, so the ray cannot hit the triangle it starts on.
+        const glm::vec3 start =
+            point + (cosine >= 0.0f ? surface.normal : -surface.normal) * (relativeOffset * scale);
+        RTCRay ray{};
+        ray.org_x = start.x;
+        ray.org_y = start.y;
+        ray.org_z = start.z;
+        ray.dir_x = toLight.direction.x;
+        ray.dir_y = toLight.direction.y;
+        ray.dir_z = toLight.direction.z;
+        ray.tnear = 0.0f;
+        ray.tfar = std::isinf(toLight.distance)
+                       ? toLight.distance
+                       : glm::length(lightPositions[l] - start) * (1.0f - 1e-6f);
+        ray.mask = ~0u;
+        rtcOccluded1(scene, &context, &ray);
+        // Embree sets tfar to -inf when the ray is blocked.
+        return ray.tfar >= 0.0f;
+    }
+
+    // n x n primary rays through pixel (x, y): per light, how many of the hits it lights
+    // (`lit`) and the sum of their N.L (`facing`). Returns the hits.
+    int tracePixel(RTCIntersectContext& context, int x, int y, int n, std::vector<float>& lit,
+                   std::vector<float>& facing, size_t& primaryRays, size_t& shadowRays) const {
+        std::fill(lit.begin(), lit.end(), 0.0f);
+        std::fill(facing.begin(), facing.end(), 0.0f);
+        int hits = 0;
+        for (int sy = 0; sy < n; ++sy) {
+            for (int sx = 0; sx < n; ++sx) {
+                glm::vec3 origin, direction;
+                primary.make(x + (sx + 0.5) / n, y + (sy + 0.5) / n, origin, direction);
+                SurfacePoint surface;
+                ++primaryRays;
+                if (!intersect(context, origin, direction, surface))
+                    continue;
+                ++hits;
+                for (size_t l = 0; l < lights.size(); ++l) {
+                    const LightRay toLight =
+                        towardsLight(lights[l], lightPositions[l], surface.point);
+                    const float cosine = glm::dot(surface.normal, toLight.direction);
+                    facing[l] += toLight.reaches ? cosine : 0.0f;
+                    ++shadowRays;
+                    if (unoccluded(context, surface, l, toLight, cosine))
+                        lit[l] += 1.0f;
+                }
+            }
+        }
+        return hits;
+    }
+};
+
+// Runs `work` on up to 16 threads (the calling one included) and waits for them.
+template <typename Work>
+void runOnThreads(Work& work) {
+    const unsigned threadCount = std::max(1u, std::min(std::thread::hardware_concurrency(), 16u));
+    std::vector<std::thread> threads;
+    for (unsigned i = 1; i < threadCount; ++i)
+        threads.emplace_back(std::ref(work));
+    work();
+    for (std::thread& thread : threads)
+        thread.join();
+}
+
 } // namespace
 
 ShadowReference traceShadowReference(const Scene& scene, const CameraView& camera, int width,
@@ -176,23 +309,12 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
     const glm::dvec3 cameraPosition = camera.position();
     const std::vector<TriangleSet> sets =
         buildScene(device.get(), rtcScene.get(), scene, cameraPosition, sink);
-
-    PrimaryRays primary;
-    primary.cameraRotation = camera.world;
-    primary.cameraRotation[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
-    Camera projection = camera.camera;
-    projection.aspectRatio = 0.0; // the image's aspect wins, as in Renderer's makeFrame
-    primary.projection = projection.projection(double(width) / double(height));
-    primary.perspective = camera.camera.type == Camera::Type::Perspective;
-    primary.width = width;
-    primary.height = height;
-    primary.tnear = float(camera.camera.znear);
-    primary.tfar = camera.camera.infiniteFar() ? std::numeric_limits<float>::infinity()
-                                               : float(camera.camera.zfar);
-
+    const PrimaryRays primary = primaryRaysFor(camera, width, height);
     std::vector<glm::vec3> lightPositions;
     for (const PhongLight& light : lights)
         lightPositions.push_back(glm::vec3(glm::dvec3(light.position) - cameraPosition));
+    const Tracer tracer{rtcScene.get(), sets,           primary,
+                        lights,         lightPositions, options.relativeOffset};
 
     ShadowReference out;
     out.width = width;
@@ -201,7 +323,6 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
     out.visibility.assign(lights.size() * size_t(width) * size_t(height), -1.0f);
     out.nDotL.assign(out.visibility.size(), -2.0f);
 
-    const int n = options.samplesPerAxis;
     std::atomic<int> nextRow{0};
     std::atomic<size_t> primaryCount{0}, shadowCount{0};
     auto work = [&] {
@@ -211,74 +332,8 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
         size_t primaryRays = 0, shadowRays = 0;
         for (int y = nextRow++; y < height; y = nextRow++) {
             for (int x = 0; x < width; ++x) {
-                std::fill(lit.begin(), lit.end(), 0.0f);
-                std::fill(facing.begin(), facing.end(), 0.0f);
-                int hits = 0;
-                for (int sy = 0; sy < n; ++sy) {
-                    for (int sx = 0; sx < n; ++sx) {
-                        glm::vec3 origin, direction;
-                        primary.make(x + (sx + 0.5) / n, y + (sy + 0.5) / n, origin, direction);
-                        RTCRayHit rayHit{};
-                        rayHit.ray.org_x = origin.x;
-                        rayHit.ray.org_y = origin.y;
-                        rayHit.ray.org_z = origin.z;
-                        rayHit.ray.dir_x = direction.x;
-                        rayHit.ray.dir_y = direction.y;
-                        rayHit.ray.dir_z = direction.z;
-                        rayHit.ray.tnear = primary.tnear;
-                        rayHit.ray.tfar = primary.tfar;
-                        rayHit.ray.mask = ~0u;
-                        rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                        rtcIntersect1(rtcScene.get(), &context, &rayHit);
-                        ++primaryRays;
-                        if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID)
-                            continue;
-                        ++hits;
-                        // The hit from the triangle's own vertices and barycentrics, more exact
-                        // than origin + t * direction far from the camera.
-                        const TriangleSet& set = sets[rayHit.hit.geomID];
-                        const glm::uvec3 tri = set.triangles[rayHit.hit.primID];
-                        const glm::vec3 a = set.vertices[tri.x], b = set.vertices[tri.y],
-                                        c = set.vertices[tri.z];
-                        const float u = rayHit.hit.u, v = rayHit.hit.v;
-                        const glm::vec3 point = a * (1.0f - u - v) + b * u + c * v;
-                        glm::vec3 normal = glm::cross(b - a, c - a);
-                        const float length = glm::length(normal);
-                        normal = length > 0.0f ? normal / length : -glm::normalize(direction);
-                        if (glm::dot(normal, direction) > 0.0f)
-                            normal = -normal; // the side the camera sees
-                        const float scale = std::max(
-                            {std::abs(point.x), std::abs(point.y), std::abs(point.z), 1e-4f});
-                        for (size_t l = 0; l < lights.size(); ++l) {
-                            const LightRay toLight =
-                                towardsLight(lights[l], lightPositions[l], point);
-                            const float cosine = glm::dot(normal, toLight.direction);
-                            facing[l] += toLight.reaches ? cosine : 0.0f;
-                            // Off the surface on the light's side, so the ray cannot hit the
-                            // triangle it starts on.
-                            const glm::vec3 start = point + (cosine >= 0.0f ? normal : -normal) *
-                                                                (options.relativeOffset * scale);
-                            RTCRay ray{};
-                            ray.org_x = start.x;
-                            ray.org_y = start.y;
-                            ray.org_z = start.z;
-                            ray.dir_x = toLight.direction.x;
-                            ray.dir_y = toLight.direction.y;
-                            ray.dir_z = toLight.direction.z;
-                            ray.tnear = 0.0f;
-                            ray.tfar =
-                                std::isinf(toLight.distance)
-                                    ? toLight.distance
-                                    : glm::length(lightPositions[l] - start) * (1.0f - 1e-6f);
-                            ray.mask = ~0u;
-                            rtcOccluded1(rtcScene.get(), &context, &ray);
-                            ++shadowRays;
-                            // Embree sets tfar to -inf when the ray is blocked.
-                            if (ray.tfar >= 0.0f)
-                                lit[l] += 1.0f;
-                        }
-                    }
-                }
+                const int hits = tracer.tracePixel(context, x, y, options.samplesPerAxis, lit,
+                                                   facing, primaryRays, shadowRays);
                 if (hits == 0)
                     continue;
                 for (size_t l = 0; l < lights.size(); ++l) {
@@ -290,13 +345,7 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
         primaryCount += primaryRays;
         shadowCount += shadowRays;
     };
-    const unsigned threadCount = std::max(1u, std::min(std::thread::hardware_concurrency(), 16u));
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < threadCount; ++i)
-        threads.emplace_back(work);
-    work();
-    for (std::thread& thread : threads)
-        thread.join();
+    runOnThreads(work);
     check(sink, "rtcIntersect1/rtcOccluded1");
     out.primaryRays = primaryCount;
     out.shadowRays = shadowCount;
