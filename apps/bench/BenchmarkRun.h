@@ -30,6 +30,6 @@ struct BenchOptions {
 };
 
 // Returns the process exit status (0, or 1 after printing what failed).
-int runBenchmark(const BenchOptions& options);
+[[nodiscard]] int runBenchmark(const BenchOptions& options);
 
 } // namespace penumbra::bench

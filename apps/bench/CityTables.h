@@ -11,6 +11,6 @@
 
 namespace penumbra::bench {
 
-int runCityTables(const BenchOptions& options, Renderer& renderer);
+[[nodiscard]] int runCityTables(const BenchOptions& options, Renderer& renderer);
 
 } // namespace penumbra::bench

@@ -13,6 +13,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
+#include <exception>
+#include <iostream>
 
 using namespace penumbra::bench;
 
@@ -98,5 +100,11 @@ int main(int argc, char** argv) {
         options.frames = 2;
         options.accumulationFrames = 8;
     }
-    return runBenchmark(options);
+    try {
+        return runBenchmark(options);
+    } catch (const std::exception& e) {
+        // A shader that does not build, a driver failure: a message and exit 1, not an abort.
+        std::cerr << "penumbra-bench: " << e.what() << "\n";
+        return 1;
+    }
 }

@@ -15,7 +15,7 @@ namespace penumbra {
 inline constexpr int kUsageErrorExitCode = 2;
 
 // Parses the arguments; nullopt to go on, or the code main() should return.
-inline std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
+[[nodiscard]] inline std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
     try {
         app.parse(argc, argv);
         return std::nullopt;

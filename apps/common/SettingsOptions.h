@@ -117,8 +117,8 @@ inline CLI::Option* addOne(CLI::App& app, const Setting& s, RenderSettings& sett
                 s.cliFlag,
                 [&s, &settings](const std::string& name) {
                     int value = 0;
-                    s.choiceValue(name, value); // IsMember has matched and spelled a name
-                    s.set(settings, value);
+                    if (s.choiceValue(name, value)) // IsMember has matched and spelled a name
+                        s.set(settings, value);
                 },
                 s.help)
             ->transform(CLI::IsMember(choiceNames(s), CLI::ignore_case)) // "GRID64" -> "grid64"

@@ -24,8 +24,8 @@ void addReferenceOptions(CLI::App& app, ReferenceOptions& options);
 
 // `stillCamera`: the camera does not move over the shutter (a framing camera), so the
 // accumulated sub-frames keep the view at `time`. Returns the exit code.
-int runReferenceReport(Scene& scene, const CameraSource& camera, bool stillCamera, double time,
-                       double fps, const RenderSettings& settings, const std::string& shaderDir,
-                       const ReferenceOptions& options);
+[[nodiscard]] int runReferenceReport(Scene& scene, const CameraSource& camera, bool stillCamera,
+                                     double time, double fps, const RenderSettings& settings,
+                                     const std::string& shaderDir, const ReferenceOptions& options);
 
 } // namespace penumbra

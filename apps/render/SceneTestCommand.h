@@ -29,8 +29,8 @@ void addSceneTestOptions(CLI::App& app, SceneTestOptions& options);
 
 // Exit codes: 0 within tolerances, 1 a tolerance exceeded, 2 the test could not run (missing or
 // corrupt reference, size mismatch, bad suite).
-int runCompare(SequenceRenderer& frames, double time, const std::string& output,
-               const SceneTestOptions& options);
-int runSuite(const SceneTestOptions& options, const std::string& shaderDir);
+[[nodiscard]] int runCompare(SequenceRenderer& frames, double time, const std::string& output,
+                             const SceneTestOptions& options);
+[[nodiscard]] int runSuite(const SceneTestOptions& options, const std::string& shaderDir);
 
 } // namespace penumbra

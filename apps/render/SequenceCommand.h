@@ -24,12 +24,12 @@ struct SequenceOptions {
 void addSequenceOptions(CLI::App& app, SequenceOptions& options);
 
 // The camera for --path: the JSON path, or (for "gltf") the camera node. nullopt + error.
-std::optional<CameraSource> pathCameraSource(const std::string& path, NodeId cameraNode,
-                                             std::string& error);
+[[nodiscard]] std::optional<CameraSource> pathCameraSource(const std::string& path,
+                                                           NodeId cameraNode, std::string& error);
 
 // Renders the frames; `pattern` is the -o value with one %d field. Returns the exit code.
-int runSequence(Scene& scene, NodeId cameraNode, const SequenceOptions& options,
-                const std::string& pattern, double fps, const RenderSettings& settings,
-                const std::string& shaderDir);
+[[nodiscard]] int runSequence(Scene& scene, NodeId cameraNode, const SequenceOptions& options,
+                              const std::string& pattern, double fps,
+                              const RenderSettings& settings, const std::string& shaderDir);
 
 } // namespace penumbra

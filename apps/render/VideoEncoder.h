@@ -7,10 +7,10 @@
 namespace penumbra {
 
 // The full path of `program` found on PATH, or "".
-std::string findOnPath(const std::string& program);
+[[nodiscard]] std::string findOnPath(const std::string& program);
 
 // Runs ffmpeg over frames first..first+count-1 of `pattern` (printf style). "" or the error.
-std::string encodeVideo(const std::string& pattern, int firstFrame, double fps,
-                        const std::string& video);
+[[nodiscard]] std::string encodeVideo(const std::string& pattern, int firstFrame, double fps,
+                                      const std::string& video);
 
 } // namespace penumbra

@@ -23,9 +23,9 @@ public:
     double lastTime() const { return mKeys.empty() ? 0.0 : mKeys.back().time; }
 
     // Slerp between keys, clamped ends, the planes of the views recorded. Needs two keys.
-    std::optional<CameraPath> build(std::string& error) const;
+    [[nodiscard]] std::optional<CameraPath> build(std::string& error) const;
     // Returns "" or what went wrong.
-    std::string save(const std::string& file) const;
+    [[nodiscard]] std::string save(const std::string& file) const;
 
 private:
     std::vector<CameraKeyframe> mKeys;

@@ -40,7 +40,7 @@ public:
 
     // Returns the process exit code: 0, or 1 when the window, context or (batch mode) the
     // scene or a screenshot failed.
-    int run();
+    [[nodiscard]] int run();
 
 private:
     // Loads `path`; on failure reports why and keeps the current scene. A cut.
@@ -58,11 +58,11 @@ private:
     void handleMouse(double seconds);
     void onKey(int key);
     CameraView currentView() const; // of the chosen camera, at the scene's current state
-    bool renderScene(glm::ivec2 framebufferSize);
+    [[nodiscard]] bool renderScene(glm::ivec2 framebufferSize); // false: an error is shown
     std::string nextScreenshotPath() const;
     // Writes the image `kind` names to `path`; returns the error, empty on success.
-    std::string saveScreenshot(ScreenshotKind kind, const std::string& path,
-                               glm::ivec2 framebufferSize);
+    [[nodiscard]] std::string saveScreenshot(ScreenshotKind kind, const std::string& path,
+                                             glm::ivec2 framebufferSize);
 
     static void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods);
     static void scrollCallback(GLFWwindow* window, double dx, double dy);

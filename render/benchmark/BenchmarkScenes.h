@@ -24,8 +24,9 @@ struct StressSceneInfo {
 // out on a square grid of 2.5-unit cells, each scaled to fit its cell and turning once every
 // 4 s about its vertical axis (phase by cell). One sun (casting), a camera looking down the
 // grid's diagonal. Returns nullopt with `error` naming the file that failed to load.
-std::optional<Scene> buildStressScene(const std::filesystem::path& samples, size_t targetTriangles,
-                                      std::string& error, StressSceneInfo* info = nullptr);
+[[nodiscard]] std::optional<Scene> buildStressScene(const std::filesystem::path& samples,
+                                                    size_t targetTriangles, std::string& error,
+                                                    StressSceneInfo* info = nullptr);
 
 // Adds `count` point lights that cast no shadows on a ring above the scene's bounds, together
 // lighting the centre with about 1.5 lux whatever the count.

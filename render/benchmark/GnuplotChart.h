@@ -35,7 +35,7 @@ std::string gnuplotData(const Chart& chart);
 
 // Writes <png stem>.dat and <png stem>.gp beside `png` and runs gnuplot. Returns "" or what
 // failed (gnuplot missing, its exit status).
-std::string plotPng(const Chart& chart, const std::filesystem::path& png, int width = 960,
-                    int height = 600);
+[[nodiscard]] std::string plotPng(const Chart& chart, const std::filesystem::path& png,
+                                  int width = 960, int height = 600);
 
 } // namespace penumbra

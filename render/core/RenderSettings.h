@@ -154,7 +154,7 @@ struct RenderSettings {
 
     // Empty when every value is in the schema's range, else e.g.
     // "shadows.mapSize = 0 is outside 1..8192".
-    std::string validate() const;
+    [[nodiscard]] std::string validate() const;
 };
 
 // The names of the choices, as command lines, suite files, the viewer and logs spell them:

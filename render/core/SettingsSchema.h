@@ -69,11 +69,11 @@ struct Setting {
     // Where the panel shows it: the key's group ("shadows", "motionBlur"), else "display".
     std::string section() const;
     // "" when `value` is allowed, else "shadows.mapSize = 0 is outside 1..8192".
-    std::string rangeError(double value) const;
+    [[nodiscard]] std::string rangeError(double value) const;
     // The choice's name for an enum value; nullptr when there is none.
     const char* choiceName(int value) const;
     // The enum value for a name (exact spelling); false when there is none.
-    bool choiceValue(const std::string& name, int& value) const;
+    [[nodiscard]] bool choiceValue(const std::string& name, int& value) const;
     // The value in `settings` as the docs and messages show it: "on", "1024", "grid16",
     // "0.03 0.03 0.03", "none".
     std::string shown(const RenderSettings& settings) const;
@@ -88,11 +88,11 @@ const std::vector<Setting>& settingsSchema();
 const Setting* findSetting(const std::string& key);
 
 // "" or the first value out of range (RenderSettings::validate() returns this).
-std::string validateSettings(const RenderSettings& settings);
+[[nodiscard]] std::string validateSettings(const RenderSettings& settings);
 
 // "" or why the per-light sizes do not fit a scene with `lightCount` glTF lights, e.g.
 // "shadows.mapSizePerLight: light 9 but the scene has 2 lights (0..1)".
-std::string checkLightIndices(const RenderSettings& settings, size_t lightCount);
+[[nodiscard]] std::string checkLightIndices(const RenderSettings& settings, size_t lightCount);
 
 // The docs table: key, default, range or choices, CLI flag, suite key, help.
 std::string settingsMarkdownTable();

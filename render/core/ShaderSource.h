@@ -29,10 +29,10 @@ public:
 
     // Reads `root / file` and resolves includes relative to `root`. An include cycle, a missing
     // file or a malformed #include gives nullopt and an error "<file>:<line>: <what>".
-    static std::optional<ShaderSource> load(const std::filesystem::path& root,
-                                            const std::string& file,
-                                            const std::vector<ShaderDefine>& defines,
-                                            std::string& error);
+    [[nodiscard]] static std::optional<ShaderSource> load(const std::filesystem::path& root,
+                                                          const std::string& file,
+                                                          const std::vector<ShaderDefine>& defines,
+                                                          std::string& error);
 
     const std::string& text() const { return mText; }
     // The files that make up the text, in #line index order (index 0 is the main file).

@@ -35,7 +35,8 @@ class Program {
 public:
     Program() = default;
     // `name` is used in messages and as the debug label, e.g. "phong[PCF_MODE=2]".
-    static Program link(const std::string& name, const std::vector<ShaderStageSource>& stages);
+    [[nodiscard]] static Program link(const std::string& name,
+                                      const std::vector<ShaderStageSource>& stages);
 
     GLuint id() const { return mProgram.id(); }
     void use() const { glUseProgram(mProgram.id()); }

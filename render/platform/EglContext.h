@@ -21,11 +21,11 @@ class EglContext final : public GlContext {
 public:
     // Creates the context and makes it current. Returns null and fills `error` (what failed,
     // with the EGL error code) when any step fails; never aborts.
-    static std::unique_ptr<EglContext> tryCreate(const EglContextOptions& options,
-                                                 std::string& error);
+    [[nodiscard]] static std::unique_ptr<EglContext> tryCreate(const EglContextOptions& options,
+                                                               std::string& error);
     ~EglContext() override;
 
-    bool makeCurrent() override;
+    [[nodiscard]] bool makeCurrent() override;
     void doneCurrent() override;
     void swapBuffers() override {}
     glm::ivec2 framebufferSize() const override { return {0, 0}; }

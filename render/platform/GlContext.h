@@ -23,7 +23,7 @@ public:
     GlContext& operator=(const GlContext&) = delete;
 
     // Makes the context current on the calling thread; false if the platform refused.
-    virtual bool makeCurrent() = 0;
+    [[nodiscard]] virtual bool makeCurrent() = 0;
     // Leaves no context current on the calling thread.
     virtual void doneCurrent() = 0;
     // Presents the back buffer (no-op for surfaceless contexts).

@@ -8,7 +8,7 @@ namespace penumbra {
 
 // Returns an empty string on success, otherwise what is missing, e.g.
 // "no OpenGL 4.x context: install Mesa's EGL or a GPU driver (glewInit: Missing GL version)".
-std::string loadGlFunctions();
+[[nodiscard]] std::string loadGlFunctions();
 
 // "4.5 (Core Profile) Mesa 22.3.6 / llvmpipe (LLVM 15.0.6, 256 bits)" for logs.
 std::string glVersionDescription();

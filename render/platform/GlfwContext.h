@@ -22,11 +22,11 @@ struct GlfwContextOptions {
 class GlfwContext final : public GlContext {
 public:
     // Null plus `error` when GLFW cannot initialise (no display) or the driver has no 4.5 core.
-    static std::unique_ptr<GlfwContext> tryCreate(const GlfwContextOptions& options,
-                                                  std::string& error);
+    [[nodiscard]] static std::unique_ptr<GlfwContext> tryCreate(const GlfwContextOptions& options,
+                                                                std::string& error);
     ~GlfwContext() override;
 
-    bool makeCurrent() override;
+    [[nodiscard]] bool makeCurrent() override;
     void doneCurrent() override;
     void swapBuffers() override;
     glm::ivec2 framebufferSize() const override;

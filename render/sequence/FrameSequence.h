@@ -33,11 +33,11 @@ struct FrameSequence {
 int framesFor(double duration, double fps, bool loops);
 
 // "A:B" (inclusive), "A:" (to the end), ":B", or "A"; checked against 0..frameCount-1.
-std::optional<FrameRange> parseFrameRange(const std::string& text, int frameCount,
-                                          std::string& error);
+[[nodiscard]] std::optional<FrameRange> parseFrameRange(const std::string& text, int frameCount,
+                                                        std::string& error);
 
 // "" when the pattern has exactly one %d-style field (%d, %5d, %05d), else what is wrong.
-std::string checkFramePattern(const std::string& pattern);
+[[nodiscard]] std::string checkFramePattern(const std::string& pattern);
 std::string frameFileName(const std::string& pattern, int frame);
 
 } // namespace penumbra

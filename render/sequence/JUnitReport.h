@@ -22,7 +22,8 @@ struct SceneTestResult {
 
 std::string junitXml(const std::string& suiteName, const std::vector<SceneTestResult>& results);
 // "" or the error naming the file.
-std::string writeJUnitReport(const std::filesystem::path& file, const std::string& suiteName,
-                             const std::vector<SceneTestResult>& results);
+[[nodiscard]] std::string writeJUnitReport(const std::filesystem::path& file,
+                                           const std::string& suiteName,
+                                           const std::vector<SceneTestResult>& results);
 
 } // namespace penumbra

@@ -41,9 +41,9 @@ struct SceneTestSuite {
 };
 
 // Errors name the file, the case index and name, and the field.
-std::optional<SceneTestSuite>
+[[nodiscard]] std::optional<SceneTestSuite>
 parseSceneTestSuite(const std::string& text, const std::filesystem::path& file, std::string& error);
-std::optional<SceneTestSuite> loadSceneTestSuite(const std::filesystem::path& file,
-                                                 std::string& error);
+[[nodiscard]] std::optional<SceneTestSuite> loadSceneTestSuite(const std::filesystem::path& file,
+                                                               std::string& error);
 
 } // namespace penumbra
