@@ -492,6 +492,12 @@ int ViewerApp::applyStartupOptions(bool batch) {
 }
 
 int ViewerApp::run() {
+    if (std::optional<int> exitCode = startUp())
+        return *exitCode;
+    return runFrames();
+}
+
+std::optional<int> ViewerApp::startUp() {
     std::string error;
     mContext = GlfwContext::tryCreate({.width = mOptions.width,
                                        .height = mOptions.height,
@@ -534,8 +540,12 @@ int ViewerApp::run() {
         mScene = std::make_unique<Scene>();
         mScene->finalize();
     }
+    return std::nullopt;
+}
 
-    int exitCode = 0;
+int ViewerApp::runFrames() {
+    GLFWwindow* window = mContext->window();
+    const bool batch = mOptions.frames > 0;
     double lastTime = nowSeconds();
     glfwGetCursorPos(window, &mLastCursor.x, &mLastCursor.y);
     for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
@@ -585,35 +595,43 @@ int ViewerApp::run() {
 
         if (mScreenshotRequested) {
             mScreenshotRequested = false;
-            const std::string path = nextScreenshotPath();
-            const std::string saveError = saveScreenshot(mState.screenshotKind, path, size);
-            if (!saveError.empty())
-                std::cerr << "error: " << saveError << "\n";
-            else
-                std::cout << "wrote " << path << std::endl; // flushed: scripts wait for it
-            mState.report(!saveError.empty(), saveError.empty() ? "wrote " + path : saveError);
+            saveRequestedScreenshot(size);
         }
-        if (batch && frame + 1 >= mOptions.frames) {
-            const std::pair<ScreenshotKind, std::string> outputs[] = {
-                {ScreenshotKind::Display, mOptions.screenshotPath},
-                {ScreenshotKind::Window, mOptions.windowScreenshotPath}};
-            for (const auto& [kind, path] : outputs) {
-                if (path.empty())
-                    continue;
-                const std::string saveError = saveScreenshot(kind, path, size);
-                if (!saveError.empty()) {
-                    std::cerr << "error: " << saveError << "\n";
-                    exitCode = 1;
-                } else {
-                    std::cout << "wrote " << path << " (" << size.x << "x" << size.y << ")\n";
-                }
-            }
-            if (!mLastRenderError.empty())
-                exitCode = 1;
-            break;
-        }
+        if (batch && frame + 1 >= mOptions.frames)
+            return saveBatchScreenshots(size);
         mContext->swapBuffers();
     }
+    return 0;
+}
+
+void ViewerApp::saveRequestedScreenshot(glm::ivec2 size) {
+    const std::string path = nextScreenshotPath();
+    const std::string saveError = saveScreenshot(mState.screenshotKind, path, size);
+    if (!saveError.empty())
+        std::cerr << "error: " << saveError << "\n";
+    else
+        std::cout << "wrote " << path << std::endl; // flushed: scripts wait for it
+    mState.report(!saveError.empty(), saveError.empty() ? "wrote " + path : saveError);
+}
+
+int ViewerApp::saveBatchScreenshots(glm::ivec2 size) {
+    int exitCode = 0;
+    const std::pair<ScreenshotKind, std::string> outputs[] = {
+        {ScreenshotKind::Display, mOptions.screenshotPath},
+        {ScreenshotKind::Window, mOptions.windowScreenshotPath}};
+    for (const auto& [kind, path] : outputs) {
+        if (path.empty())
+            continue;
+        const std::string saveError = saveScreenshot(kind, path, size);
+        if (!saveError.empty()) {
+            std::cerr << "error: " << saveError << "\n";
+            exitCode = 1;
+        } else {
+            std::cout << "wrote " << path << " (" << size.x << "x" << size.y << ")\n";
+        }
+    }
+    if (!mLastRenderError.empty())
+        exitCode = 1;
     return exitCode;
 }
 

@@ -44,6 +44,12 @@ public:
     [[nodiscard]] int run();
 
 private:
+    // The steps of run(): the window, context and start-up scene (an exit code when it cannot
+    // go on), then the frame loop (its exit code).
+    [[nodiscard]] std::optional<int> startUp();
+    [[nodiscard]] int runFrames();
+    void saveRequestedScreenshot(glm::ivec2 size);           // the panel's button or the key
+    [[nodiscard]] int saveBatchScreenshots(glm::ivec2 size); // --screenshot, --window-screenshot
     // Starts loading `path` on a worker thread (a load already running is cancelled); the
     // window keeps drawing, with a progress bar, until pollLoad() adopts the result.
     void startLoad(const std::string& path);
