@@ -1,6 +1,8 @@
 #include "BenchmarkRun.h"
 
 #include "BenchConfig.h"
+#include "BlurFront.h"
+#include "CascadeTable.h"
 #include "CityTables.h"
 #include "QualityProbe.h"
 
@@ -106,6 +108,17 @@ std::optional<BenchScene> loadScene(const std::string& name, const BenchOptions&
                             std::to_string(info.visibleBuildings) + " in view), " +
                             std::to_string(info.lights) + " street lights of range 10 m" +
                             (city.visibleOnly ? ", visible buildings only" : "");
+        return bench;
+    } else if (name == "motion") {
+        MotionSceneInfo info;
+        auto scene = buildMotionScene(options.samples, error, &info);
+        if (!scene)
+            return std::nullopt;
+        bench.scene = std::move(*scene);
+        bench.camera = firstCamera(bench.scene);
+        bench.description = "motion: camera panning at 1.5 rad/s, " +
+                            std::to_string(info.spinners) + " spinning boxes, a dolly" +
+                            (info.skinnedModel.empty() ? "" : ", a running " + info.skinnedModel);
         return bench;
     } else {
         if (options.samples.empty()) {
@@ -395,6 +408,27 @@ void sweepKnobs(Session& session, BenchScene& bench, QualityProbe& probe, double
          options.output / ("pareto-blur-" + bench.name + ".png"));
 }
 
+// The blur knobs' grid: each configuration's PSNR against its cost, the front as a table and a
+// chart.
+void measureBlurKnobs(Session& session, BenchScene& bench, QualityProbe& probe,
+                      double baselineGpu) {
+    const RenderSettings base = session.run.base();
+    std::vector<Run::Row> rows;
+    const RgbaImageF velocity = probe.velocity(base);
+    std::vector<BlurFrontRow> front;
+    for (const BenchConfig& config : blurKnobGrid(base)) {
+        rows.push_back(session.run.measure(bench, config, &probe, baselineGpu));
+        const Measurement& m = rows.back().measurement;
+        front.push_back(blurFrontRow(config, m.gpuTotal.median, m.passTime("display").median,
+                                     rows.back().ratio, rows.back().quality.psnrDb, velocity));
+    }
+    session.markdown << "\n### Motion blur knobs: PSNR against cost\n\n";
+    writeBlurFront(session.markdown, front, countBlurTaps(velocity, base.motionBlur));
+    plot(paretoChart("Motion blur knobs: " + bench.name, "PSNR vs accumulated reference (dB)", rows,
+                     psnr, true, {"samples/taps"}),
+         session.options.output / ("pareto-blur-knobs-" + bench.name + ".png"));
+}
+
 // The bundled scene only: the candidates the presets were chosen from, with their charts.
 void measurePresetCandidates(Session& session, BenchScene& bench, QualityProbe& probe,
                              double baselineGpu) {
@@ -410,12 +444,14 @@ void measurePresetCandidates(Session& session, BenchScene& bench, QualityProbe& 
          session.options.output / "pareto-candidates-blur.png");
 }
 
-// The target for the balanced preset on the bundled scene, in the report and on stdout.
-void reportBalancedTarget(Session& session, const Run::Row& balanced) {
-    const bool met = balanced.ratio <= 1.5 && balanced.quality.misclassifiedPercent <= 0.5 &&
+// The targets for the balanced preset, in the report and on stdout: frame time, shadows
+// and blur on the bundled scene; frame time and blur on the motion scene (made for the blur).
+void reportBalancedTarget(Session& session, const Run::Row& balanced, bool shadowsCount) {
+    const bool met = balanced.ratio <= 1.5 &&
+                     (!shadowsCount || balanced.quality.misclassifiedPercent <= 0.5) &&
                      balanced.quality.psnrDb >= 38.0;
-    session.markdown << "\nBalanced-preset target (frame <= 1.5x plain Phong, <= 0.5% "
-                        "misclassified, >= 38 dB): **"
+    session.markdown << "\nBalanced-preset target (frame <= 1.5x plain Phong, "
+                     << (shadowsCount ? "<= 0.5% misclassified, " : "") << ">= 38 dB): **"
                      << (met ? "met" : "not met") << "** (x" << formatNumber(balanced.ratio, 2)
                      << ", " << formatNumber(balanced.quality.misclassifiedPercent, 3) << "%, "
                      << formatNumber(balanced.quality.psnrDb, 1) << " dB).\n";
@@ -437,8 +473,8 @@ void measurePresets(Session& session, BenchScene& bench, QualityProbe& probe, do
         rows.push_back(session.run.measure(bench, config, &probe, presetBaseline));
     session.writeSection("Presets (ratio: to the plain Phong frame measured just before)", rows,
                          kSummaryColumns);
-    if (bench.name == "demo")
-        reportBalancedTarget(session, rows[2]);
+    if (bench.name == "demo" || bench.name == "motion")
+        reportBalancedTarget(session, rows[2], bench.name == "demo");
 }
 
 // Still frames with and without skipping unneeded work, with and without a casting light.
@@ -509,6 +545,8 @@ bool benchmarkScene(Session& session, const std::string& name) {
     const double baselineGpu = baseline.measurement.gpuTotal.median;
     if (wants(options.sections, "sweep"))
         sweepKnobs(session, *bench, probe, baselineGpu);
+    if (wants(options.sections, "blur"))
+        measureBlurKnobs(session, *bench, probe, baselineGpu);
     if (wants(options.sections, "presets"))
         measurePresets(session, *bench, probe, baselineGpu);
     if (wants(options.sections, "skipping"))
@@ -667,6 +705,8 @@ int runBenchmark(const BenchOptions& options) {
     Renderer renderer;
     if (options.cityTables)
         return runCityTables(options, renderer);
+    if (options.cascadeTable)
+        return runCascadeTable(options, renderer);
     Session session(options, renderer);
     writeReportHeader(session.markdown, options, rendererName, glVersion);
     for (const std::string& name : options.scenes)

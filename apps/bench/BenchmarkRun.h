@@ -12,7 +12,7 @@ namespace penumbra::bench {
 struct BenchOptions {
     std::filesystem::path output = "bench-out";
     std::filesystem::path samples; // glTF-Sample-Assets folder; empty: scenes from it are skipped
-    std::vector<std::string> scenes{"demo", "lamp", "stress"};
+    std::vector<std::string> scenes{"demo", "lamp", "stress", "motion"};
     std::vector<std::string> sections{"sweep", "presets", "skipping", "scaling"};
     int width = 1280, height = 720;
     int warmupFrames = 3, frames = 15;
@@ -25,6 +25,7 @@ struct BenchOptions {
     size_t cityBuildings = 10'000, cityLights = 256;
     bool cityVisibleOnly = false;
     bool cityTables = false;           // run only the city's scaling tables (CityTables.h)
+    bool cascadeTable = false;         // run only the city's shadow cascade table (CascadeTable.h)
     size_t cityFullLoopMax = 16;       // lights table: also the loop over every light up to this
     size_t cityMaxBuildings = 100'000; // buildings table: the largest city measured
 };

@@ -3,7 +3,9 @@
 add_executable(penumbra-bench
     main.cpp
     BenchConfig.cpp
+    BlurFront.cpp
     BenchmarkRun.cpp
+    CascadeTable.cpp
     CityTables.cpp
     QualityProbe.cpp
 )

@@ -29,14 +29,15 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--samples", options.samples,
                    "glTF-Sample-Assets folder (default $PENUMBRA_SAMPLE_ASSETS); the lamp and "
-                   "stress scenes need it");
-    app.add_option("--scenes", options.scenes, "scenes: demo lamp stress city")
+                   "stress scenes need it, the motion scene adds its running Fox from it");
+    app.add_option("--scenes", options.scenes, "scenes: demo lamp stress city motion")
         ->delimiter(',')
-        ->check(CLI::IsMember({"demo", "lamp", "stress", "city"}))
+        ->check(CLI::IsMember({"demo", "lamp", "stress", "city", "motion"}))
         ->capture_default_str();
-    app.add_option("--sections", options.sections, "what to run: sweep presets skipping scaling")
+    app.add_option("--sections", options.sections,
+                   "what to run: sweep blur presets skipping scaling")
         ->delimiter(',')
-        ->check(CLI::IsMember({"sweep", "presets", "skipping", "scaling"}))
+        ->check(CLI::IsMember({"sweep", "blur", "presets", "skipping", "scaling"}))
         ->capture_default_str();
     // The image size's range and message are the settings schema's, as in penumbra-render.
     using penumbra::settings_options::rangeValidator;
@@ -77,6 +78,10 @@ int main(int argc, char** argv) {
     app.add_flag("--city-tables", options.cityTables,
                  "only the city's scaling tables (lights 0..1024 at --city-buildings, buildings "
                  "1k..--city-max-buildings with culling on/off and visible-only), as Markdown");
+    app.add_flag("--cascade-table", options.cascadeTable,
+                 "only the city's shadow cascade table (cascades 1..4 x map 1024..4096: the "
+                 "sun's misclassified pixels against Embree at the street camera, shadow and "
+                 "main pass times driving down the street), as Markdown");
     app.add_option("--city-full-loop-max", options.cityFullLoopMax,
                    "lights table: also measure the unclustered loop up to this many lights")
         ->capture_default_str()

@@ -217,7 +217,8 @@ void printStats(const GlContext& context, const RenderSettings& settings, const 
     std::cout << "context: " << context.description() << ", " << glVersionDescription() << "\n";
     std::cout << "settings: shadow map " << settings.shadows.mapSize << ", pcf "
               << toString(settings.shadows.pcf) << ", blur samples " << settings.motionBlur.samples
-              << (settings.motionBlur.bilinearTaps ? " bilinear" : " nearest") << ", velocity "
+              << (settings.motionBlur.bilinearTaps ? " bilinear" : " nearest") << " ("
+              << settings.motionBlur.tapsPerPixel << " per pixel of blur), velocity "
               << toString(settings.motionBlur.source) << "\n";
     std::cout << "draws " << frame.drawCount << ", lights " << frame.lightCount << ", shadow maps "
               << frame.shadowMaps;

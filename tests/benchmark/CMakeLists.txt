@@ -21,6 +21,10 @@ add_test(NAME "penumbra-bench --city-tables writes the city's rows with culled d
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-city
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckCityTables.cmake)
+add_test(NAME "penumbra-bench --sections blur writes the motion scene's blur-knob table"
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-blur
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBlurFront.cmake)
 add_test(NAME "penumbra-bench refuses a sample folder that does not exist"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-bench>;--samples;/nonexistent/samples"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=penumbra-bench: the sample folder /nonexistent/samples does not exist"
@@ -29,11 +33,11 @@ add_test(NAME "penumbra-bench refuses a sample folder that does not exist"
 # Presets: the named knobs are set, and a flag given explicitly overrides the preset's value.
 add_test(NAME "penumbra-render --preset sets its knobs and explicit flags win"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;accurate;--pcf;grid64;--width;32;--height;18;--stats;-o;${CMAKE_CURRENT_BINARY_DIR}/preset.png"
-            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 4096, pcf grid64, blur samples 16 bilinear, velocity object"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 4096, pcf grid64, blur samples 16 bilinear \\(1 per pixel of blur\\), velocity object"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
-add_test(NAME "penumbra-render --preset balanced: 1024 map, one nearest tap, 8 nearest blur taps"
+add_test(NAME "penumbra-render --preset balanced: 1024 map, one nearest tap, 6 bilinear blur taps at 0.5 per pixel"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;balanced;--width;32;--height;18;--stats;-o;${CMAKE_CURRENT_BINARY_DIR}/preset-balanced.png"
-            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 1024, pcf nearest, blur samples 8 nearest, velocity object"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 1024, pcf nearest, blur samples 6 bilinear \\(0.5 per pixel of blur\\), velocity object"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 add_test(NAME "penumbra-render refuses an unknown preset"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;bogus"
