@@ -12,7 +12,6 @@
 
 #include "render/FrameTimer.h"
 #include "render/GpuLight.h"
-#include "render/Image.h"
 #include "render/RenderTargets.h"
 #include "render/core/CameraView.h"
 #include "render/core/FrameContext.h"
@@ -20,6 +19,7 @@
 #include "render/core/RenderSettings.h"
 #include "render/core/ShutterMotion.h"
 #include "render/gl/ShaderLibrary.h"
+#include "render/image/Image.h"
 
 #include "scenegraph/PhongMapping.h"
 
@@ -46,8 +46,8 @@ struct FrameStats {
     size_t drawCount = 0;
     size_t lightCount = 0;
     size_t shadowMaps = 0; // 2D maps plus cube maps in use (rendered or reused)
-    size_t droppedShadowLights =
-        0; // casters past the texture slots or maxPointShadows (lit unshadowed)
+    // Casters past the texture slots or shadows.maxPointShadows (lit unshadowed).
+    size_t droppedShadowLights = 0;
     size_t skippedPrimitives = 0; // points/lines primitives, not drawn
 
     // The work done (docs/rendering.md, "Work skipping"). A pass counts once per run; the
@@ -121,6 +121,15 @@ public:
     ShaderLibrary& shaders() { return mShaders; }
 
 private:
+    // The steps of render(), in order; each reads what the ones before left in the members.
+    void gatherLights(const Scene& scene, const CameraView& camera, const RenderSettings& settings);
+    bool anyShadowCaster(const Scene& scene, const RenderSettings& settings) const;
+    bool clusterLights(const FrameContext& frame, const RenderSettings& settings);
+    // Whether the frame blurs and whether its main pass writes the display image directly.
+    void chooseFramePath(const FrameContext& frame, const RenderSettings& settings,
+                         bool shutterVelocity);
+    void blurAndDisplay(const FrameContext& frame, const RenderSettings& settings,
+                        FrameStats& stats);
     void requireHdr(const char* function) const;
 
     ShaderLibrary mShaders;

@@ -8,8 +8,8 @@
 
 #include "BenchConfig.h"
 
-#include "render/Image.h"
 #include "render/benchmark/BlurTapCost.h"
+#include "render/image/Image.h"
 
 #include <iosfwd>
 #include <vector>

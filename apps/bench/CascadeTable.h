@@ -11,6 +11,6 @@
 
 namespace penumbra::bench {
 
-int runCascadeTable(const BenchOptions& options, Renderer& renderer);
+[[nodiscard]] int runCascadeTable(const BenchOptions& options, Renderer& renderer);
 
 } // namespace penumbra::bench

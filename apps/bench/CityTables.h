@@ -13,6 +13,6 @@
 
 namespace penumbra::bench {
 
-int runCityTables(const BenchOptions& options, Renderer& renderer);
+[[nodiscard]] int runCityTables(const BenchOptions& options, Renderer& renderer);
 
 } // namespace penumbra::bench

@@ -14,6 +14,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
+#include <exception>
+#include <iostream>
 
 using namespace penumbra::bench;
 
@@ -110,7 +112,13 @@ int main(int argc, char** argv) {
         options.frames = 2;
         options.accumulationFrames = 8;
     }
-    if (options.cityLightLists)
-        return runCityLightLists(options);
-    return runBenchmark(options);
+    try {
+        if (options.cityLightLists)
+            return runCityLightLists(options);
+        return runBenchmark(options);
+    } catch (const std::exception& e) {
+        // A shader that does not build, a driver failure: a message and exit 1, not an abort.
+        std::cerr << "penumbra-bench: " << e.what() << "\n";
+        return 1;
+    }
 }

@@ -41,9 +41,15 @@ public:
 
     // Returns the process exit code: 0, or 1 when the window, context or (batch mode) the
     // scene or a screenshot failed.
-    int run();
+    [[nodiscard]] int run();
 
 private:
+    // The steps of run(): the window, context and start-up scene (an exit code when it cannot
+    // go on), then the frame loop (its exit code).
+    [[nodiscard]] std::optional<int> startUp();
+    [[nodiscard]] int runFrames();
+    void saveRequestedScreenshot(glm::ivec2 size);           // the panel's button or the key
+    [[nodiscard]] int saveBatchScreenshots(glm::ivec2 size); // --screenshot, --window-screenshot
     // Starts loading `path` on a worker thread (a load already running is cancelled); the
     // window keeps drawing, with a progress bar, until pollLoad() adopts the result.
     void startLoad(const std::string& path);
@@ -69,11 +75,11 @@ private:
     void handleMouse(double seconds);
     void onKey(int key);
     CameraView currentView() const; // of the chosen camera, at the scene's current state
-    bool renderScene(glm::ivec2 framebufferSize);
+    [[nodiscard]] bool renderScene(glm::ivec2 framebufferSize); // false: an error is shown
     std::string nextScreenshotPath() const;
     // Writes the image `kind` names to `path`; returns the error, empty on success.
-    std::string saveScreenshot(ScreenshotKind kind, const std::string& path,
-                               glm::ivec2 framebufferSize);
+    [[nodiscard]] std::string saveScreenshot(ScreenshotKind kind, const std::string& path,
+                                             glm::ivec2 framebufferSize);
 
     static void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods);
     static void scrollCallback(GLFWwindow* window, double dx, double dy);

@@ -4,8 +4,8 @@
 // for choosing blur knobs where frame times are too noisy to rank configurations that differ
 // by a few percent (a shared software rasteriser).
 
-#include "render/Image.h"
 #include "render/core/RenderSettings.h"
+#include "render/image/Image.h"
 
 namespace penumbra {
 
