@@ -194,8 +194,7 @@ const ShadowPass::DepthProgram& ShadowPass::depthProgram(const DrawItem& item, b
 
 void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
                              const glm::dmat4& lightViewProjection, GLuint fbo, int size,
-                             bool skipUnneededWork, const Aabb* cubeReach,
-                             glm::ivec2 tileOrigin) {
+                             bool skipUnneededWork, const Aabb* cubeReach, glm::ivec2 tileOrigin) {
     ++mOut.depthRenders;
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(tileOrigin.x, tileOrigin.y, size, size);
