@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 namespace penumbra {
 
@@ -153,6 +154,16 @@ void PrimaryRays::make(double px, double py, glm::vec3& origin, glm::vec3& direc
     }
     origin = glm::vec3(cameraRotation * o);
     direction = glm::vec3(cameraRotation * d);
+}
+
+void runOnEveryCore(const std::function<void()>& work) {
+    const unsigned threadCount = std::max(1u, std::min(std::thread::hardware_concurrency(), 16u));
+    std::vector<std::thread> threads;
+    for (unsigned i = 1; i < threadCount; ++i)
+        threads.emplace_back(work);
+    work();
+    for (std::thread& thread : threads)
+        thread.join();
 }
 
 } // namespace penumbra

@@ -8,6 +8,8 @@
 
 #include <embree3/rtcore.h>
 
+#include <functional>
+
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -81,5 +83,9 @@ struct PrimaryRays {
     PrimaryRays(const CameraView& camera, int width, int height);
     void make(double px, double py, glm::vec3& origin, glm::vec3& direction) const;
 };
+
+// Runs `work` on every core (at most 16): the calling thread plus the others, joined before
+// it returns. `work` takes its rows from a shared counter, so each call does a share.
+void runOnEveryCore(const std::function<void()>& work);
 
 } // namespace penumbra

@@ -8,7 +8,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace penumbra {
 
@@ -122,13 +121,7 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
         primaryCount += primaryRays;
         shadowCount += shadowRays;
     };
-    const unsigned threadCount = std::max(1u, std::min(std::thread::hardware_concurrency(), 16u));
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < threadCount; ++i)
-        threads.emplace_back(work);
-    work();
-    for (std::thread& thread : threads)
-        thread.join();
+    runOnEveryCore(work);
     rtc.check("rtcIntersect1/rtcOccluded1");
     out.primaryRays = primaryCount;
     out.shadowRays = shadowCount;

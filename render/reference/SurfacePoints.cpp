@@ -6,7 +6,6 @@
 #include <atomic>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace penumbra {
 
@@ -40,13 +39,7 @@ SurfacePoints traceSurfacePoints(const Scene& scene, const CameraView& camera, i
             }
         }
     };
-    const unsigned threadCount = std::max(1u, std::min(std::thread::hardware_concurrency(), 16u));
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < threadCount; ++i)
-        threads.emplace_back(work);
-    work();
-    for (std::thread& thread : threads)
-        thread.join();
+    runOnEveryCore(work);
     rtc.check("rtcIntersect1");
     return out;
 }
