@@ -1,5 +1,6 @@
 #include "BenchmarkRun.h"
 
+#include "BalancedCandidates.h"
 #include "BenchConfig.h"
 #include "BlurFront.h"
 #include "CascadeTable.h"
@@ -13,6 +14,7 @@
 #include "render/benchmark/GnuplotChart.h"
 #include "render/benchmark/ParetoFront.h"
 #include "render/benchmark/ResultTable.h"
+#include "render/image/ImageIo.h"
 #include "render/platform/EglContext.h"
 #include "render/platform/GlLoader.h"
 #include "render/sequence/CameraSource.h"
@@ -23,12 +25,14 @@
 #include <GL/glew.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 namespace penumbra::bench {
 
@@ -188,12 +192,30 @@ public:
         Row row{config, {}, {}, 0.0};
         row.measurement = measureFrames(mRenderer, bench.scene, bench.camera, config.settings,
                                         measureOptions(config.moving));
-        if (probe && config.measureQuality)
-            row.quality = probe->evaluate(config.settings, config.measurePsnr);
+        if (probe && config.measureQuality) {
+            RgbaImage8 error;
+            row.quality = probe->evaluate(config.settings, config.measurePsnr,
+                                          mOptions.errorImages ? &error : nullptr);
+            if (!error.pixels.empty())
+                writeErrorImage(bench, config, error);
+        }
         const double gpu = row.measurement.gpuTotal.median;
         row.ratio = baselineGpu > 0.0 ? gpu / baselineGpu : 1.0;
         record(bench, row);
         return row;
+    }
+
+    // The file name keeps letters, digits, '.' and '_'; anything else becomes '-'.
+    void writeErrorImage(const BenchScene& bench, const BenchConfig& config,
+                         const RgbaImage8& error) const {
+        std::string name = bench.name + "-" + config.group + "-" + config.label();
+        for (char& c : name)
+            if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_')
+                c = '-';
+        const std::filesystem::path file = mOptions.output / "errors" / (name + ".png");
+        if (std::string problem = writeImage8(file, error); !problem.empty())
+            throw std::runtime_error(problem);
+        std::cout << "  wrote " << file.string() << "\n";
     }
 
     void record(const BenchScene& bench, const Row& row) {
@@ -429,6 +451,23 @@ void measureBlurKnobs(Session& session, BenchScene& bench, QualityProbe& probe,
          session.options.output / ("pareto-blur-knobs-" + bench.name + ".png"));
 }
 
+// The balanced preset with one knob changed at a time: PSNR against counted costs.
+void measureBalancedCandidates(Session& session, BenchScene& bench, QualityProbe& probe,
+                               double baselineGpu) {
+    std::vector<BalancedCandidateRow> rows;
+    for (const BenchConfig& config : balancedCandidates(session.run.base())) {
+        const Run::Row row = session.run.measure(bench, config, &probe, baselineGpu);
+        const std::string label =
+            config.knob == "preset" ? "**the preset**: " + config.value : config.value;
+        rows.push_back(
+            {label, config.settings, row.ratio, row.quality.misclassifiedPercent,
+             row.quality.psnrDb,
+             countBlurTaps(probe.velocity(config.settings), config.settings.motionBlur)});
+    }
+    session.markdown << "\n### The balanced preset's candidates (one knob changed)\n\n";
+    writeBalancedCandidates(session.markdown, rows);
+}
+
 // The bundled scene only: the candidates the presets were chosen from, with their charts.
 void measurePresetCandidates(Session& session, BenchScene& bench, QualityProbe& probe,
                              double baselineGpu) {
@@ -470,11 +509,15 @@ void measurePresets(Session& session, BenchScene& bench, QualityProbe& probe, do
         0.0));
     const double presetBaseline = rows.front().measurement.gpuTotal.median;
     for (const BenchConfig& config : namedPresets(base))
-        rows.push_back(session.run.measure(bench, config, &probe, presetBaseline));
+        if (wants(session.options.presets, config.value))
+            rows.push_back(session.run.measure(bench, config, &probe, presetBaseline));
     session.writeSection("Presets (ratio: to the plain Phong frame measured just before)", rows,
                          kSummaryColumns);
-    if (bench.name == "demo" || bench.name == "motion")
-        reportBalancedTarget(session, rows[2], bench.name == "demo");
+    const auto balanced = std::find_if(rows.begin(), rows.end(), [](const Run::Row& row) {
+        return row.config.value == toString(Preset::Balanced);
+    });
+    if (balanced != rows.end() && (bench.name == "demo" || bench.name == "motion"))
+        reportBalancedTarget(session, *balanced, bench.name == "demo");
 }
 
 // Still frames with and without skipping unneeded work, with and without a casting light.
@@ -549,6 +592,8 @@ bool benchmarkScene(Session& session, const std::string& name) {
         measureBlurKnobs(session, *bench, probe, baselineGpu);
     if (wants(options.sections, "presets"))
         measurePresets(session, *bench, probe, baselineGpu);
+    if (wants(options.sections, "balanced"))
+        measureBalancedCandidates(session, *bench, probe, baselineGpu);
     if (wants(options.sections, "skipping"))
         measureWorkSkipping(session, *bench);
     return true;

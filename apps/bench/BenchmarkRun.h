@@ -14,6 +14,7 @@ struct BenchOptions {
     std::filesystem::path samples; // glTF-Sample-Assets folder; empty: scenes from it are skipped
     std::vector<std::string> scenes{"demo", "lamp", "stress", "motion"};
     std::vector<std::string> sections{"sweep", "presets", "skipping", "scaling"};
+    std::vector<std::string> presets{"fast", "balanced", "accurate"}; // what "presets" measures
     int width = 1280, height = 720;
     int warmupFrames = 3, frames = 15;
     int accumulationFrames = 64;
@@ -21,6 +22,9 @@ struct BenchOptions {
     size_t stressTriangles = 1'000'000;
     int device = 0;
     bool smoke = false; // sweep only the defaults and the shutter velocity source
+    // Each measured PSNR also writes its per-pixel error (QualityProbe::evaluate()) to
+    // <output>/errors/<scene>-<group>-<knob>-<value>.png.
+    bool errorImages = false;
     // The generated city (scene "city", --city-tables).
     size_t cityBuildings = 10'000, cityLights = 256;
     bool cityVisibleOnly = false;

@@ -2,6 +2,7 @@
 # charts) live in render/benchmark; this folder holds the run's configuration and reports.
 add_executable(penumbra-bench
     main.cpp
+    BalancedCandidates.cpp
     BenchConfig.cpp
     BlurFront.cpp
     BenchmarkRun.cpp

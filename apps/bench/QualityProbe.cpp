@@ -41,11 +41,18 @@ RgbaImageF QualityProbe::velocity(const RenderSettings& settings) {
     mScene.resetHistory();
     mScene.update(mFrame.time - dt);
     mScene.update(mFrame.time);
-    mRenderer.render(mScene, mCamera.viewAt(mScene, mFrame.time, dt, aspect), settings);
+    const bool shutter = settings.motionBlur.source == VelocitySource::Shutter;
+    const ShutterMotion motion =
+        shutter
+            ? mCamera.shutterMotion(mScene, mFrame.time, dt, settings.motionBlur.shutter, aspect)
+            : ShutterMotion{};
+    mRenderer.render(mScene, mCamera.viewAt(mScene, mFrame.time, dt, aspect), settings,
+                     shutter ? &motion : nullptr);
     return mRenderer.readVelocity();
 }
 
-Quality QualityProbe::evaluate(const RenderSettings& settings, bool withPsnr) {
+Quality QualityProbe::evaluate(const RenderSettings& settings, bool withPsnr,
+                               RgbaImage8* errorImage) {
     const double dt = 1.0 / mFrame.fps;
     const double aspect = double(settings.width) / double(settings.height);
     auto showFrame = [&] {
@@ -94,6 +101,9 @@ Quality QualityProbe::evaluate(const RenderSettings& settings, bool withPsnr) {
         reference = mReferences->accumulated.emplace(key, std::move(accumulated)).first;
     }
     quality.psnrDb = displayPsnr(image, reference->second, settings.exposure, settings.toneMapping);
+    if (errorImage)
+        *errorImage = displayErrorImage(image, reference->second, settings.exposure,
+                                        settings.toneMapping, kErrorImageGain);
     showFrame(); // leave the scene where the caller expects it
     return quality;
 }

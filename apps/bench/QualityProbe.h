@@ -34,8 +34,12 @@ public:
     ~QualityProbe();
 
     // Renders the frame with `settings` (plus the shadow-factor output) and compares; the PSNR
-    // only when `withPsnr` (it may cost an accumulated reference).
-    Quality evaluate(const RenderSettings& settings, bool withPsnr = true);
+    // only when `withPsnr` (it may cost an accumulated reference). With `errorImage`, the PSNR's
+    // per-pixel error goes there too (displayErrorImage() at kErrorImageGain; left empty when
+    // no PSNR is measured).
+    Quality evaluate(const RenderSettings& settings, bool withPsnr = true,
+                     RgbaImage8* errorImage = nullptr);
+    static constexpr float kErrorImageGain = 8.0f; // white: 1/8 of the display range or more
 
     // The evaluated frame's velocities (Renderer::readVelocity()) rendered with `settings`.
     RgbaImageF velocity(const RenderSettings& settings);

@@ -36,9 +36,14 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"demo", "lamp", "stress", "city", "motion"}))
         ->capture_default_str();
     app.add_option("--sections", options.sections,
-                   "what to run: sweep blur presets skipping scaling")
+                   "what to run: sweep blur presets balanced skipping scaling (balanced: the "
+                   "balanced preset's candidates, not in the default run)")
         ->delimiter(',')
-        ->check(CLI::IsMember({"sweep", "blur", "presets", "skipping", "scaling"}))
+        ->check(CLI::IsMember({"sweep", "blur", "presets", "balanced", "skipping", "scaling"}))
+        ->capture_default_str();
+    app.add_option("--presets", options.presets, "which presets the presets section measures")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"fast", "balanced", "accurate"}))
         ->capture_default_str();
     // The image size's range and message are the settings schema's, as in penumbra-render.
     using penumbra::settings_options::rangeValidator;
@@ -97,6 +102,9 @@ int main(int argc, char** argv) {
                    "buildings table: the largest city measured")
         ->capture_default_str()
         ->check(CLI::Range(size_t(1'000), size_t(100'000)));
+    app.add_flag("--error-images", options.errorImages,
+                 "write each measured PSNR's per-pixel error (RMS over RGB of the display values, "
+                 "x8, white = 1/8 or more) to OUTPUT/errors/SCENE-GROUP-KNOB-VALUE.png");
     app.add_flag("--smoke", smoke,
                  "one tiny run for CI: the bundled scene at 160x90, the defaults and the shutter "
                  "velocity source, 1+2 frames, K=8");

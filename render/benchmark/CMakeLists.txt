@@ -3,6 +3,7 @@
 add_library(render_benchmark
     BenchmarkScenes.cpp
     BlurTapCost.cpp
+    ShadowTapCost.cpp
     FrameMeasurement.cpp
     GnuplotChart.cpp
     ParetoFront.cpp

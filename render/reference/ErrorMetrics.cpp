@@ -108,4 +108,25 @@ double linearPsnr(const RgbaImageF& image, const RgbaImageF& reference, float ex
     return psnrFromSquares(squares, pixels * 3);
 }
 
+RgbaImage8 displayErrorImage(const RgbaImageF& image, const RgbaImageF& reference, float exposure,
+                             ToneMapping toneMapping, float gain) {
+    requireSameSize(image, reference, "displayErrorImage()");
+    RgbaImage8 out;
+    out.width = image.width;
+    out.height = image.height;
+    const size_t pixels = size_t(image.width) * size_t(image.height);
+    out.pixels.resize(pixels * 4);
+    for (size_t i = 0; i < pixels; ++i) {
+        const float* a = &image.pixels[i * 4];
+        const float* b = &reference.pixels[i * 4];
+        const glm::vec3 d = displayEncode({a[0], a[1], a[2]}, exposure, toneMapping) -
+                            displayEncode({b[0], b[1], b[2]}, exposure, toneMapping);
+        const float rms = std::sqrt(glm::dot(d, d) / 3.0f);
+        const auto grey = uint8_t(std::lround(std::clamp(rms * gain, 0.0f, 1.0f) * 255.0f));
+        out.pixels[i * 4 + 0] = out.pixels[i * 4 + 1] = out.pixels[i * 4 + 2] = grey;
+        out.pixels[i * 4 + 3] = 255;
+    }
+    return out;
+}
+
 } // namespace penumbra

@@ -40,4 +40,10 @@ double displayPsnr(const RgbaImageF& image, const RgbaImageF& reference, float e
 // The same on linear HDR values clamped to [0, 1] (exposure applied first).
 double linearPsnr(const RgbaImageF& image, const RgbaImageF& reference, float exposure = 1.0f);
 
+// Where displayPsnr()'s error lies: each pixel's RMS over RGB of the display-referred
+// difference, times `gain`, as grey (255 = an error of 1 / gain or more), alpha 255. Throws
+// std::invalid_argument when the sizes differ.
+RgbaImage8 displayErrorImage(const RgbaImageF& image, const RgbaImageF& reference, float exposure,
+                             ToneMapping toneMapping, float gain);
+
 } // namespace penumbra

@@ -7,6 +7,7 @@
 #include "render/benchmark/GnuplotChart.h"
 #include "render/benchmark/ParetoFront.h"
 #include "render/benchmark/ResultTable.h"
+#include "render/benchmark/ShadowTapCost.h"
 #include "render/benchmark/Statistics.h"
 #include "render/image/ImageIo.h"
 
@@ -320,3 +321,23 @@ TEST_CASE("the motion scene's Fox runs its Run cycle, repeated up to 4 s") {
     CHECK(error.find("/nonexistent/Models/Fox/glTF-Binary/Fox.glb: ") == 0);
 }
 #endif
+
+TEST_CASE("a shadow lookup's taps and texels follow the PCF mode's kernel") {
+    // One nearest comparison reads one texel; the hw tap compares the 2x2 texels around it.
+    CHECK(shadowTapCost(PcfMode::Nearest, true).taps == 1);
+    CHECK(shadowTapCost(PcfMode::Nearest, true).texelsPerTap == 1);
+    CHECK(shadowTapCost(PcfMode::Hardware2x2, true).taps == 1);
+    CHECK(shadowTapCost(PcfMode::Hardware2x2, true).texelsPerTap == 4);
+    CHECK(shadowTapCost(PcfMode::Grid4, true).taps == 4);
+    CHECK(shadowTapCost(PcfMode::Grid4, true).minimumTaps == 4); // nothing to skip
+    // The early-out's five first taps (corners and centre) shorten only the larger kernels.
+    CHECK(shadowTapCost(PcfMode::Grid16, true).taps == 16);
+    CHECK(shadowTapCost(PcfMode::Grid16, true).minimumTaps == 5);
+    CHECK(shadowTapCost(PcfMode::Grid16, false).minimumTaps == 16);
+    CHECK(shadowTapCost(PcfMode::Grid64, true).taps == 64);
+    CHECK(shadowTapCost(PcfMode::Grid64, true).minimumTaps == 5);
+    // Poisson's 16 taps are bilinear comparisons.
+    CHECK(shadowTapCost(PcfMode::Poisson, true).taps == 16);
+    CHECK(shadowTapCost(PcfMode::Poisson, true).texelsPerTap == 4);
+    CHECK(shadowTapCost(PcfMode::Poisson, true).minimumTaps == 5);
+}

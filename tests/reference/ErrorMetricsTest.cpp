@@ -89,3 +89,29 @@ TEST_CASE("PSNR is 10 log10(1 / MSE) on display values and infinite for equal im
     CHECK_THROWS_AS(displayPsnr(a, uniformImage(2, 2, glm::vec4(0.0f)), 1.0f, ToneMapping::Clamp),
                     std::invalid_argument);
 }
+
+TEST_CASE("displayErrorImage shows each pixel's RMS display error times the gain as grey") {
+    const RgbaImageF a = uniformImage(2, 1, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+    RgbaImageF b = a;
+    b.pixels[0] = 0.6f; // pixel 0, red only
+    const double d = double(displayEncode(glm::vec3(0.6f), 1.0f, ToneMapping::Clamp).x -
+                            displayEncode(glm::vec3(0.5f), 1.0f, ToneMapping::Clamp).x);
+    const RgbaImage8 error = displayErrorImage(b, a, 1.0f, ToneMapping::Clamp, 4.0f);
+    REQUIRE(error.width == 2);
+    REQUIRE(error.height == 1);
+    // One channel of three off by d: RMS d / sqrt(3), times 4, of 255.
+    const int expected = int(std::lround(4.0 * d / std::sqrt(3.0) * 255.0));
+    CHECK(expected > 30); // the difference is visible, not rounded away
+    CHECK(int(error.at(0, 0)[0]) == expected);
+    CHECK(int(error.at(0, 0)[1]) == expected);
+    CHECK(int(error.at(0, 0)[2]) == expected);
+    CHECK(int(error.at(0, 0)[3]) == 255);
+    CHECK(int(error.at(1, 0)[0]) == 0); // equal pixels: black
+    // Black against white saturates at any gain >= 1.
+    const RgbaImageF black = uniformImage(1, 1, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    const RgbaImageF white = uniformImage(1, 1, glm::vec4(1.0f));
+    CHECK(int(displayErrorImage(black, white, 1.0f, ToneMapping::Clamp, 1.0f).at(0, 0)[0]) == 255);
+    CHECK_THROWS_AS(
+        displayErrorImage(a, uniformImage(1, 1, glm::vec4(0.0f)), 1.0f, ToneMapping::Clamp, 4.0f),
+        std::invalid_argument);
+}
