@@ -106,8 +106,7 @@ std::vector<BenchConfig> balancedCandidates(const RenderSettings& base) {
 
 void writeBalancedCandidates(std::ostream& out, const std::vector<BalancedCandidateRow>& rows) {
     ResultTable table({"configuration", "texel reads/px (blur)", "shadow taps/lookup", "texels/tap",
-                       "map texels (M)", "/ plain Phong (provisional)", "misclassified %",
-                       "PSNR dB", ">= 38 dB"});
+                       "map texels (M)", "misclassified %", "PSNR dB", ">= 38 dB"});
     for (const BalancedCandidateRow& r : rows) {
         const ShadowSettings& sh = r.settings.shadows;
         const ShadowTapCost taps = shadowTapCost(sh.pcf, sh.adaptivePcf);
@@ -120,8 +119,8 @@ void writeBalancedCandidates(std::ostream& out, const std::vector<BalancedCandid
             mapTexels = formatNumber(double(sh.mapSize) * sh.mapSize * sh.cascades / 1048576.0, 2);
         }
         table.addRow({r.label, formatNumber(r.blur.texelReadsPerPixel, 2), tapsText, texels,
-                      mapTexels, formatNumber(r.ratio, 2), formatNumber(r.misclassifiedPercent, 3),
-                      formatNumber(r.psnrDb, 2), r.psnrDb >= 38.0 ? "yes" : "no"});
+                      mapTexels, formatNumber(r.misclassifiedPercent, 3), formatNumber(r.psnrDb, 2),
+                      r.psnrDb >= 38.0 ? "yes" : "no"});
     }
     table.writeMarkdown(out);
 }

@@ -23,13 +23,13 @@ std::vector<BenchConfig> balancedCandidates(const RenderSettings& base);
 struct BalancedCandidateRow {
     std::string label;
     RenderSettings settings;
-    double ratio = 0.0; // frame GPU time over plain Phong (provisional on a loaded machine)
     double misclassifiedPercent = 0.0;
     double psnrDb = 0.0;
     BlurTapCost blur; // counted on the evaluated frame's velocities
 };
 
-// A Markdown table, one row per candidate in the given order.
+// A Markdown table, one row per candidate in the given order. No times: the section's point is
+// the figures that do not depend on the machine (results.csv has the measured frame times).
 void writeBalancedCandidates(std::ostream& out, const std::vector<BalancedCandidateRow>& rows);
 
 } // namespace penumbra::bench

@@ -460,11 +460,10 @@ void measureBalancedCandidates(Session& session, BenchScene& bench, QualityProbe
         const std::string label =
             config.knob == "preset" ? "**the preset**: " + config.value : config.value;
         rows.push_back(
-            {label, config.settings, row.ratio, row.quality.misclassifiedPercent,
-             row.quality.psnrDb,
+            {label, config.settings, row.quality.misclassifiedPercent, row.quality.psnrDb,
              countBlurTaps(probe.velocity(config.settings), config.settings.motionBlur)});
     }
-    session.markdown << "\n### The balanced preset's candidates (one knob changed)\n\n";
+    session.markdown << "\n### The balanced preset's candidates\n\n";
     writeBalancedCandidates(session.markdown, rows);
 }
 

@@ -37,18 +37,25 @@ struct PresetKnobs {
 // Blur: chosen on the motion scene (`penumbra-bench --scenes motion --sections blur`), where
 // the pan blurs 84% of the pixels by 23 pixels on average; the bundled scene's short blurs do
 // not tell the knobs apart. Nearest-texel taps stop at 37.4 dB even with 32 samples (their
-// positions snap to texels), bilinear ones reach 38.4 dB with 6 samples and 39.0 dB with 16, so
-// `balanced` takes 6 bilinear taps (the 38 dB target at the fewest texel reads) and half a tap
-// per pixel of blur, which gives short blurs (the bundled scene's) fewer taps for 0.01 dB here
-// and 0.1 dB there. `fast` keeps 4 nearest taps (35.3 dB, 4.3 texel reads per pixel: the
-// cheapest point of the front); `accurate` 16 bilinear (39.0 dB: 24 or 32 samples add 0.05 dB
-// for 40-60% more reads).
+// positions snap to texels); bilinear ones reach 38.4 dB with 6 samples and 39.0 dB with 16
+// under the defaults' soft shadows. `fast` keeps 4 nearest taps (35.3 dB, 4.3 texel reads per
+// pixel: the cheapest point of the front); `accurate` 16 bilinear (39.0 dB: 24 or 32 samples
+// add 0.05 dB for 40-60% more reads).
+// `balanced` (`--sections balanced`, docs/benchmark.md): what bounds its PSNR on the motion
+// scene is the hardness of its shadow edges, not the blur: the gather moves a shadow with the
+// surface it falls on, and the casters' shadows there spin, run and slide; the harder the
+// edge, the larger that error. Hard 1024 shadows stop at 37.5 dB even with 32 blur samples,
+// and the map size (512-2048) and bias barely move it. A wider edge does: one bilinear tap on
+// a 512 map (an edge as wide as two 1024 texels, the cost of one tap, a quarter of the shadow
+// pass's texels) with 8 bilinear samples is the cheapest setting measured at 38 dB (38.06;
+// 7 samples 37.98, 6 samples 37.85). On the bundled scene's short blurs the cap of 8 taps
+// seldom binds (0.5 taps per pixel of blur).
 PresetKnobs knobsOf(Preset preset) {
     switch (preset) {
     case Preset::Fast:
         return {512, PcfMode::Nearest, 4, false, 0.5f};
     case Preset::Balanced:
-        return {1024, PcfMode::Nearest, 6, true, 0.5f};
+        return {512, PcfMode::Hardware2x2, 8, true, 0.5f};
     case Preset::Accurate:
         return {4096, PcfMode::Hardware2x2, 16, true, 1.0f};
     }

@@ -25,6 +25,15 @@ add_test(NAME "penumbra-bench --sections blur writes the motion scene's blur-kno
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-blur
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBlurFront.cmake)
+add_test(NAME "penumbra-bench --sections balanced writes the candidates' table and error images"
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-balanced
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBalancedCandidates.cmake)
+add_test(NAME "penumbra-bench: the balanced preset scores at least 38 dB on the motion scene"
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-balanced-motion
+            "-DSAMPLES=${PENUMBRA_SAMPLE_ASSETS}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBalancedMotion.cmake)
 add_test(NAME "penumbra-bench refuses a sample folder that does not exist"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-bench>;--samples;/nonexistent/samples"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=penumbra-bench: the sample folder /nonexistent/samples does not exist"
@@ -35,9 +44,9 @@ add_test(NAME "penumbra-render --preset sets its knobs and explicit flags win"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;accurate;--pcf;grid64;--width;32;--height;18;--stats;-o;${CMAKE_CURRENT_BINARY_DIR}/preset.png"
             -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 4096, pcf grid64, blur samples 16 bilinear \\(1 per pixel of blur\\), velocity object"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
-add_test(NAME "penumbra-render --preset balanced: 1024 map, one nearest tap, 6 bilinear blur taps at 0.5 per pixel"
+add_test(NAME "penumbra-render --preset balanced: 512 map, one bilinear hw tap, 8 bilinear blur taps at 0.5 per pixel"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;balanced;--width;32;--height;18;--stats;-o;${CMAKE_CURRENT_BINARY_DIR}/preset-balanced.png"
-            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 1024, pcf nearest, blur samples 6 bilinear \\(0.5 per pixel of blur\\), velocity object"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=settings: shadow map 512, pcf hw, blur samples 8 bilinear \\(0.5 per pixel of blur\\), velocity object"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 add_test(NAME "penumbra-render refuses an unknown preset"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--preset;bogus"
