@@ -14,9 +14,10 @@ namespace penumbra::bench {
 namespace {
 
 const std::vector<std::string> kCityColumns = {
-    "table",   "city",       "buildings",  "visible_buildings", "visible_pct", "lights",
-    "culling", "clustered",  "main_draws", "shadow_ms",         "main_ms",     "gpu_ms",
-    "wall_ms", "main_ratio", "wall_ratio", "allocs_per_frame"};
+    "table",          "city",           "buildings",       "visible_buildings", "visible_pct",
+    "lights",         "culling",        "clustered",       "main_draws",        "shadow_ms",
+    "main_ms",        "gpu_ms",         "wall_ms",         "main_ratio",        "wall_ratio",
+    "main_ratio_p10", "main_ratio_p90", "allocs_per_frame"};
 
 // The shadowed street lamps table (its own CSV: city-shadows.csv).
 const std::vector<std::string> kShadowColumns = {
@@ -28,12 +29,17 @@ struct CityRow {
     CitySceneInfo info;
     Measurement measurement;
     bool culling = true, clustered = false;
+    // Timed interleaved with its reference row's scene (CityRun::measureAgainst): the ratios
+    // are medians of per-pair ratios.
+    bool paired = false;
+    Spread mainRatio, wallRatio;
 };
 
 class CityRun {
 public:
     CityRun(const BenchOptions& options, Renderer& renderer)
-        : mOptions(options), mRenderer(renderer), mTable(kCityColumns) {}
+        : mOptions(options), mRenderer(renderer), mBaseRenderer(renderer.shaders().folder()),
+          mTable(kCityColumns) {}
 
     // Motion blur off (the city stands still; the blur would be skipped anyway), the shadow map
     // kept from the first frame (nothing moves: docs/rendering.md, "Work skipping").
@@ -52,24 +58,39 @@ public:
     // `redrawShadows`: every frame renders its shadow maps again (as if the casters moved).
     CityRow measure(const CitySceneOptions& city, bool culling, bool clustered,
                     bool redrawShadows = false) {
-        CitySceneOptions sized = city;
-        sized.aspect = double(mOptions.width) / double(mOptions.height);
-        CityRow row;
-        row.city = city.buildings;
-        Scene scene = buildCityScene(sized, &row.info);
-        row.culling = culling;
+        CityRow row = startRow(city, culling);
+        Scene scene = buildCityScene(sized(city), &row.info);
         mRenderer.forgetScene();
-        MeasureOptions m;
-        m.warmupFrames = mOptions.warmupFrames;
-        m.frames = mOptions.frames;
-        m.fps = mOptions.fps;
-        m.moving = false;
-        m.redrawShadows = redrawShadows;
-        m.heapAllocations = penumbra::heapAllocationCount;
-        row.measurement =
-            measureFrames(mRenderer, scene, CameraSource::fromNode(scene.cameraNodes().front()),
-                          settings(culling, clustered), m);
+        const CameraSource camera = CameraSource::fromNode(scene.cameraNodes().front());
+        row.measurement = measureFrames(mRenderer, scene, camera, settings(culling, clustered),
+                                        measureOptions(redrawShadows));
         row.clustered = row.measurement.lastFrame.clusteredLights;
+        mRenderer.forgetScene();
+        return row;
+    }
+
+    // `city` timed frame by frame interleaved with `base` (clustered the same, culling on), so
+    // the ratio to it holds while the shared machine's speed drifts between rows.
+    CityRow measureAgainst(const CitySceneOptions& base, const CitySceneOptions& city, bool culling,
+                           bool clustered) {
+        CityRow row = startRow(city, culling);
+        Scene baseScene = buildCityScene(sized(base));
+        Scene scene = buildCityScene(sized(city), &row.info);
+        mBaseRenderer.forgetScene();
+        mRenderer.forgetScene();
+        const CameraSource baseCamera = CameraSource::fromNode(baseScene.cameraNodes().front());
+        const CameraSource camera = CameraSource::fromNode(scene.cameraNodes().front());
+        const RenderSettings baseSettings = settings(true, clustered);
+        const RenderSettings rowSettings = settings(culling, clustered);
+        const PairedMeasurement pair =
+            measurePairedFrames({mBaseRenderer, baseScene, baseCamera, baseSettings},
+                                {mRenderer, scene, camera, rowSettings}, measureOptions(false));
+        row.measurement = pair.second;
+        row.clustered = row.measurement.lastFrame.clusteredLights;
+        row.paired = true;
+        row.mainRatio = pair.mainRatio;
+        row.wallRatio = pair.wallRatio;
+        mBaseRenderer.forgetScene();
         mRenderer.forgetScene();
         return row;
     }
@@ -78,8 +99,16 @@ public:
     void record(const std::string& table, const CityRow& row, const CityRow* reference) {
         const Measurement& m = row.measurement;
         const double main = m.passTime("main").median;
-        auto ratio = [&](double value, double base) {
-            return reference && base > 0.0 ? formatNumber(value / base, 2) : std::string();
+        const double mainRatio = row.paired ? row.mainRatio.median
+                                 : reference && reference->measurement.passTime("main").median > 0
+                                     ? main / reference->measurement.passTime("main").median
+                                     : 0.0;
+        const double wallRatio = row.paired ? row.wallRatio.median
+                                 : reference && reference->measurement.wall.median > 0
+                                     ? m.wall.median / reference->measurement.wall.median
+                                     : 0.0;
+        auto ratioText = [&](double value) {
+            return reference || row.paired ? formatNumber(value, 2) : std::string();
         };
         const size_t full = row.info.visibleBuildings;
         mTable.addRow(
@@ -91,8 +120,9 @@ public:
              row.clustered ? "yes" : "no", std::to_string(m.lastFrame.mainDraws),
              formatNumber(m.passTime("shadow").median, 2), formatNumber(main, 2),
              formatNumber(m.gpuTotal.median, 2), formatNumber(m.wall.median, 2),
-             ratio(main, reference ? reference->measurement.passTime("main").median : 0.0),
-             ratio(m.wall.median, reference ? reference->measurement.wall.median : 0.0),
+             ratioText(mainRatio), ratioText(wallRatio),
+             row.paired ? formatNumber(row.mainRatio.p10, 2) : std::string(),
+             row.paired ? formatNumber(row.mainRatio.p90, 2) : std::string(),
              formatNumber(m.heapAllocationsPerFrame, 1)});
         std::cout << "  city " << table << ": " << row.info.buildings << " buildings, "
                   << row.info.lights << " lights, culling " << (row.culling ? "on" : "off")
@@ -111,8 +141,31 @@ public:
     const ResultTable& table() const { return mTable; }
 
 private:
+    CityRow startRow(const CitySceneOptions& city, bool culling) const {
+        CityRow row;
+        row.city = city.buildings;
+        row.culling = culling;
+        return row;
+    }
+    CitySceneOptions sized(const CitySceneOptions& city) const {
+        CitySceneOptions options = city;
+        options.aspect = double(mOptions.width) / double(mOptions.height);
+        return options;
+    }
+    MeasureOptions measureOptions(bool redrawShadows) const {
+        MeasureOptions m;
+        m.warmupFrames = mOptions.warmupFrames;
+        m.frames = mOptions.frames;
+        m.fps = mOptions.fps;
+        m.moving = false;
+        m.redrawShadows = redrawShadows;
+        m.heapAllocations = penumbra::heapAllocationCount;
+        return m;
+    }
+
     const BenchOptions& mOptions;
     Renderer& mRenderer;
+    Renderer mBaseRenderer; // the reference row's scene in measureAgainst()
     ResultTable mTable;
 };
 
@@ -130,26 +183,29 @@ int runCityTables(const BenchOptions& options, Renderer& renderer) {
     // Lights: the ratios are to the same city without street lights.
     if (!options.cityShadowsOnly) {
         markdown << "\n## Street lights (" << options.cityBuildings
-                 << " buildings; main_ratio and wall_ratio: to the row without lights)\n\n";
+                 << " buildings; main_ratio and wall_ratio: to the city without lights, each row "
+                    "timed frame by frame interleaved with it, medians of the per-pair ratios "
+                    "(p10..p90 beside))\n\n";
         size_t rows = 0;
         CitySceneOptions city;
         city.buildings = options.cityBuildings;
         city.lights = 0;
-        const CityRow none = run.measure(city, true, true);
-        run.record("lights", none, &none);
+        const CitySceneOptions none = city;
+        const CityRow noneRow = run.measure(none, true, true);
+        run.record("lights", noneRow, &noneRow);
         ++rows;
         for (size_t lights : {1, 4, 16, 64, 256, 1024}) {
             city.lights = lights;
-            run.record("lights", run.measure(city, true, true), &none);
+            run.record("lights", run.measureAgainst(none, city, true, true), nullptr);
             ++rows;
             if (lights <= options.cityFullLoopMax) {
-                run.record("lights", run.measure(city, true, false), &none);
+                run.record("lights", run.measureAgainst(none, city, true, false), nullptr);
                 ++rows;
             }
         }
         run.writeLast(markdown, rows,
                       {"lights", "clustered", "main_ms", "gpu_ms", "wall_ms", "main_ratio",
-                       "wall_ratio", "allocs_per_frame"});
+                       "main_ratio_p10", "main_ratio_p90", "wall_ratio", "allocs_per_frame"});
     }
 
     // Buildings: culling on and off, and the scene of only the visible buildings; ratios to
@@ -157,7 +213,7 @@ int runCityTables(const BenchOptions& options, Renderer& renderer) {
     if (!options.cityShadowsOnly) {
         markdown << "\n## Buildings and the visible fraction (" << options.cityLights
                  << " street lights; main_ratio and wall_ratio: to the scene holding only the "
-                    "visible buildings)\n\n";
+                    "visible buildings, each row timed frame by frame interleaved with it)\n\n";
         size_t rows = 0;
         for (size_t buildings : {1'000, 3'000, 10'000, 30'000, 100'000}) {
             if (buildings > options.cityMaxBuildings)
@@ -168,9 +224,10 @@ int runCityTables(const BenchOptions& options, Renderer& renderer) {
             city.visibleOnly = true;
             const CityRow visible = run.measure(city, true, true);
             run.record("visible-only", visible, &visible);
+            CitySceneOptions visibleCity = city;
             city.visibleOnly = false;
-            run.record("buildings", run.measure(city, true, true), &visible);
-            run.record("buildings", run.measure(city, false, true), &visible);
+            run.record("buildings", run.measureAgainst(visibleCity, city, true, true), nullptr);
+            run.record("buildings", run.measureAgainst(visibleCity, city, false, true), nullptr);
             rows += 3;
         }
         run.writeLast(markdown, rows,

@@ -15,64 +15,133 @@ const Spread& Measurement::passTime(const std::string& name) const {
     throw std::out_of_range("Measurement: no pass '" + name + "'");
 }
 
-Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& camera,
-                          const RenderSettings& settings, const MeasureOptions& options) {
-    const double dt = 1.0 / options.fps;
-    const double aspect = double(settings.width) / double(settings.height);
-    std::vector<double> passTimes[std::size(kMeasuredPasses)];
-    std::vector<double> totals, walls;
-    // Reserved up front so that the loop itself allocates nothing between the counts.
-    for (auto& times : passTimes)
-        times.reserve(size_t(options.frames));
-    totals.reserve(size_t(options.frames));
-    walls.reserve(size_t(options.frames));
-    size_t allocations = 0;
+namespace {
 
-    scene.resetHistory();
-    scene.update(options.startTime - (options.moving ? dt : 0.0));
-    Measurement result;
-    ShutterMotion motion;
-    const int frameCount = options.warmupFrames + options.frames;
-    for (int frame = 0; frame < frameCount; ++frame) {
-        const double time = options.startTime + (options.moving ? frame * dt : 0.0);
+// Renders and times the frames of one setup, one at a time, keeping every timed frame's figures
+// until summarize().
+class FrameRecorder {
+public:
+    FrameRecorder(const MeasuredSetup& setup, const MeasureOptions& options)
+        : mSetup(setup), mOptions(options), mDt(1.0 / options.fps),
+          mAspect(double(setup.settings.width) / double(setup.settings.height)) {
+        // Reserved up front so that the loop itself allocates nothing between the counts.
+        for (auto& times : mPassTimes)
+            times.reserve(size_t(options.frames));
+        mTotals.reserve(size_t(options.frames));
+        mWalls.reserve(size_t(options.frames));
+        setup.scene.resetHistory();
+        setup.scene.update(options.startTime - (options.moving ? mDt : 0.0));
+    }
+
+    // Frame `frame` of warmupFrames + frames; the warm-up frames are rendered, not recorded.
+    void renderFrame(int frame) {
+        const double time = mOptions.startTime + (mOptions.moving ? frame * mDt : 0.0);
+        Scene& scene = mSetup.scene;
         scene.update(time);
-        const CameraView view = camera.viewAt(scene, time, options.moving ? dt : 0.0, aspect);
-        if (options.redrawShadows)
-            renderer.redrawShadowMaps();
+        const CameraView view =
+            mSetup.camera.viewAt(scene, time, mOptions.moving ? mDt : 0.0, mAspect);
+        if (mOptions.redrawShadows)
+            mSetup.renderer.redrawShadowMaps();
         glFinish();
-        const size_t allocationsBefore = options.heapAllocations ? options.heapAllocations() : 0;
+        const size_t allocationsBefore = mOptions.heapAllocations ? mOptions.heapAllocations() : 0;
         const auto start = std::chrono::steady_clock::now();
-        if (settings.motionBlur.source == VelocitySource::Shutter) {
+        if (mSetup.settings.motionBlur.source == VelocitySource::Shutter) {
             // Evaluating the curves at the shutter's ends is part of this source's cost.
-            motion = camera.shutterMotion(scene, time, options.moving ? dt : 0.0,
-                                          settings.motionBlur.shutter, aspect);
-            result.lastFrame = renderer.render(scene, view, settings, &motion);
+            mMotion = mSetup.camera.shutterMotion(scene, time, mOptions.moving ? mDt : 0.0,
+                                                  mSetup.settings.motionBlur.shutter, mAspect);
+            mResult.lastFrame = mSetup.renderer.render(scene, view, mSetup.settings, &mMotion);
         } else {
-            result.lastFrame = renderer.render(scene, view, settings);
+            mResult.lastFrame = mSetup.renderer.render(scene, view, mSetup.settings);
         }
         glFinish();
-        const size_t allocationsAfter = options.heapAllocations ? options.heapAllocations() : 0;
+        const size_t allocationsAfter = mOptions.heapAllocations ? mOptions.heapAllocations() : 0;
         const double wallMs =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                 .count();
-        if (frame < options.warmupFrames)
-            continue;
-        allocations += allocationsAfter - allocationsBefore;
+        if (frame < mOptions.warmupFrames)
+            return;
+        mAllocations += allocationsAfter - allocationsBefore;
         double total = 0.0;
         for (size_t p = 0; p < std::size(kMeasuredPasses); ++p) {
-            const double ms = result.lastFrame.gpuMilliseconds(kMeasuredPasses[p]);
-            passTimes[p].push_back(ms);
+            const double ms = mResult.lastFrame.gpuMilliseconds(kMeasuredPasses[p]);
+            mPassTimes[p].push_back(ms);
             total += ms;
         }
-        totals.push_back(total);
-        walls.push_back(wallMs);
+        mTotals.push_back(total);
+        mWalls.push_back(wallMs);
     }
-    for (size_t p = 0; p < std::size(kMeasuredPasses); ++p)
-        result.pass[p] = summarize(passTimes[p]);
-    result.gpuTotal = summarize(totals);
-    result.wall = summarize(walls);
-    if (options.heapAllocations && options.frames > 0)
-        result.heapAllocationsPerFrame = double(allocations) / double(options.frames);
+
+    Measurement summarize() const {
+        Measurement result = mResult;
+        for (size_t p = 0; p < std::size(kMeasuredPasses); ++p)
+            result.pass[p] = penumbra::summarize(mPassTimes[p]);
+        result.gpuTotal = penumbra::summarize(mTotals);
+        result.wall = penumbra::summarize(mWalls);
+        if (mOptions.heapAllocations && mOptions.frames > 0)
+            result.heapAllocationsPerFrame = double(mAllocations) / double(mOptions.frames);
+        return result;
+    }
+
+    const std::vector<double>& passTimes(const char* pass) const {
+        for (size_t p = 0; p < std::size(kMeasuredPasses); ++p) {
+            if (std::string_view(pass) == kMeasuredPasses[p])
+                return mPassTimes[p];
+        }
+        throw std::out_of_range(std::string("FrameRecorder: no pass '") + pass + "'");
+    }
+    const std::vector<double>& totals() const { return mTotals; }
+    const std::vector<double>& walls() const { return mWalls; }
+
+private:
+    const MeasuredSetup& mSetup;
+    const MeasureOptions& mOptions;
+    const double mDt, mAspect;
+    std::vector<double> mPassTimes[std::size(kMeasuredPasses)];
+    std::vector<double> mTotals, mWalls;
+    size_t mAllocations = 0;
+    ShutterMotion mMotion;
+    Measurement mResult;
+};
+
+// Element-wise second / first (pairs where first is 0 are left out), summarised.
+Spread pairRatios(const std::vector<double>& first, const std::vector<double>& second) {
+    std::vector<double> ratios;
+    for (size_t i = 0; i < first.size() && i < second.size(); ++i) {
+        if (first[i] > 0.0)
+            ratios.push_back(second[i] / first[i]);
+    }
+    return summarize(ratios);
+}
+
+} // namespace
+
+Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& camera,
+                          const RenderSettings& settings, const MeasureOptions& options) {
+    const MeasuredSetup setup{renderer, scene, camera, settings};
+    FrameRecorder recorder(setup, options);
+    for (int frame = 0; frame < options.warmupFrames + options.frames; ++frame)
+        recorder.renderFrame(frame);
+    return recorder.summarize();
+}
+
+PairedMeasurement measurePairedFrames(const MeasuredSetup& first, const MeasuredSetup& second,
+                                      const MeasureOptions& options) {
+    if (&first.renderer == &second.renderer)
+        throw std::invalid_argument("measurePairedFrames(): the two setups share one Renderer; "
+                                    "give each its own (a renderer holds one scene's GPU copy)");
+    FrameRecorder a(first, options), b(second, options);
+    for (int frame = 0; frame < options.warmupFrames + options.frames; ++frame) {
+        FrameRecorder& before = frame % 2 == 0 ? a : b;
+        FrameRecorder& after = frame % 2 == 0 ? b : a;
+        before.renderFrame(frame);
+        after.renderFrame(frame);
+    }
+    PairedMeasurement result;
+    result.first = a.summarize();
+    result.second = b.summarize();
+    result.mainRatio = pairRatios(a.passTimes("main"), b.passTimes("main"));
+    result.gpuRatio = pairRatios(a.totals(), b.totals());
+    result.wallRatio = pairRatios(a.walls(), b.walls());
     return result;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // Times a renderer configuration over many frames: warm-up frames first (shader variants built,
 // maps and targets allocated), then per-pass GPU times (timestamp queries) and the frame's wall
-// time (render() to glFinish()), summarised as median and 10th/90th percentiles.
+// time (render() to glFinish()), summarised as median and 10th/90th percentiles. Two
+// configurations compared against each other are timed interleaved (measurePairedFrames), so a
+// slow stretch of the shared machine falls on both and their ratio survives it.
 
 #include "render/Renderer.h"
 #include "render/benchmark/Statistics.h"
@@ -43,5 +45,26 @@ struct Measurement {
 // Leaves the scene updated to the last measured frame.
 Measurement measureFrames(Renderer& renderer, Scene& scene, const CameraSource& camera,
                           const RenderSettings& settings, const MeasureOptions& options);
+
+// One side of a paired measurement. Each side needs its own Renderer (a renderer holds the GPU
+// copy of one scene at a time).
+struct MeasuredSetup {
+    Renderer& renderer;
+    Scene& scene;
+    const CameraSource& camera;
+    const RenderSettings& settings;
+};
+
+struct PairedMeasurement {
+    Measurement first, second;
+    // second / first per frame pair (the two frames rendered back to back), then summarised:
+    // the ratio as both sides saw the same machine.
+    Spread mainRatio, gpuRatio, wallRatio;
+};
+
+// Renders the two setups' frames alternately (first then second, then second then first, so
+// neither always runs on the other's warm caches), warm-up frames included.
+PairedMeasurement measurePairedFrames(const MeasuredSetup& first, const MeasuredSetup& second,
+                                      const MeasureOptions& options);
 
 } // namespace penumbra

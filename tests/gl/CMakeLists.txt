@@ -39,6 +39,7 @@ add_executable(penumbra-gl-tests
     PointShadowsGLTest.cpp
     WorkSkippingGLTest.cpp
     DirectOutputGLTest.cpp
+    FrameMeasurementGLTest.cpp
 )
 target_link_libraries(penumbra-gl-tests PRIVATE render render_benchmark render_reference render_platform scenegraph
     doctest::doctest)
