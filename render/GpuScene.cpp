@@ -158,10 +158,22 @@ GpuScene::GpuScene(const Scene& scene) : mScene(&scene) {
         glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_T, wrapMode(texture.sampler.wrapT));
         // Anisotropic filtering only for mipmapped, magnified-linear sampling: with it,
         // llvmpipe blends texels even for NEAREST samplers, which pixel art must not get.
-        if (texture.sampler.mipFilter != MipFilter::None &&
-            texture.sampler.magFilter == Filter::Linear)
-            glSamplerParameterf(sampler.id(), GL_TEXTURE_MAX_ANISOTROPY, 8.0f);
+        mAnisotropic.push_back(texture.sampler.mipFilter != MipFilter::None &&
+                               texture.sampler.magFilter == Filter::Linear);
         mSamplers.push_back(std::move(sampler));
+    }
+}
+
+void GpuScene::setMaxAnisotropy(int samples) {
+    if (samples == mMaxAnisotropy)
+        return;
+    mMaxAnisotropy = samples;
+    GLfloat driverMax = 1.0f;
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &driverMax);
+    const float value = std::min(float(samples), std::max(driverMax, 1.0f));
+    for (size_t i = 0; i < mSamplers.size(); ++i) {
+        if (mAnisotropic[i])
+            glSamplerParameterf(mSamplers[i].id(), GL_TEXTURE_MAX_ANISOTROPY, value);
     }
 }
 

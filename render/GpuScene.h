@@ -50,6 +50,10 @@ public:
     // 0 when the image was not decoded. Created on first use.
     GLuint texture(TextureId id, bool srgb);
     GLuint sampler(TextureId id) const { return mSamplers[id.index()].id(); }
+    // The most anisotropic samples per lookup of the mipmapped, linearly magnified textures
+    // (RenderSettings::textureAnisotropy; 1: plain trilinear). Sets the samplers only when
+    // it changes.
+    void setMaxAnisotropy(int samples);
     // The instance matrices of an EXT_mesh_gpu_instancing node (0 when it has none).
     GLuint instanceBuffer(NodeId id) const {
         return id.index() < mInstanceBuffers.size() ? mInstanceBuffers[id.index()].id() : 0;
@@ -64,6 +68,8 @@ private:
     Material mDefaultMaterial;
     PhongMaterial mDefaultPhongMaterial;
     std::vector<GlSampler> mSamplers;
+    std::vector<bool> mAnisotropic;         // per sampler: mipmapped and magnified linearly
+    int mMaxAnisotropy = 0;                 // 0: not set yet
     std::vector<GlBuffer> mInstanceBuffers; // per node; empty handles for the others
     std::map<std::pair<uint32_t, bool>, GlTexture> mTextures;
     size_t mSkippedPrimitives = 0;

@@ -172,6 +172,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
         mUploadedScene = &scene;
         mShadowPass->invalidate();
     }
+    mGpuScene->setMaxAnisotropy(settings.textureAnisotropy);
     mTimer.setEnabled(settings.gpuTimers);
     const bool skip = settings.skipUnneededWork;
 

@@ -2,7 +2,8 @@
 # Penumbra's frame time against three.js's on the same rasterizer, at equal work: the three.js
 # harness's camera, sun and ground, materials reduced to base colour (make_equal_scene.py --plain
 # against the harness's --material phong), 1280x720, a 2048 shadow map rendered every frame
-# (--no-skip), no blur. Each pair runs Penumbra then three.js, interleaved; the ratio of a pair
+# (--no-skip), no blur, textures filtered trilinearly (--anisotropy 1: three.js's Texture.anisotropy
+# is 1 unless a page raises it, and the harness does not). Each pair runs Penumbra then three.js, interleaved; the ratio of a pair
 # is Penumbra's per-frame wall time over three.js's median frame time of the same minute, and
 # the script prints each model's median ratio with shadows on and off. Needs Chromium and the
 # peer harness, so it is not part of the CTest run.
@@ -66,7 +67,8 @@ json.dump(g, open(sys.argv[1], 'w'))" "$work/scene.gltf"
         grep -n 'EqualCamera:' | cut -d: -f1)
     camera=$((camera - 1))
     for shadows in on off; do
-        penumbraFlags=(--camera "$camera" --width 1280 --height 720 --no-blur --no-skip --shadow-size 2048)
+        penumbraFlags=(--camera "$camera" --width 1280 --height 720 --no-blur --no-skip --shadow-size 2048
+            --anisotropy 1)
         threeFlags=(--material phong --frames "$frames" --width 1280 --height 720)
         if [ $shadows = off ]; then
             penumbraFlags+=(--no-shadows)

@@ -137,6 +137,12 @@ struct RenderSettings {
     // A scene without lights gets one directional light (3 lux, white, casting shadows) shining
     // from above the camera's left shoulder, fixed to the camera, as glTF viewers do.
     bool defaultLight = true;
+    // Anisotropic filtering of mipmapped, linearly magnified textures: at most this many samples
+    // per lookup along a pixel's footprint (1..16; 1: plain trilinear, as three.js and Filament
+    // default to). Sharper textures on surfaces seen at grazing angles; on llvmpipe each sample
+    // is a trilinear lookup of its own, so 8 can double a textured frame's cost
+    // (docs/performance.md).
+    int textureAnisotropy = 8;
     // Skip work that cannot change the image: shadow maps of lights that light nothing visible,
     // re-renders of maps whose light and casters did not move, the blur pass when no pixel
     // moves (docs/rendering.md, "Work skipping"). Off: every pass runs every frame, giving the

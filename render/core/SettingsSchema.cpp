@@ -112,6 +112,10 @@ std::vector<Setting> makeSchema() {
         flag("defaultLight", "--no-default-light", "defaultLight", "default light",
              "a directional light for scenes without lights",
              [](R& s) -> bool& { return s.defaultLight; }),
+        integer("textureAnisotropy", "--anisotropy", "anisotropy", "anisotropy", {1, 16},
+                "most anisotropic samples per texture lookup (mipmapped, linear textures; 1: "
+                "plain trilinear)",
+                [](R& s) -> int& { return s.textureAnisotropy; }),
         choice<DepthFormat>("depth.format", "--depth", "depthFormat", "depth buffer",
                             depthFormatNames(), "the main pass's depth buffer",
                             [](R& s) -> DepthFormat& { return s.depth.format; }),

@@ -40,6 +40,7 @@ add_executable(penumbra-gl-tests
     WorkSkippingGLTest.cpp
     DirectOutputGLTest.cpp
     FrameMeasurementGLTest.cpp
+    AnisotropyGLTest.cpp
 )
 target_link_libraries(penumbra-gl-tests PRIVATE render render_benchmark render_reference render_platform scenegraph
     doctest::doctest)
