@@ -36,8 +36,9 @@ std::vector<BenchConfig> balancedCandidates(const RenderSettings& base) {
         describe({balanced.shadows.mapSize, balanced.shadows.pcf, balanced.motionBlur.samples,
                   balanced.motionBlur.tapsPerPixel}),
         balanced);
-    // Before issue 14's motion scene: 1024 nearest; then the shadow filter, the map size and
-    // the blur samples around it, and the soft-but-cheap corner (small maps, one bilinear tap).
+    // The knobs before issue 14's fix (1024 nearest, 6 taps) first; then the shadow filter, the
+    // map size and the blur taps around them, and the soft-but-cheap corner (small maps, one
+    // bilinear tap).
     const Candidate candidates[] = {
         {1024, PcfMode::Nearest, 6},
         {1024, PcfMode::Hardware2x2, 6},

@@ -1,9 +1,10 @@
 #pragma once
 // The balanced preset's candidates (issue 14: balanced at least 38 dB on the motion scene within
-// its frame-time target): the preset with one shadow or blur knob changed, each row with its
-// PSNR against its own accumulated reference and its cost as counts that do not depend on this
-// machine's frame times: the blur's texel reads per pixel (BlurTapCost.h), the shadow lookup's
-// taps (ShadowTapCost.h) and the texels the shadow pass renders.
+// its frame-time target): the preset and settings around it (shadow map size, PCF filter, blur
+// taps), each row with its PSNR against its own accumulated reference and its cost as counts
+// that do not depend on this machine's frame times: the blur's texel reads per pixel
+// (BlurTapCost.h), the shadow lookup's taps (ShadowTapCost.h) and the texels the shadow pass
+// renders.
 
 #include "BenchConfig.h"
 
@@ -15,9 +16,9 @@
 
 namespace penumbra::bench {
 
-// The preset itself first, then one change each: shadow filter, map size, cascades, bias,
-// blur samples, and the diagnostic rows (shadows off, the exact shutter velocity) that show
-// what bounds the PSNR.
+// The preset itself first, then map size x PCF x blur taps combinations, the old knobs with
+// cascades or another normal offset, and the diagnostic rows (shadows off, the exact shutter
+// velocity) that show what bounds the PSNR.
 std::vector<BenchConfig> balancedCandidates(const RenderSettings& base);
 
 struct BalancedCandidateRow {

@@ -451,7 +451,7 @@ void measureBlurKnobs(Session& session, BenchScene& bench, QualityProbe& probe,
          session.options.output / ("pareto-blur-knobs-" + bench.name + ".png"));
 }
 
-// The balanced preset with one knob changed at a time: PSNR against counted costs.
+// The balanced preset and its candidates (BalancedCandidates.h): PSNR against counted costs.
 void measureBalancedCandidates(Session& session, BenchScene& bench, QualityProbe& probe,
                                double baselineGpu) {
     std::vector<BalancedCandidateRow> rows;
