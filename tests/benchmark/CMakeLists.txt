@@ -34,6 +34,10 @@ add_test(NAME "penumbra-bench: the balanced preset scores at least 38 dB on the 
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-balanced-motion
             "-DSAMPLES=${PENUMBRA_SAMPLE_ASSETS}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBalancedMotion.cmake)
+add_test(NAME "penumbra-bench refuses an unknown name in --presets"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-bench>;--presets;bogus"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=--presets: bogus not in \\{fast,balanced,accurate\\}"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 add_test(NAME "penumbra-bench refuses a sample folder that does not exist"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-bench>;--samples;/nonexistent/samples"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=penumbra-bench: the sample folder /nonexistent/samples does not exist"
