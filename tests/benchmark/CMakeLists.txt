@@ -1,7 +1,7 @@
 # The benchmark's GL-free parts (render/benchmark): statistics, Pareto fronts, tables, gnuplot
 # charts, benchmark scenes. gnuplot comes from scripts/setup.sh (gnuplot-nox).
 add_executable(penumbra-benchmark-tests ${PROJECT_SOURCE_DIR}/tests/cpu/main.cpp
-    BenchmarkPartsTest.cpp)
+    BenchmarkPartsTest.cpp BenchmarkSceneDigestTest.cpp SceneDigest.cpp)
 target_link_libraries(penumbra-benchmark-tests PRIVATE render_benchmark render_image
     doctest::doctest)
 target_compile_definitions(penumbra-benchmark-tests PRIVATE
