@@ -18,6 +18,13 @@ namespace penumbra {
 
 namespace {
 
+// A root of the scene's first scene (every generated scene has one, made by its builder).
+NodeId addRoot(Scene& scene, Node node) {
+    const NodeId id = scene.addNode(std::move(node));
+    scene.sceneRoots.front().roots.push_back(id);
+    return id;
+}
+
 // The generated scenes' sun: 3 lux from above and behind the default camera, casting shadows,
 // the scene's light 0 (its first light) and a root of its first scene.
 void addSun(Scene& scene) {
@@ -31,7 +38,24 @@ void addSun(Scene& scene) {
     sunNode.light = LightId{scene.lights.size() - 1};
     sunNode.trs.rotation =
         glm::quatLookAt(glm::normalize(glm::dvec3(-0.4, -1.0, -0.6)), glm::dvec3(0, 1, 0));
-    scene.sceneRoots.front().roots.push_back(scene.addNode(sunNode));
+    addRoot(scene, std::move(sunNode));
+}
+
+// Every generated scene ends the same way: finalize() checks the hierarchy the builder made and
+// builds the update order; only then is the triangle count (over that order) known, so the
+// summary is completed and handed over here. Returns nullopt with `error` "label: problem".
+template <typename Info>
+std::optional<Scene> finishScene(Scene scene, const std::string& label, Info summary, Info* info,
+                                 std::string& error) {
+    if (std::string problem = scene.finalize(); !problem.empty()) {
+        error = label + ": " + problem;
+        return std::nullopt;
+    }
+    if constexpr (requires { summary.triangles; }) // the city's summary counts none
+        summary.triangles = scene.triangleCount();
+    if (info)
+        *info = summary;
+    return scene;
 }
 
 constexpr double kCellSize = 2.5;
@@ -124,8 +148,6 @@ double hashUnit(uint64_t x) {
     x ^= x >> 31;
     return double(x >> 11) * (1.0 / 9007199254740992.0);
 }
-
-constexpr double kCityCell = 12.0, kFootprint = 8.0;
 
 } // namespace
 
@@ -220,14 +242,7 @@ std::optional<Scene> buildStressScene(const std::filesystem::path& samples, size
     cameraNode.matrix = glm::inverse(glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 1, 0)));
     scene.sceneRoots.front().roots.push_back(scene.addNode(cameraNode));
 
-    if (std::string problem = scene.finalize(); !problem.empty()) {
-        error = "stress scene: " + problem;
-        return std::nullopt;
-    }
-    summary.triangles = scene.triangleCount();
-    if (info)
-        *info = summary;
-    return scene;
+    return finishScene(std::move(scene), "stress scene", summary, info, error);
 }
 
 void addLightRing(Scene& scene, size_t count) {
@@ -268,16 +283,30 @@ void addLightRing(Scene& scene, size_t count) {
 
 namespace penumbra {
 
-Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
-    const size_t count = std::max<size_t>(options.buildings, 1);
-    const size_t columns = size_t(std::ceil(std::sqrt(double(count))));
-    const size_t rows = (count + columns - 1) / columns;
-    auto cellCentre = [&](double column, double row) {
+namespace {
+
+constexpr double kCityCell = 12.0, kFootprint = 8.0;
+
+// The city's cells: a near-square grid, `columns` wide, the last of its `rows` maybe short,
+// centred on the origin.
+struct CityGrid {
+    size_t count, columns, rows;
+
+    explicit CityGrid(size_t buildings)
+        : count(std::max<size_t>(buildings, 1)),
+          columns(size_t(std::ceil(std::sqrt(double(count))))),
+          rows((count + columns - 1) / columns) {}
+
+    // Where cell (column, row) stands on the ground; half steps reach the streets between cells.
+    glm::dvec3 cellCentre(double column, double row) const {
         return glm::dvec3((column - 0.5 * double(columns - 1)) * kCityCell, 0.0,
                           (row - 0.5 * double(rows - 1)) * kCityCell);
-    };
+    }
+};
 
-    Scene scene;
+// Three facade materials, each with its own unit-box mesh (meshes 0..2, so a building picks its
+// facade by picking a mesh), then the asphalt ground plane: the city's first root.
+void addFacadesAndGround(Scene& scene, const CityGrid& grid) {
     const glm::vec3 colours[3] = {{0.55f, 0.55f, 0.52f}, {0.6f, 0.4f, 0.3f}, {0.45f, 0.5f, 0.6f}};
     for (const glm::vec3& colour : colours) {
         Material material;
@@ -298,111 +327,160 @@ Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
     asphalt.roughnessFactor = 0.95f;
     asphalt.metallicFactor = 0.0f;
     scene.materials.push_back(asphalt);
-    const double half = 0.5 * kCityCell * double(std::max(columns, rows)) + kCityCell;
+    const double half = 0.5 * kCityCell * double(std::max(grid.columns, grid.rows)) + kCityCell;
     scene.meshes.push_back(groundPlane(half, MaterialId{scene.materials.size() - 1}));
     Node ground;
     ground.name = "Ground";
     ground.mesh = MeshId{scene.meshes.size() - 1};
     scene.sceneRoots.push_back({"City", {scene.addNode(ground)}});
+}
 
-    // The camera: in the street east of the centre column, looking north (-z) along it.
-    const size_t centreColumn = columns / 2, centreRow = rows / 2;
-    const glm::dvec3 street = cellCentre(double(centreColumn) + 0.5, double(centreRow));
-    const glm::dvec3 eye = street + glm::dvec3(0.0, 1.7, 0.0);
-    const glm::dvec3 forward = glm::normalize(glm::dvec3(-0.08, -0.05, -1.0));
+// The street camera, needed before the buildings (they are counted, and maybe kept, by whether
+// it sees them) and the lamps (placed from where it looks).
+struct StreetView {
     Camera camera;
-    camera.name = "Street";
-    camera.yfov = 0.8;
-    camera.znear = 0.2;
-    camera.zfar = 300.0;
-    const glm::dmat4 view = glm::lookAt(eye, eye + forward, glm::dvec3(0, 1, 0));
-    FrameContext cameraFrame;
-    cameraFrame.cameraPosition = eye;
-    cameraFrame.view = view;
-    cameraFrame.projection = camera.reversedZProjection(options.aspect);
-    cameraFrame.reversedZ = true;
-    const ViewFrustum frustum(cameraFrame);
+    glm::dvec3 eye, forward;
+    glm::dmat4 view;
+};
 
-    CitySceneInfo summary;
-    for (size_t i = 0; i < count; ++i) {
-        const size_t column = i % columns, row = i / columns;
+// In the street east of the centre column at 1.7 m, looking north (-z) along it, a little down
+// and to the left.
+StreetView streetView(const CityGrid& grid) {
+    const size_t centreColumn = grid.columns / 2, centreRow = grid.rows / 2;
+    const glm::dvec3 ground = grid.cellCentre(double(centreColumn) + 0.5, double(centreRow));
+    StreetView street;
+    street.eye = ground + glm::dvec3(0.0, 1.7, 0.0);
+    street.forward = glm::normalize(glm::dvec3(-0.08, -0.05, -1.0));
+    street.camera.name = "Street";
+    street.camera.yfov = 0.8;
+    street.camera.znear = 0.2;
+    street.camera.zfar = 300.0;
+    street.view = glm::lookAt(street.eye, street.eye + street.forward, glm::dvec3(0, 1, 0));
+    return street;
+}
+
+// What the street camera sees at `aspect`, with the reversed-Z projection the renderer draws it
+// with, so "visible" here is what the renderer's culling keeps.
+ViewFrustum streetFrustum(const StreetView& street, double aspect) {
+    FrameContext frame;
+    frame.cameraPosition = street.eye;
+    frame.view = street.view;
+    frame.projection = street.camera.reversedZProjection(aspect);
+    frame.reversedZ = true;
+    return ViewFrustum(frame);
+}
+
+// One box per cell, its height and facade from a fixed hash of the cell's index (the same city
+// on every run); with `visibleOnly` only those inside `frustum`. Counts both into `summary`.
+void addBuildings(Scene& scene, const CityGrid& grid, const ViewFrustum& frustum, bool visibleOnly,
+                  CitySceneInfo& summary) {
+    for (size_t i = 0; i < grid.count; ++i) {
+        const size_t column = i % grid.columns, row = i / grid.columns;
         const double u = hashUnit(i);
         const double height = 6.0 + 34.0 * u * u;
-        const glm::dvec3 centre = cellCentre(double(column), double(row));
+        const glm::dvec3 centre = grid.cellCentre(double(column), double(row));
         Aabb bounds;
         bounds.min = centre - glm::dvec3(0.5 * kFootprint, 0.0, 0.5 * kFootprint);
         bounds.max = centre + glm::dvec3(0.5 * kFootprint, height, 0.5 * kFootprint);
         const bool visible = !frustum.outside(bounds);
         summary.visibleBuildings += visible ? 1 : 0;
-        if (options.visibleOnly && !visible)
+        if (visibleOnly && !visible)
             continue;
         Node building;
         building.name = "Building" + std::to_string(i);
         building.mesh = MeshId{size_t(hashUnit(i + 0x5bd1e995ull) * 3.0) % 3};
         building.trs.translation = centre;
         building.trs.scale = glm::dvec3(kFootprint, height, kFootprint);
-        scene.sceneRoots.front().roots.push_back(scene.addNode(building));
+        addRoot(scene, std::move(building));
         ++summary.buildings;
     }
+}
 
-    addSun(scene);
+// Where a street lamp can stand, 5 m up.
+struct LampSpot {
+    bool midBlock;
+    double distance; // to the point the lamps gather around
+    glm::dvec3 position;
+};
 
-    // Street lamps: at the intersections (cell corners, 12 m apart), the ones nearest a point
-    // 40 m ahead of the camera first; past the intersections, at the mid-blocks.
-    if (options.lights > 0) {
-        struct Spot {
-            bool midBlock;
-            double distance;
-            glm::dvec3 position;
-        };
-        std::vector<Spot> spots;
-        const glm::dvec3 focus = eye + 40.0 * glm::normalize(glm::dvec3(forward.x, 0, forward.z));
-        for (size_t row = 0; row <= rows; ++row)
-            for (size_t column = 0; column <= columns; ++column)
-                for (glm::dvec2 at :
-                     {glm::dvec2(0.5, 0.5), glm::dvec2(0.5, 0.0), glm::dvec2(0.0, 0.5)}) {
-                    glm::dvec3 p =
-                        cellCentre(double(column) - at.x, double(row) - at.y) + glm::dvec3(0, 5, 0);
-                    spots.push_back({at.x != at.y, glm::length(p - focus), p});
-                }
-        // Equal distances keep the generation order (stable): the same lamps every run.
-        std::stable_sort(spots.begin(), spots.end(), [](const Spot& a, const Spot& b) {
-            if (a.midBlock != b.midBlock)
-                return b.midBlock;
-            return a.distance < b.distance;
-        });
-        const size_t lamps = std::min(options.lights, spots.size());
-        for (size_t i = 0; i < lamps; ++i) {
-            Light lamp;
-            lamp.name = "Lamp" + std::to_string(i);
-            lamp.type = LightType::Point;
-            lamp.intensity = 120.0f;
-            lamp.range = 10.0f;
-            lamp.color = glm::vec3(1.0f, 0.85f, 0.6f);
-            lamp.castsShadows = i < options.shadowedLights;
-            scene.lights.push_back(lamp);
-            Node node;
-            node.name = lamp.name;
-            node.light = LightId{scene.lights.size() - 1};
-            node.trs.translation = spots[i].position;
-            scene.sceneRoots.front().roots.push_back(scene.addNode(node));
-        }
-        summary.lights = lamps;
+// Every intersection (cell corner, 12 m apart) and mid-block of the grid, the intersections
+// first, each kind nearest a point 40 m ahead of the camera first: the lamps light what it sees.
+std::vector<LampSpot> lampSpots(const CityGrid& grid, const StreetView& street) {
+    const glm::dvec3 ahead = glm::normalize(glm::dvec3(street.forward.x, 0, street.forward.z));
+    const glm::dvec3 focus = street.eye + 40.0 * ahead;
+    std::vector<LampSpot> spots;
+    for (size_t row = 0; row <= grid.rows; ++row)
+        for (size_t column = 0; column <= grid.columns; ++column)
+            for (glm::dvec2 at :
+                 {glm::dvec2(0.5, 0.5), glm::dvec2(0.5, 0.0), glm::dvec2(0.0, 0.5)}) {
+                glm::dvec3 p = grid.cellCentre(double(column) - at.x, double(row) - at.y) +
+                               glm::dvec3(0, 5, 0);
+                spots.push_back({at.x != at.y, glm::length(p - focus), p});
+            }
+    // Equal distances keep the generation order (stable): the same lamps every run.
+    std::stable_sort(spots.begin(), spots.end(), [](const LampSpot& a, const LampSpot& b) {
+        if (a.midBlock != b.midBlock)
+            return b.midBlock;
+        return a.distance < b.distance;
+    });
+    return spots;
+}
+
+// Up to options.lights lamps on the first spots: ranged (10 m), warm, the first
+// options.shadowedLights casting shadows. Returns how many there are.
+size_t addStreetLamps(Scene& scene, const CityGrid& grid, const StreetView& street,
+                      const CitySceneOptions& options) {
+    if (options.lights == 0)
+        return 0;
+    const std::vector<LampSpot> spots = lampSpots(grid, street);
+    const size_t lamps = std::min(options.lights, spots.size());
+    for (size_t i = 0; i < lamps; ++i) {
+        Light lamp;
+        lamp.name = "Lamp" + std::to_string(i);
+        lamp.type = LightType::Point;
+        lamp.intensity = 120.0f;
+        lamp.range = 10.0f;
+        lamp.color = glm::vec3(1.0f, 0.85f, 0.6f);
+        lamp.castsShadows = i < options.shadowedLights;
+        scene.lights.push_back(lamp);
+        Node node;
+        node.name = lamp.name;
+        node.light = LightId{scene.lights.size() - 1};
+        node.trs.translation = spots[i].position;
+        addRoot(scene, std::move(node));
     }
+    return lamps;
+}
 
-    scene.cameras.push_back(camera);
+void addStreetCamera(Scene& scene, const StreetView& street) {
+    scene.cameras.push_back(street.camera);
     Node cameraNode;
     cameraNode.name = "Street";
-    cameraNode.camera = CameraId{0u};
-    cameraNode.matrix = glm::inverse(view);
-    scene.sceneRoots.front().roots.push_back(scene.addNode(cameraNode));
+    cameraNode.camera = CameraId{scene.cameras.size() - 1};
+    cameraNode.matrix = glm::inverse(street.view);
+    addRoot(scene, std::move(cameraNode));
+}
 
-    if (std::string problem = scene.finalize(); !problem.empty())
-        throw std::logic_error("buildCityScene(): " + problem); // a bug in the generator above
-    summary.extent = kCityCell * double(std::max(columns, rows));
-    if (info)
-        *info = summary;
-    return scene;
+} // namespace
+
+Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
+    const CityGrid grid(options.buildings);
+    Scene scene;
+    addFacadesAndGround(scene, grid);
+    const StreetView street = streetView(grid);
+    CitySceneInfo summary;
+    addBuildings(scene, grid, streetFrustum(street, options.aspect), options.visibleOnly, summary);
+    addSun(scene);
+    summary.lights = addStreetLamps(scene, grid, street, options);
+    addStreetCamera(scene, street);
+    summary.extent = kCityCell * double(std::max(grid.columns, grid.rows));
+
+    std::string error;
+    std::optional<Scene> city =
+        finishScene(std::move(scene), "buildCityScene()", summary, info, error);
+    if (!city)
+        throw std::logic_error(error); // a bug in the generator above, never the options
+    return std::move(*city);
 }
 
 } // namespace penumbra
@@ -503,8 +581,9 @@ void repeatUntil(Animation& animation, double until) {
     }
 }
 
-constexpr double kPanSpeed = 1.5;   // rad/s, the camera turning right about +y
-constexpr double kMotionLoop = 4.0; // seconds every animation covers
+constexpr double kPanSpeed = 1.5;      // rad/s, the camera turning right about +y
+constexpr double kMotionLoop = 4.0;    // seconds every animation covers
+constexpr double kEvaluatedTime = 1.3; // the benchmark's evaluated frame (penumbra-bench --time)
 constexpr double kEyeHeight = 1.6;
 constexpr double kRoomHalf = 8.0, kWallHeight = 4.0;
 
@@ -514,17 +593,19 @@ glm::dvec3 headingAt(double t) {
     return {-std::sin(yaw), 0.0, -std::cos(yaw)};
 }
 
-} // namespace
+MeshId addMesh(Scene& scene, Mesh mesh) {
+    scene.meshes.push_back(std::move(mesh));
+    return MeshId{scene.meshes.size() - 1};
+}
 
-std::optional<Scene> buildMotionScene(const std::filesystem::path& samples, std::string& error,
-                                      MotionSceneInfo* info) {
-    Scene scene;
+// Every surface of the motion scene is checkered, tinted by material: 0 white, 1 orange, 2 blue,
+// 3 green (the same texture under different base colours).
+void addTintedCheckers(Scene& scene) {
     scene.images.push_back(checkerImage());
     Texture checker;
     checker.name = "Checker";
     checker.image = ImageId{0u};
     scene.textures.push_back(checker);
-    // Tinted checkers: the same texture under different base colours.
     const glm::vec3 tints[4] = {
         {1.0f, 1.0f, 1.0f}, {1.0f, 0.55f, 0.3f}, {0.4f, 0.7f, 1.0f}, {0.6f, 1.0f, 0.5f}};
     for (const glm::vec3& tint : tints) {
@@ -536,18 +617,11 @@ std::optional<Scene> buildMotionScene(const std::filesystem::path& samples, std:
         material.metallicFactor = 0.0f;
         scene.materials.push_back(material);
     }
-    auto addMesh = [&](Mesh mesh) {
-        scene.meshes.push_back(std::move(mesh));
-        return MeshId{scene.meshes.size() - 1};
-    };
-    scene.sceneRoots.push_back({"Motion", {}});
-    auto addRoot = [&](Node node) {
-        const NodeId id = scene.addNode(node);
-        scene.sceneRoots.front().roots.push_back(id);
-        return id;
-    };
+}
 
-    // The room: a floor and four walls, checkered (squares of 0.5 m), no ceiling (the sun).
+// The room: a floor and four walls, checkered (squares of 0.5 m), no ceiling (the sun), so the
+// pan sweeps edges across every pixel.
+void addRoom(Scene& scene) {
     const float h = float(kRoomHalf), wall = float(kWallHeight);
     Mesh room;
     room.name = "Room";
@@ -567,15 +641,16 @@ std::optional<Scene> buildMotionScene(const std::filesystem::path& samples, std:
     }
     Node roomNode;
     roomNode.name = "Room";
-    roomNode.mesh = addMesh(std::move(room));
-    addRoot(roomNode);
+    roomNode.mesh = addMesh(scene, std::move(room));
+    addRoot(scene, std::move(roomNode));
+}
 
-    const MeshId box = addMesh(meshOf("CheckerBox", texturedUnitBox(MaterialId{0u})));
-    const MeshId tintedBox = addMesh(meshOf("CheckerBox", texturedUnitBox(MaterialId{1u})));
-
-    // Fast rotation: boxes around the camera, one turn per 0.8 s, every 45 degrees of heading,
-    // alternately about +y and about a tilted axis; 3-5 m away.
-    MotionSceneInfo summary;
+// Fast rotation: boxes around the camera, one turn per 0.8 s, every 45 degrees of heading,
+// alternately white about +y and orange about a tilted axis; 3-5 m away. Returns how many.
+size_t addSpinners(Scene& scene) {
+    const MeshId box = addMesh(scene, meshOf("CheckerBox", texturedUnitBox(MaterialId{0u})));
+    const MeshId tintedBox = addMesh(scene, meshOf("CheckerBox", texturedUnitBox(MaterialId{1u})));
+    size_t spinners = 0;
     for (int i = 0; i < 8; ++i) {
         const double angle = 0.25 * std::numbers::pi * i;
         const double distance = 3.0 + 2.0 * hashUnit(uint64_t(i) + 77u);
@@ -584,69 +659,77 @@ std::optional<Scene> buildMotionScene(const std::filesystem::path& samples, std:
         spinner.mesh = i % 2 ? tintedBox : box;
         spinner.trs.translation =
             glm::dvec3(distance * std::sin(angle), 0.6, -distance * std::cos(angle));
-        const NodeId id = addRoot(spinner);
+        const NodeId id = addRoot(scene, std::move(spinner));
         const glm::dvec3 axis =
             i % 2 ? glm::normalize(glm::dvec3(1.0, 1.0, 0.3)) : glm::dvec3(0, 1, 0);
         scene.animations.push_back(spin(id, 0.9 * i, 0.8, int(kMotionLoop / 0.8), axis));
-        ++summary.spinners;
+        ++spinners;
     }
+    return spinners;
+}
 
-    // The dolly: a box coming straight at the camera along the heading it has at 1.3 s (the
-    // benchmark's evaluated frame), 11 m to 1.5 m over the first 1.9 s (5 m/s), then still.
-    {
-        const glm::dvec3 toward = headingAt(1.3);
-        const glm::dvec3 side(-toward.z, 0.0, toward.x);
-        const glm::dvec3 offset = 0.5 * side + glm::dvec3(0.0, kEyeHeight - 0.9, 0.0);
-        Node dolly;
-        dolly.name = "Dolly";
-        dolly.mesh = addMesh(meshOf("DollyBox", texturedUnitBox(MaterialId{3u})));
-        dolly.trs.scale = glm::dvec3(0.7);
-        const NodeId id = addRoot(dolly);
-        scene.animations.push_back(
-            path(id, {0.0f, 1.9f, float(kMotionLoop)},
-                 {offset + 11.0 * toward, offset + 1.5 * toward, offset + 1.5 * toward}));
+// The dolly: a green box coming straight at the camera along the heading it has at the
+// evaluated frame, 11 m to 1.5 m over the first 1.9 s (5 m/s), then still: motion along the
+// view axis (the box grows on screen) where everything else moves across it.
+void addDolly(Scene& scene) {
+    const glm::dvec3 toward = headingAt(kEvaluatedTime);
+    const glm::dvec3 side(-toward.z, 0.0, toward.x);
+    const glm::dvec3 offset = 0.5 * side + glm::dvec3(0.0, kEyeHeight - 0.9, 0.0);
+    Node dolly;
+    dolly.name = "Dolly";
+    dolly.mesh = addMesh(scene, meshOf("DollyBox", texturedUnitBox(MaterialId{3u})));
+    dolly.trs.scale = glm::dvec3(0.7);
+    const NodeId id = addRoot(scene, std::move(dolly));
+    scene.animations.push_back(
+        path(id, {0.0f, 1.9f, float(kMotionLoop)},
+             {offset + 11.0 * toward, offset + 1.5 * toward, offset + 1.5 * toward}));
+}
+
+// The Fox from `samples` with its Run cycle only, repeated over the whole loop (the file's
+// cycle ends before the evaluated frame). Nullopt with `error` naming the file that failed.
+std::optional<Scene> loadRunningFox(const std::filesystem::path& samples, std::string& error) {
+    const std::filesystem::path file = samples / "Models/Fox/glTF-Binary/Fox.glb";
+    LoadReport report;
+    std::optional<Scene> fox = loadGltf(file, report);
+    if (!fox) {
+        error = file.string() + ": " + report.error;
+        return std::nullopt;
     }
-
-    // A running Fox (its Run cycle repeated) crossing the view at 1.3 s, 4 m away, at 3 m/s.
-    if (!samples.empty()) {
-        const std::filesystem::path file = samples / "Models/Fox/glTF-Binary/Fox.glb";
-        LoadReport report;
-        std::optional<Scene> fox = loadGltf(file, report);
-        if (!fox) {
-            error = file.string() + ": " + report.error;
-            return std::nullopt;
-        }
-        const auto run = std::find_if(fox->animations.begin(), fox->animations.end(),
-                                      [](const Animation& a) { return a.name == "Run"; });
-        if (run == fox->animations.end()) {
-            error = file.string() + ": no animation named Run";
-            return std::nullopt;
-        }
-        Animation running = *run;
-        fox->animations.clear();
-        fox->animations.push_back(std::move(running));
-        repeatUntil(fox->animations.front(), kMotionLoop);
-        const glm::dmat4 fit = fitIntoCell(*fox); // 2 m long, standing on y = 0
-        const glm::dvec3 toward = headingAt(1.3);
-        const glm::dvec3 across(toward.z, 0.0, -toward.x); // to the camera's left
-        Node carrier;
-        carrier.name = "FoxPath";
-        const NodeId carrierId = addRoot(carrier);
-        const glm::dvec3 centre = 4.0 * toward;
-        scene.animations.push_back(
-            path(carrierId, {0.0f, float(kMotionLoop)},
-                 {centre - 1.3 * 3.0 * across, centre + (kMotionLoop - 1.3) * 3.0 * across}));
-        // The Fox faces +z in its file: turned about +y to run along `across`.
-        const glm::dmat4 turn =
-            glm::rotate(glm::dmat4(1.0), std::atan2(across.x, across.z), glm::dvec3(0, 1, 0));
-        appendScene(scene, *fox, turn * fit, "Fox", false, carrierId);
-        summary.skinnedModel = "Fox (Run)";
+    const auto run = std::find_if(fox->animations.begin(), fox->animations.end(),
+                                  [](const Animation& a) { return a.name == "Run"; });
+    if (run == fox->animations.end()) {
+        error = file.string() + ": no animation named Run";
+        return std::nullopt;
     }
+    Animation running = *run;
+    fox->animations.clear();
+    fox->animations.push_back(std::move(running));
+    repeatUntil(fox->animations.front(), kMotionLoop);
+    return fox;
+}
 
-    addSun(scene);
+// The Fox crossing the view at the evaluated frame, 4 m away, running to the camera's left at
+// 3 m/s: skinned motion on top of the pan. A carrier node follows the path; the Fox rides it.
+void addFoxCrossing(Scene& scene, Scene& fox) {
+    const glm::dmat4 fit = fitIntoCell(fox); // 2 m long, standing on y = 0
+    const glm::dvec3 toward = headingAt(kEvaluatedTime);
+    const glm::dvec3 across(toward.z, 0.0, -toward.x); // to the camera's left
+    Node carrier;
+    carrier.name = "FoxPath";
+    const NodeId carrierId = addRoot(scene, std::move(carrier));
+    const glm::dvec3 centre = 4.0 * toward;
+    scene.animations.push_back(path(carrierId, {0.0f, float(kMotionLoop)},
+                                    {centre - kEvaluatedTime * 3.0 * across,
+                                     centre + (kMotionLoop - kEvaluatedTime) * 3.0 * across}));
+    // The Fox faces +z in its file: turned about +y to run along `across`.
+    const glm::dmat4 turn =
+        glm::rotate(glm::dmat4(1.0), std::atan2(across.x, across.z), glm::dvec3(0, 1, 0));
+    appendScene(scene, fox, turn * fit, "Fox", false, carrierId);
+}
 
-    // The camera: at eye height in the room's centre, turning right at kPanSpeed (keys every
-    // quarter second: slerp is exact for a constant angular speed).
+// The pan, blurring every pixel: the camera at eye height in the room's centre, turning right at
+// kPanSpeed (keys every quarter second: slerp is exact for a constant angular speed).
+void addPanningCamera(Scene& scene) {
     Camera camera;
     camera.name = "Pan";
     camera.yfov = 0.8;
@@ -657,32 +740,44 @@ std::optional<Scene> buildMotionScene(const std::filesystem::path& samples, std:
     cameraNode.name = "Pan";
     cameraNode.camera = CameraId{scene.cameras.size() - 1};
     cameraNode.trs.translation = glm::dvec3(0.0, kEyeHeight, 0.0);
-    const NodeId cameraId = addRoot(cameraNode);
-    {
-        AnimationSampler sampler;
-        sampler.components = 4;
-        for (int key = 0; key <= int(4 * kMotionLoop); ++key) {
-            const double t = 0.25 * key;
-            const glm::dquat q = glm::angleAxis(-kPanSpeed * t, glm::dvec3(0, 1, 0));
-            sampler.times.push_back(float(t));
-            sampler.values.insert(sampler.values.end(),
-                                  {float(q.x), float(q.y), float(q.z), float(q.w)});
-        }
-        Animation pan;
-        pan.name = "Pan";
-        pan.samplers.push_back(std::move(sampler));
-        pan.channels.push_back({0, cameraId, AnimationPath::Rotation});
-        scene.animations.push_back(std::move(pan));
+    const NodeId cameraId = addRoot(scene, std::move(cameraNode));
+    AnimationSampler sampler;
+    sampler.components = 4;
+    for (int key = 0; key <= int(4 * kMotionLoop); ++key) {
+        const double t = 0.25 * key;
+        const glm::dquat q = glm::angleAxis(-kPanSpeed * t, glm::dvec3(0, 1, 0));
+        sampler.times.push_back(float(t));
+        sampler.values.insert(sampler.values.end(),
+                              {float(q.x), float(q.y), float(q.z), float(q.w)});
     }
+    Animation pan;
+    pan.name = "Pan";
+    pan.samplers.push_back(std::move(sampler));
+    pan.channels.push_back({0, cameraId, AnimationPath::Rotation});
+    scene.animations.push_back(std::move(pan));
+}
 
-    if (std::string problem = scene.finalize(); !problem.empty()) {
-        error = "motion scene: " + problem;
-        return std::nullopt;
+} // namespace
+
+std::optional<Scene> buildMotionScene(const std::filesystem::path& samples, std::string& error,
+                                      MotionSceneInfo* info) {
+    Scene scene;
+    addTintedCheckers(scene);
+    scene.sceneRoots.push_back({"Motion", {}});
+    addRoom(scene);
+    MotionSceneInfo summary;
+    summary.spinners = addSpinners(scene);
+    addDolly(scene);
+    if (!samples.empty()) {
+        std::optional<Scene> fox = loadRunningFox(samples, error);
+        if (!fox)
+            return std::nullopt;
+        addFoxCrossing(scene, *fox);
+        summary.skinnedModel = "Fox (Run)";
     }
-    summary.triangles = scene.triangleCount();
-    if (info)
-        *info = summary;
-    return scene;
+    addSun(scene);
+    addPanningCamera(scene);
+    return finishScene(std::move(scene), "motion scene", summary, info, error);
 }
 
 } // namespace penumbra
