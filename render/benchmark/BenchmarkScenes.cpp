@@ -279,9 +279,7 @@ void addLightRing(Scene& scene, size_t count) {
         throw std::logic_error("addLightRing(): " + problem);
 }
 
-} // namespace penumbra
-
-namespace penumbra {
+// --- The city --------------------------------------------------------------------------------
 
 namespace {
 
@@ -483,9 +481,7 @@ Scene buildCityScene(const CitySceneOptions& options, CitySceneInfo* info) {
     return std::move(*city);
 }
 
-} // namespace penumbra
-
-namespace penumbra {
+// --- The motion scene -------------------------------------------------------------------------
 
 namespace {
 
