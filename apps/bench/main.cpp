@@ -19,13 +19,11 @@
 
 using namespace penumbra::bench;
 
-int main(int argc, char** argv) {
-    CLI::App app{"Measure Penumbra's speed/accuracy trade: per-pass GPU times and errors against "
-                 "ground truth for every knob"};
-    BenchOptions options;
-    if (const char* samples = std::getenv("PENUMBRA_SAMPLE_ASSETS"))
-        options.samples = samples;
-    bool smoke = false;
+namespace {
+
+// What to measure and how: the scenes and sections, the image size, the frame counts, the scene
+// time, the device.
+void addRunOptions(CLI::App& app, BenchOptions& options) {
     app.add_option("-o,--output", options.output, "folder for results.csv, results.md, *.png")
         ->capture_default_str();
     app.add_option("--samples", options.samples,
@@ -65,6 +63,11 @@ int main(int argc, char** argv) {
                    "triangle budget of the stress scene")
         ->capture_default_str();
     app.add_option("--device", options.device, "EGL device index")->capture_default_str();
+}
+
+// The city scene's size and lights, and the tables that measure only the city (each one
+// instead of the whole run).
+void addCityOptions(CLI::App& app, BenchOptions& options) {
     app.add_option("--city-buildings", options.cityBuildings,
                    "buildings of the city scene (one node each)")
         ->capture_default_str()
@@ -97,21 +100,38 @@ int main(int argc, char** argv) {
                    "buildings table: the largest city measured")
         ->capture_default_str()
         ->check(CLI::Range(size_t(1'000), size_t(100'000)));
+}
+
+// --smoke: the tiny run CI makes (the flag's help says what it sets).
+void useSmokeRun(BenchOptions& options) {
+    options.smoke = true;
+    options.scenes = {"demo"};
+    options.sections = {"sweep"};
+    options.width = 160;
+    options.height = 90;
+    options.warmupFrames = 1;
+    options.frames = 2;
+    options.accumulationFrames = 8;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Measure Penumbra's speed/accuracy trade: per-pass GPU times and errors against "
+                 "ground truth for every knob"};
+    BenchOptions options;
+    if (const char* samples = std::getenv("PENUMBRA_SAMPLE_ASSETS"))
+        options.samples = samples;
+    addRunOptions(app, options);
+    addCityOptions(app, options);
+    bool smoke = false;
     app.add_flag("--smoke", smoke,
                  "one tiny run for CI: the bundled scene at 160x90, the defaults and the shutter "
                  "velocity source, 1+2 frames, K=8");
     if (std::optional<int> exitCode = penumbra::parseCommandLine(app, argc, argv))
         return *exitCode;
-    if (smoke) {
-        options.smoke = true;
-        options.scenes = {"demo"};
-        options.sections = {"sweep"};
-        options.width = 160;
-        options.height = 90;
-        options.warmupFrames = 1;
-        options.frames = 2;
-        options.accumulationFrames = 8;
-    }
+    if (smoke)
+        useSmokeRun(options);
     try {
         if (options.cityLightLists)
             return runCityLightLists(options);

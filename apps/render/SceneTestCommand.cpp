@@ -124,97 +124,121 @@ int runCompare(SequenceRenderer& frames, double time, const std::string& output,
     return exitCode(verdict.outcome);
 }
 
-int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
+namespace {
+
+// --case: the suite narrowed to the named cases, in the order given. Returns "" or why not (a
+// name the suite lacks, with the names it has).
+std::string keepOnlyCases(SceneTestSuite& suite, const std::vector<std::string>& names,
+                          const std::string& suiteFile) {
+    std::vector<SceneTestCase> chosen;
+    for (const std::string& name : names) {
+        const auto found = std::find_if(suite.cases.begin(), suite.cases.end(),
+                                        [&](const SceneTestCase& c) { return c.name == name; });
+        if (found == suite.cases.end()) {
+            std::string known;
+            for (const SceneTestCase& c : suite.cases)
+                known += (known.empty() ? "" : ", ") + c.name;
+            return suiteFile + ": no case named '" + name + "' (the suite has: " + known + ")";
+        }
+        chosen.push_back(*found);
+    }
+    suite.cases = std::move(chosen);
+    return "";
+}
+
+// Cases often share a scene file: each is loaded once. Null with `error` when it does not load.
+using SceneCache = std::map<std::string, std::unique_ptr<Scene>>;
+Scene* cachedScene(SceneCache& scenes, const std::filesystem::path& file, std::string& error) {
+    std::unique_ptr<Scene>& scene = scenes[file.string()];
+    if (!scene) {
+        LoadReport report;
+        std::optional<Scene> loaded = loadGltf(file.string(), report);
+        if (!loaded) {
+            error = report.error;
+            return nullptr;
+        }
+        scene = std::make_unique<Scene>(std::move(*loaded));
+    }
+    return scene.get();
+}
+
+// The case's camera: its camera path, else its camera node, else (-1 or a scene without
+// cameras) a framing of the bounds. Nullopt with `error` when the path or the index is bad.
+std::optional<CameraSource> caseCamera(const SceneTestCase& c, const Scene& scene,
+                                       std::string& error) {
+    const std::vector<NodeId> cameras = scene.cameraNodes();
+    if (!c.cameraPath.empty())
+        return pathCameraSource(c.cameraPath.string(), NodeId{}, error);
+    if (c.camera < 0 || cameras.empty())
+        return CameraSource::framing();
+    if (size_t(c.camera) < cameras.size())
+        return CameraSource::fromNode(cameras[size_t(c.camera)]);
+    error = "camera " + std::to_string(c.camera) + " but the scene has " +
+            std::to_string(cameras.size()) + " camera node(s)";
+    return std::nullopt;
+}
+
+// One frame of a case: rendered, written to `outDir`, judged against its reference (or made
+// the reference); a render or write failure is the frame's error, not the suite's end.
+SceneTestResult runFrame(SequenceRenderer& frames, const SceneTestCase& c, size_t index,
+                         const std::filesystem::path& outDir, bool update) {
+    const auto start = std::chrono::steady_clock::now();
+    SceneTestResult result{c.name, c.frameName(index), SceneTestResult::Outcome::Passed, "", "",
+                           0.0};
+    try {
+        const RenderedFrame frame = frames.renderAt(c.times[index]);
+        const std::filesystem::path render = outDir / (c.fileStem(index) + ".png");
+        if (std::string writeError = writeImage8(render, frame.display); !writeError.empty())
+            throw std::runtime_error(writeError);
+        const Verdict verdict =
+            judge(frame.display, c.referenceFor(index), outDir / (c.fileStem(index) + ".diff.png"),
+                  c.tolerances, update);
+        result.outcome = verdict.outcome;
+        result.message = verdict.message;
+        result.details = verdict.details;
+    } catch (const std::exception& e) {
+        result.outcome = SceneTestResult::Outcome::Error;
+        result.message = e.what();
+    }
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+// Every frame of one case into `results`; a case that cannot run (its scene, settings or
+// camera) gives each of its frames that error.
+void runCase(Renderer& renderer, SceneCache& scenes, const SceneTestCase& c,
+             const SceneTestOptions& options, std::vector<SceneTestResult>& results) {
+    auto fail = [&](const std::string& message) {
+        for (size_t i = 0; i < c.times.size(); ++i)
+            results.push_back(
+                {c.name, c.frameName(i), SceneTestResult::Outcome::Error, message, "", 0.0});
+    };
     std::string error;
-    std::optional<SceneTestSuite> suite = loadSceneTestSuite(options.suite, error);
-    if (!suite) {
-        std::cerr << "error: " << error << "\n";
-        return 2;
+    Scene* scene = cachedScene(scenes, c.scene, error);
+    if (!scene) {
+        fail(error);
+        return;
     }
-    if (!options.cases.empty()) {
-        std::vector<SceneTestCase> chosen;
-        for (const std::string& name : options.cases) {
-            const auto found = std::find_if(suite->cases.begin(), suite->cases.end(),
-                                            [&](const SceneTestCase& c) { return c.name == name; });
-            if (found == suite->cases.end()) {
-                std::string names;
-                for (const SceneTestCase& c : suite->cases)
-                    names += (names.empty() ? "" : ", ") + c.name;
-                std::cerr << "error: " << options.suite << ": no case named '" << name
-                          << "' (the suite has: " << names << ")\n";
-                return 2;
-            }
-            chosen.push_back(*found);
-        }
-        suite->cases = std::move(chosen);
+    if (std::string lightError = checkLightIndices(c.settings, scene->lights.size());
+        !lightError.empty()) {
+        fail("settings: " + lightError);
+        return;
     }
-    Renderer renderer(shaderDir);
-    std::map<std::string, std::unique_ptr<Scene>> scenes; // each file loaded once
-    std::vector<SceneTestResult> results;
-    const std::filesystem::path outDir = options.outputDir;
-    for (const SceneTestCase& c : suite->cases) {
-        auto fail = [&](const std::string& message) {
-            for (size_t i = 0; i < c.times.size(); ++i)
-                results.push_back(
-                    {c.name, c.frameName(i), SceneTestResult::Outcome::Error, message, "", 0.0});
-        };
-        auto& scene = scenes[c.scene.string()];
-        if (!scene) {
-            LoadReport report;
-            std::optional<Scene> loaded = loadGltf(c.scene.string(), report);
-            if (!loaded) {
-                fail(report.error);
-                continue;
-            }
-            scene = std::make_unique<Scene>(std::move(*loaded));
-        }
-        if (std::string lightError = checkLightIndices(c.settings, scene->lights.size());
-            !lightError.empty()) {
-            fail("settings: " + lightError);
-            continue;
-        }
-        const std::vector<NodeId> cameras = scene->cameraNodes();
-        std::optional<CameraSource> camera;
-        if (!c.cameraPath.empty()) {
-            camera = pathCameraSource(c.cameraPath.string(), NodeId{}, error);
-        } else if (c.camera < 0 || cameras.empty()) {
-            camera = CameraSource::framing();
-        } else if (size_t(c.camera) < cameras.size()) {
-            camera = CameraSource::fromNode(cameras[size_t(c.camera)]);
-        } else {
-            error = "camera " + std::to_string(c.camera) + " but the scene has " +
-                    std::to_string(cameras.size()) + " camera node(s)";
-        }
-        if (!camera) {
-            fail(error);
-            continue;
-        }
-        SequenceRenderer frames(renderer, *scene, std::move(*camera), c.settings, c.fps);
-        for (size_t i = 0; i < c.times.size(); ++i) {
-            const auto start = std::chrono::steady_clock::now();
-            SceneTestResult result{c.name, c.frameName(i), SceneTestResult::Outcome::Passed, "", "",
-                                   0.0};
-            try {
-                const RenderedFrame frame = frames.renderAt(c.times[i]);
-                const std::filesystem::path render = outDir / (c.fileStem(i) + ".png");
-                if (std::string writeError = writeImage8(render, frame.display);
-                    !writeError.empty())
-                    throw std::runtime_error(writeError);
-                const Verdict verdict =
-                    judge(frame.display, c.referenceFor(i), outDir / (c.fileStem(i) + ".diff.png"),
-                          c.tolerances, options.update);
-                result.outcome = verdict.outcome;
-                result.message = verdict.message;
-                result.details = verdict.details;
-            } catch (const std::exception& e) {
-                result.outcome = SceneTestResult::Outcome::Error;
-                result.message = e.what();
-            }
-            result.seconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            results.push_back(result);
-        }
+    std::optional<CameraSource> camera = caseCamera(c, *scene, error);
+    if (!camera) {
+        fail(error);
+        return;
     }
+    SequenceRenderer frames(renderer, *scene, std::move(*camera), c.settings, c.fps);
+    for (size_t i = 0; i < c.times.size(); ++i)
+        results.push_back(runFrame(frames, c, i, options.outputDir, options.update));
+}
+
+// One line per frame and the totals on stdout, the JUnit report if asked for. Returns the exit
+// code: 2 for any error (the report not written included), else 1 for any failure, else 0.
+int reportSuite(const SceneTestSuite& suite, const std::vector<SceneTestResult>& results,
+                const SceneTestOptions& options) {
     int passed = 0, failed = 0, errors = 0;
     for (const SceneTestResult& r : results) {
         const char* label = r.outcome == SceneTestResult::Outcome::Passed   ? "PASS "
@@ -226,15 +250,38 @@ int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
         std::cout << label << " " << r.caseName << " " << r.frameName << ": "
                   << (r.message.empty() ? "" : r.message + " | ") << r.details << "\n";
     }
-    std::cout << "suite " << suite->name << ": " << passed << " passed, " << failed << " failed, "
+    std::cout << "suite " << suite.name << ": " << passed << " passed, " << failed << " failed, "
               << errors << " errors" << (options.update ? " (references updated)" : "") << "\n";
     if (!options.junit.empty())
-        if (std::string writeError = writeJUnitReport(options.junit, suite->name, results);
+        if (std::string writeError = writeJUnitReport(options.junit, suite.name, results);
             !writeError.empty()) {
             std::cerr << "error: " << writeError << "\n";
             return 2;
         }
     return errors ? 2 : failed ? 1 : 0;
+}
+
+} // namespace
+
+int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
+    std::string error;
+    std::optional<SceneTestSuite> suite = loadSceneTestSuite(options.suite, error);
+    if (!suite) {
+        std::cerr << "error: " << error << "\n";
+        return 2;
+    }
+    if (!options.cases.empty())
+        if (std::string problem = keepOnlyCases(*suite, options.cases, options.suite);
+            !problem.empty()) {
+            std::cerr << "error: " << problem << "\n";
+            return 2;
+        }
+    Renderer renderer(shaderDir);
+    SceneCache scenes;
+    std::vector<SceneTestResult> results;
+    for (const SceneTestCase& c : suite->cases)
+        runCase(renderer, scenes, c, options, results);
+    return reportSuite(*suite, results, options);
 }
 
 } // namespace penumbra
