@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <span>
 #include <stdexcept>
 
 namespace penumbra {
@@ -149,6 +150,98 @@ double hashUnit(uint64_t x) {
     return double(x >> 11) * (1.0 / 9007199254740992.0);
 }
 
+// The generated scenes' ground: a square plane of `halfSize` on y = 0 in `material`, the first
+// root of the scene's first scene (named `sceneName`), which this creates.
+void addGround(Scene& scene, Material material, double halfSize, std::string sceneName) {
+    scene.materials.push_back(std::move(material));
+    scene.meshes.push_back(groundPlane(halfSize, MaterialId{scene.materials.size() - 1}));
+    Node ground;
+    ground.name = "Ground";
+    ground.mesh = MeshId{scene.meshes.size() - 1};
+    scene.sceneRoots.push_back({std::move(sceneName), {scene.addNode(ground)}});
+}
+
+// Loads each of `models` from samples/Models and fits it into a cell. Returns "" or the file
+// that failed and why.
+std::string loadSampleModels(const std::filesystem::path& samples, std::span<SampleModel> models) {
+    for (SampleModel& model : models) {
+        const std::filesystem::path path = samples / "Models" / model.file;
+        LoadReport report;
+        model.scene = loadGltf(path, report);
+        if (!model.scene)
+            return path.string() + ": " + report.error;
+        model.fit = fitIntoCell(*model.scene);
+        model.triangles = model.scene->triangleCount();
+    }
+    return "";
+}
+
+// Which model each cell holds: as many of each (largest first) as fit the triangle budget, at
+// least one of the smallest; then spread over the grid by a fixed stride through the list,
+// coprime to the count, so the heavy cells do not bunch up.
+std::vector<size_t> chooseInstances(std::span<const SampleModel> models, size_t targetTriangles) {
+    std::vector<size_t> chosen;
+    size_t triangles = 0;
+    for (size_t m = 0; m < models.size(); ++m) {
+        while (triangles + models[m].triangles <= targetTriangles) {
+            chosen.push_back(m);
+            triangles += models[m].triangles;
+        }
+    }
+    if (chosen.empty())
+        chosen.push_back(models.size() - 1); // the smallest model
+    const size_t count = chosen.size();
+    std::vector<size_t> order(count);
+    size_t stride = 7;
+    while (count > 1 && std::gcd(stride, count) != 1)
+        ++stride;
+    for (size_t i = 0; i < count; ++i)
+        order[i] = chosen[(i * stride) % count];
+    return order;
+}
+
+// One spinning cell node per instance, row by row on a grid `columns` wide (phase by cell), the
+// model below it: the first instance of a model appends its scene, the later ones share its
+// meshes (instantiate()). Returns how many of each model it placed.
+StressSceneInfo addStressCells(Scene& scene, std::span<const SampleModel> models,
+                               const std::vector<size_t>& order, size_t columns) {
+    std::vector<std::optional<SceneAsset>> assets(models.size());
+    StressSceneInfo placed;
+    for (size_t i = 0; i < order.size(); ++i) {
+        const size_t m = order[i];
+        const double x = (double(i % columns) - 0.5 * double(columns - 1)) * kCellSize;
+        const double z = (double(i / columns) - 0.5 * double(columns - 1)) * kCellSize;
+        Node cell;
+        cell.name = std::string(models[m].name) + "Cell" + std::to_string(i);
+        cell.trs.translation = glm::dvec3(x, 0.0, z);
+        const NodeId cellId = addRoot(scene, std::move(cell));
+        scene.animations.push_back(spin(cellId, 0.7 * double(i)));
+        const std::string name = std::string(models[m].name) + std::to_string(i);
+        if (!assets[m])
+            assets[m] = appendScene(scene, *models[m].scene, models[m].fit, name, false, cellId);
+        else
+            instantiate(scene, *assets[m], models[m].fit, name, cellId);
+        (m == 0 ? placed.helmets : m == 1 ? placed.ducks : placed.foxes) += 1;
+    }
+    return placed;
+}
+
+// Looking down the grid's diagonal from above one corner, far enough to see all of it.
+void addStressCamera(Scene& scene, double half) {
+    Camera camera;
+    camera.name = "StressCamera";
+    camera.yfov = 0.8;
+    camera.znear = 0.1;
+    camera.zfar = 8.0 * half;
+    scene.cameras.push_back(camera);
+    Node cameraNode;
+    cameraNode.name = "StressCamera";
+    cameraNode.camera = CameraId{scene.cameras.size() - 1};
+    const glm::dvec3 eye(1.1 * half, 0.9 * half, 1.1 * half);
+    cameraNode.matrix = glm::inverse(glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 1, 0)));
+    addRoot(scene, std::move(cameraNode));
+}
+
 } // namespace
 
 std::optional<Scene> buildStressScene(const std::filesystem::path& samples, size_t targetTriangles,
@@ -160,38 +253,12 @@ std::optional<Scene> buildStressScene(const std::filesystem::path& samples, size
     models[1].file = "Duck/glTF-Binary/Duck.glb";
     models[2].name = "Fox";
     models[2].file = "Fox/glTF-Binary/Fox.glb";
-    for (SampleModel& model : models) {
-        const std::filesystem::path path = samples / "Models" / model.file;
-        LoadReport report;
-        model.scene = loadGltf(path, report);
-        if (!model.scene) {
-            error = path.string() + ": " + report.error;
-            return std::nullopt;
-        }
-        model.fit = fitIntoCell(*model.scene);
-        model.triangles = model.scene->triangleCount();
+    if (std::string problem = loadSampleModels(samples, models); !problem.empty()) {
+        error = problem;
+        return std::nullopt;
     }
-
-    // Largest first while the next one fits the budget; at least one model.
-    std::vector<size_t> chosen;
-    size_t triangles = 0;
-    for (size_t m = 0; m < std::size(models); ++m) {
-        while (triangles + models[m].triangles <= targetTriangles) {
-            chosen.push_back(m);
-            triangles += models[m].triangles;
-        }
-    }
-    if (chosen.empty())
-        chosen.push_back(std::size(models) - 1); // the smallest model
-    // Interleave kinds across the grid (a fixed stride through the list) so heavy cells spread.
-    const size_t count = chosen.size();
-    const size_t columns = size_t(std::ceil(std::sqrt(double(count))));
-    std::vector<size_t> order(count);
-    size_t stride = 7;
-    while (count > 1 && std::gcd(stride, count) != 1)
-        ++stride;
-    for (size_t i = 0; i < count; ++i)
-        order[i] = chosen[(i * stride) % count];
+    const std::vector<size_t> order = chooseInstances(models, targetTriangles);
+    const size_t columns = size_t(std::ceil(std::sqrt(double(order.size()))));
 
     Scene scene;
     Material groundMaterial;
@@ -199,49 +266,11 @@ std::optional<Scene> buildStressScene(const std::filesystem::path& samples, size
     groundMaterial.baseColorFactor = glm::vec4(0.55f, 0.55f, 0.5f, 1.0f);
     groundMaterial.roughnessFactor = 0.9f;
     groundMaterial.metallicFactor = 0.0f;
-    scene.materials.push_back(groundMaterial);
     const double half = 0.5 * kCellSize * double(columns) + kCellSize;
-    scene.meshes.push_back(groundPlane(half, MaterialId{0u}));
-    Node ground;
-    ground.name = "Ground";
-    ground.mesh = MeshId{0u};
-    scene.sceneRoots.push_back({"Stress", {scene.addNode(ground)}});
-
-    std::optional<SceneAsset> assets[std::size(models)];
-    StressSceneInfo summary;
-    for (size_t i = 0; i < count; ++i) {
-        const size_t m = order[i];
-        const double x = (double(i % columns) - 0.5 * double(columns - 1)) * kCellSize;
-        const double z = (double(i / columns) - 0.5 * double(columns - 1)) * kCellSize;
-        Node cell;
-        cell.name = std::string(models[m].name) + "Cell" + std::to_string(i);
-        cell.trs.translation = glm::dvec3(x, 0.0, z);
-        const NodeId cellId = scene.addNode(cell);
-        scene.sceneRoots.front().roots.push_back(cellId);
-        scene.animations.push_back(spin(cellId, 0.7 * double(i)));
-        const std::string name = std::string(models[m].name) + std::to_string(i);
-        if (!assets[m])
-            assets[m] = appendScene(scene, *models[m].scene, models[m].fit, name, false, cellId);
-        else
-            instantiate(scene, *assets[m], models[m].fit, name, cellId);
-        (m == 0 ? summary.helmets : m == 1 ? summary.ducks : summary.foxes) += 1;
-    }
-
+    addGround(scene, groundMaterial, half, "Stress");
+    const StressSceneInfo summary = addStressCells(scene, models, order, columns);
     addSun(scene);
-
-    Camera camera;
-    camera.name = "StressCamera";
-    camera.yfov = 0.8;
-    camera.znear = 0.1;
-    camera.zfar = 8.0 * half;
-    scene.cameras.push_back(camera);
-    Node cameraNode;
-    cameraNode.name = "StressCamera";
-    cameraNode.camera = CameraId{0u};
-    const glm::dvec3 eye(1.1 * half, 0.9 * half, 1.1 * half);
-    cameraNode.matrix = glm::inverse(glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 1, 0)));
-    scene.sceneRoots.front().roots.push_back(scene.addNode(cameraNode));
-
+    addStressCamera(scene, half);
     return finishScene(std::move(scene), "stress scene", summary, info, error);
 }
 
@@ -324,13 +353,8 @@ void addFacadesAndGround(Scene& scene, const CityGrid& grid) {
     asphalt.baseColorFactor = glm::vec4(0.3f, 0.3f, 0.32f, 1.0f);
     asphalt.roughnessFactor = 0.95f;
     asphalt.metallicFactor = 0.0f;
-    scene.materials.push_back(asphalt);
     const double half = 0.5 * kCityCell * double(std::max(grid.columns, grid.rows)) + kCityCell;
-    scene.meshes.push_back(groundPlane(half, MaterialId{scene.materials.size() - 1}));
-    Node ground;
-    ground.name = "Ground";
-    ground.mesh = MeshId{scene.meshes.size() - 1};
-    scene.sceneRoots.push_back({"City", {scene.addNode(ground)}});
+    addGround(scene, asphalt, half, "City");
 }
 
 // The street camera, needed before the buildings (they are counted, and maybe kept, by whether
