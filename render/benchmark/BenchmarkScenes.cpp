@@ -474,6 +474,7 @@ size_t addStreetLamps(Scene& scene, const CityGrid& grid, const StreetView& stre
     return lamps;
 }
 
+// The street view as the scene's one camera node (its matrix the inverse of the view).
 void addStreetCamera(Scene& scene, const StreetView& street) {
     scene.cameras.push_back(street.camera);
     Node cameraNode;
