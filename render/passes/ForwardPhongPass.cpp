@@ -16,12 +16,6 @@ namespace penumbra {
 
 namespace {
 
-void setSlot(GLuint program, GLint texcoord, GLint transform, const TextureRef& ref) {
-    glProgramUniform1i(program, texcoord, int(ref.texCoord));
-    glProgramUniformMatrix3fv(program, transform, 1, GL_FALSE,
-                              glm::value_ptr(ref.transform.matrix()));
-}
-
 // The inverse transpose of the model's 3x3 (normals stay perpendicular under shear and
 // non-uniform scale), divided by its largest entry: the shader normalises anyway, and scales of
 // 1e-6 or 1e6 would otherwise push the squared length past float's range.
@@ -37,6 +31,17 @@ glm::mat3 normalMatrix(const glm::dmat4& world) {
 // The GL texture of a slot, 0 when the material has none or its image was not decoded.
 GLuint slotTexture(GpuScene& gpuScene, const TextureRef& ref, bool srgb) {
     return ref.valid() ? gpuScene.texture(ref.texture, srgb) : 0;
+}
+
+// One texture slot of a material: its texcoord set and transform uniforms, its texture and
+// sampler on `unit`.
+void bindSlot(GpuScene& gpuScene, GLuint program, GLint texcoord, GLint transform,
+              const TextureRef& ref, GLuint unit, bool srgb) {
+    glProgramUniform1i(program, texcoord, int(ref.texCoord));
+    glProgramUniformMatrix3fv(program, transform, 1, GL_FALSE,
+                              glm::value_ptr(ref.transform.matrix()));
+    glBindTextureUnit(unit, slotTexture(gpuScene, ref, srgb));
+    glBindSampler(unit, gpuScene.sampler(ref.texture));
 }
 
 } // namespace
@@ -189,71 +194,119 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
 
 ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     DebugGroup group("Forward Phong Pass");
-    RenderTargets& targets = in.targets;
-    const RenderSettings& settings = in.settings;
-    Counts counts;
+    // The lights (and their clustered lists) into shader storage buffers sized to the scene.
+    uploadLights(in);
+    // The shadow pass's maps on the units phong.frag samples, and their depth parameters.
+    bindShadowMaps(in.shadows);
+    const FrameState frame = frameState(in);
+    // A cleared target and the depth test that front-to-back opaque draws want.
+    clearTargets(in);
+    // Each visible draw's variant, the opaque ones sorted (prepareDraws()).
+    const size_t firstBlended = prepareDraws(in, frame.features);
+    if (in.deformation && in.draws.anyDeformed)
+        in.deformation->bindFrame();
 
-    // Light array, grown to the scene (std430 arrays may be of any length).
-    const size_t lightCount = in.lights.size();
-    if (lightCount > mLightCapacity || !mLightBuffer) {
-        mLightCapacity = std::max<size_t>(lightCount, 8);
-        mLightBuffer = GlBuffer::create();
-        mLightBuffer.label("lights");
-        glNamedBufferData(mLightBuffer.id(), GLsizeiptr(mLightCapacity * sizeof(GpuLight)), nullptr,
-                          GL_DYNAMIC_DRAW);
+    Counts counts;
+    BoundState bound;
+    // Opaque and mask draws write colour, velocity and depth.
+    drawRange(in, frame, 0, firstBlended, bound, counts);
+    if (firstBlended < mPrepared.size()) {
+        // Blended primitives: colour blends over, depth and velocity stay the opaque ones'.
+        glEnablei(GL_BLEND, 0);
+        glBlendFuncSeparatei(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                             GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+        glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); // factors of the opaque
+        drawRange(in, frame, firstBlended, mPrepared.size(), bound, counts);
     }
+    // The state later passes expect.
+    glDisablei(GL_BLEND, 0);
+    glDepthMask(GL_TRUE);
+    glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glFrontFace(GL_CCW);
+    glDisable(GL_CULL_FACE);
+    return counts;
+}
+
+void ForwardPhongPass::uploadLights(const Inputs& in) {
+    // std430 arrays may be of any length: the light array grows to the scene.
+    const size_t lightCount = in.lights.size();
+    if (lightCount > mLightCapacity || !mLightBuffer)
+        growBuffer(mLightBuffer, mLightCapacity, std::max<size_t>(lightCount, 8), sizeof(GpuLight),
+                   "lights");
     if (lightCount > 0)
         glNamedBufferSubData(mLightBuffer.id(), 0, GLsizeiptr(lightCount * sizeof(GpuLight)),
                              in.lights.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHTS, mLightBuffer.id());
-    if (in.clusters) {
-        const std::vector<uint32_t>& data = in.clusters->data();
-        if (data.size() > mClusterCapacity || !mClusterBuffer) {
-            // Grown by half again, so a camera that moves does not reallocate every frame.
-            mClusterCapacity = std::max(data.size() + data.size() / 2, size_t(4096));
-            mClusterBuffer = GlBuffer::create();
-            mClusterBuffer.label("light clusters");
-            glNamedBufferData(mClusterBuffer.id(), GLsizeiptr(mClusterCapacity * sizeof(uint32_t)),
-                              nullptr, GL_DYNAMIC_DRAW);
-        }
-        glNamedBufferSubData(mClusterBuffer.id(), 0, GLsizeiptr(data.size() * sizeof(uint32_t)),
-                             data.data());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHT_CLUSTERS, mClusterBuffer.id());
-        const std::vector<glm::vec4>& spheres = in.clusters->spheres();
-        if (spheres.size() > mSphereCapacity || !mSphereBuffer) {
-            mSphereCapacity = std::max(spheres.size() + spheres.size() / 2, size_t(256));
-            mSphereBuffer = GlBuffer::create();
-            mSphereBuffer.label("light spheres");
-            glNamedBufferData(mSphereBuffer.id(), GLsizeiptr(mSphereCapacity * sizeof(glm::vec4)),
-                              nullptr, GL_DYNAMIC_DRAW);
-        }
-        if (!spheres.empty())
-            glNamedBufferSubData(mSphereBuffer.id(), 0,
-                                 GLsizeiptr(spheres.size() * sizeof(glm::vec4)), spheres.data());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHT_SPHERES, mSphereBuffer.id());
-    }
+    if (!in.clusters)
+        return;
+    // The cluster buffers grow by half again, so a camera that moves does not reallocate every
+    // frame.
+    const std::vector<uint32_t>& data = in.clusters->data();
+    if (data.size() > mClusterCapacity || !mClusterBuffer)
+        growBuffer(mClusterBuffer, mClusterCapacity,
+                   std::max(data.size() + data.size() / 2, size_t(4096)), sizeof(uint32_t),
+                   "light clusters");
+    glNamedBufferSubData(mClusterBuffer.id(), 0, GLsizeiptr(data.size() * sizeof(uint32_t)),
+                         data.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHT_CLUSTERS, mClusterBuffer.id());
+    const std::vector<glm::vec4>& spheres = in.clusters->spheres();
+    if (spheres.size() > mSphereCapacity || !mSphereBuffer)
+        growBuffer(mSphereBuffer, mSphereCapacity,
+                   std::max(spheres.size() + spheres.size() / 2, size_t(256)), sizeof(glm::vec4),
+                   "light spheres");
+    if (!spheres.empty())
+        glNamedBufferSubData(mSphereBuffer.id(), 0, GLsizeiptr(spheres.size() * sizeof(glm::vec4)),
+                             spheres.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BUFFER_LIGHT_SPHERES, mSphereBuffer.id());
+}
 
-    for (size_t i = 0; i < in.shadows.maps2D.size(); ++i) {
-        glBindTextureUnit(GLuint(TEXTURE_SHADOW_2D_FIRST + i), in.shadows.maps2D[i]);
-        glBindSampler(GLuint(TEXTURE_SHADOW_2D_FIRST + i), in.shadows.sampler);
+void ForwardPhongPass::growBuffer(GlBuffer& buffer, size_t& capacity, size_t elements,
+                                  size_t elementBytes, const char* label) {
+    capacity = elements;
+    buffer = GlBuffer::create();
+    buffer.label(label);
+    glNamedBufferData(buffer.id(), GLsizeiptr(capacity * elementBytes), nullptr, GL_DYNAMIC_DRAW);
+}
+
+void ForwardPhongPass::bindShadowMaps(const ShadowPass::Outputs& shadows) {
+    for (size_t i = 0; i < shadows.maps2D.size(); ++i) {
+        glBindTextureUnit(GLuint(TEXTURE_SHADOW_2D_FIRST + i), shadows.maps2D[i]);
+        glBindSampler(GLuint(TEXTURE_SHADOW_2D_FIRST + i), shadows.sampler);
     }
-    for (size_t i = 0; i < in.shadows.cubes.size(); ++i) {
-        glBindTextureUnit(GLuint(TEXTURE_SHADOW_CUBE_FIRST + i), in.shadows.cubes[i]);
-        glBindSampler(GLuint(TEXTURE_SHADOW_CUBE_FIRST + i), in.shadows.sampler);
+    for (size_t i = 0; i < shadows.cubes.size(); ++i) {
+        glBindTextureUnit(GLuint(TEXTURE_SHADOW_CUBE_FIRST + i), shadows.cubes[i]);
+        glBindSampler(GLuint(TEXTURE_SHADOW_CUBE_FIRST + i), shadows.sampler);
     }
-    if (in.shadows.cubeArray) {
-        glBindTextureUnit(TEXTURE_SHADOW_CUBE_FIRST, in.shadows.cubeArray);
-        glBindSampler(TEXTURE_SHADOW_CUBE_FIRST, in.shadows.sampler);
+    if (shadows.cubeArray) {
+        glBindTextureUnit(TEXTURE_SHADOW_CUBE_FIRST, shadows.cubeArray);
+        glBindSampler(TEXTURE_SHADOW_CUBE_FIRST, shadows.sampler);
     }
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+}
+
+ForwardPhongPass::FrameState ForwardPhongPass::frameState(const Inputs& in) {
+    FrameState frame;
+    frame.features = frameVariant(in);
+    frame.lightCount = in.lights.size();
     // Lights [0, maps2D) use 2D map i (Renderer orders them so).
-    const size_t maps2D = std::min<size_t>(in.shadows.maps2D.size(), lightCount);
-    for (size_t i = 0; i < maps2D; ++i) {
+    frame.maps2D = std::min<size_t>(in.shadows.maps2D.size(), frame.lightCount);
+    for (size_t i = 0; i < frame.maps2D; ++i) {
         const GpuLight& light = in.lights[i];
         mShadowDepth[i] = {light.shadowParams.x, light.shadowParams.z, light.shadowParams.w,
                            light.position.w};
     }
+    frame.toRelative = in.frame.toCameraRelative();
+    frame.viewProjection = glm::mat4(in.frame.viewProjection() * in.frame.fromCameraRelative());
+    frame.previousViewProjection = in.frame.previousViewProjection();
+    return frame;
+}
 
+void ForwardPhongPass::clearTargets(const Inputs& in) {
+    RenderTargets& targets = in.targets;
+    const RenderSettings& settings = in.settings;
     const GLuint framebuffer =
         in.toDisplay ? targets.directFramebuffer.id() : targets.mainFramebuffer.id();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -279,11 +332,12 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     glDepthFunc(in.frame.reversedZ ? GL_GREATER : GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+}
 
-    // Each draw's variant; opaque and mask draws front to back (less overdraw: on llvmpipe a
-    // rejected fragment costs far less than a shaded one), then by variant and material (blended
-    // ones keep their back-to-front order).
-    const PhongVariant frameFeatures = frameVariant(in);
+size_t ForwardPhongPass::prepareDraws(const Inputs& in, const PhongVariant& features) {
+    // Opaque and mask draws front to back (less overdraw: on llvmpipe a rejected fragment costs
+    // far less than a shaded one), then by variant and material; blended ones keep their
+    // back-to-front order.
     mPrepared.clear();
     size_t firstBlended = 0; // in mPrepared: the items outside the view are left out
     for (size_t index = 0; index < in.draws.items.size(); ++index) {
@@ -291,7 +345,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
         if (!item.inView)
             continue;
         firstBlended += index < in.draws.firstBlended ? 1 : 0;
-        const PhongVariant variant = variantFor(in.gpuScene, item, frameFeatures);
+        const PhongVariant variant = variantFor(in.gpuScene, item, features);
         const MaterialId material = item.primitive->material;
         mPrepared.push_back({&item, &variantProgram(variant), variant.key(),
                              material.valid() ? uint32_t(material.index()) : UINT32_MAX,
@@ -307,205 +361,188 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
             return a.material < b.material;
         return a.order < b.order;
     });
+    return firstBlended;
+}
 
-    const glm::dmat4 toRelative = in.frame.toCameraRelative();
-    const glm::mat4 viewProjection(in.frame.viewProjection() * in.frame.fromCameraRelative());
-    const glm::dmat4 previousViewProjection = in.frame.previousViewProjection();
-
-    if (in.deformation && in.draws.anyDeformed)
-        in.deformation->bindFrame();
-
-    const VariantProgram* current = nullptr;
-    uint32_t currentMaterial = 0;
-    for (size_t index = 0; index < mPrepared.size(); ++index) {
+void ForwardPhongPass::drawRange(const Inputs& in, const FrameState& frame, size_t begin,
+                                 size_t end, BoundState& bound, Counts& counts) {
+    for (size_t index = begin; index < end; ++index) {
         const PreparedDraw& draw = mPrepared[index];
-        const DrawItem& item = *draw.item;
-        if (index == firstBlended) {
-            // Blended primitives: colour blends over, depth and velocity stay the opaque ones'.
-            glEnablei(GL_BLEND, 0);
-            glBlendFuncSeparatei(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
-                                 GL_ONE_MINUS_SRC_ALPHA);
-            glDepthMask(GL_FALSE);
-            glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-            glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); // factors of the opaque
-        }
         const VariantProgram& vp = *draw.program;
-        const GLuint id = vp.program->id();
-        const bool switched = &vp != current;
+        // Program and material uniforms only when they change (the sort groups them).
+        const bool switched = &vp != bound.program;
         if (switched) {
             vp.program->use();
             ++counts.programSwitches;
-            glProgramUniform3fv(id, vp.sceneAmbient, 1, glm::value_ptr(settings.ambient));
-            glProgramUniform1i(id, vp.lightCount, int(lightCount));
-            glProgramUniform1i(id, vp.linearSpotRamp,
-                               settings.spotFalloff == SpotFalloff::Linear ? 1 : 0);
-            glProgramUniform1f(id, vp.poissonRadius, settings.shadows.poissonRadius);
-            if (maps2D > 0)
-                glProgramUniform4fv(id, vp.shadowDepth, GLsizei(maps2D),
-                                    glm::value_ptr(mShadowDepth[0]));
-            glProgramUniformMatrix4fv(id, vp.viewProjection, 1, GL_FALSE,
-                                      glm::value_ptr(viewProjection));
-            glProgramUniform1f(id, vp.exposure, settings.exposure);
-            if (vp.cascadeAtlas >= 0) {
-                const CascadeLookup& cascades = in.shadows.cascades;
-                glProgramUniform4fv(id, vp.cascadeSplits, 1, glm::value_ptr(cascades.splits));
-                glProgramUniform4fv(id, vp.cascadeAtlas, GLsizei(cascades.count),
-                                    glm::value_ptr(cascades.atlas[0]));
-                glProgramUniform4fv(id, vp.cascadeNormalOffsets, 1,
-                                    glm::value_ptr(cascades.normalOffsets));
-                glProgramUniform2fv(id, vp.cascadeDepth, 1, glm::value_ptr(cascades.depth));
-                glProgramUniform3fv(id, vp.cascadeViewForward, 1,
-                                    glm::value_ptr(cascades.viewForward));
-                glProgramUniformMatrix3fv(id, vp.cascadeLightRotation, 1, GL_FALSE,
-                                          glm::value_ptr(cascades.lightRotation));
-            }
-            if (in.clusters && vp.clusterGrid >= 0) {
-                const LightClusters& clusters = *in.clusters;
-                glProgramUniform3i(id, vp.clusterGrid, LightClusters::kTilesX,
-                                   LightClusters::kTilesY, LightClusters::kSlices);
-                glProgramUniform2iv(id, vp.clusterTile, 1, glm::value_ptr(clusters.tileSize()));
-                glProgramUniform2fv(id, vp.clusterDepth, 1, glm::value_ptr(clusters.depthScale()));
-                glProgramUniform3fv(id, vp.viewForward, 1,
-                                    glm::value_ptr(glm::vec3(clusters.viewForward())));
-                glProgramUniform1i(id, vp.globalLightCount, int(clusters.globalCount()));
-            }
-            current = &vp;
+            setFrameUniforms(vp, in, frame);
+            bound.program = &vp;
         }
-
-        const GpuPrimitive& primitive = *item.primitive;
-        if (switched || draw.material != currentMaterial) {
-            currentMaterial = draw.material;
-            const Material& material = in.gpuScene.material(primitive.material);
-            const PhongMaterial& phong = in.gpuScene.phongMaterial(primitive.material);
-            glProgramUniform4fv(id, vp.ambient, 1, glm::value_ptr(phong.ambient));
-            glProgramUniform4fv(id, vp.diffuse, 1, glm::value_ptr(phong.diffuse));
-            glProgramUniform4fv(id, vp.specular, 1, glm::value_ptr(phong.specular));
-            glProgramUniform4fv(id, vp.emission, 1, glm::value_ptr(phong.emission));
-            glProgramUniform1f(id, vp.shininess, phong.shininess);
-            glProgramUniform1f(id, vp.alphaCutoff, material.alphaCutoff);
-            const PhongVariant variant = variantFor(in.gpuScene, primitive, frameFeatures);
-            if (variant.has(PhongVariant::BaseColorTexture)) {
-                const TextureRef& ref = material.baseColorTexture;
-                setSlot(id, vp.baseTexcoord, vp.baseTransform, ref);
-                glBindTextureUnit(TEXTURE_BASE_COLOR, slotTexture(in.gpuScene, ref, true));
-                glBindSampler(TEXTURE_BASE_COLOR, in.gpuScene.sampler(ref.texture));
-            }
-            if (variant.has(PhongVariant::EmissiveTexture)) {
-                const TextureRef& ref = material.emissiveTexture;
-                setSlot(id, vp.emissiveTexcoord, vp.emissiveTransform, ref);
-                glBindTextureUnit(TEXTURE_EMISSIVE, slotTexture(in.gpuScene, ref, true));
-                glBindSampler(TEXTURE_EMISSIVE, in.gpuScene.sampler(ref.texture));
-            }
-            if (variant.has(PhongVariant::NormalMap)) {
-                const TextureRef& ref = material.normalTexture;
-                setSlot(id, vp.normalTexcoord, vp.normalTransform, ref);
-                glProgramUniform1f(id, vp.normalScale, ref.scale);
-                glBindTextureUnit(TEXTURE_NORMAL, slotTexture(in.gpuScene, ref, false));
-                glBindSampler(TEXTURE_NORMAL, in.gpuScene.sampler(ref.texture));
-            }
-            // The base colour or the dielectric F0 varies per pixel: phong.frag makes m_s per
-            // pixel.
-            const bool specularTextures = variant.has(PhongVariant::SpecularTexture) ||
-                                          variant.has(PhongVariant::SpecularColorTexture);
-            if (variant.has(PhongVariant::MetallicRoughnessTexture) ||
-                variant.has(PhongVariant::BaseColorTexture) ||
-                variant.has(PhongVariant::VertexColors) || specularTextures) {
-                glProgramUniform1f(id, vp.metallicFactor, material.metallicFactor);
-                glProgramUniform1f(id, vp.roughnessFactor, material.roughnessFactor);
-                glProgramUniform3fv(id, vp.dielectricSpecular, 1,
-                                    glm::value_ptr(phong.dielectricSpecular));
-                glProgramUniform3fv(id, vp.baseColorFactor, 1, glm::value_ptr(phong.baseColor));
-            }
-            if (specularTextures) {
-                glProgramUniform1f(id, vp.iorF0, dielectricF0(material.ior));
-                glProgramUniform1f(id, vp.specularFactor, material.specularFactor);
-                glProgramUniform3fv(id, vp.specularColorFactor, 1,
-                                    glm::value_ptr(material.specularColorFactor));
-            }
-            if (variant.has(PhongVariant::SpecularTexture)) {
-                const TextureRef& ref = material.specularTexture;
-                setSlot(id, vp.specularTexcoord, vp.specularTransform, ref);
-                glBindTextureUnit(TEXTURE_SPECULAR, slotTexture(in.gpuScene, ref, false));
-                glBindSampler(TEXTURE_SPECULAR, in.gpuScene.sampler(ref.texture));
-            }
-            if (variant.has(PhongVariant::SpecularColorTexture)) {
-                const TextureRef& ref = material.specularColorTexture;
-                setSlot(id, vp.specularColorTexcoord, vp.specularColorTransform, ref);
-                glBindTextureUnit(TEXTURE_SPECULAR_COLOR, slotTexture(in.gpuScene, ref, true));
-                glBindSampler(TEXTURE_SPECULAR_COLOR, in.gpuScene.sampler(ref.texture));
-            }
-            if (variant.has(PhongVariant::MetallicRoughnessTexture)) {
-                const TextureRef& ref = material.metallicRoughnessTexture;
-                setSlot(id, vp.metallicRoughnessTexcoord, vp.metallicRoughnessTransform, ref);
-                glProgramUniform1f(id, vp.diffuseWeight, phong.diffuseWeight);
-                glBindTextureUnit(TEXTURE_METALLIC_ROUGHNESS, slotTexture(in.gpuScene, ref, false));
-                glBindSampler(TEXTURE_METALLIC_ROUGHNESS, in.gpuScene.sampler(ref.texture));
-            }
-            if (variant.has(PhongVariant::OcclusionTexture)) {
-                const TextureRef& ref = material.occlusionTexture;
-                setSlot(id, vp.occlusionTexcoord, vp.occlusionTransform, ref);
-                glProgramUniform1f(id, vp.occlusionStrength, std::clamp(ref.scale, 0.0f, 1.0f));
-                glBindTextureUnit(TEXTURE_OCCLUSION, slotTexture(in.gpuScene, ref, false));
-                glBindSampler(TEXTURE_OCCLUSION, in.gpuScene.sampler(ref.texture));
-            }
-            if (material.doubleSided) {
-                glDisable(GL_CULL_FACE);
-            } else {
-                glEnable(GL_CULL_FACE);
-                glCullFace(GL_BACK);
-            }
+        if (switched || draw.material != bound.material) {
+            bound.material = draw.material;
+            setMaterialUniforms(vp, in.gpuScene, *draw.item->primitive, frame.features);
         }
-
-        const glm::mat4 model(toRelative * item.world);
-        glProgramUniformMatrix4fv(id, vp.model, 1, GL_FALSE, glm::value_ptr(model));
-        const glm::mat3 normals = normalMatrix(item.world);
-        glProgramUniformMatrix3fv(id, vp.normalMatrix, 1, GL_FALSE, glm::value_ptr(normals));
-        if (in.shutterMotion) {
-            // Open and close in one double-precision product each (as previous/current).
-            const ShutterMotion& motion = *in.shutterMotion;
-            const glm::dmat4& projection = in.frame.projection;
-            // A skinned item's open and close poses are in its joint matrices, relative to the
-            // anchor it is drawn at.
-            const bool skinned = item.skin.valid();
-            const glm::mat4 open(projection * glm::inverse(motion.cameraOpen) *
-                                 (skinned ? item.world : motion.openWorld[item.node.index()]));
-            const glm::mat4 close(projection * glm::inverse(motion.cameraClose) *
-                                  (skinned ? item.world : motion.closeWorld[item.node.index()]));
-            glProgramUniformMatrix4fv(id, vp.previousModelViewProjection, 1, GL_FALSE,
-                                      glm::value_ptr(open));
-            glProgramUniformMatrix4fv(id, vp.closeModelViewProjection, 1, GL_FALSE,
-                                      glm::value_ptr(close));
-        } else {
-            const glm::mat4 previous(previousViewProjection * item.previousWorld);
-            glProgramUniformMatrix4fv(id, vp.previousModelViewProjection, 1, GL_FALSE,
-                                      glm::value_ptr(previous));
-        }
-        // A mirroring transform (negative determinant) reverses the winding on screen.
-        glFrontFace(glm::determinant(glm::dmat3(item.world)) < 0.0 ? GL_CW : GL_CCW);
-
-        if (item.deformed()) {
-            DeformationBuffers::bindDraw(id, vp.deformation, item, in.gpuScene);
-            DeformationBuffers::draw(item);
-            ++counts.draws;
-            counts.instances += std::max<size_t>(item.instanceCount, 1);
-            continue;
-        }
-        glBindVertexArray(primitive.vertexArray.id());
-        if (primitive.indexed)
-            glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
-        else
-            glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
-        ++counts.draws;
-        ++counts.instances;
+        setDrawUniforms(vp, in, frame, *draw.item);
+        drawItem(vp, in.gpuScene, *draw.item, counts);
     }
+}
 
-    glDisablei(GL_BLEND, 0);
-    glDepthMask(GL_TRUE);
-    glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glFrontFace(GL_CCW);
-    glDisable(GL_CULL_FACE);
-    return counts;
+void ForwardPhongPass::setFrameUniforms(const VariantProgram& vp, const Inputs& in,
+                                        const FrameState& frame) const {
+    const RenderSettings& settings = in.settings;
+    const GLuint id = vp.program->id();
+    glProgramUniform3fv(id, vp.sceneAmbient, 1, glm::value_ptr(settings.ambient));
+    glProgramUniform1i(id, vp.lightCount, int(frame.lightCount));
+    glProgramUniform1i(id, vp.linearSpotRamp, settings.spotFalloff == SpotFalloff::Linear ? 1 : 0);
+    glProgramUniform1f(id, vp.poissonRadius, settings.shadows.poissonRadius);
+    if (frame.maps2D > 0)
+        glProgramUniform4fv(id, vp.shadowDepth, GLsizei(frame.maps2D),
+                            glm::value_ptr(mShadowDepth[0]));
+    glProgramUniformMatrix4fv(id, vp.viewProjection, 1, GL_FALSE,
+                              glm::value_ptr(frame.viewProjection));
+    glProgramUniform1f(id, vp.exposure, settings.exposure);
+    if (vp.cascadeAtlas >= 0) {
+        const CascadeLookup& cascades = in.shadows.cascades;
+        glProgramUniform4fv(id, vp.cascadeSplits, 1, glm::value_ptr(cascades.splits));
+        glProgramUniform4fv(id, vp.cascadeAtlas, GLsizei(cascades.count),
+                            glm::value_ptr(cascades.atlas[0]));
+        glProgramUniform4fv(id, vp.cascadeNormalOffsets, 1, glm::value_ptr(cascades.normalOffsets));
+        glProgramUniform2fv(id, vp.cascadeDepth, 1, glm::value_ptr(cascades.depth));
+        glProgramUniform3fv(id, vp.cascadeViewForward, 1, glm::value_ptr(cascades.viewForward));
+        glProgramUniformMatrix3fv(id, vp.cascadeLightRotation, 1, GL_FALSE,
+                                  glm::value_ptr(cascades.lightRotation));
+    }
+    if (in.clusters && vp.clusterGrid >= 0) {
+        const LightClusters& clusters = *in.clusters;
+        glProgramUniform3i(id, vp.clusterGrid, LightClusters::kTilesX, LightClusters::kTilesY,
+                           LightClusters::kSlices);
+        glProgramUniform2iv(id, vp.clusterTile, 1, glm::value_ptr(clusters.tileSize()));
+        glProgramUniform2fv(id, vp.clusterDepth, 1, glm::value_ptr(clusters.depthScale()));
+        glProgramUniform3fv(id, vp.viewForward, 1,
+                            glm::value_ptr(glm::vec3(clusters.viewForward())));
+        glProgramUniform1i(id, vp.globalLightCount, int(clusters.globalCount()));
+    }
+}
+
+void ForwardPhongPass::setMaterialUniforms(const VariantProgram& vp, GpuScene& gpuScene,
+                                           const GpuPrimitive& primitive,
+                                           const PhongVariant& features) {
+    const GLuint id = vp.program->id();
+    const Material& material = gpuScene.material(primitive.material);
+    const PhongMaterial& phong = gpuScene.phongMaterial(primitive.material);
+    glProgramUniform4fv(id, vp.ambient, 1, glm::value_ptr(phong.ambient));
+    glProgramUniform4fv(id, vp.diffuse, 1, glm::value_ptr(phong.diffuse));
+    glProgramUniform4fv(id, vp.specular, 1, glm::value_ptr(phong.specular));
+    glProgramUniform4fv(id, vp.emission, 1, glm::value_ptr(phong.emission));
+    glProgramUniform1f(id, vp.shininess, phong.shininess);
+    glProgramUniform1f(id, vp.alphaCutoff, material.alphaCutoff);
+    const PhongVariant variant = variantFor(gpuScene, primitive, features);
+    // The base colour or the dielectric F0 varies per pixel: phong.frag makes m_s per pixel.
+    const bool specularTextures = variant.has(PhongVariant::SpecularTexture) ||
+                                  variant.has(PhongVariant::SpecularColorTexture);
+    if (variant.has(PhongVariant::MetallicRoughnessTexture) ||
+        variant.has(PhongVariant::BaseColorTexture) || variant.has(PhongVariant::VertexColors) ||
+        specularTextures) {
+        glProgramUniform1f(id, vp.metallicFactor, material.metallicFactor);
+        glProgramUniform1f(id, vp.roughnessFactor, material.roughnessFactor);
+        glProgramUniform3fv(id, vp.dielectricSpecular, 1, glm::value_ptr(phong.dielectricSpecular));
+        glProgramUniform3fv(id, vp.baseColorFactor, 1, glm::value_ptr(phong.baseColor));
+    }
+    if (specularTextures) {
+        glProgramUniform1f(id, vp.iorF0, dielectricF0(material.ior));
+        glProgramUniform1f(id, vp.specularFactor, material.specularFactor);
+        glProgramUniform3fv(id, vp.specularColorFactor, 1,
+                            glm::value_ptr(material.specularColorFactor));
+    }
+    bindMaterialTextures(vp, gpuScene, material, phong, variant);
+    if (material.doubleSided) {
+        glDisable(GL_CULL_FACE);
+    } else {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+    }
+}
+
+void ForwardPhongPass::bindMaterialTextures(const VariantProgram& vp, GpuScene& gpuScene,
+                                            const Material& material, const PhongMaterial& phong,
+                                            const PhongVariant& variant) {
+    const GLuint id = vp.program->id();
+    if (variant.has(PhongVariant::BaseColorTexture))
+        bindSlot(gpuScene, id, vp.baseTexcoord, vp.baseTransform, material.baseColorTexture,
+                 TEXTURE_BASE_COLOR, true);
+    if (variant.has(PhongVariant::EmissiveTexture))
+        bindSlot(gpuScene, id, vp.emissiveTexcoord, vp.emissiveTransform, material.emissiveTexture,
+                 TEXTURE_EMISSIVE, true);
+    if (variant.has(PhongVariant::NormalMap)) {
+        bindSlot(gpuScene, id, vp.normalTexcoord, vp.normalTransform, material.normalTexture,
+                 TEXTURE_NORMAL, false);
+        glProgramUniform1f(id, vp.normalScale, material.normalTexture.scale);
+    }
+    if (variant.has(PhongVariant::SpecularTexture))
+        bindSlot(gpuScene, id, vp.specularTexcoord, vp.specularTransform, material.specularTexture,
+                 TEXTURE_SPECULAR, false);
+    if (variant.has(PhongVariant::SpecularColorTexture))
+        bindSlot(gpuScene, id, vp.specularColorTexcoord, vp.specularColorTransform,
+                 material.specularColorTexture, TEXTURE_SPECULAR_COLOR, true);
+    if (variant.has(PhongVariant::MetallicRoughnessTexture)) {
+        bindSlot(gpuScene, id, vp.metallicRoughnessTexcoord, vp.metallicRoughnessTransform,
+                 material.metallicRoughnessTexture, TEXTURE_METALLIC_ROUGHNESS, false);
+        glProgramUniform1f(id, vp.diffuseWeight, phong.diffuseWeight);
+    }
+    if (variant.has(PhongVariant::OcclusionTexture)) {
+        bindSlot(gpuScene, id, vp.occlusionTexcoord, vp.occlusionTransform,
+                 material.occlusionTexture, TEXTURE_OCCLUSION, false);
+        glProgramUniform1f(id, vp.occlusionStrength,
+                           std::clamp(material.occlusionTexture.scale, 0.0f, 1.0f));
+    }
+}
+
+void ForwardPhongPass::setDrawUniforms(const VariantProgram& vp, const Inputs& in,
+                                       const FrameState& frame, const DrawItem& item) {
+    const GLuint id = vp.program->id();
+    const glm::mat4 model(frame.toRelative * item.world);
+    glProgramUniformMatrix4fv(id, vp.model, 1, GL_FALSE, glm::value_ptr(model));
+    const glm::mat3 normals = normalMatrix(item.world);
+    glProgramUniformMatrix3fv(id, vp.normalMatrix, 1, GL_FALSE, glm::value_ptr(normals));
+    if (in.shutterMotion) {
+        // Open and close in one double-precision product each (as previous/current).
+        const ShutterMotion& motion = *in.shutterMotion;
+        const glm::dmat4& projection = in.frame.projection;
+        // A skinned item's open and close poses are in its joint matrices, relative to the
+        // anchor it is drawn at.
+        const bool skinned = item.skin.valid();
+        const glm::mat4 open(projection * glm::inverse(motion.cameraOpen) *
+                             (skinned ? item.world : motion.openWorld[item.node.index()]));
+        const glm::mat4 close(projection * glm::inverse(motion.cameraClose) *
+                              (skinned ? item.world : motion.closeWorld[item.node.index()]));
+        glProgramUniformMatrix4fv(id, vp.previousModelViewProjection, 1, GL_FALSE,
+                                  glm::value_ptr(open));
+        glProgramUniformMatrix4fv(id, vp.closeModelViewProjection, 1, GL_FALSE,
+                                  glm::value_ptr(close));
+    } else {
+        const glm::mat4 previous(frame.previousViewProjection * item.previousWorld);
+        glProgramUniformMatrix4fv(id, vp.previousModelViewProjection, 1, GL_FALSE,
+                                  glm::value_ptr(previous));
+    }
+    // A mirroring transform (negative determinant) reverses the winding on screen.
+    glFrontFace(glm::determinant(glm::dmat3(item.world)) < 0.0 ? GL_CW : GL_CCW);
+}
+
+void ForwardPhongPass::drawItem(const VariantProgram& vp, GpuScene& gpuScene, const DrawItem& item,
+                                Counts& counts) {
+    ++counts.draws;
+    if (item.deformed()) {
+        DeformationBuffers::bindDraw(vp.program->id(), vp.deformation, item, gpuScene);
+        DeformationBuffers::draw(item);
+        counts.instances += std::max<size_t>(item.instanceCount, 1);
+        return;
+    }
+    const GpuPrimitive& primitive = *item.primitive;
+    glBindVertexArray(primitive.vertexArray.id());
+    if (primitive.indexed)
+        glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
+    else
+        glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
+    ++counts.instances;
 }
 
 } // namespace penumbra

@@ -104,7 +104,45 @@ private:
         uint32_t material;
         uint32_t order; // position in the draw list: ties keep it
     };
+    // What every draw of a frame shares, worked out once per execute().
+    struct FrameState {
+        PhongVariant features; // frameVariant()
+        size_t lightCount = 0;
+        size_t maps2D = 0; // lights [0, maps2D) use 2D map i
+        glm::mat4 viewProjection{1.0f};
+        glm::dmat4 toRelative{1.0}, previousViewProjection{1.0};
+    };
+    // What the last draw left bound: a draw with the same program (material) sets none of its
+    // frame (material) uniforms again.
+    struct BoundState {
+        const VariantProgram* program = nullptr;
+        uint32_t material = 0;
+    };
     const VariantProgram& variantProgram(const PhongVariant& variant);
+
+    // The steps of execute(), in order.
+    void uploadLights(const Inputs& in);
+    static void growBuffer(GlBuffer& buffer, size_t& capacity, size_t elements, size_t elementBytes,
+                           const char* label);
+    static void bindShadowMaps(const ShadowPass::Outputs& shadows);
+    FrameState frameState(const Inputs& in); // also fills mShadowDepth
+    static void clearTargets(const Inputs& in);
+    // Fills mPrepared with the visible draws; returns where the blended ones start.
+    size_t prepareDraws(const Inputs& in, const PhongVariant& features);
+    void drawRange(const Inputs& in, const FrameState& frame, size_t begin, size_t end,
+                   BoundState& bound, Counts& counts);
+    // The uniforms of a draw, by how often they change: per program, per material, per draw.
+    void setFrameUniforms(const VariantProgram& vp, const Inputs& in,
+                          const FrameState& frame) const;
+    static void setMaterialUniforms(const VariantProgram& vp, GpuScene& gpuScene,
+                                    const GpuPrimitive& primitive, const PhongVariant& features);
+    static void bindMaterialTextures(const VariantProgram& vp, GpuScene& gpuScene,
+                                     const Material& material, const PhongMaterial& phong,
+                                     const PhongVariant& variant);
+    static void setDrawUniforms(const VariantProgram& vp, const Inputs& in, const FrameState& frame,
+                                const DrawItem& item);
+    static void drawItem(const VariantProgram& vp, GpuScene& gpuScene, const DrawItem& item,
+                         Counts& counts);
 
     ShaderLibrary& mShaders;
     std::map<uint64_t, VariantProgram> mPrograms;

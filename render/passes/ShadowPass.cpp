@@ -58,6 +58,16 @@ double filterReach(const ShadowSettings& settings) {
     return 1.0;
 }
 
+// A point or spot light's depth range: the casters' around its position, cut at the light's
+// range (beyond it the light adds nothing), the near plane at most half the far one.
+glm::dvec2 lightDepthRange(const PhongLight& light, const Aabb& casterBounds) {
+    glm::dvec2 range = depthRangeAround(glm::dvec3(light.position), casterBounds);
+    if (light.range > 0.0f)
+        range.y = std::min(range.y, double(light.range));
+    range.x = std::min(range.x, range.y * 0.5);
+    return range;
+}
+
 // Does a sphere touch a box? (Distance from the centre to the box's nearest point.)
 bool sphereTouchesBox(const glm::dvec3& centre, double radius, const Aabb& box) {
     const glm::dvec3 nearest = glm::clamp(centre, box.min, box.max);
@@ -362,7 +372,8 @@ size_t ShadowPass::selectPointShadows(const Inputs& in, const Aabb& viewBounds) 
         if (phong.type != LightType::Point ||
             (id.valid() && !in.scene.lights[id.index()].castsShadows))
             continue;
-        // Beyond its range a light adds exactly nothing, as for the spot lights in execute().
+        // Beyond its range a light adds exactly nothing, as for the spot lights in
+        // renderLightShadow().
         const glm::dvec3 position(phong.position);
         const bool visible = phong.range <= 0.0f ||
                              sphereTouchesBox(position, double(phong.range) * 1.01, viewBounds);
@@ -394,6 +405,36 @@ size_t ShadowPass::selectPointShadows(const Inputs& in, const Aabb& viewBounds) 
 
 const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     DebugGroup group("Shadow Pass");
+    // Last frame's outputs cleared, the comparison sampler of the PCF mode chosen.
+    resetOutputs(in);
+    if (!in.settings.enabled || in.draws.items.empty())
+        return mOut;
+    beginDepthState(in.settings);
+    const ViewVolume view = viewVolume(in.frame);
+    // Casters that moved invalidate every kept map (MapKey::casterGeneration).
+    updateCasters(in.draws);
+    if (in.deformation && in.draws.anyDeformed)
+        in.deformation->bindFrame();
+    // The point lights within the budget; more than MAX_SHADOW_CUBES share one cube-map array.
+    const size_t pointShadows = selectPointShadows(in, view.bounds);
+    const bool cubeArray = pointShadows > MAX_SHADOW_CUBES;
+    if (cubeArray)
+        prepareCubeArray(in, pointShadows);
+    // With cascades the first casting directional light goes first, so it gets 2D slot 0.
+    const size_t cascaded = cascadedLight(in);
+    if (cascaded == SIZE_MAX && mCascadeAtlas.texture)
+        mCascadeAtlas = CascadeAtlas{}; // cascades turned off: free the atlas
+    // Each casting light's map (2D, cascade atlas or cube), in slot order.
+    NextSlots next;
+    for (size_t k = 0; k < in.lights.size(); ++k) {
+        const size_t i = cascaded == SIZE_MAX ? k : k == 0 ? cascaded : k <= cascaded ? k - 1 : k;
+        renderLightShadow(in, i, i == cascaded, view, cubeArray, next);
+    }
+    endDepthState();
+    return mOut;
+}
+
+void ShadowPass::resetOutputs(const Inputs& in) {
     Outputs& out = mOut;
     out.shadows.assign(in.lights.size(), LightShadow{});
     out.maps2D.clear();
@@ -407,9 +448,9 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     out.sampler = in.settings.pcf == PcfMode::Hardware2x2 || in.settings.pcf == PcfMode::Poisson
                       ? mLinearSampler.id()
                       : mNearestSampler.id();
-    if (!in.settings.enabled || in.draws.items.empty())
-        return out;
+}
 
+void ShadowPass::beginDepthState(const ShadowSettings& settings) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -423,145 +464,145 @@ const ShadowPass::Outputs& ShadowPass::execute(const Inputs& in) {
     // Slope-scaled bias: pushes each depth away by a multiple of its slope and of the smallest
     // resolvable depth step.
     glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(in.settings.slopeBias, in.settings.slopeBiasUnits);
+    glPolygonOffset(settings.slopeBias, settings.slopeBiasUnits);
+}
 
-    const glm::dmat4 fromRelative = in.frame.fromCameraRelative();
-    const auto viewCorners = viewFrustumCorners(glm::inverse(in.frame.view), in.frame.projection,
-                                                in.frame.nearPlane, in.frame.farPlane);
-    Aabb viewBounds;
-    for (const glm::dvec3& corner : viewCorners)
-        viewBounds.extend(corner);
-    updateCasters(in.draws);
-    if (in.deformation && in.draws.anyDeformed)
-        in.deformation->bindFrame();
-    const size_t pointShadows = selectPointShadows(in, viewBounds);
-    const bool cubeArray = pointShadows > MAX_SHADOW_CUBES;
-    if (cubeArray) {
-        int largest = 1;
-        for (size_t i = 0; i < in.lights.size(); ++i) {
-            const LightId id = in.lightIds[i];
-            if (mPointShadow[i])
-                largest =
-                    std::max(largest, in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX));
-        }
-        reserveCubeArray(pointShadows, std::clamp(largest, 1, 8192));
-        out.cubeArray = mCubeArray.texture.id();
-        out.cubeArrayLayers = pointShadows;
-    }
-    // An invalid id is the renderer's default light, which always casts.
-    auto casts = [&](size_t i) {
-        const LightId id = in.lightIds[i];
-        return !id.valid() || in.scene.lights[id.index()].castsShadows;
-    };
-    // With cascades the first casting directional light goes first, so it gets 2D slot 0.
-    size_t cascaded = SIZE_MAX;
-    for (size_t i = 0; in.settings.cascades > 1 && cascaded == SIZE_MAX && i < in.lights.size();
-         ++i) {
-        if (in.lights[i].type == LightType::Directional && casts(i))
-            cascaded = i;
-    }
-    if (cascaded == SIZE_MAX && mCascadeAtlas.texture)
-        mCascadeAtlas = CascadeAtlas{}; // cascades turned off: free the atlas
-    size_t next2D = 0, nextCube = 0;
-    for (size_t k = 0; k < in.lights.size(); ++k) {
-        const size_t i = cascaded == SIZE_MAX ? k : k == 0 ? cascaded : k <= cascaded ? k - 1 : k;
-        const LightId id = in.lightIds[i];
-        if (!casts(i))
-            continue;
-        const PhongLight& phong = in.lights[i];
-        // Point lights: selectPointShadows() chose them (and counted the rest).
-        if (phong.type == LightType::Point && !mPointShadow[i])
-            continue;
-        // Beyond its range a light adds exactly nothing (the range window is 0 there), so one
-        // whose range sphere misses the view frustum's bounds shadows no visible pixel. The
-        // sphere grows by 1% so float rounding in the shader cannot light a pixel the test
-        // called unlit.
-        if (in.skipUnneededWork && phong.type == LightType::Spot && phong.range > 0.0f &&
-            !sphereTouchesBox(glm::dvec3(phong.position), double(phong.range) * 1.01, viewBounds)) {
-            ++out.culledLights;
-            continue;
-        }
-        const int size =
-            std::clamp(in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX), 1, 8192);
-        LightShadow& shadow = out.shadows[i];
-        // A tap `reach` texels away reads a surface point up to reach * sin(angle) texels closer
-        // to the light on a slope; lifting the receiver by normalOffset * reach texels along its
-        // normal keeps every tap of the kernel in front of its own surface (normalOffset >= 1).
-        const double texelOffset = in.settings.normalOffset * filterReach(in.settings);
-        if (phong.type == LightType::Point) {
-            const glm::dvec3 position(phong.position);
-            glm::dvec2 range = depthRangeAround(position, in.draws.casterBounds);
-            if (phong.range > 0.0f)
-                range.y = std::min(range.y, double(phong.range));
-            range.x = std::min(range.x, range.y * 0.5);
-            const int faceSize = cubeArray ? mCubeArray.size : size;
-            const auto faces = cubeShadowFaces(position, range.x, range.y, faceSize);
-            DepthMap& depthMap =
-                cubeArray ? mCubeArray.layers[nextCube] : map(mCubes, nextCube, size, true);
-            const MapKey key{
-                faces[0].viewProjection(),  range.x,          range.y, in.settings.slopeBias,
-                in.settings.slopeBiasUnits, mCasterGeneration};
-            if (needsRender(depthMap, key, in.skipUnneededWork)) {
-                // The six faces fill the cube of half-side far around the light (with a margin).
-                const glm::dvec3 reach(range.y * 1.01);
-                const Aabb cubeReach{position - reach, position + reach};
-                for (size_t face = 0; face < 6; ++face)
-                    renderDepth(in.gpuScene, in.draws, faces[face].viewProjection(),
-                                depthMap.framebuffers[face].id(), faceSize, in.skipUnneededWork,
-                                &cubeReach);
-            }
-            shadow.slot = int(nextCube++);
-            shadow.cube = true;
-            shadow.normalOffset = float(texelOffset * faces[0].texelWorldSize);
-            shadow.nearPlane = float(range.x);
-            shadow.farPlane = float(range.y);
-            if (!cubeArray)
-                out.cubes.push_back(depthMap.texture.id());
-            continue;
-        }
-        if (next2D >= MAX_SHADOW_MAPS_2D) {
-            ++out.droppedLights;
-            continue;
-        }
-        if (i == cascaded) {
-            out.cascades = renderCascades(in, phong, size, texelOffset, shadow);
-            shadow.slot = int(next2D++);
-            out.maps2D.push_back(mCascadeAtlas.texture.id());
-            continue;
-        }
-        ShadowProjection projection;
-        if (phong.type == LightType::Directional) {
-            projection = fitDirectionalShadow(-glm::dvec3(phong.position), in.draws.casterBounds,
-                                              viewCorners, size);
-        } else {
-            const glm::dvec3 position(phong.position);
-            glm::dvec2 range = depthRangeAround(position, in.draws.casterBounds);
-            if (phong.range > 0.0f)
-                range.y = std::min(range.y, double(phong.range));
-            range.x = std::min(range.x, range.y * 0.5);
-            projection =
-                fitSpotShadow(position, phong.spotDirection, std::acos(double(phong.cosOuterCone)),
-                              range.x, range.y, size);
-        }
-        DepthMap& depthMap = map(m2D, next2D, size, false);
-        const MapKey key{projection.viewProjection(), projection.nearPlane,
-                         projection.farPlane,         in.settings.slopeBias,
-                         in.settings.slopeBiasUnits,  mCasterGeneration};
-        if (needsRender(depthMap, key, in.skipUnneededWork))
-            renderDepth(in.gpuScene, in.draws, projection.viewProjection(),
-                        depthMap.framebuffers[0].id(), size, in.skipUnneededWork);
-        shadow.slot = int(next2D++);
-        shadow.matrix = toFloat(projection.viewProjection() * fromRelative);
-        shadow.normalOffset = float(texelOffset * projection.texelWorldSize);
-        shadow.nearPlane = float(projection.nearPlane);
-        shadow.farPlane = float(projection.farPlane);
-        out.maps2D.push_back(depthMap.texture.id());
-    }
-
+void ShadowPass::endDepthState() {
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDisable(GL_DEPTH_CLAMP);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    return out;
+}
+
+ShadowPass::ViewVolume ShadowPass::viewVolume(const FrameContext& frame) {
+    ViewVolume view;
+    view.corners = viewFrustumCorners(glm::inverse(frame.view), frame.projection, frame.nearPlane,
+                                      frame.farPlane);
+    for (const glm::dvec3& corner : view.corners)
+        view.bounds.extend(corner);
+    return view;
+}
+
+void ShadowPass::prepareCubeArray(const Inputs& in, size_t pointShadows) {
+    // Every layer at the largest size any of the chosen lights asks for.
+    int largest = 1;
+    for (size_t i = 0; i < in.lights.size(); ++i) {
+        const LightId id = in.lightIds[i];
+        if (mPointShadow[i])
+            largest = std::max(largest, in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX));
+    }
+    reserveCubeArray(pointShadows, std::clamp(largest, 1, 8192));
+    mOut.cubeArray = mCubeArray.texture.id();
+    mOut.cubeArrayLayers = pointShadows;
+}
+
+bool ShadowPass::castsShadows(const Inputs& in, size_t light) {
+    // An invalid id is the renderer's default light, which always casts.
+    const LightId id = in.lightIds[light];
+    return !id.valid() || in.scene.lights[id.index()].castsShadows;
+}
+
+size_t ShadowPass::cascadedLight(const Inputs& in) {
+    for (size_t i = 0; in.settings.cascades > 1 && i < in.lights.size(); ++i) {
+        if (in.lights[i].type == LightType::Directional && castsShadows(in, i))
+            return i;
+    }
+    return SIZE_MAX;
+}
+
+void ShadowPass::renderLightShadow(const Inputs& in, size_t i, bool cascaded,
+                                   const ViewVolume& view, bool cubeArray, NextSlots& next) {
+    if (!castsShadows(in, i))
+        return;
+    const PhongLight& phong = in.lights[i];
+    // Point lights: selectPointShadows() chose them (and counted the rest).
+    if (phong.type == LightType::Point && !mPointShadow[i])
+        return;
+    // Beyond its range a light adds exactly nothing (the range window is 0 there), so one
+    // whose range sphere misses the view frustum's bounds shadows no visible pixel. The
+    // sphere grows by 1% so float rounding in the shader cannot light a pixel the test
+    // called unlit.
+    if (in.skipUnneededWork && phong.type == LightType::Spot && phong.range > 0.0f &&
+        !sphereTouchesBox(glm::dvec3(phong.position), double(phong.range) * 1.01, view.bounds)) {
+        ++mOut.culledLights;
+        return;
+    }
+    const LightId id = in.lightIds[i];
+    const int size =
+        std::clamp(in.settings.mapSizeFor(id.valid() ? id.index() : SIZE_MAX), 1, 8192);
+    LightShadow& shadow = mOut.shadows[i];
+    // A tap `reach` texels away reads a surface point up to reach * sin(angle) texels closer
+    // to the light on a slope; lifting the receiver by normalOffset * reach texels along its
+    // normal keeps every tap of the kernel in front of its own surface (normalOffset >= 1).
+    const double texelOffset = in.settings.normalOffset * filterReach(in.settings);
+    if (phong.type == LightType::Point) {
+        renderCubeShadow(in, phong, size, texelOffset, cubeArray, next.cube++, shadow);
+        return;
+    }
+    if (next.map2D >= MAX_SHADOW_MAPS_2D) {
+        ++mOut.droppedLights;
+        return;
+    }
+    if (cascaded) {
+        mOut.cascades = renderCascades(in, phong, size, texelOffset, shadow);
+        shadow.slot = int(next.map2D++);
+        mOut.maps2D.push_back(mCascadeAtlas.texture.id());
+        return;
+    }
+    render2DShadow(in, phong, size, texelOffset, view, next.map2D++, shadow);
+}
+
+void ShadowPass::renderCubeShadow(const Inputs& in, const PhongLight& phong, int size,
+                                  double texelOffset, bool cubeArray, size_t slot,
+                                  LightShadow& shadow) {
+    const glm::dvec3 position(phong.position);
+    const glm::dvec2 range = lightDepthRange(phong, in.draws.casterBounds);
+    const int faceSize = cubeArray ? mCubeArray.size : size;
+    const auto faces = cubeShadowFaces(position, range.x, range.y, faceSize);
+    DepthMap& depthMap = cubeArray ? mCubeArray.layers[slot] : map(mCubes, slot, size, true);
+    const MapKey key{faces[0].viewProjection(),  range.x,          range.y, in.settings.slopeBias,
+                     in.settings.slopeBiasUnits, mCasterGeneration};
+    if (needsRender(depthMap, key, in.skipUnneededWork)) {
+        // The six faces fill the cube of half-side far around the light (with a margin).
+        const glm::dvec3 reach(range.y * 1.01);
+        const Aabb cubeReach{position - reach, position + reach};
+        for (size_t face = 0; face < 6; ++face)
+            renderDepth(in.gpuScene, in.draws, faces[face].viewProjection(),
+                        depthMap.framebuffers[face].id(), faceSize, in.skipUnneededWork,
+                        &cubeReach);
+    }
+    shadow.slot = int(slot);
+    shadow.cube = true;
+    shadow.normalOffset = float(texelOffset * faces[0].texelWorldSize);
+    shadow.nearPlane = float(range.x);
+    shadow.farPlane = float(range.y);
+    if (!cubeArray)
+        mOut.cubes.push_back(depthMap.texture.id());
+}
+
+void ShadowPass::render2DShadow(const Inputs& in, const PhongLight& phong, int size,
+                                double texelOffset, const ViewVolume& view, size_t slot,
+                                LightShadow& shadow) {
+    ShadowProjection projection;
+    if (phong.type == LightType::Directional) {
+        projection = fitDirectionalShadow(-glm::dvec3(phong.position), in.draws.casterBounds,
+                                          view.corners, size);
+    } else {
+        const glm::dvec2 range = lightDepthRange(phong, in.draws.casterBounds);
+        projection = fitSpotShadow(glm::dvec3(phong.position), phong.spotDirection,
+                                   std::acos(double(phong.cosOuterCone)), range.x, range.y, size);
+    }
+    DepthMap& depthMap = map(m2D, slot, size, false);
+    const MapKey key{projection.viewProjection(), projection.nearPlane,       projection.farPlane,
+                     in.settings.slopeBias,       in.settings.slopeBiasUnits, mCasterGeneration};
+    if (needsRender(depthMap, key, in.skipUnneededWork))
+        renderDepth(in.gpuScene, in.draws, projection.viewProjection(),
+                    depthMap.framebuffers[0].id(), size, in.skipUnneededWork);
+    shadow.slot = int(slot);
+    shadow.matrix = toFloat(projection.viewProjection() * in.frame.fromCameraRelative());
+    shadow.normalOffset = float(texelOffset * projection.texelWorldSize);
+    shadow.nearPlane = float(projection.nearPlane);
+    shadow.farPlane = float(projection.farPlane);
+    mOut.maps2D.push_back(depthMap.texture.id());
 }
 
 } // namespace penumbra

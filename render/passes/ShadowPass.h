@@ -152,6 +152,33 @@ private:
         DepthUniforms depth;
         DeformationBuffers::Uniforms uniforms; // deformed casters
     };
+    // The camera's view frustum: its corners (directional maps are fitted to them) and their
+    // box (lights whose range misses it are culled).
+    struct ViewVolume {
+        std::array<glm::dvec3, 8> corners;
+        Aabb bounds;
+    };
+    // The next free 2D and cube slot while execute() walks the lights.
+    struct NextSlots {
+        size_t map2D = 0, cube = 0;
+    };
+    // The steps of execute(), in order.
+    void resetOutputs(const Inputs& in);
+    static void beginDepthState(const ShadowSettings& settings);
+    static void endDepthState();
+    static ViewVolume viewVolume(const FrameContext& frame);
+    void prepareCubeArray(const Inputs& in, size_t pointShadows);
+    static bool castsShadows(const Inputs& in, size_t light);
+    // The light whose map is the cascade atlas (SIZE_MAX: none this frame).
+    static size_t cascadedLight(const Inputs& in);
+    // Light i's map, or why it has none (not casting, culled, dropped); fills mOut.shadows[i].
+    void renderLightShadow(const Inputs& in, size_t i, bool cascaded, const ViewVolume& view,
+                           bool cubeArray, NextSlots& next);
+    void renderCubeShadow(const Inputs& in, const PhongLight& phong, int size, double texelOffset,
+                          bool cubeArray, size_t slot, LightShadow& shadow);
+    void render2DShadow(const Inputs& in, const PhongLight& phong, int size, double texelOffset,
+                        const ViewVolume& view, size_t slot, LightShadow& shadow);
+
     const DepthProgram& depthProgram(const DrawItem& item, bool alphaTested);
     DepthMap& map(std::vector<DepthMap>& maps, size_t slot, int size, bool cube);
     // Makes the cube array hold `layers` cubes of `size`; reallocating forgets what it held.
