@@ -79,6 +79,7 @@ void RenderTargets::resize(int width, int height, DepthFormat depthFormat, bool 
     shadowFactors = {};
     mainFramebuffer = {};
     blurFramebuffer = {};
+    displayAndBlurFramebuffer = {};
     if (withHdr)
         makeHdr(withShadowFactors);
 }
@@ -93,6 +94,16 @@ void RenderTargets::makeHdr(bool withShadowFactors) {
         blurFramebuffer.label("motion-blur");
         glNamedFramebufferTexture(blurFramebuffer.id(), GL_COLOR_ATTACHMENT0, blurredColor.id(), 0);
         checkComplete(blurFramebuffer, "motion-blur");
+
+        displayAndBlurFramebuffer = GlFramebuffer::create();
+        displayAndBlurFramebuffer.label("display-and-blur");
+        glNamedFramebufferTexture(displayAndBlurFramebuffer.id(), GL_COLOR_ATTACHMENT0,
+                                  display.id(), 0);
+        glNamedFramebufferTexture(displayAndBlurFramebuffer.id(), GL_COLOR_ATTACHMENT1,
+                                  blurredColor.id(), 0);
+        const GLenum outputs[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glNamedFramebufferDrawBuffers(displayAndBlurFramebuffer.id(), 2, outputs);
+        checkComplete(displayAndBlurFramebuffer, "display-and-blur");
     }
     if (hasShadowFactors()) {
         shadowFactors = {};

@@ -35,6 +35,9 @@ public:
     GlTexture hdrColor, velocity, blurredColor;
     GlTexture shadowFactors; // RGBA16F, lights 0..3; empty unless asked for
     GlFramebuffer mainFramebuffer, blurFramebuffer;
+    // display (attachment 0) and blurredColor (1): the blur fused into the display pass that
+    // also keeps the blurred HDR colour (RenderSettings::keepHdr).
+    GlFramebuffer displayAndBlurFramebuffer;
 
 private:
     void makeHdr(bool withShadowFactors);

@@ -208,7 +208,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     // -1..1), so it is restored right after.
     if (frame.reversedZ)
         glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-    const ForwardPhongPass::Counts main =
+    const ForwardPhongPass::Outputs main =
         mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
                                shutterVelocity ? motion : nullptr, deformation, mLastFrameDirect,
                                stats.clusteredLights ? &mClusters : nullptr});
@@ -294,29 +294,32 @@ void Renderer::chooseFramePath(const FrameContext& frame, const RenderSettings& 
 
 void Renderer::blurAndDisplay(const FrameContext& frame, const RenderSettings& settings,
                               FrameStats& stats) {
+    using Destination = MotionBlurPass::Destination;
     if (mLastFrameBlurred) {
-        mBlurFrame = frame;
-        mBlurSettings = settings.motionBlur;
         stats.passes.blur = 1;
         stats.blurRan = true;
         ++stats.programSwitches;
     }
     if (mLastFrameBlurred && settings.motionBlur.fuseWithDisplay) {
-        // One pass: blurred on the way to the display target; readHdr() blurs on demand.
+        // One pass: blurred on the way to the display target; with keepHdr the same draw keeps
+        // the blurred HDR colour for readHdr().
         mTimer.begin("display");
-        mMotionBlurPass->executeIntoDisplay({mTargets, frame, settings.motionBlur}, settings);
+        mMotionBlurPass->execute(
+            {mTargets, frame, settings,
+             settings.keepHdr ? Destination::DisplayAndBlurredColor : Destination::Display});
         mTimer.end();
+        mBlurredColorReady = settings.keepHdr;
     } else if (!mLastFrameDirect) {
         if (mLastFrameBlurred) {
             mTimer.begin("motion-blur");
-            mMotionBlurPass->execute({mTargets, frame, settings.motionBlur});
+            mMotionBlurPass->execute({mTargets, frame, settings, Destination::BlurredColor});
             mTimer.end();
             mBlurredColorReady = true;
         }
         mTimer.begin("display");
         mDisplayPass->execute(
-            mTargets, mLastFrameBlurred ? mTargets.blurredColor.id() : mTargets.hdrColor.id(),
-            settings);
+            {mTargets, mLastFrameBlurred ? mTargets.blurredColor.id() : mTargets.hdrColor.id(),
+             settings});
         mTimer.end();
     }
     if (!mLastFrameDirect) {
@@ -345,17 +348,15 @@ void Renderer::requireHdr(const char* function) const {
                                "RenderSettings::keepHdr");
 }
 
-RgbaImageF Renderer::readHdr() {
+RgbaImageF Renderer::readHdr() const {
     requireHdr("readHdr");
     if (!mLastFrameBlurred)
         return readFloat(mTargets.hdrColor, mTargets.width(), mTargets.height());
-    if (!mBlurredColorReady) {
-        // The blur went straight into the display target: run it again as its own pass, on
-        // the same inputs (the main pass's targets are untouched until the next frame).
-        mMotionBlurPass->execute({mTargets, mBlurFrame, mBlurSettings});
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        mBlurredColorReady = true;
-    }
+    if (!mBlurredColorReady)
+        throw std::logic_error("Renderer::readHdr(): the last frame's motion blur went straight "
+                               "into the display target (MotionBlurSettings::fuseWithDisplay), so "
+                               "it has no blurred HDR image; render it with "
+                               "RenderSettings::keepHdr");
     return readFloat(mTargets.blurredColor, mTargets.width(), mTargets.height());
 }
 

@@ -7,8 +7,9 @@
 //     Renderer renderer;
 //     scene.update(t - 1.0 / fps);
 //     scene.update(t);
+//     settings.keepHdr = true; // readHdr() below, whether or not the frame blurs
 //     FrameStats stats = renderer.render(scene, CameraView::fromNode(scene, camera), settings);
-//     writeImage("out.png", renderer.readDisplay(), renderer.readHdr());
+//     writeImage("out.exr", renderer.readDisplay(), renderer.readHdr());
 
 #include "render/FrameTimer.h"
 #include "render/GpuLight.h"
@@ -99,11 +100,11 @@ public:
 
     // The last frame's images (rows top to bottom).
     RgbaImage8 readDisplay() const;
-    // After motion blur (what EXR files get). When the blur was gathered inside the display pass
-    // (MotionBlurSettings::fuseWithDisplay) the first call runs it as a pass of its own.
-    // These three throw std::logic_error after a frame rendered straight to the display
-    // (lastFrameHasHdr() false: it did not blur and RenderSettings::keepHdr was off).
-    RgbaImageF readHdr();
+    // After motion blur (what EXR files get). These three throw std::logic_error after a frame
+    // rendered straight to the display (lastFrameHasHdr() false: it did not blur and
+    // RenderSettings::keepHdr was off); readHdr() also after a frame whose blur went straight
+    // into the display (MotionBlurSettings::fuseWithDisplay) without keepHdr.
+    RgbaImageF readHdr() const;
     RgbaImageF readUnblurredHdr() const; // the main pass's colour
     RgbaImageF readVelocity() const;     // .r/.g: texture units per frame
     bool lastFrameHasHdr() const { return !mLastFrameDirect; }
@@ -144,8 +145,6 @@ private:
     bool mLastFrameBlurred = false;
     bool mLastFrameDirect = false;   // main pass straight into the display target
     bool mBlurredColorReady = false; // mTargets.blurredColor holds the last frame's blur
-    FrameContext mBlurFrame;         // the last blurred frame's inputs, for readHdr()
-    MotionBlurSettings mBlurSettings;
     // Per-frame storage, kept for its capacity: a steady frame allocates nothing.
     std::unique_ptr<DrawList> mDraws;
     std::unique_ptr<DeformationBuffers> mDeformation;

@@ -58,6 +58,7 @@ Quality QualityProbe::evaluate(const RenderSettings& settings, bool withPsnr) {
     Quality quality;
     RenderSettings probed = settings;
     probed.shadowFactorOutput = true;
+    probed.keepHdr = true; // readHdr() after a frame whose blur was fused into the display
     const CameraView view = showFrame();
     const bool shutter = settings.motionBlur.source == VelocitySource::Shutter;
     const ShutterMotion motion =

@@ -19,7 +19,9 @@ RenderedFrame SequenceRenderer::renderAt(double time, bool withHdr) {
     std::optional<ShutterMotion> motion;
     if (mSettings.motionBlur.source == VelocitySource::Shutter)
         motion = mCamera.shutterMotion(mScene, time, dt, mSettings.motionBlur.shutter, aspect);
-    mSettings.keepHdr = withHdr; // a frame that does not blur keeps its HDR image only if asked
+    // A frame that does not blur, or blurs inside the display pass, keeps its HDR image only if
+    // asked.
+    mSettings.keepHdr = withHdr;
     frame.stats = mRenderer.render(mScene, mCamera.viewAt(mScene, time, dt, aspect), mSettings,
                                    motion ? &*motion : nullptr);
     frame.display = mRenderer.readDisplay();

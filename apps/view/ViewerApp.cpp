@@ -48,6 +48,7 @@ ViewerApp::ViewerApp(ViewerOptions options) : mOptions(std::move(options)) {
     mState.vsync = mOptions.vsync;
     mState.showPanel = mOptions.showPanel;
     mState.screenshotFolder = mOptions.screenshotFolder;
+    mBatchHdrScreenshot = std::filesystem::path(mOptions.screenshotPath).extension() == ".exr";
     mState.clock.setTime(mOptions.time);
     mState.clock.setPlaying(!mOptions.paused);
 }
@@ -415,8 +416,9 @@ bool ViewerApp::renderScene(glm::ivec2 framebufferSize) {
     applyLightSwitches();
     mScene->update(mState.clock.time());
     const CameraView view = currentView();
-    // HDR screenshots need the HDR image, which a frame that does not blur keeps only if asked.
-    mState.settings.keepHdr = mState.screenshotKind == ScreenshotKind::Hdr;
+    // HDR screenshots need the HDR image, which a frame that does not blur (or blurs inside the
+    // display pass) keeps only if asked.
+    mState.settings.keepHdr = mState.screenshotKind == ScreenshotKind::Hdr || mBatchHdrScreenshot;
     try {
         mState.stats = mRenderer->render(*mScene, view, mState.settings);
         mLastRenderError.clear();

@@ -106,6 +106,7 @@ private:
     bool mCut = true; // the next frame starts a new motion history
     bool mHasFrame = false;
     bool mScreenshotRequested = false;
+    bool mBatchHdrScreenshot = false; // --screenshot names an .exr file
     std::string mLastRenderError;
     double mLastRenderErrorTime = -1e9;
     std::vector<std::string> mDroppedPaths;

@@ -112,9 +112,10 @@ struct MotionBlurSettings {
     // mode's velocities are the camera's).
     int tileSize = 16;
     // Gather the blur inside the display pass, straight into the 8-bit display target: one
-    // full-screen pass and one HDR target write fewer. Renderer::readHdr() then runs the blur
-    // as a pass of its own when asked. Off: always a pass of its own. The same image either way,
-    // up to the 16-bit float rounding of the blurred colour the separate pass stores.
+    // full-screen pass and one HDR target write fewer. Renderer::readHdr() then needs
+    // RenderSettings::keepHdr (the same draw also writes the blurred HDR colour). Off: always a
+    // pass of its own. The same image either way, up to the 16-bit float rounding of the blurred
+    // colour the separate pass stores.
     bool fuseWithDisplay = true;
     // Bilinear taps along the blur (smooth at any spacing). Off: each tap reads the nearest
     // texel, a quarter of the texture reads (the cheaper choice on a software rasteriser), for
@@ -146,12 +147,14 @@ struct RenderSettings {
     // lights 0..3's shadow factors (1 lit, 0 shadowed, -1 no geometry) into a float target,
     // read with Renderer::readShadowFactors(). Off: no extra target, no extra shader output.
     bool shadowFactorOutput = false;
-    // Keep the frame's HDR colour and velocity targets (Renderer::readHdr(),
-    // readUnblurredHdr(), readVelocity()) also when nothing blurs. Off: a frame that does not
+    // Keep the frame's HDR images for Renderer::readHdr(), readUnblurredHdr() and
+    // readVelocity(): the HDR colour and velocity targets also when nothing blurs, and the
+    // blurred HDR colour when the blur is gathered inside the display pass (that draw writes it
+    // as a second colour output; the display image does not change). Off: a frame that does not
     // blur (motion blur off, or nothing moved) and has no blended draws renders straight into
     // the 8-bit display target with tone mapping at the end of the main pass, without the HDR
     // targets and the display pass; the image is the same up to the HDR target's 16-bit
-    // rounding (1 level at most).
+    // rounding (1 level at most). A fused blur keeps no blurred HDR colour.
     bool keepHdr = false;
     // View-frustum culling: the main pass skips primitives whose world bounds lie outside the
     // camera's clip volume (they still cast shadows). The same image either way.

@@ -44,22 +44,23 @@ glm::vec4 DisplayPass::displayValue(glm::vec4 linear, const RenderSettings& sett
     return glm::vec4(encoded, glm::clamp(stored.a, 0.0f, 1.0f));
 }
 
-void DisplayPass::execute(RenderTargets& targets, GLuint hdrColor, const RenderSettings& settings) {
+DisplayPass::Outputs DisplayPass::execute(const Inputs& in) {
     DebugGroup group("Display Pass");
     const Program& program =
         mShaders.get("fullscreen.vert", "display.frag",
-                     {{"TONE_MAPPING", toneMappingDefine(settings.toneMapping)}});
+                     {{"TONE_MAPPING", toneMappingDefine(in.settings.toneMapping)}});
     program.use();
-    setUniforms(program, settings);
-    glBindFramebuffer(GL_FRAMEBUFFER, targets.displayFramebuffer.id());
-    glViewport(0, 0, targets.width(), targets.height());
+    setUniforms(program, in.settings);
+    glBindFramebuffer(GL_FRAMEBUFFER, in.targets.displayFramebuffer.id());
+    glViewport(0, 0, in.targets.width(), in.targets.height());
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
-    glBindTextureUnit(TEXTURE_POST_COLOR, hdrColor);
+    glBindTextureUnit(TEXTURE_POST_COLOR, in.hdrColor);
     glBindSampler(TEXTURE_POST_COLOR, 0);
     glBindVertexArray(mEmpty.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    return {in.targets.displayFramebuffer.id(), in.targets.display.id()};
 }
 
 } // namespace penumbra

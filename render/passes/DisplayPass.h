@@ -1,6 +1,7 @@
 #pragma once
 // The last step: exposure, tone mapping and sRGB encoding of an HDR colour texture into the
-// 8-bit display target (what PNG/JPEG output and a window show). MotionBlurPass may gather the
+// 8-bit display target (what PNG/JPEG output and a window show).
+// Reads: Inputs::hdrColor. Writes: targets.display. MotionBlurPass may gather the
 // blur inside this step (display.frag's MOTION_BLUR variant); it sets the same uniforms. A frame
 // rendered straight to the display (phong.frag's DISPLAY_OUTPUT) does the same encoding at the
 // end of the main pass (common/display_encoding.glsl) and skips this pass.
@@ -15,9 +16,18 @@ namespace penumbra {
 
 class DisplayPass {
 public:
+    struct Inputs {
+        RenderTargets& targets;
+        GLuint hdrColor; // targets.hdrColor, or targets.blurredColor after a separate blur
+        const RenderSettings& settings; // exposure and tone mapping
+    };
+    struct Outputs {
+        GLuint framebuffer = 0; // targets.displayFramebuffer
+        GLuint display = 0;     // targets.display
+    };
+
     explicit DisplayPass(ShaderLibrary& shaders);
-    // Reads `hdrColor`, writes targets.display.
-    void execute(RenderTargets& targets, GLuint hdrColor, const RenderSettings& settings);
+    Outputs execute(const Inputs& inputs);
 
     // display.frag's TONE_MAPPING define for `mode` ("0", "1", "2").
     static std::string_view toneMappingDefine(ToneMapping mode);

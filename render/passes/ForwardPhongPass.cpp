@@ -192,7 +192,7 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     return mPrograms.emplace(key, entry).first->second;
 }
 
-ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
+ForwardPhongPass::Outputs ForwardPhongPass::execute(const Inputs& in) {
     DebugGroup group("Forward Phong Pass");
     // The lights (and their clustered lists) into shader storage buffers sized to the scene.
     uploadLights(in);
@@ -200,16 +200,15 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     bindShadowMaps(in.shadows);
     const FrameState frame = frameState(in);
     // A cleared target and the depth test that front-to-back opaque draws want.
-    clearTargets(in);
+    Outputs out = clearTargets(in);
     // Each visible draw's variant, the opaque ones sorted (prepareDraws()).
     const size_t firstBlended = prepareDraws(in, frame.features);
     if (in.deformation && in.draws.anyDeformed)
         in.deformation->bindFrame();
 
-    Counts counts;
     BoundState bound;
     // Opaque and mask draws write colour, velocity and depth.
-    drawRange(in, frame, 0, firstBlended, bound, counts);
+    drawRange(in, frame, 0, firstBlended, bound, out);
     if (firstBlended < mPrepared.size()) {
         // Blended primitives: colour blends over, depth and velocity stay the opaque ones'.
         glEnablei(GL_BLEND, 0);
@@ -218,7 +217,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
         glDepthMask(GL_FALSE);
         glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); // factors of the opaque
-        drawRange(in, frame, firstBlended, mPrepared.size(), bound, counts);
+        drawRange(in, frame, firstBlended, mPrepared.size(), bound, out);
     }
     // The state later passes expect.
     glDisablei(GL_BLEND, 0);
@@ -227,7 +226,7 @@ ForwardPhongPass::Counts ForwardPhongPass::execute(const Inputs& in) {
     glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glFrontFace(GL_CCW);
     glDisable(GL_CULL_FACE);
-    return counts;
+    return out;
 }
 
 void ForwardPhongPass::uploadLights(const Inputs& in) {
@@ -304,11 +303,17 @@ ForwardPhongPass::FrameState ForwardPhongPass::frameState(const Inputs& in) {
     return frame;
 }
 
-void ForwardPhongPass::clearTargets(const Inputs& in) {
+ForwardPhongPass::Outputs ForwardPhongPass::clearTargets(const Inputs& in) {
     RenderTargets& targets = in.targets;
     const RenderSettings& settings = in.settings;
-    const GLuint framebuffer =
-        in.toDisplay ? targets.directFramebuffer.id() : targets.mainFramebuffer.id();
+    Outputs out;
+    out.framebuffer = in.toDisplay ? targets.directFramebuffer.id() : targets.mainFramebuffer.id();
+    out.color = in.toDisplay ? targets.display.id() : targets.hdrColor.id();
+    out.velocity = in.toDisplay ? 0 : targets.velocity.id();
+    out.depth = targets.depth.id();
+    out.shadowFactors =
+        !in.toDisplay && settings.shadowFactorOutput ? targets.shadowFactors.id() : 0;
+    const GLuint framebuffer = out.framebuffer;
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, targets.width(), targets.height());
     if (in.toDisplay) {
@@ -332,6 +337,7 @@ void ForwardPhongPass::clearTargets(const Inputs& in) {
     glDepthFunc(in.frame.reversedZ ? GL_GREATER : GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+    return out;
 }
 
 size_t ForwardPhongPass::prepareDraws(const Inputs& in, const PhongVariant& features) {
@@ -365,7 +371,7 @@ size_t ForwardPhongPass::prepareDraws(const Inputs& in, const PhongVariant& feat
 }
 
 void ForwardPhongPass::drawRange(const Inputs& in, const FrameState& frame, size_t begin,
-                                 size_t end, BoundState& bound, Counts& counts) {
+                                 size_t end, BoundState& bound, Outputs& out) {
     for (size_t index = begin; index < end; ++index) {
         const PreparedDraw& draw = mPrepared[index];
         const VariantProgram& vp = *draw.program;
@@ -373,7 +379,7 @@ void ForwardPhongPass::drawRange(const Inputs& in, const FrameState& frame, size
         const bool switched = &vp != bound.program;
         if (switched) {
             vp.program->use();
-            ++counts.programSwitches;
+            ++out.programSwitches;
             setFrameUniforms(vp, in, frame);
             bound.program = &vp;
         }
@@ -382,7 +388,7 @@ void ForwardPhongPass::drawRange(const Inputs& in, const FrameState& frame, size
             setMaterialUniforms(vp, in.gpuScene, *draw.item->primitive, frame.features);
         }
         setDrawUniforms(vp, in, frame, *draw.item);
-        drawItem(vp, in.gpuScene, *draw.item, counts);
+        drawItem(vp, in.gpuScene, *draw.item, out);
     }
 }
 
@@ -528,12 +534,12 @@ void ForwardPhongPass::setDrawUniforms(const VariantProgram& vp, const Inputs& i
 }
 
 void ForwardPhongPass::drawItem(const VariantProgram& vp, GpuScene& gpuScene, const DrawItem& item,
-                                Counts& counts) {
-    ++counts.draws;
+                                Outputs& out) {
+    ++out.draws;
     if (item.deformed()) {
         DeformationBuffers::bindDraw(vp.program->id(), vp.deformation, item, gpuScene);
         DeformationBuffers::draw(item);
-        counts.instances += std::max<size_t>(item.instanceCount, 1);
+        out.instances += std::max<size_t>(item.instanceCount, 1);
         return;
     }
     const GpuPrimitive& primitive = *item.primitive;
@@ -542,7 +548,7 @@ void ForwardPhongPass::drawItem(const VariantProgram& vp, GpuScene& gpuScene, co
         glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
     else
         glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
-    ++counts.instances;
+    ++out.instances;
 }
 
 } // namespace penumbra

@@ -1,12 +1,16 @@
 #pragma once
 // Pass 2: per-fragment Phong (digest eq. 2.0-2.4) with emission over every light of the scene
-// (a shader storage buffer sized to the scene, no fixed cap), shadowed with PCF; writes the HDR
-// colour and velocity targets (or the display image, Inputs::toDisplay). Opaque and mask
+// (a shader storage buffer sized to the scene, no fixed cap), shadowed with PCF. Opaque and mask
 // primitives first, front to back by their bounds' centre (the depth test then rejects hidden
 // fragments before they are shaded), ties by shader variant and material to cut state changes,
 // then blended ones back to front without writing depth or velocity. Each draw uses the phong
 // variant of its features (PhongVariant), built on first use and cached with its uniform
 // locations.
+//
+// Reads: the draw list, the GPU scene's meshes, materials and textures, the light table, the
+// shadow pass's maps, the joint matrices and morph weights, the clustered light lists.
+// Writes: targets.hdrColor, velocity and depth (and shadowFactors with
+// settings.shadowFactorOutput); with Inputs::toDisplay targets.display and depth instead.
 
 #include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
@@ -52,16 +56,20 @@ public:
         // every light.
         const LightClusters* clusters = nullptr;
     };
-    struct Counts {
+    // What execute() wrote (0: a target it did not write) and the work it did.
+    struct Outputs {
+        GLuint framebuffer = 0;   // targets.mainFramebuffer, or directFramebuffer (toDisplay)
+        GLuint color = 0;         // targets.hdrColor, or targets.display (toDisplay)
+        GLuint velocity = 0;      // targets.velocity
+        GLuint depth = 0;         // targets.depth
+        GLuint shadowFactors = 0; // targets.shadowFactors (settings.shadowFactorOutput)
         size_t draws = 0;
         size_t instances = 0; // primitives drawn, each instance of an instanced draw counted
         size_t programSwitches = 0;
     };
 
     explicit ForwardPhongPass(ShaderLibrary& shaders) : mShaders(shaders) {}
-    // Writes targets.hdrColor, targets.velocity and targets.depth (and targets.shadowFactors
-    // with settings.shadowFactorOutput), or with inputs.toDisplay targets.display and depth.
-    Counts execute(const Inputs& inputs);
+    Outputs execute(const Inputs& inputs);
 
     // The frame's part of the variant: light types present, shadow map counts, PCF mode,
     // shutter velocities, the shadow-factor output, the display output's tone mapping and
@@ -126,11 +134,12 @@ private:
                            const char* label);
     static void bindShadowMaps(const ShadowPass::Outputs& shadows);
     FrameState frameState(const Inputs& in); // also fills mShadowDepth
-    static void clearTargets(const Inputs& in);
+    // Binds and clears the framebuffer; returns what it will hold.
+    static Outputs clearTargets(const Inputs& in);
     // Fills mPrepared with the visible draws; returns where the blended ones start.
     size_t prepareDraws(const Inputs& in, const PhongVariant& features);
     void drawRange(const Inputs& in, const FrameState& frame, size_t begin, size_t end,
-                   BoundState& bound, Counts& counts);
+                   BoundState& bound, Outputs& out);
     // The uniforms of a draw, by how often they change: per program, per material, per draw.
     void setFrameUniforms(const VariantProgram& vp, const Inputs& in,
                           const FrameState& frame) const;
@@ -142,7 +151,7 @@ private:
     static void setDrawUniforms(const VariantProgram& vp, const Inputs& in, const FrameState& frame,
                                 const DrawItem& item);
     static void drawItem(const VariantProgram& vp, GpuScene& gpuScene, const DrawItem& item,
-                         Counts& counts);
+                         Outputs& out);
 
     ShaderLibrary& mShaders;
     std::map<uint64_t, VariantProgram> mPrograms;

@@ -30,10 +30,11 @@ MotionBlurPass::MotionBlurPass(ShaderLibrary& shaders)
     : mShaders(shaders), mEmpty(GlVertexArray::create()) {}
 
 MotionBlurPass::TileGrid MotionBlurPass::tileGrid(const Inputs& in) {
+    const MotionBlurSettings& blur = in.settings.motionBlur;
     const bool cameraMoved = in.frame.viewProjection() != in.frame.previousViewProjection();
-    if (in.settings.tileSize <= 0 || in.settings.source == VelocitySource::Camera || cameraMoved)
+    if (blur.tileSize <= 0 || blur.source == VelocitySource::Camera || cameraMoved)
         return {};
-    const int size = in.settings.tileSize;
+    const int size = blur.tileSize;
     return {size, (in.targets.width() + size - 1) / size, (in.targets.height() + size - 1) / size};
 }
 
@@ -58,7 +59,7 @@ void MotionBlurPass::classifyTiles(const Inputs& in, const TileGrid& grid) {
     const Program& program = mShaders.get("fullscreen.vert", "motion_blur_tile_max.frag");
     program.use();
     program.set("uTileSize", grid.size);
-    program.set("uShutter", in.settings.shutter);
+    program.set("uShutter", in.settings.motionBlur.shutter);
     glBindFramebuffer(GL_FRAMEBUFFER, mTileFramebuffer.id());
     glViewport(0, 0, grid.columns, grid.rows);
     glBindTextureUnit(TEXTURE_POST_VELOCITY, in.targets.velocity.id());
@@ -68,13 +69,13 @@ void MotionBlurPass::classifyTiles(const Inputs& in, const TileGrid& grid) {
 }
 
 void MotionBlurPass::setBlurUniforms(const Program& program, const Inputs& in) const {
-    program.set("uSamples", in.settings.samples);
+    const MotionBlurSettings& blur = in.settings.motionBlur;
+    program.set("uSamples", blur.samples);
     // Shutter velocities already span the open shutter; the others span one frame interval.
-    program.set("uShutter",
-                in.settings.source == VelocitySource::Shutter ? 1.0f : in.settings.shutter);
-    program.set("uMaxBlurPixels", in.settings.maxBlurPixels);
-    program.set("uTapsPerPixel", in.settings.tapsPerPixel);
-    if (in.settings.source == VelocitySource::Camera) {
+    program.set("uShutter", blur.source == VelocitySource::Shutter ? 1.0f : blur.shutter);
+    program.set("uMaxBlurPixels", blur.maxBlurPixels);
+    program.set("uTapsPerPixel", blur.tapsPerPixel);
+    if (blur.source == VelocitySource::Camera) {
         program.set("uReversedZ", in.frame.reversedZ ? 1 : 0);
         // NDC now -> NDC one frame ago, through world space (eq. 3.1 and 3.2 in one matrix).
         program.set("uReprojection", glm::mat4(in.frame.previousViewProjection() *
@@ -106,21 +107,38 @@ void MotionBlurPass::drawTiles(const Program& program, const TileGrid& grid, con
     glDrawArraysInstanced(GL_TRIANGLES, 0, 6, grid.columns * grid.rows);
 }
 
-void MotionBlurPass::execute(const Inputs& in) {
-    DebugGroup group("Motion Blur Pass");
+MotionBlurPass::Outputs MotionBlurPass::execute(const Inputs& in) {
+    const bool intoDisplay = in.destination != Destination::BlurredColor;
+    DebugGroup group(intoDisplay ? "Motion Blur + Display Pass" : "Motion Blur Pass");
     const TileGrid grid = tileGrid(in);
-    if (grid.size > 0) {
+    if (grid.size > 0)
         classifyTiles(in, grid);
-        // Still tiles keep exactly the unblurred colour.
-        glCopyImageSubData(in.targets.hdrColor.id(), GL_TEXTURE_2D, 0, 0, 0, 0,
-                           in.targets.blurredColor.id(), GL_TEXTURE_2D, 0, 0, 0, 0,
-                           in.targets.width(), in.targets.height(), 1);
-    }
+    if (intoDisplay)
+        blurIntoDisplay(in, grid);
+    else
+        blurIntoColor(in, grid);
+    Outputs out;
+    out.display = intoDisplay ? in.targets.display.id() : 0;
+    out.blurredColor = in.destination != Destination::Display ? in.targets.blurredColor.id() : 0;
+    out.tileColumns = grid.columns;
+    out.tileRows = grid.rows;
+    return out;
+}
+
+void MotionBlurPass::copyUnblurred(const Inputs& in) {
+    glCopyImageSubData(in.targets.hdrColor.id(), GL_TEXTURE_2D, 0, 0, 0, 0,
+                       in.targets.blurredColor.id(), GL_TEXTURE_2D, 0, 0, 0, 0, in.targets.width(),
+                       in.targets.height(), 1);
+}
+
+void MotionBlurPass::blurIntoColor(const Inputs& in, const TileGrid& grid) const {
+    if (grid.size > 0)
+        copyUnblurred(in);
     // The string-view overload: a cached lookup allocates nothing (the steady-state test counts).
     const Program& program = mShaders.get(
         grid.size > 0 ? "motion_blur_tiles.vert" : "fullscreen.vert", "motion_blur.frag",
-        {{"VELOCITY_SOURCE", velocitySourceDefine(in.settings)},
-         {"NEAREST_TAPS", nearestTapsDefine(in.settings)}});
+        {{"VELOCITY_SOURCE", velocitySourceDefine(in.settings.motionBlur)},
+         {"NEAREST_TAPS", nearestTapsDefine(in.settings.motionBlur)}});
     program.use();
     setBlurUniforms(program, in);
     glBindFramebuffer(GL_FRAMEBUFFER, in.targets.blurFramebuffer.id());
@@ -131,32 +149,44 @@ void MotionBlurPass::execute(const Inputs& in) {
         glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void MotionBlurPass::executeIntoDisplay(const Inputs& in, const RenderSettings& display) {
-    DebugGroup group("Motion Blur + Display Pass");
-    const TileGrid grid = tileGrid(in);
-    if (grid.size > 0)
-        classifyTiles(in, grid);
-    const std::string_view toneMapping = DisplayPass::toneMappingDefine(display.toneMapping);
+void MotionBlurPass::blurIntoDisplay(const Inputs& in, const TileGrid& grid) const {
+    const MotionBlurSettings& blur = in.settings.motionBlur;
+    const bool withColor = in.destination == Destination::DisplayAndBlurredColor;
+    if (withColor && grid.size > 0)
+        copyUnblurred(in); // as blurIntoColor() does, so readHdr() gets the same image
+    const std::string_view toneMapping = DisplayPass::toneMappingDefine(in.settings.toneMapping);
     const std::string_view vertex = grid.size > 0 ? "motion_blur_tiles.vert" : "fullscreen.vert";
-    const Program& blurred = mShaders.get(vertex, "display.frag",
-                                          {{"MOTION_BLUR", "1"},
-                                           {"VELOCITY_SOURCE", velocitySourceDefine(in.settings)},
-                                           {"NEAREST_TAPS", nearestTapsDefine(in.settings)},
-                                           {"TONE_MAPPING", toneMapping}});
+    // BLURRED_COLOR_OUTPUT only with the colour: without it, the variant is the plain fused one.
+    const Program& blurred = withColor
+                                 ? mShaders.get(vertex, "display.frag",
+                                                {{"MOTION_BLUR", "1"},
+                                                 {"BLURRED_COLOR_OUTPUT", "1"},
+                                                 {"VELOCITY_SOURCE", velocitySourceDefine(blur)},
+                                                 {"NEAREST_TAPS", nearestTapsDefine(blur)},
+                                                 {"TONE_MAPPING", toneMapping}})
+                                 : mShaders.get(vertex, "display.frag",
+                                                {{"MOTION_BLUR", "1"},
+                                                 {"VELOCITY_SOURCE", velocitySourceDefine(blur)},
+                                                 {"NEAREST_TAPS", nearestTapsDefine(blur)},
+                                                 {"TONE_MAPPING", toneMapping}});
     blurred.use();
     setBlurUniforms(blurred, in);
-    DisplayPass::setUniforms(blurred, display);
-    glBindFramebuffer(GL_FRAMEBUFFER, in.targets.displayFramebuffer.id());
+    DisplayPass::setUniforms(blurred, in.settings);
+    glBindFramebuffer(GL_FRAMEBUFFER, withColor ? in.targets.displayAndBlurFramebuffer.id()
+                                                : in.targets.displayFramebuffer.id());
     bindInputs(in);
     if (grid.size == 0) {
         glDrawArrays(GL_TRIANGLES, 0, 3);
         return;
     }
     drawTiles(blurred, grid, in, true);
+    // Still tiles: the display value only (their blurred colour was copied).
+    if (withColor)
+        glBindFramebuffer(GL_FRAMEBUFFER, in.targets.displayFramebuffer.id());
     const Program& still =
         mShaders.get("motion_blur_tiles.vert", "display.frag", {{"TONE_MAPPING", toneMapping}});
     still.use();
-    DisplayPass::setUniforms(still, display);
+    DisplayPass::setUniforms(still, in.settings);
     drawTiles(still, grid, in, false);
 }
 

@@ -20,6 +20,11 @@
 // Cascades (ShadowSettings::cascades > 1): the first casting directional light gets 2D slot 0,
 // a depth atlas with one tile per cascade (render/core/ShadowCascades.h), each tile rendered with
 // the casters that reach it; the main pass picks the tile by view depth (Outputs::cascades).
+//
+// Reads: the draw list (casters, their bounds and poses), the lights, the GPU scene's base
+// colour textures (alpha-tested casters), the joint matrices and morph weights.
+// Writes: the depth maps it owns (2D maps, the cascade atlas, cubes or the cube array), named in
+// Outputs with each light's slot and matrix.
 
 #include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
@@ -84,7 +89,9 @@ public:
     };
 
     explicit ShadowPass(ShaderLibrary& shaders);
-    // The outputs live in the pass (storage reused every frame) until the next execute().
+    // A reference, where the other passes return their Outputs by value: its vectors live in
+    // the pass, their storage reused every frame (a steady frame allocates nothing), and stay
+    // valid until the next execute().
     const Outputs& execute(const Inputs& inputs);
     // Forget what the kept maps hold (a new scene upload): the next frame renders them all.
     void invalidate() { ++mCasterGeneration; }

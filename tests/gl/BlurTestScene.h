@@ -22,7 +22,7 @@ struct BlurFrame {
 };
 
 // Renders `s` from its camera and reads the display, then the HDR colour (after a frame whose
-// blur went into the display pass, readHdr() runs the blur as a pass of its own).
+// blur went into the display pass, readHdr() needs settings.keepHdr).
 BlurFrame renderBlurFrame(Renderer& renderer, const BlurScene& s, const RenderSettings& settings);
 
 } // namespace penumbra::test

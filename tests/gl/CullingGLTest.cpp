@@ -75,6 +75,7 @@ RenderSettings cullSettings(bool culling) {
     settings.width = settings.height = kSize;
     settings.motionBlur.shutter = 1.0f;
     settings.frustumCulling = culling;
+    settings.keepHdr = true; // renderFrame() reads the blurred HDR colour
     return settings;
 }
 

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 using namespace penumbra;
@@ -135,7 +136,8 @@ TEST_SUITE("gl") {
                 fused.motionBlur.fuseWithDisplay = true;
                 const BlurFrame a = renderFrame(c.scene, separate);
                 const BlurFrame b = renderFrame(c.scene, fused);
-                // readHdr() after a fused frame runs the separate pass: bit for bit the same.
+                // readHdr() after a fused keepHdr frame reads the blurred colour that draw also
+                // wrote: bit for bit the separate pass's.
                 CHECK(b.hdr.pixels == a.hdr.pixels);
                 // The display: the separate pass rounds the blurred colour to 16-bit float
                 // before tone mapping, the fused one does not, so 8-bit values may differ by 1.
@@ -155,6 +157,47 @@ TEST_SUITE("gl") {
                 CHECK(largest <= 1);
                 CHECK(blurred > 300); // the scene does blur
             }
+        }
+    }
+
+    TEST_CASE("keepHdr: the fused blur also writes the separate pass's HDR colour, and the "
+              "same display") {
+        requireGlContext();
+        const BlurScene moving = makeMovingBoxScene(0.3);
+        for (int tile : {0, 16, 7}) {
+            CAPTURE(tile);
+            RenderSettings separate = blurSettings();
+            separate.motionBlur.tileSize = tile;
+            separate.motionBlur.fuseWithDisplay = false;
+            RenderSettings fused = separate;
+            fused.motionBlur.fuseWithDisplay = true;
+            RenderSettings fusedWithoutHdr = fused;
+            fusedWithoutHdr.keepHdr = false;
+
+            Renderer renderer;
+            renderer.render(moving.scene, moving.camera, fused);
+            const Renderer& afterFused = renderer; // readHdr() is const: it runs nothing
+            const RgbaImageF fusedHdr = afterFused.readHdr();
+            const RgbaImage8 fusedDisplay = afterFused.readDisplay();
+            CHECK(afterFused.readHdr().pixels == fusedHdr.pixels); // a second read: the same
+
+            renderer.render(moving.scene, moving.camera, fusedWithoutHdr);
+            // The second colour output leaves the display image exactly as it was.
+            CHECK(renderer.readDisplay().pixels == fusedDisplay.pixels);
+            CHECK_THROWS_WITH_AS(
+                renderer.readHdr(),
+                "Renderer::readHdr(): the last frame's motion blur went straight into the display "
+                "target (MotionBlurSettings::fuseWithDisplay), so it has no blurred HDR image; "
+                "render it with RenderSettings::keepHdr",
+                std::logic_error);
+            // The unblurred colour and the velocity are still there.
+            CHECK(renderer.readUnblurredHdr().pixels.size() == fusedHdr.pixels.size());
+
+            renderer.render(moving.scene, moving.camera, separate);
+            const RgbaImageF separateHdr = renderer.readHdr();
+            CHECK(separateHdr.pixels == fusedHdr.pixels);
+            // The scene does blur: the HDR colour is not the unblurred one.
+            CHECK(difference(separateHdr, renderer.readUnblurredHdr()).changed > 100);
         }
     }
 
