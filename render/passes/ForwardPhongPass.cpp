@@ -196,8 +196,9 @@ ForwardPhongPass::Outputs ForwardPhongPass::execute(const Inputs& in) {
     DebugGroup group("Forward Phong Pass");
     // The lights (and their clustered lists) into shader storage buffers sized to the scene.
     uploadLights(in);
-    // The shadow pass's maps on the units phong.frag samples, and their depth parameters.
+    // The shadow pass's maps on the units phong.frag samples.
     bindShadowMaps(in.shadows);
+    // What every draw shares: the variant's frame part, matrices, the 2D maps' depth ranges.
     const FrameState frame = frameState(in);
     // A cleared target and the depth test that front-to-back opaque draws want.
     Outputs out = clearTargets(in);
