@@ -20,6 +20,11 @@
 // Cascades (ShadowSettings::cascades > 1): the first casting directional light gets 2D slot 0,
 // a depth atlas with one tile per cascade (render/core/ShadowCascades.h), each tile rendered with
 // the casters that reach it; the main pass picks the tile by view depth (Outputs::cascades).
+//
+// Reads: the draw list (casters, their bounds and poses), the lights, the GPU scene's base
+// colour textures (alpha-tested casters), the joint matrices and morph weights.
+// Writes: the depth maps it owns (2D maps, the cascade atlas, cubes or the cube array), named in
+// Outputs with each light's slot and matrix.
 
 #include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
@@ -84,7 +89,9 @@ public:
     };
 
     explicit ShadowPass(ShaderLibrary& shaders);
-    // The outputs live in the pass (storage reused every frame) until the next execute().
+    // A reference, where the other passes return their Outputs by value: its vectors live in
+    // the pass, their storage reused every frame (a steady frame allocates nothing), and stay
+    // valid until the next execute().
     const Outputs& execute(const Inputs& inputs);
     // Forget what the kept maps hold (a new scene upload): the next frame renders them all.
     void invalidate() { ++mCasterGeneration; }
@@ -152,6 +159,33 @@ private:
         DepthUniforms depth;
         DeformationBuffers::Uniforms uniforms; // deformed casters
     };
+    // The camera's view frustum: its corners (directional maps are fitted to them) and their
+    // box (lights whose range misses it are culled).
+    struct ViewVolume {
+        std::array<glm::dvec3, 8> corners;
+        Aabb bounds;
+    };
+    // The next free 2D and cube slot while execute() walks the lights.
+    struct NextSlots {
+        size_t map2D = 0, cube = 0;
+    };
+    // The steps of execute(), in order.
+    void resetOutputs(const Inputs& in);
+    static void beginDepthState(const ShadowSettings& settings);
+    static void endDepthState();
+    static ViewVolume viewVolume(const FrameContext& frame);
+    void prepareCubeArray(const Inputs& in, size_t pointShadows);
+    static bool castsShadows(const Inputs& in, size_t light);
+    // The light whose map is the cascade atlas (SIZE_MAX: none this frame).
+    static size_t cascadedLight(const Inputs& in);
+    // Light i's map, or why it has none (not casting, culled, dropped); fills mOut.shadows[i].
+    void renderLightShadow(const Inputs& in, size_t i, bool cascaded, const ViewVolume& view,
+                           bool cubeArray, NextSlots& next);
+    void renderCubeShadow(const Inputs& in, const PhongLight& phong, int size, double texelOffset,
+                          bool cubeArray, size_t slot, LightShadow& shadow);
+    void render2DShadow(const Inputs& in, const PhongLight& phong, int size, double texelOffset,
+                        const ViewVolume& view, size_t slot, LightShadow& shadow);
+
     const DepthProgram& depthProgram(const DrawItem& item, bool alphaTested);
     DepthMap& map(std::vector<DepthMap>& maps, size_t slot, int size, bool cube);
     // Makes the cube array hold `layers` cubes of `size`; reallocating forgets what it held.
