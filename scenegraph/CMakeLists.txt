@@ -28,6 +28,7 @@ add_library(scenegraph
     PhongMapping.cpp
     ReferenceCheck.cpp
     Scene.cpp
+    UniqueSerial.cpp
     SceneAssembly.cpp
     SceneSummary.cpp
     SkinImport.cpp

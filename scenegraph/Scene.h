@@ -4,9 +4,10 @@
 //
 //     Scene scene = loadGltf("model.gltf").value();   // or build one in code
 //     scene.update(0.0);                              // first update: previous == current
+//     GpuSceneHandle gpuScene = renderer.upload(scene); // (render/) meshes and images, once
 //     for (double t = 0; ...; t += dt) {
 //         scene.update(t);                            // animations, world matrices, history
-//         renderer.render(scene, ...);                // reads worldMatrix / previousWorldMatrix
+//         renderer.render(gpuScene, ...);             // reads worldMatrix / previousWorldMatrix
 //     }
 //
 // World matrices are double precision so scenes far from the origin keep their accuracy; the
@@ -22,6 +23,7 @@
 #include "Node.h"
 #include "Skin.h"
 #include "Texture.h"
+#include "UniqueSerial.h"
 
 #include <glm/glm.hpp>
 
@@ -127,6 +129,12 @@ public:
 
     size_t triangleCount() const; // triangles drawn by the active scene (instanced meshes count)
 
+    // A process-unique identity (UniqueSerial.h): new at every construction and every copy or
+    // move assignment (a moved-from scene gets a new one as well), never reused. It does not
+    // change when the scene's data is edited in place. The renderer's Scene overloads key
+    // their cached upload by it rather than by address.
+    uint64_t identity() const { return mIdentity.value(); }
+
 private:
     // Calls f(animation) for each playing animation, in order (all of them by default).
     template <typename F>
@@ -156,6 +164,7 @@ private:
     bool mPlayingAll = true;
     bool mHistoryValid = false;
     size_t mActiveScene = 0;
+    UniqueSerial mIdentity;
 };
 
 } // namespace penumbra

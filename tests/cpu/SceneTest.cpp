@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 using namespace penumbra;
@@ -135,4 +136,55 @@ TEST_CASE("evaluateWorldMatrices composes an animated parent with its child") {
     CHECK(glm::dvec3(world[child.index()][3]).y == doctest::Approx(1.0));
     CHECK(glm::dvec3(world[parent.index()][3]).y == doctest::Approx(1.0));
     CHECK(glm::dvec3(scene.worldMatrix(child)[3]).y == 0.0); // not updated: no mutation
+}
+
+TEST_CASE("a scene's identity is new at every construction and assignment, never reused") {
+    Scene a;
+    Scene b;
+    CHECK(a.identity() != 0);
+    CHECK(a.identity() != b.identity());
+
+    // Edits in place keep it: it names the object, not its contents.
+    const uint64_t first = a.identity();
+    a.addNode({});
+    REQUIRE(a.finalize().empty());
+    a.update(0.0);
+    CHECK(a.identity() == first);
+
+    const Scene copy = a; // same contents, another scene
+    CHECK(copy.identity() != first);
+    CHECK(copy.nodeCount() == 1);
+    CHECK(a.identity() == first);
+
+    // A move changes both: the target holds a's contents, a holds none.
+    const Scene moved = std::move(a);
+    CHECK(moved.identity() != first);
+    CHECK(moved.nodeCount() == 1);
+    const uint64_t afterMove = a.identity(); // NOLINT(bugprone-use-after-move): moved-from state
+    CHECK(afterMove != first);
+    CHECK(afterMove != moved.identity());
+
+    const uint64_t beforeAssign = b.identity();
+    b = copy;
+    CHECK(b.identity() != beforeAssign);
+    CHECK(b.identity() != copy.identity());
+    const uint64_t copyBefore = b.identity();
+    Scene source;
+    const uint64_t sourceBefore = source.identity();
+    b = std::move(source);
+    CHECK(b.identity() != copyBefore);
+    CHECK(source.identity() != sourceBefore); // NOLINT(bugprone-use-after-move)
+
+    // A scene built in the storage of a destroyed one is a new scene (the renderer's cache key).
+    std::optional<Scene> storage;
+    storage.emplace();
+    const uint64_t old = storage->identity();
+    const Scene* address = &*storage;
+    storage.reset();
+    storage.emplace();
+    CHECK(&*storage == address);
+    CHECK(storage->identity() != old);
+    // Every value seen is above all earlier ones: a counter, never reused.
+    CHECK(storage->identity() > old);
+    CHECK(storage->identity() > b.identity());
 }
