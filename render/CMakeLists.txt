@@ -14,6 +14,8 @@ add_library(render_core
     core/ShaderSource.cpp
     core/ToneMap.cpp
     core/LightClusters.cpp
+    core/LightTable.cpp
+    core/DefaultLight.cpp
     core/ShadowFrustum.cpp
     core/ShadowCascades.cpp
     core/ViewFrustum.cpp
@@ -46,6 +48,7 @@ add_library(render
     DeformationBuffers.cpp
     DrawList.cpp
     GpuScene.cpp
+    GpuSceneHandle.cpp
     AccumulationReference.cpp
     Renderer.cpp
     RenderTargets.cpp

@@ -2,17 +2,14 @@
 
 #include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
-#include "render/GpuLight.h"
 #include "render/GpuScene.h"
-#include "render/ShaderConstants.h"
+#include "render/core/DefaultLight.h"
 #include "render/passes/DisplayPass.h"
 #include "render/passes/ForwardPhongPass.h"
 #include "render/passes/MotionBlurPass.h"
 #include "render/passes/ShadowPass.h"
 
 #include "scenegraph/PhongMapping.h"
-
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -21,32 +18,6 @@
 namespace penumbra {
 
 namespace {
-
-// Digest eq. 2.x light state in camera-relative world space, plus the light's shadow.
-GpuLight packLight(const PhongLight& light, const LightShadow& shadow, const FrameContext& frame,
-                   const ShadowSettings& settings) {
-    GpuLight gpu;
-    if (light.position.w == 0.0)
-        gpu.position = glm::vec4(glm::vec3(light.position), 0.0f);
-    else
-        gpu.position =
-            glm::vec4(glm::vec3(glm::dvec3(light.position) - frame.cameraPosition), 1.0f);
-    gpu.spotDirection = glm::vec4(glm::vec3(light.spotDirection), 0.0f);
-    gpu.ambient = light.ambient;
-    gpu.diffuse = light.diffuse;
-    gpu.specular = light.specular;
-    const float type = light.type == LightType::Directional ? float(LIGHT_DIRECTIONAL)
-                       : light.type == LightType::Point     ? float(LIGHT_POINT)
-                                                            : float(LIGHT_SPOT);
-    gpu.cone = glm::vec4(light.cosInnerCone, light.cosOuterCone, light.range, type);
-    gpu.attenuation = glm::vec4(light.constantAttenuation, light.linearAttenuation,
-                                light.quadraticAttenuation, 0.0f);
-    gpu.shadow = glm::ivec4(shadow.slot, shadow.cube ? 1 : 0, 0, 0);
-    gpu.shadowParams =
-        glm::vec4(settings.constantBias, shadow.normalOffset, shadow.nearPlane, shadow.farPlane);
-    gpu.shadowMatrix = shadow.matrix;
-    return gpu;
-}
 
 RgbaImageF readFloat(const GlTexture& texture, int width, int height) {
     RgbaImageF image;
@@ -82,20 +53,18 @@ Renderer::~Renderer() {
     glUseProgram(0);
 }
 
+GpuSceneHandle Renderer::upload(const Scene& scene) {
+    return GpuSceneHandle(std::make_unique<GpuScene>(scene), scene.identity());
+}
+
 void Renderer::forgetScene() {
     mShadowPass->invalidate();
     mDraws->items.clear(); // it points into the GpuScene
-    mGpuScene.reset();
-    mUploadedScene = nullptr;
+    mSceneUpload = GpuSceneHandle();
 }
 
 void Renderer::redrawShadowMaps() {
     mShadowPass->invalidate();
-}
-
-FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
-                            const RenderSettings& settings) {
-    return render(scene, camera, settings, nullptr);
 }
 
 namespace {
@@ -118,19 +87,6 @@ void checkRenderArguments(const Scene& scene, const RenderSettings& settings,
                                     std::to_string(scene.nodeCount()) + " nodes");
 }
 
-// RenderSettings::defaultLight: a directional light fixed to the camera, its -Z axis along
-// (0.4, -0.6, -1) in camera space (rotation only).
-PhongLight cameraLight(const CameraView& camera) {
-    Light light;
-    light.type = LightType::Directional;
-    light.intensity = 3.0f;
-    const glm::dvec3 d = glm::normalize(glm::dvec3(0.4, -0.6, -1.0));
-    const glm::dmat4 aim = glm::inverse(glm::lookAt(glm::dvec3(0.0), d, glm::dvec3(0, 1, 0)));
-    glm::dmat4 cameraRotation = camera.world;
-    cameraRotation[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
-    return toPhongLight(light, cameraRotation * aim);
-}
-
 void addShadowStats(const ShadowPass::Outputs& shadows, FrameStats& stats) {
     stats.shadowMaps = shadows.maps2D.size() + shadows.cubeCount();
     stats.droppedShadowLights = shadows.droppedLights;
@@ -142,43 +98,67 @@ void addShadowStats(const ShadowPass::Outputs& shadows, FrameStats& stats) {
     stats.programSwitches = shadows.programSwitches;
 }
 
-// The order phong.frag reads: 2D map slot i at i, cube slot i after the 2D maps, then the
-// unshadowed lights in scene order.
-void orderLightsForShader(const std::vector<PhongLight>& lights, const ShadowPass::Outputs& shadows,
-                          const FrameContext& frame, const ShadowSettings& settings,
-                          std::vector<GpuLight>& gpuLights, std::vector<PhongLight>& frameLights) {
-    gpuLights.resize(lights.size());
-    frameLights.resize(lights.size());
-    size_t nextUnshadowed = shadows.maps2D.size() + shadows.cubeCount();
-    for (size_t i = 0; i < lights.size(); ++i) {
+// The shadow pass's slots, handed to the light table (which is GL-free, so it cannot read
+// ShadowPass::Outputs itself).
+void copyShadows(const ShadowPass::Outputs& shadows, LightTable& table) {
+    for (size_t i = 0; i < table.size(); ++i) {
         const LightShadow& shadow = shadows.shadows[i];
-        const size_t at = shadow.slot < 0 ? nextUnshadowed++
-                          : shadow.cube   ? shadows.maps2D.size() + size_t(shadow.slot)
-                                          : size_t(shadow.slot);
-        gpuLights[at] = packLight(lights[i], shadow, frame, settings);
-        frameLights[at] = lights[i];
+        table.setShadow(i, {shadow.slot, shadow.cube, shadow.matrix, shadow.normalOffset,
+                            shadow.nearPlane, shadow.farPlane});
     }
+}
+
+bool usesShutterVelocity(const RenderSettings& settings) {
+    return settings.motionBlur.source == VelocitySource::Shutter && settings.motionBlur.enabled;
 }
 
 } // namespace
 
 FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
+                            const RenderSettings& settings) {
+    return render(scene, camera, settings, nullptr);
+}
+
+FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
                             const RenderSettings& settings, const ShutterMotion* motion) {
-    const bool shutterVelocity =
-        settings.motionBlur.source == VelocitySource::Shutter && settings.motionBlur.enabled;
-    checkRenderArguments(scene, settings, motion, shutterVelocity);
-    if (mUploadedScene != &scene || !mGpuScene) {
-        mGpuScene = std::make_unique<GpuScene>(scene);
-        mUploadedScene = &scene;
-        mShadowPass->invalidate();
+    // By identity, not address: a Scene built where a freed one lived is a new scene.
+    if (mSceneUpload.empty() || mSceneUpload.sceneIdentity() != scene.identity()) {
+        // Refuse bad arguments before the upload, as the handle overload does before GL.
+        checkRenderArguments(scene, settings, motion, usesShutterVelocity(settings));
+        mDraws->items.clear();           // it points into the GpuScene
+        mSceneUpload = GpuSceneHandle(); // the old copy goes before the new one is built
+        mSceneUpload = upload(scene);
     }
+    return render(mSceneUpload, camera, settings, motion);
+}
+
+FrameStats Renderer::render(const GpuSceneHandle& gpuScene, const CameraView& camera,
+                            const RenderSettings& settings, const ShutterMotion* motion) {
+    if (gpuScene.empty())
+        throw std::invalid_argument("Renderer::render(): the GPU scene handle is empty "
+                                    "(default-built or moved from); pass one from upload()");
+    const Scene& scene = gpuScene.scene();
+    if (scene.identity() != gpuScene.sceneIdentity())
+        throw std::logic_error("Renderer::render(): the handle's Scene was replaced since its "
+                               "upload (identity " +
+                               std::to_string(gpuScene.sceneIdentity()) + " then, " +
+                               std::to_string(scene.identity()) + " now); upload it again");
+    const bool shutterVelocity = usesShutterVelocity(settings);
+    checkRenderArguments(scene, settings, motion, shutterVelocity);
+    if (gpuScene.serial() != mLastSceneSerial) {
+        // Kept maps hold another upload's casters (whose primitives may even share addresses
+        // with this one's).
+        mShadowPass->invalidate();
+        mLastSceneSerial = gpuScene.serial();
+    }
+    GpuScene& gpu = gpuScene.gpuScene();
     mTimer.setEnabled(settings.gpuTimers);
     const bool skip = settings.skipUnneededWork;
 
     const FrameContext frame =
         makeFrame(scene, camera, settings.width, settings.height, settings.depth.reversedZ);
     DrawList& draws = *mDraws;
-    draws.rebuild(*mGpuScene, frame, settings.frustumCulling);
+    draws.rebuild(gpu, frame, settings.frustumCulling);
     mDeformation->update(scene, draws, shutterVelocity ? motion : nullptr);
     const DeformationBuffers* deformation = draws.anyDeformed ? mDeformation.get() : nullptr;
     gatherLights(scene, camera, settings);
@@ -186,20 +166,23 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     FrameStats stats;
     stats.drawCount = draws.items.size();
     stats.outOfView = draws.outOfView;
-    stats.lightCount = mLights.size();
-    stats.skippedPrimitives = mGpuScene->skippedPrimitives();
+    stats.lightCount = mLightTable.size();
+    stats.skippedPrimitives = gpu.skippedPrimitives();
 
     // The shadow pass's timer brackets only frames that render a map.
     const bool timeShadows = anyShadowCaster(scene, settings) || !skip;
     if (timeShadows)
         mTimer.begin("shadow");
-    const ShadowPass::Outputs& shadows = mShadowPass->execute(
-        {scene, *mGpuScene, draws, frame, settings.shadows, mLights, mLightIds, skip, deformation});
+    const ShadowPass::Outputs& shadows =
+        mShadowPass->execute({scene, gpu, draws, frame, settings.shadows, mLightTable.sceneLights(),
+                              mLightTable.lightIds(), skip, deformation});
     if (timeShadows)
         mTimer.end();
     addShadowStats(shadows, stats);
 
-    orderLightsForShader(mLights, shadows, frame, settings.shadows, mGpuLights, mFrameLights);
+    copyShadows(shadows, mLightTable);
+    mLightTable.arrange(shadows.maps2D.size(), shadows.cubeCount(), frame.cameraPosition,
+                        settings.shadows.constantBias);
     stats.clusteredLights = clusterLights(frame, settings);
     chooseFramePath(frame, settings, shutterVelocity);
 
@@ -209,9 +192,9 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     if (frame.reversedZ)
         glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     const ForwardPhongPass::Counts main =
-        mForwardPass->execute({*mGpuScene, draws, frame, settings, mGpuLights, shadows, mTargets,
-                               shutterVelocity ? motion : nullptr, deformation, mLastFrameDirect,
-                               stats.clusteredLights ? &mClusters : nullptr});
+        mForwardPass->execute({gpu, draws, frame, settings, mLightTable.gpuLights(), shadows,
+                               mTargets, shutterVelocity ? motion : nullptr, deformation,
+                               mLastFrameDirect, stats.clusteredLights ? &mClusters : nullptr});
     if (frame.reversedZ)
         glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     mTimer.end();
@@ -230,44 +213,27 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
 
 void Renderer::gatherLights(const Scene& scene, const CameraView& camera,
                             const RenderSettings& settings) {
-    mLights.clear();
-    mLightIds.clear();
-    for (NodeId id : scene.activeNodes()) {
-        const Node& node = scene.node(id);
-        if (!node.light.valid() || node.light.index() >= scene.lights.size())
-            continue;
-        mLights.push_back(toPhongLight(scene.lights[node.light.index()], scene.worldMatrix(id)));
-        mLightIds.push_back(node.light);
-    }
-    if (mLights.empty() && settings.defaultLight) {
-        mLights.push_back(cameraLight(camera));
-        mLightIds.push_back(LightId::invalid()); // not a scene light: casts, default map size
-    }
+    mLightTable.gather(scene);
+    if (const std::optional<PhongLight> light = defaultLight(mLightTable.size(), settings, camera))
+        mLightTable.addDefaultLight(*light);
 }
 
 bool Renderer::anyShadowCaster(const Scene& scene, const RenderSettings& settings) const {
     return settings.shadows.enabled && !mDraws->items.empty() &&
-           std::any_of(mLightIds.begin(), mLightIds.end(), [&](LightId id) {
-               return !id.valid() || scene.lights[id.index()].castsShadows;
-           });
+           std::any_of(
+               mLightTable.lightIds().begin(), mLightTable.lightIds().end(),
+               [&](LightId id) { return !id.valid() || scene.lights[id.index()].castsShadows; });
 }
 
 bool Renderer::clusterLights(const FrameContext& frame, const RenderSettings& settings) {
     // Clustered light lists when enough lights have a range (RenderSettings::
     // clusteredLightThreshold); directional and unranged lights are lit everywhere.
-    mClusterLights.resize(mGpuLights.size());
-    size_t rangedLights = 0;
-    for (size_t i = 0; i < mGpuLights.size(); ++i) {
-        const GpuLight& light = mGpuLights[i];
-        const bool ranged = light.cone.w != 0.0f && light.cone.z > 0.0f;
-        mClusterLights[i] = {glm::dvec3(glm::vec3(light.position)), ranged ? light.cone.z : 0.0};
-        rangedLights += ranged ? 1 : 0;
-    }
-    const bool clustered = settings.clusteredLightThreshold > 0 &&
-                           rangedLights >= size_t(settings.clusteredLightThreshold) &&
-                           LightClusters::supports(frame);
+    const bool clustered =
+        settings.clusteredLightThreshold > 0 &&
+        mLightTable.rangedLightCount() >= size_t(settings.clusteredLightThreshold) &&
+        LightClusters::supports(frame);
     if (clustered)
-        mClusters.build(frame, mClusterLights);
+        mClusters.build(frame, mLightTable.clusterLights());
     return clustered;
 }
 

@@ -5,17 +5,19 @@
 // a current OpenGL 4.5 core context with loaded entry points (render/platform) for its whole life.
 //
 //     Renderer renderer;
+//     GpuSceneHandle gpuScene = renderer.upload(scene); // meshes, textures, materials
 //     scene.update(t - 1.0 / fps);
 //     scene.update(t);
-//     FrameStats stats = renderer.render(scene, CameraView::fromNode(scene, camera), settings);
+//     FrameStats stats = renderer.render(gpuScene, CameraView::fromNode(scene, camera), settings);
 //     writeImage("out.png", renderer.readDisplay(), renderer.readHdr());
 
 #include "render/FrameTimer.h"
-#include "render/GpuLight.h"
+#include "render/GpuSceneHandle.h"
 #include "render/RenderTargets.h"
 #include "render/core/CameraView.h"
 #include "render/core/FrameContext.h"
 #include "render/core/LightClusters.h"
+#include "render/core/LightTable.h"
 #include "render/core/RenderSettings.h"
 #include "render/core/ShutterMotion.h"
 #include "render/gl/ShaderLibrary.h"
@@ -78,20 +80,32 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Throws std::invalid_argument for settings out of range and ShaderError when a shader
-    // does not build. The scene's meshes and textures are uploaded on the first frame that sees
-    // this Scene object; call forgetScene() after changing its geometry or images.
+    // The GPU copy of `scene` (GpuSceneHandle.h). Upload again after changing the scene's
+    // geometry or images; node transforms, morph weights, lights and cameras are read from the
+    // Scene every frame.
+    [[nodiscard]] GpuSceneHandle upload(const Scene& scene);
+
+    // Renders a frame of the handle's scene. Throws std::invalid_argument for settings out of
+    // range or an empty handle, std::logic_error when the handle's Scene was replaced since
+    // the upload, and ShaderError when a shader does not build. A handle other than the last
+    // frame's renders every shadow map anew. With `motion` (the velocity source `shutter`):
+    // velocities from its open and close matrices instead of previous/current (the raster
+    // itself stays at the scene's current matrices); std::invalid_argument when settings ask
+    // for `shutter` without a motion or the motion does not hold a matrix per node.
+    FrameStats render(const GpuSceneHandle& gpuScene, const CameraView& camera,
+                      const RenderSettings& settings, const ShutterMotion* motion = nullptr);
+
+    // The same from a Scene (for tests and short programs): the renderer keeps one upload,
+    // keyed by the Scene's identity() (a new Scene, even at a freed one's address, uploads
+    // anew); call forgetScene() after changing that scene's geometry or images.
     FrameStats render(const Scene& scene, const CameraView& camera, const RenderSettings& settings);
-    // The same with the velocity source `shutter`: velocities from `motion`'s open and close
-    // matrices instead of previous/current (the raster itself stays at the scene's current
-    // matrices). Throws std::invalid_argument when settings ask for `shutter` without a motion
-    // or the motion does not hold a matrix per node.
     FrameStats render(const Scene& scene, const CameraView& camera, const RenderSettings& settings,
                       const ShutterMotion* motion);
     // The same from a camera node (its camera and its world matrices now and one frame ago).
     FrameStats render(const Scene& scene, NodeId cameraNode, const RenderSettings& settings) {
         return render(scene, CameraView::fromNode(scene, cameraNode), settings);
     }
+    // Drops the upload the Scene overloads keep.
     void forgetScene();
     // The next frame renders every shadow map again, as if its casters had moved (benchmarks
     // that measure the shadow pass of a scene standing still).
@@ -114,9 +128,9 @@ public:
     // Lights 0..3's shadow factors (.r = light 0 ...; 1 lit, 0 shadowed, -1 no geometry) of a
     // frame rendered with settings.shadowFactorOutput; throws std::logic_error otherwise.
     RgbaImageF readShadowFactors() const;
-    // The last frame's lights in world space, in the order the shader and readShadowFactors()
-    // use (the default light included when the scene has none).
-    const std::vector<PhongLight>& frameLights() const { return mFrameLights; }
+    // The last frame's lights in world space, in shader order (render/core/LightTable.h), as
+    // readShadowFactors() uses it (the default light included when the scene has none).
+    const std::vector<PhongLight>& frameLights() const { return mLightTable.frameLights(); }
 
     ShaderLibrary& shaders() { return mShaders; }
 
@@ -135,8 +149,8 @@ private:
     ShaderLibrary mShaders;
     RenderTargets mTargets;
     FrameTimer mTimer;
-    std::unique_ptr<GpuScene> mGpuScene;
-    const Scene* mUploadedScene = nullptr;
+    GpuSceneHandle mSceneUpload;   // the Scene overloads' upload
+    uint64_t mLastSceneSerial = 0; // the handle of the last frame (shadow map reuse)
     std::unique_ptr<ShadowPass> mShadowPass;
     std::unique_ptr<ForwardPhongPass> mForwardPass;
     std::unique_ptr<MotionBlurPass> mMotionBlurPass;
@@ -149,12 +163,8 @@ private:
     // Per-frame storage, kept for its capacity: a steady frame allocates nothing.
     std::unique_ptr<DrawList> mDraws;
     std::unique_ptr<DeformationBuffers> mDeformation;
-    std::vector<PhongLight> mLights;
-    std::vector<LightId> mLightIds;
-    std::vector<GpuLight> mGpuLights;
-    std::vector<PhongLight> mFrameLights; // mLights in the shader's order
+    LightTable mLightTable;
     LightClusters mClusters;
-    std::vector<LightClusters::Light> mClusterLights; // mGpuLights' positions and ranges
 };
 
 } // namespace penumbra

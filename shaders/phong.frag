@@ -19,8 +19,8 @@
 // common/shadow_cascades.glsl), SHUTTER_VELOCITY (velocities between the shutter's open and close matrices),
 // SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors), CLUSTERED_LIGHTS (the loop
 // walks the fragment's cluster list, common/light_clusters.glsl) and DISPLAY_OUTPUT with
-// TONE_MAPPING (common/display_encoding.glsl) per frame. The light array is ordered so that lights [0, SHADOW_MAPS_2D) use
-// 2D map i, the next SHADOW_CUBES lights cube map i, and the rest cast no shadow.
+// TONE_MAPPING (common/display_encoding.glsl) per frame. The light array is in shader order (render/core/LightTable.h):
+// light i < SHADOW_MAPS_2D uses 2D map i, the next SHADOW_CUBES lights cube map i - SHADOW_MAPS_2D.
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
 #include "common/shadow.glsl"

@@ -32,6 +32,8 @@ add_executable(penumbra-gl-tests
     ShaderGLTest.cpp
     ShaderVariantGLTest.cpp
     LightClustersTest.cpp
+    LightTableTest.cpp
+    GpuSceneHandleGLTest.cpp
     ShadowFrustumTest.cpp
     ShadowCascadesTest.cpp
     ShadowGLTest.cpp
