@@ -51,7 +51,11 @@ int runReferenceReport(Scene& scene, const CameraSource& camera, bool stillCamer
     RenderSettings measured = settings;
     measured.shadowFactorOutput = true;
     measured.keepHdr = true; // the report reads the HDR images
-    renderer.render(scene, view, measured, motion ? &*motion : nullptr);
+    {
+        // Freed at the brace, before renderAccumulationReference() uploads the scene again.
+        const GpuSceneHandle gpuScene = renderer.upload(scene);
+        renderer.render(gpuScene, view, measured, motion ? &*motion : nullptr);
+    }
     const RgbaImageF final = renderer.readHdr();
     const RgbaImageF unblurred = renderer.readUnblurredHdr();
     const RgbaImageF factors = renderer.readShadowFactors();

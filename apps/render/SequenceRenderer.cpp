@@ -6,8 +6,8 @@ namespace penumbra {
 
 SequenceRenderer::SequenceRenderer(Renderer& renderer, Scene& scene, CameraSource camera,
                                    RenderSettings settings, double fps)
-    : mRenderer(renderer), mScene(scene), mCamera(std::move(camera)),
-      mSettings(std::move(settings)), mFps(fps) {}
+    : mRenderer(renderer), mScene(scene), mGpuScene(renderer.upload(scene)),
+      mCamera(std::move(camera)), mSettings(std::move(settings)), mFps(fps) {}
 
 RenderedFrame SequenceRenderer::renderAt(double time, bool withHdr) {
     const double dt = 1.0 / mFps;
@@ -20,7 +20,7 @@ RenderedFrame SequenceRenderer::renderAt(double time, bool withHdr) {
     if (mSettings.motionBlur.source == VelocitySource::Shutter)
         motion = mCamera.shutterMotion(mScene, time, dt, mSettings.motionBlur.shutter, aspect);
     mSettings.keepHdr = withHdr; // a frame that does not blur keeps its HDR image only if asked
-    frame.stats = mRenderer.render(mScene, mCamera.viewAt(mScene, time, dt, aspect), mSettings,
+    frame.stats = mRenderer.render(mGpuScene, mCamera.viewAt(mScene, time, dt, aspect), mSettings,
                                    motion ? &*motion : nullptr);
     frame.display = mRenderer.readDisplay();
     if (withHdr)

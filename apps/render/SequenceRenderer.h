@@ -2,7 +2,8 @@
 // Renders frames of a scene at given times, each one on its own: the scene's history is reset,
 // updated at time - 1/fps and then at time, and the camera source gives the view at both times.
 // So a frame's pixels depend only on its time, never on the frames rendered before it, which is
-// what lets --frames A:B reproduce a full run byte for byte.
+// what lets --frames A:B reproduce a full run byte for byte. The scene is uploaded once, when
+// the SequenceRenderer is built; the scene must outlive it.
 //
 //     SequenceRenderer frames(renderer, scene, CameraSource::fromPath(path), settings, 30.0);
 //     RenderedFrame frame = frames.renderAt(2.0);
@@ -30,6 +31,7 @@ public:
 private:
     Renderer& mRenderer;
     Scene& mScene;
+    GpuSceneHandle mGpuScene;
     CameraSource mCamera;
     RenderSettings mSettings;
     double mFps;

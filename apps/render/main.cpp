@@ -272,12 +272,13 @@ int renderFrame(RenderCommand& c, Scene& scene, NodeId cameraNode, const GlConte
     settings.keepHdr = settings.keepHdr || exrOutput;
     try {
         Renderer renderer(c.shaderDir);
-        // The first frame compiles the shaders and uploads the scene; --stats times a second,
-        // identical frame so the numbers show the passes alone.
-        FrameStats frame = renderer.render(scene, camera, settings, shutterMotion);
+        const GpuSceneHandle gpuScene = renderer.upload(scene);
+        // The first frame compiles the shaders; --stats times a second, identical frame so the
+        // numbers show the passes alone.
+        FrameStats frame = renderer.render(gpuScene, camera, settings, shutterMotion);
         PassTimes times;
         for (int i = 0; c.stats && i < c.repeat; ++i) {
-            frame = renderer.render(scene, camera, settings, shutterMotion);
+            frame = renderer.render(gpuScene, camera, settings, shutterMotion);
             times.add(frame);
         }
         if (std::string writeError = writeImage(c.output, renderer.readDisplay(),

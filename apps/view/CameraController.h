@@ -7,7 +7,7 @@
 //     camera.frame(scene.worldBounds(), aspect);      // "F"
 //     camera.orbit(dx, dy);                           // mouse drag, pixels
 //     CameraView view = camera.view(scene.worldBounds());
-//     renderer.render(scene, view, settings);
+//     renderer.render(gpuScene, view, settings);
 //     camera.commitFrame();                           // this frame becomes "previous"
 
 #include "render/core/CameraView.h"

@@ -54,6 +54,7 @@ ViewerApp::ViewerApp(ViewerOptions options) : mOptions(std::move(options)) {
 
 ViewerApp::~ViewerApp() {
     // GL objects go while the context still exists.
+    mGpuScene = GpuSceneHandle();
     mRenderer.reset();
     mImGui.reset();
     mContext.reset();
@@ -107,9 +108,10 @@ bool ViewerApp::loadSceneNow(const std::string& path) {
 }
 
 bool ViewerApp::adoptScene(Scene scene, const std::string& path) {
-    if (mRenderer)
-        mRenderer->forgetScene(); // the new Scene may live at the old one's address
+    mGpuScene = GpuSceneHandle(); // the old upload goes first: it refers to the old Scene
     mScene = std::make_unique<Scene>(std::move(scene));
+    if (mRenderer)
+        mGpuScene = mRenderer->upload(*mScene);
     mState.scenePath = path;
     mState.openPath = path;
     mFileLights = mScene->lights;
@@ -418,7 +420,9 @@ bool ViewerApp::renderScene(glm::ivec2 framebufferSize) {
     // HDR screenshots need the HDR image, which a frame that does not blur keeps only if asked.
     mState.settings.keepHdr = mState.screenshotKind == ScreenshotKind::Hdr;
     try {
-        mState.stats = mRenderer->render(*mScene, view, mState.settings);
+        if (mGpuScene.empty()) // the start-up scene, or a scene adopted before the renderer
+            mGpuScene = mRenderer->upload(*mScene);
+        mState.stats = mRenderer->render(mGpuScene, view, mState.settings);
         mLastRenderError.clear();
     } catch (const std::exception& e) {
         // Shader errors, settings out of range: show them, keep the window alive.

@@ -14,6 +14,8 @@
 #include "ViewerOptions.h"
 #include "ViewerState.h"
 
+#include "render/GpuSceneHandle.h"
+
 #include "scenegraph/CameraPath.h"
 #include "scenegraph/Scene.h"
 
@@ -91,6 +93,7 @@ private:
     std::unique_ptr<ImGuiLayer> mImGui;
     std::unique_ptr<Renderer> mRenderer;
     std::unique_ptr<Scene> mScene;
+    GpuSceneHandle mGpuScene; // mScene's upload (declared after it: it refers to the Scene)
     std::unique_ptr<SceneLoadJob> mLoadJob; // the file loading now, if any
     bool mStartupLoadPending = false;       // mLoadJob is the command line's scene
     std::vector<int> mStartupLightSizes;    // --light-shadow-size, for the start-up scene

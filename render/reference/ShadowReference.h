@@ -2,7 +2,7 @@
 // Ground truth for the shadow maps: per pixel and per light, whether the light sees the surface
 // the pixel shows, by ray casting against the scene's triangles with Intel Embree 3. GL-free.
 //
-//     renderer.render(scene, camera, settings);
+//     renderer.render(gpuScene, camera, settings);          // gpuScene = renderer.upload(scene)
 //     ShadowReference reference = traceShadowReference(scene, camera, settings.width,
 //                                                      settings.height, renderer.frameLights());
 //     ShadowAgreement a = compareShadows(renderer.readShadowFactors(), reference);

@@ -24,8 +24,9 @@ int main(int argc, char** argv) {
     settings.width = 64;
     settings.height = 36;
     penumbra::Renderer renderer(SHADERS);
+    const penumbra::GpuSceneHandle gpuScene = renderer.upload(*scene);
     const auto stats =
-        renderer.render(*scene, penumbra::CameraView::framing(*scene, 64.0 / 36.0), settings);
+        renderer.render(gpuScene, penumbra::CameraView::framing(*scene, 64.0 / 36.0), settings);
     const penumbra::RgbaImage8 image = renderer.readDisplay();
     if (std::string writeError = penumbra::writeImage8(argv[2], image); !writeError.empty())
         return std::cerr << "consumer: " << writeError << "\n", 1;
