@@ -12,9 +12,9 @@
 // The shader finds a light's shadow map from its index alone (SHADOW_MAPS_2D, SHADOW_CUBES), so
 // no slot table goes to the GPU; readShadowFactors() and the clustered lists use this order too.
 //
-//     LightTable table;                      // kept between frames: a steady frame allocates
-//     nothing table.gather(scene); if (std::optional<PhongLight> light = defaultLight(table.size(),
-//     settings, camera))
+//     LightTable table; // kept between frames: a steady frame allocates nothing
+//     table.gather(scene);
+//     if (std::optional<PhongLight> light = defaultLight(table.size(), settings, camera))
 //         table.addDefaultLight(*light);
 //     ... the shadow pass gives each scene-order light its slot ...
 //     for (size_t i = 0; i < table.size(); ++i) table.setShadow(i, shadowOf(i));
