@@ -46,8 +46,8 @@ public:
 private:
     friend class Renderer;
     GpuSceneHandle(std::unique_ptr<GpuScene> gpuScene, uint64_t sceneIdentity);
-    // Mutable through a const handle: GpuScene creates each texture on its first use, which
-    // does not change what the handle draws.
+    // Mutable through a const handle: GpuScene creates each texture on its first use and sets
+    // its samplers' anisotropy from the frame's settings; neither changes what it holds.
     GpuScene& gpuScene() const { return *mGpuScene; }
 
     std::unique_ptr<GpuScene> mGpuScene;

@@ -152,6 +152,7 @@ FrameStats Renderer::render(const GpuSceneHandle& gpuScene, const CameraView& ca
         mLastSceneSerial = gpuScene.serial();
     }
     GpuScene& gpu = gpuScene.gpuScene();
+    gpu.setMaxAnisotropy(settings.textureAnisotropy);
     mTimer.setEnabled(settings.gpuTimers);
     const bool skip = settings.skipUnneededWork;
 

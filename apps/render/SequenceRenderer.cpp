@@ -1,13 +1,23 @@
 #include "SequenceRenderer.h"
 
 #include <optional>
+#include <stdexcept>
 
 namespace penumbra {
 
 SequenceRenderer::SequenceRenderer(Renderer& renderer, Scene& scene, CameraSource camera,
                                    RenderSettings settings, double fps)
-    : mRenderer(renderer), mScene(scene), mGpuScene(renderer.upload(scene)),
+    : mRenderer(renderer), mScene(scene), mOwnUpload(renderer.upload(scene)), mGpuScene(mOwnUpload),
       mCamera(std::move(camera)), mSettings(std::move(settings)), mFps(fps) {}
+
+SequenceRenderer::SequenceRenderer(Renderer& renderer, Scene& scene, const GpuSceneHandle& gpuScene,
+                                   CameraSource camera, RenderSettings settings, double fps)
+    : mRenderer(renderer), mScene(scene), mGpuScene(gpuScene), mCamera(std::move(camera)),
+      mSettings(std::move(settings)), mFps(fps) {
+    if (gpuScene.empty() || &gpuScene.scene() != &scene)
+        throw std::invalid_argument("SequenceRenderer: the GPU scene handle is not an upload of "
+                                    "the scene it is given with");
+}
 
 RenderedFrame SequenceRenderer::renderAt(double time, bool withHdr) {
     const double dt = 1.0 / mFps;

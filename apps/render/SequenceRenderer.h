@@ -3,7 +3,8 @@
 // updated at time - 1/fps and then at time, and the camera source gives the view at both times.
 // So a frame's pixels depend only on its time, never on the frames rendered before it, which is
 // what lets --frames A:B reproduce a full run byte for byte. The scene is uploaded once, when
-// the SequenceRenderer is built; the scene must outlive it.
+// the SequenceRenderer is built, unless the caller hands in its own upload; the scene (and that
+// upload) must outlive it.
 //
 //     SequenceRenderer frames(renderer, scene, CameraSource::fromPath(path), settings, 30.0);
 //     RenderedFrame frame = frames.renderAt(2.0);
@@ -24,6 +25,12 @@ class SequenceRenderer {
 public:
     SequenceRenderer(Renderer& renderer, Scene& scene, CameraSource camera, RenderSettings settings,
                      double fps);
+    // With `gpuScene`, an upload of `scene` the caller keeps (a suite's cases of one scene).
+    SequenceRenderer(Renderer& renderer, Scene& scene, const GpuSceneHandle& gpuScene,
+                     CameraSource camera, RenderSettings settings, double fps);
+    // mGpuScene may refer to mOwnUpload: not copied, not moved.
+    SequenceRenderer(const SequenceRenderer&) = delete;
+    SequenceRenderer& operator=(const SequenceRenderer&) = delete;
 
     RenderedFrame renderAt(double time, bool withHdr = false);
     const RenderSettings& settings() const { return mSettings; }
@@ -31,7 +38,8 @@ public:
 private:
     Renderer& mRenderer;
     Scene& mScene;
-    GpuSceneHandle mGpuScene;
+    GpuSceneHandle mOwnUpload;       // empty when the caller gave its upload
+    const GpuSceneHandle& mGpuScene; // mOwnUpload or the caller's
     CameraSource mCamera;
     RenderSettings mSettings;
     double mFps;
