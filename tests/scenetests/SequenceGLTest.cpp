@@ -11,6 +11,8 @@
 #include <doctest/doctest.h>
 
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 using namespace penumbra;
 
@@ -117,6 +119,33 @@ TEST_SUITE("gl") {
         MESSAGE("difference to unblurred at 6 fps " << difference(sharp, slow) << ", at 24 fps "
                                                     << difference(sharp, fast));
         CHECK(difference(sharp, fast) > 0.0);
+    }
+
+    TEST_CASE("sequence frames with the caller's upload equal those with their own") {
+        requireContext();
+        Scene scene = demoScene();
+        const CameraSource camera = CameraSource::fromPath(demoPath());
+        Renderer renderer;
+        const GpuSceneHandle shared = renderer.upload(scene);
+        const RgbaImage8 own =
+            SequenceRenderer(renderer, scene, camera, tinySettings(), 6.0).renderAt(1.5).display;
+        const RgbaImage8 withShared =
+            SequenceRenderer(renderer, scene, shared, camera, tinySettings(), 6.0)
+                .renderAt(1.5)
+                .display;
+        CHECK(withShared.pixels == own.pixels);
+
+        // A handle of another scene (or none) is refused.
+        Scene other = demoScene();
+        const GpuSceneHandle otherUpload = renderer.upload(other);
+        const std::string message = "SequenceRenderer: the GPU scene handle is not an upload of "
+                                    "the scene it is given with";
+        CHECK_THROWS_WITH_AS(
+            SequenceRenderer(renderer, scene, otherUpload, camera, tinySettings(), 6.0),
+            message.c_str(), std::invalid_argument);
+        CHECK_THROWS_WITH_AS(
+            SequenceRenderer(renderer, scene, GpuSceneHandle(), camera, tinySettings(), 6.0),
+            message.c_str(), std::invalid_argument);
     }
 
 } // TEST_SUITE
