@@ -21,8 +21,8 @@ using namespace penumbra::bench;
 
 namespace {
 
-// What to measure and how: the scenes and sections, the image size, the frame counts, the scene
-// time, the device.
+// What to measure and how: the scenes, sections and presets, the image size, the frame counts,
+// the scene time, the device, the error images.
 void addRunOptions(CLI::App& app, BenchOptions& options) {
     app.add_option("-o,--output", options.output, "folder for results.csv, results.md, *.png")
         ->capture_default_str();
@@ -34,9 +34,14 @@ void addRunOptions(CLI::App& app, BenchOptions& options) {
         ->check(CLI::IsMember({"demo", "lamp", "stress", "city", "motion"}))
         ->capture_default_str();
     app.add_option("--sections", options.sections,
-                   "what to run: sweep blur presets skipping scaling")
+                   "what to run: sweep blur presets balanced skipping scaling (balanced: the "
+                   "balanced preset's candidates, not in the default run)")
         ->delimiter(',')
-        ->check(CLI::IsMember({"sweep", "blur", "presets", "skipping", "scaling"}))
+        ->check(CLI::IsMember({"sweep", "blur", "presets", "balanced", "skipping", "scaling"}))
+        ->capture_default_str();
+    app.add_option("--presets", options.presets, "which presets the presets section measures")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"fast", "balanced", "accurate"}))
         ->capture_default_str();
     // The image size's range and message are the settings schema's, as in penumbra-render.
     using penumbra::settings_options::rangeValidator;
@@ -63,6 +68,9 @@ void addRunOptions(CLI::App& app, BenchOptions& options) {
                    "triangle budget of the stress scene")
         ->capture_default_str();
     app.add_option("--device", options.device, "EGL device index")->capture_default_str();
+    app.add_flag("--error-images", options.errorImages,
+                 "write each measured PSNR's per-pixel error (RMS over RGB of the display values, "
+                 "x8, white = 1/8 or more) to OUTPUT/errors/SCENE-GROUP-KNOB-VALUE.png");
 }
 
 // The city scene's size and lights, and the tables that measure only the city (each one
