@@ -146,20 +146,27 @@ std::string keepOnlyCases(SceneTestSuite& suite, const std::vector<std::string>&
     return "";
 }
 
-// Cases often share a scene file: each is loaded once. Null with `error` when it does not load.
-using SceneCache = std::map<std::string, std::unique_ptr<Scene>>;
-Scene* cachedScene(SceneCache& scenes, const std::filesystem::path& file, std::string& error) {
-    std::unique_ptr<Scene>& scene = scenes[file.string()];
-    if (!scene) {
+// Cases often share a scene file: each is loaded and uploaded once. Null with `error` when it
+// does not load.
+struct CachedScene {
+    std::unique_ptr<Scene> scene;
+    GpuSceneHandle gpuScene; // after the scene: it refers to it
+};
+using SceneCache = std::map<std::string, CachedScene>;
+CachedScene* cachedScene(Renderer& renderer, SceneCache& scenes, const std::filesystem::path& file,
+                         std::string& error) {
+    CachedScene& cached = scenes[file.string()];
+    if (!cached.scene) {
         LoadReport report;
         std::optional<Scene> loaded = loadGltf(file.string(), report);
         if (!loaded) {
             error = report.error;
             return nullptr;
         }
-        scene = std::make_unique<Scene>(std::move(*loaded));
+        cached.scene = std::make_unique<Scene>(std::move(*loaded));
+        cached.gpuScene = renderer.upload(*cached.scene);
     }
-    return scene.get();
+    return &cached;
 }
 
 // The case's camera: its camera path, else its camera node, else (-1 or a scene without
@@ -215,11 +222,12 @@ void runCase(Renderer& renderer, SceneCache& scenes, const SceneTestCase& c,
                 {c.name, c.frameName(i), SceneTestResult::Outcome::Error, message, "", 0.0});
     };
     std::string error;
-    Scene* scene = cachedScene(scenes, c.scene, error);
-    if (!scene) {
+    CachedScene* cached = cachedScene(renderer, scenes, c.scene, error);
+    if (!cached) {
         fail(error);
         return;
     }
+    Scene* scene = cached->scene.get();
     if (std::string lightError = checkLightIndices(c.settings, scene->lights.size());
         !lightError.empty()) {
         fail("settings: " + lightError);
@@ -230,7 +238,8 @@ void runCase(Renderer& renderer, SceneCache& scenes, const SceneTestCase& c,
         fail(error);
         return;
     }
-    SequenceRenderer frames(renderer, *scene, std::move(*camera), c.settings, c.fps);
+    SequenceRenderer frames(renderer, *scene, cached->gpuScene, std::move(*camera), c.settings,
+                            c.fps);
     for (size_t i = 0; i < c.times.size(); ++i)
         results.push_back(runFrame(frames, c, i, options.outputDir, options.update));
 }

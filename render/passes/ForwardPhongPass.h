@@ -38,8 +38,7 @@ public:
         const DrawList& draws;
         const FrameContext& frame;
         const RenderSettings& settings;
-        // Ordered as phong.frag reads them: the lights with 2D map slot i at index i, then those
-        // with cube slot i at maps2D.size() + i, then the unshadowed ones.
+        // In shader order (LightTable::gpuLights(); render/core/LightTable.h has the rule).
         const std::vector<GpuLight>& lights;
         const ShadowPass::Outputs& shadows;
         RenderTargets& targets;
