@@ -156,10 +156,6 @@ GpuScene::GpuScene(const Scene& scene) : mScene(&scene) {
                             texture.sampler.magFilter == Filter::Linear ? GL_LINEAR : GL_NEAREST);
         glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_S, wrapMode(texture.sampler.wrapS));
         glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_T, wrapMode(texture.sampler.wrapT));
-        // Anisotropic filtering only for mipmapped, magnified-linear sampling: with it,
-        // llvmpipe blends texels even for NEAREST samplers, which pixel art must not get.
-        mAnisotropic.push_back(texture.sampler.mipFilter != MipFilter::None &&
-                               texture.sampler.magFilter == Filter::Linear);
         mSamplers.push_back(std::move(sampler));
     }
 }
@@ -172,7 +168,10 @@ void GpuScene::setMaxAnisotropy(int samples) {
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &driverMax);
     const float value = std::min(float(samples), std::max(driverMax, 1.0f));
     for (size_t i = 0; i < mSamplers.size(); ++i) {
-        if (mAnisotropic[i])
+        // Only mipmapped, magnified-linear sampling: with anisotropy, llvmpipe blends texels
+        // even for NEAREST samplers, which pixel art must not get.
+        const Sampler& s = mScene->textures[i].sampler;
+        if (s.mipFilter != MipFilter::None && s.magFilter == Filter::Linear)
             glSamplerParameterf(mSamplers[i].id(), GL_TEXTURE_MAX_ANISOTROPY, value);
     }
 }

@@ -68,7 +68,6 @@ private:
     Material mDefaultMaterial;
     PhongMaterial mDefaultPhongMaterial;
     std::vector<GlSampler> mSamplers;
-    std::vector<bool> mAnisotropic;         // per sampler: mipmapped and magnified linearly
     int mMaxAnisotropy = 0;                 // 0: not set yet
     std::vector<GlBuffer> mInstanceBuffers; // per node; empty handles for the others
     std::map<std::pair<uint32_t, bool>, GlTexture> mTextures;

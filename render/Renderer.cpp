@@ -98,14 +98,11 @@ void addShadowStats(const ShadowPass::Outputs& shadows, FrameStats& stats) {
     stats.programSwitches = shadows.programSwitches;
 }
 
-// The shadow pass's slots, handed to the light table (which is GL-free, so it cannot read
-// ShadowPass::Outputs itself).
+// The shadow pass's slots, handed to the light table (which is GL-free, so it does not know
+// ShadowPass::Outputs).
 void copyShadows(const ShadowPass::Outputs& shadows, LightTable& table) {
-    for (size_t i = 0; i < table.size(); ++i) {
-        const LightShadow& shadow = shadows.shadows[i];
-        table.setShadow(i, {shadow.slot, shadow.cube, shadow.matrix, shadow.normalOffset,
-                            shadow.nearPlane, shadow.farPlane});
-    }
+    for (size_t i = 0; i < table.size(); ++i)
+        table.setShadow(i, shadows.shadows[i]);
 }
 
 bool usesShutterVelocity(const RenderSettings& settings) {

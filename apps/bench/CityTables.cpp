@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace penumbra::bench {
@@ -74,9 +75,8 @@ public:
     CityRow measureAgainst(const CitySceneOptions& base, const CitySceneOptions& city, bool culling,
                            bool clustered) {
         CityRow row = startRow(city, culling);
-        Scene baseScene = buildCityScene(sized(base));
+        Scene& baseScene = referenceScene(base);
         Scene scene = buildCityScene(sized(city), &row.info);
-        mBaseRenderer.forgetScene();
         mRenderer.forgetScene();
         const CameraSource baseCamera = CameraSource::fromNode(baseScene.cameraNodes().front());
         const CameraSource camera = CameraSource::fromNode(scene.cameraNodes().front());
@@ -90,7 +90,6 @@ public:
         row.paired = true;
         row.mainRatio = pair.mainRatio;
         row.wallRatio = pair.wallRatio;
-        mBaseRenderer.forgetScene();
         mRenderer.forgetScene();
         return row;
     }
@@ -147,6 +146,18 @@ private:
         row.culling = culling;
         return row;
     }
+    // The reference rows' scene, built and uploaded (to mBaseRenderer) once while consecutive
+    // rows read against the same city.
+    Scene& referenceScene(const CitySceneOptions& city) {
+        const CitySceneOptions& b = mBaseOptions;
+        if (!mBaseScene || b.buildings != city.buildings || b.lights != city.lights ||
+            b.shadowedLights != city.shadowedLights || b.visibleOnly != city.visibleOnly) {
+            mBaseRenderer.forgetScene(); // before the Scene it holds goes
+            mBaseScene = buildCityScene(sized(city));
+            mBaseOptions = city;
+        }
+        return *mBaseScene;
+    }
     CitySceneOptions sized(const CitySceneOptions& city) const {
         CitySceneOptions options = city;
         options.aspect = double(mOptions.width) / double(mOptions.height);
@@ -165,6 +176,9 @@ private:
 
     const BenchOptions& mOptions;
     Renderer& mRenderer;
+    // Declared before the renderer that holds its upload, so the renderer goes first.
+    std::optional<Scene> mBaseScene;
+    CitySceneOptions mBaseOptions;
     Renderer mBaseRenderer; // the reference row's scene in measureAgainst()
     ResultTable mTable;
 };

@@ -23,6 +23,7 @@
 
 #include "render/GpuLight.h"
 #include "render/core/LightClusters.h"
+#include "render/core/LightShadow.h"
 
 #include "scenegraph/PhongMapping.h"
 #include "scenegraph/Scene.h"
@@ -36,15 +37,7 @@ namespace penumbra {
 
 class LightTable {
 public:
-    // One light's shadow as the shadow pass assigned it: the fields of its LightShadow
-    // (render/passes/ShadowPass.h), without the GL types that header brings.
-    struct Shadow {
-        int slot = -1; // into the 2D or the cube slots; -1: unshadowed
-        bool cube = false;
-        glm::mat4 matrix{1.0f};    // camera-relative world -> light clip (2D maps)
-        float normalOffset = 0.0f; // world units (directional) or per unit distance (spot, point)
-        float nearPlane = 0.0f, farPlane = 0.0f;
-    };
+    using Shadow = LightShadow; // as the shadow pass assigned it
 
     // Scene order. gather() starts a new frame: the scene's lights, every one unshadowed.
     void gather(const Scene& scene);

@@ -29,6 +29,7 @@
 #include "render/DeformationBuffers.h"
 #include "render/DrawList.h"
 #include "render/core/FrameContext.h"
+#include "render/core/LightShadow.h"
 #include "render/core/RenderSettings.h"
 #include "render/core/ShadowCascades.h"
 #include "render/gl/GlHandle.h"
@@ -41,15 +42,6 @@
 #include <vector>
 
 namespace penumbra {
-
-// The shadow of one light as the main pass needs it.
-struct LightShadow {
-    int slot = -1; // index into the 2D or cube slots; -1: unshadowed
-    bool cube = false;
-    glm::mat4 matrix{1.0f};    // camera-relative world -> light clip (2D maps)
-    float normalOffset = 0.0f; // world units (directional) or per unit distance (spot, point)
-    float nearPlane = 0.0f, farPlane = 0.0f;
-};
 
 class ShadowPass {
 public:
