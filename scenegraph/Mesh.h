@@ -42,7 +42,7 @@ struct Primitive {
     std::vector<Aabb> jointBounds;
     std::vector<Aabb> targetBounds;
     MaterialId material;            // invalid: the glTF default material
-    Aabb bounds;                    // from the POSITION accessor
+    Aabb bounds;                    // of the positions as loaded (not the declared min/max)
     bool normalsGenerated = false;  // flat normals made on load because the file had none
     bool tangentsGenerated = false; // MikkTSpace tangents made on load (normal map, no TANGENT)
 

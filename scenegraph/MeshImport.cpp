@@ -153,14 +153,12 @@ private:
             p.targets.push_back(std::move(target));
         }
 
-        const auto& accessor = mModel.accessors[size_t(pos->second)];
-        if (accessor.minValues.size() == 3 && accessor.maxValues.size() == 3) {
-            p.bounds.min = {accessor.minValues[0], accessor.minValues[1], accessor.minValues[2]};
-            p.bounds.max = {accessor.maxValues[0], accessor.maxValues[1], accessor.maxValues[2]};
-        } else {
-            for (const auto& v : p.positions)
-                p.bounds.extend(glm::dvec3(v));
-        }
+        // The box of the positions as read: dequantized, decoded and with sparse values in.
+        // Not the declared min/max, which KHR_mesh_quantization files give in the stored
+        // integers (glTF 2.0, 5.1.11: "min/max ... of the accessor's componentType"), and which
+        // checkDeclaredBounds only holds to within a tolerance.
+        for (const auto& v : p.positions)
+            p.bounds.extend(glm::dvec3(v));
         if (p.normals.empty() && p.mode == PrimitiveMode::Triangles)
             generateFlatNormals(p);
         if (p.tangents.empty() && p.material.valid()) {
