@@ -1,5 +1,7 @@
 #include "render/core/CameraView.h"
 
+#include "scenegraph/VertexBounds.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -21,7 +23,10 @@ CameraView CameraView::fromNode(const Scene& scene, NodeId cameraNode) {
 
 CameraView CameraView::framing(const Scene& scene, double aspect, glm::dvec3 direction) {
     CameraView view;
-    Aabb bounds = scene.worldBounds();
+    // The vertices' own box, not worldBounds()' transformed boxes: those grow with a node's
+    // rotation, so the same model framed differently once a publishing tool had joined its
+    // meshes under one rotated node (glTF Transform's optimize, OrientationTest).
+    Aabb bounds = exactWorldBounds(scene);
     if (bounds.empty())
         bounds.extend(glm::dvec3(-1.0)), bounds.extend(glm::dvec3(1.0));
     const glm::dvec3 center = bounds.center();

@@ -22,7 +22,9 @@ struct CameraView {
 
     static CameraView fromNode(const Scene& scene, NodeId cameraNode);
     // Looks at the centre of the scene's bounds from `direction` (towards the camera), far
-    // enough that the bounding sphere fits the vertical and horizontal field of view.
+    // enough that the bounding sphere fits the vertical and horizontal field of view. The
+    // bounds are exactWorldBounds (every vertex as posed now), so the framing does not depend
+    // on how the file splits the model into nodes; it costs a pass over the vertices.
     static CameraView framing(const Scene& scene, double aspect,
                               glm::dvec3 direction = glm::dvec3(0.6, 0.5, 1.0));
 
