@@ -4,7 +4,7 @@
 // the view. Near and far planes follow the scene bounds, so any scene size gets usable depth.
 //
 //     CameraController camera;
-//     camera.frame(scene.worldBounds(), aspect);      // "F"
+//     camera.frame(exactWorldBounds(scene), aspect);  // "F"
 //     camera.orbit(dx, dy);                           // mouse drag, pixels
 //     CameraView view = camera.view(scene.worldBounds());
 //     renderer.render(gpuScene, view, settings);
@@ -25,7 +25,8 @@ public:
     void setMode(CameraMode mode) { mMode = mode; }
 
     // Looks at the bounds' centre from the same direction and distance as CameraView::framing,
-    // so a framed viewer and `penumbra-render --camera -1` see the same picture. A cut.
+    // so a framed viewer and `penumbra-render --camera -1` see the same picture when given the
+    // same bounds (framing's: exactWorldBounds). A cut.
     void frame(const Aabb& bounds, double aspect);
     // Takes over another camera's pose and field of view (a file camera), looking at the point
     // on its axis nearest to the bounds' centre. A cut.

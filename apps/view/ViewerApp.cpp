@@ -11,6 +11,7 @@
 #include "render/platform/GlfwContext.h"
 #include "scenegraph/CameraPathJson.h"
 #include "scenegraph/GltfLoader.h"
+#include "scenegraph/VertexBounds.h"
 
 #include "common/CommandLine.h"
 
@@ -189,8 +190,8 @@ void ViewerApp::resetView() {
     const glm::ivec2 size = mContext ? mContext->framebufferSize() : glm::ivec2(1);
     const double aspect = double(std::max(size.x, 1)) / std::max(size.y, 1);
     mState.camera = CameraController();
-    if (mScene)
-        mState.camera.frame(mScene->worldBounds(), aspect);
+    if (mScene) // the vertices' bounds, as penumbra-render --camera -1 (CameraView::framing)
+        mState.camera.frame(exactWorldBounds(*mScene), aspect);
     mState.cameraChoice =
         mOptions.camera < int(mCameraNodes.size()) ? mOptions.camera : kViewerCamera;
     if (mCameraPath && !mOptions.cameraPathFile.empty())
@@ -202,7 +203,8 @@ void ViewerApp::frameScene() {
     if (!mScene)
         return;
     const glm::ivec2 size = mContext->framebufferSize();
-    mState.camera.frame(mScene->worldBounds(), double(std::max(size.x, 1)) / std::max(size.y, 1));
+    mState.camera.frame(exactWorldBounds(*mScene),
+                        double(std::max(size.x, 1)) / std::max(size.y, 1));
     mState.cameraChoice = kViewerCamera;
     mCut = true;
 }

@@ -8,6 +8,7 @@
 
 #include "render/core/CameraView.h"
 #include "scenegraph/CameraPathJson.h"
+#include "scenegraph/VertexBounds.h"
 
 #include <doctest/doctest.h>
 
@@ -61,7 +62,7 @@ TEST_CASE("CameraController::frame matches CameraView::framing, and near/far enc
     const Scene scene = boxScene();
     const double aspect = 400.0 / 240.0;
     CameraController controller;
-    controller.frame(scene.worldBounds(), aspect);
+    controller.frame(exactWorldBounds(scene), aspect); // as ViewerApp frames, and framing does
     const CameraView mine = controller.view(scene.worldBounds());
     const CameraView reference = CameraView::framing(scene, aspect);
     for (int c = 0; c < 4; ++c)
