@@ -43,6 +43,7 @@ add_executable(penumbra-gl-tests
     DirectOutputGLTest.cpp
     FrameMeasurementGLTest.cpp
     AnisotropyGLTest.cpp
+    QuantizedGLTest.cpp
 )
 target_link_libraries(penumbra-gl-tests PRIVATE render render_benchmark render_reference render_platform scenegraph
     doctest::doctest)

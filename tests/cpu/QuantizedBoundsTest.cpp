@@ -1,0 +1,108 @@
+// Bounds of quantized files (KHR_mesh_quantization), the files in tests/data/quantized/ that
+// glTF Transform and gltfpack wrote from the float sources there (README.md): the boxes the
+// renderer culls, fits shadows and frames with come from the dequantized positions moved by
+// the nodes that carry the dequantization, never from the stored integers.
+
+#include "scenegraph/GltfLoader.h"
+#include "scenegraph/VertexBounds.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace penumbra;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kQuantized = fs::path(PENUMBRA_TEST_DATA_DIR) / "quantized";
+
+Scene load(const std::string& name) {
+    LoadReport report;
+    auto scene = loadGltf(kQuantized / name, report);
+    REQUIRE_MESSAGE(scene, report.error);
+    CHECK(report.warnings.empty());
+    scene->update(0.0);
+    return std::move(*scene);
+}
+
+void checkNear(const Aabb& actual, const Aabb& expected, double tolerance) {
+    for (int a = 0; a < 3; ++a) {
+        INFO("axis " << a);
+        CHECK(std::abs(actual.min[a] - expected.min[a]) <= tolerance);
+        CHECK(std::abs(actual.max[a] - expected.max[a]) <= tolerance);
+    }
+}
+
+// scene.gltf as make_sources.mjs builds it: the 5 x 3 ground at y = 0 spans x and z; BoxA
+// (unit cube at y 0.5) reaches y = 1; BoxB, a 0.6 cube at y 0.35 turned 45 degrees about z,
+// reaches down to 0.35 - 0.3 sqrt(2).
+Aabb sceneBox() {
+    Aabb box;
+    box.extend(glm::dvec3(-2.5, 0.35 - 0.3 * std::sqrt(2.0), -1.5));
+    box.extend(glm::dvec3(2.5, 1.0, 1.5));
+    return box;
+}
+
+// One step of glTF Transform's default 14-bit positions over the scene's largest mesh (the
+// 5-unit ground): 5 / (2^14 - 1), rounded up.
+constexpr double kPositionStep = 3.1e-4;
+
+} // namespace
+
+TEST_CASE("quantized: primitive bounds are the dequantized positions' box, not the stored "
+          "integers") {
+    for (const std::string file : {"scene-quantize.glb", "scene-meshopt.glb",
+                                   "scene-quantize-bytes.glb", "scene-gltfpack.glb"}) {
+        INFO(file);
+        const Scene scene = load(file);
+        for (const Mesh& mesh : scene.meshes)
+            for (const Primitive& p : mesh.primitives) {
+                Aabb positions;
+                for (const glm::vec3& v : p.positions)
+                    positions.extend(glm::dvec3(v));
+                CHECK(p.bounds.min == positions.min);
+                CHECK(p.bounds.max == positions.max);
+            }
+        // glTF Transform stores the positions as normalized shorts in -1..1 (the declared
+        // min/max say -32767..32767) and gltfpack as plain unsigned shorts up to 2^14 - 1; the
+        // nodes scale them back, so the scene has its source's size.
+        checkNear(scene.worldBounds(), sceneBox(), kPositionStep);
+        checkNear(exactWorldBounds(scene), sceneBox(), kPositionStep);
+    }
+    const Scene source = load("scene.gltf");
+    checkNear(source.worldBounds(), sceneBox(), 1e-6);
+}
+
+TEST_CASE("quantized: joined under one rotated node, the boxes keep their exact bounds while "
+          "the transformed box grows") {
+    const Scene source = load("pair.gltf");
+    const Scene joined = load("pair-quantize.glb");
+    // optimize joined the two boxes into one mesh placed by BoxA's node (30 degrees about y).
+    REQUIRE(joined.meshes.size() == 1);
+    // BoxA: a unit cube turned 30 degrees about y at x = -1.3 reaches 0.5 (cos 30 + sin 30)
+    // to either side; BoxB's top corner is 0.35 + 0.3 sqrt(2).
+    const double reach = 0.5 * (std::cos(M_PI / 6.0) + std::sin(M_PI / 6.0));
+    CHECK(exactWorldBounds(source).min.x == doctest::Approx(-1.3 - reach).epsilon(1e-9));
+    CHECK(exactWorldBounds(source).max.y == doctest::Approx(1.0).epsilon(1e-9));
+    checkNear(exactWorldBounds(joined), exactWorldBounds(source), 2e-4);
+    // The box of the joined mesh, turned with its node, is looser than the vertices: this is
+    // why framing uses the exact bounds (render/core/CameraView.cpp).
+    const Aabb loose = joined.worldBounds();
+    CHECK(loose.size().z > exactWorldBounds(source).size().z + 0.3);
+}
+
+TEST_CASE("quantized: instances with integer TRANSLATION, ROTATION and SCALE bound like "
+          "their float copy") {
+    const Scene floats = load("instanced.gltf");
+    const Scene integers = load("instanced-quantized.gltf");
+    // Nine boxes on a 2-unit grid, the widest 1 unit across (scale 255/255): the values are
+    // exact in both files, so the boxes agree to rounding.
+    const Aabb expected = floats.worldBounds();
+    CHECK(expected.min.x == doctest::Approx(-2.5));
+    CHECK(expected.max.z == doctest::Approx(2.4)); // scale 204/255 = 0.8 in z on the last row
+    checkNear(integers.worldBounds(), expected, 1e-6);
+    checkNear(exactWorldBounds(integers), exactWorldBounds(floats), 1e-6);
+    const Scene packed = load("instanced-gltfpack.glb");
+    checkNear(packed.worldBounds(), expected, 1e-3);
+}
