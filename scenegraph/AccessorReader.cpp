@@ -36,26 +36,39 @@ T readUnaligned(const uint8_t* p) {
     return v;
 }
 
-float readComponent(const uint8_t* p, int type, bool normalized) {
+// An integer component as glTF converts it for use: normalized: c / max, clamped at -1 for
+// signed types; otherwise the plain value.
+float dequantized(double stored, int type, bool normalized) {
+    const float v = float(stored);
+    if (!normalized)
+        return v;
     switch (ComponentType(type)) {
-    case ComponentType::Byte: {
-        const float v = float(readUnaligned<int8_t>(p));
-        return normalized ? std::max(v / 127.0f, -1.0f) : v;
+    case ComponentType::Byte:
+        return std::max(v / 127.0f, -1.0f);
+    case ComponentType::UnsignedByte:
+        return v / 255.0f;
+    case ComponentType::Short:
+        return std::max(v / 32767.0f, -1.0f);
+    case ComponentType::UnsignedShort:
+        return v / 65535.0f;
+    default: // unsigned int and float are never normalized
+        return v;
     }
-    case ComponentType::UnsignedByte: {
-        const float v = float(readUnaligned<uint8_t>(p));
-        return normalized ? v / 255.0f : v;
-    }
-    case ComponentType::Short: {
-        const float v = float(readUnaligned<int16_t>(p));
-        return normalized ? std::max(v / 32767.0f, -1.0f) : v;
-    }
-    case ComponentType::UnsignedShort: {
-        const float v = float(readUnaligned<uint16_t>(p));
-        return normalized ? v / 65535.0f : v;
-    }
+}
+
+// A component exactly as the buffer stores it.
+double storedComponent(const uint8_t* p, int type) {
+    switch (ComponentType(type)) {
+    case ComponentType::Byte:
+        return readUnaligned<int8_t>(p);
+    case ComponentType::UnsignedByte:
+        return readUnaligned<uint8_t>(p);
+    case ComponentType::Short:
+        return readUnaligned<int16_t>(p);
+    case ComponentType::UnsignedShort:
+        return readUnaligned<uint16_t>(p);
     case ComponentType::UnsignedInt:
-        return float(readUnaligned<uint32_t>(p));
+        return readUnaligned<uint32_t>(p);
     default:
         return readUnaligned<float>(p);
     }
@@ -72,20 +85,30 @@ uint32_t readIndex(const uint8_t* p, int type) {
     }
 }
 
-std::string accessorName(int index) {
-    return "accessor " + std::to_string(index);
+std::string list(const std::vector<double>& v) {
+    std::ostringstream out;
+    for (size_t i = 0; i < v.size(); ++i)
+        out << (i ? ", " : "[") << v[i];
+    out << "]";
+    return out.str();
 }
 
 } // namespace
+
+std::string AccessorReader::accessorName(int index) const {
+    return "accessor " + std::to_string(mNotes.fileIndex(index));
+}
 
 const tinygltf::Accessor& AccessorReader::accessor(int index, const std::string& where) const {
     if (index < 0 || size_t(index) >= mModel.accessors.size())
         throw LoadError(where + ": accessor " + std::to_string(index) + " does not exist (" +
                         std::to_string(mModel.accessors.size()) + " accessors)");
     const auto& a = mModel.accessors[size_t(index)];
+    if (const auto it = mNotes.unknownTypes.find(index); it != mNotes.unknownTypes.end())
+        throw LoadError(where + ": " + accessorName(index) + ": unknown type '" + it->second + "'");
     if (componentSize(a.componentType) == 0)
-        throw LoadError(accessorName(index) + ": componentType " + std::to_string(a.componentType) +
-                        " is not a glTF 2.0 type");
+        throw LoadError(where + ": " + accessorName(index) + ": componentType " +
+                        std::to_string(a.componentType) + " is not a glTF 2.0 type");
     if (tinygltf::GetNumComponentsInType(uint32_t(a.type)) <= 0)
         throw LoadError(accessorName(index) + ": unknown type " + std::to_string(a.type));
     if (a.count > mLimits.maxAccessorElements)
@@ -140,8 +163,9 @@ const uint8_t* AccessorReader::viewData(int viewIndex, size_t byteOffset, size_t
     return data.data() + view.byteOffset + byteOffset;
 }
 
-std::vector<float> AccessorReader::readFloats(int index, int expectedComponents,
-                                              const std::string& where) const {
+template <typename Out, typename Read>
+std::vector<Out> AccessorReader::readElements(int index, int expectedComponents,
+                                              const std::string& where, Read read) const {
     const auto& a = accessor(index, where);
     const std::string name = where + ": " + accessorName(index);
     const int comps = tinygltf::GetNumComponentsInType(uint32_t(a.type));
@@ -150,7 +174,7 @@ std::vector<float> AccessorReader::readFloats(int index, int expectedComponents,
                         std::to_string(expectedComponents));
     const size_t csize = componentSize(a.componentType);
     const size_t elementSize = csize * size_t(comps);
-    std::vector<float> out(a.count * size_t(comps), 0.0f);
+    std::vector<Out> out(a.count * size_t(comps), Out(0));
 
     if (a.bufferView >= 0) {
         size_t stride = 0;
@@ -158,8 +182,8 @@ std::vector<float> AccessorReader::readFloats(int index, int expectedComponents,
             viewData(a.bufferView, a.byteOffset, a.count, elementSize, &stride, name);
         for (size_t e = 0; e < a.count; ++e)
             for (int c = 0; c < comps; ++c)
-                out[e * size_t(comps) + size_t(c)] = readComponent(
-                    base + e * stride + size_t(c) * csize, a.componentType, a.normalized);
+                out[e * size_t(comps) + size_t(c)] =
+                    read(base + e * stride + size_t(c) * csize, a.componentType);
     }
 
     if (a.sparse.isSparse) {
@@ -189,41 +213,67 @@ std::vector<float> AccessorReader::readFloats(int index, int expectedComponents,
                                 std::to_string(s) + ")");
             previous = target;
             for (int c = 0; c < comps; ++c)
-                out[size_t(target) * size_t(comps) + size_t(c)] = readComponent(
-                    values + s * elementSize + size_t(c) * csize, a.componentType, a.normalized);
+                out[size_t(target) * size_t(comps) + size_t(c)] =
+                    read(values + s * elementSize + size_t(c) * csize, a.componentType);
         }
     }
     return out;
 }
 
-void AccessorReader::checkDeclaredBounds(int index, std::span<const float> values,
-                                         const std::string& where) const {
+std::vector<float> AccessorReader::readFloats(int index, int expectedComponents,
+                                              const std::string& where) const {
+    const bool normalized = accessor(index, where).normalized;
+    return readElements<float>(index, expectedComponents, where,
+                               [normalized](const uint8_t* p, int type) {
+                                   return dequantized(storedComponent(p, type), type, normalized);
+                               });
+}
+
+void AccessorReader::checkDeclaredBounds(int index, const std::string& where) const {
     const auto& a = accessor(index, where);
-    const size_t comps = size_t(tinygltf::GetNumComponentsInType(uint32_t(a.type)));
-    if (a.minValues.size() != comps || a.maxValues.size() != comps)
+    const int comps = tinygltf::GetNumComponentsInType(uint32_t(a.type));
+    if (a.minValues.size() != size_t(comps) || a.maxValues.size() != size_t(comps))
         return;
-    auto list = [](const std::vector<double>& v) {
-        std::ostringstream out;
-        for (size_t i = 0; i < v.size(); ++i)
-            out << (i ? ", " : "[") << v[i];
-        out << "]";
-        return out.str();
-    };
-    for (size_t c = 0; c < comps; ++c) {
+    const std::vector<double> values = readElements<double>(index, comps, where, storedComponent);
+    const bool exact = ComponentType(a.componentType) != ComponentType::Float;
+    const auto step = mNotes.quantizationStep.find(index);
+    const double quantization = step == mNotes.quantizationStep.end() ? 0.0 : step->second;
+    for (size_t c = 0; c < size_t(comps); ++c) {
         const double lo = a.minValues[c], hi = a.maxValues[c];
-        const double slack = 1e-5 * std::max({std::abs(lo), std::abs(hi), hi - lo});
-        for (size_t e = c; e < values.size(); e += comps) {
+        const double slack =
+            exact ? 0.0 : 1e-5 * std::max({std::abs(lo), std::abs(hi), hi - lo}) + quantization;
+        for (size_t e = c; e < values.size(); e += size_t(comps)) {
             if (values[e] >= lo - slack && values[e] <= hi + slack)
                 continue;
             std::ostringstream element;
-            for (size_t k = 0; k < comps; ++k)
+            for (size_t k = 0; k < size_t(comps); ++k)
                 element << (k ? ", " : "(") << values[e - c + k];
+            std::string allowance;
+            if (quantization > 0.0) {
+                std::ostringstream text;
+                text << " (allowing " << quantization
+                     << ", one step of the Draco quantization grid)";
+                allowance = text.str();
+            }
             throw LoadError(where + ": " + accessorName(index) + ": element " +
-                            std::to_string(e / comps) + " " + element.str() +
+                            std::to_string(e / size_t(comps)) + " " + element.str() +
                             ") is outside the declared min " + list(a.minValues) + " / max " +
-                            list(a.maxValues));
+                            list(a.maxValues) + allowance);
         }
     }
+}
+
+AccessorReader::Bounds AccessorReader::declaredBounds(int index, const std::string& where) const {
+    const auto& a = accessor(index, where);
+    const size_t comps = size_t(tinygltf::GetNumComponentsInType(uint32_t(a.type)));
+    Bounds bounds;
+    if (a.minValues.size() != comps || a.maxValues.size() != comps)
+        return bounds;
+    for (size_t c = 0; c < comps; ++c) {
+        bounds.min.push_back(dequantized(a.minValues[c], a.componentType, a.normalized));
+        bounds.max.push_back(dequantized(a.maxValues[c], a.componentType, a.normalized));
+    }
+    return bounds;
 }
 
 std::vector<uint32_t> AccessorReader::readIndices(int index, const std::string& where) const {

@@ -17,6 +17,7 @@ add_library(scenegraph
     GltfLoader.cpp
     GltfPrecheck.cpp
     ImageDecoder.cpp
+    IntegralNumbers.cpp
     InstancingImport.cpp
     LightImport.cpp
     LoadProgress.cpp

@@ -2,11 +2,20 @@
 
 #include "LoadError.h"
 
+#include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace penumbra {
+namespace {
 
-std::vector<Camera> importCameras(const tinygltf::Model& model) {
+// 179 degrees: what a yfov of pi or more is clamped to.
+constexpr double kWidestYfov = std::numbers::pi * 179.0 / 180.0;
+
+} // namespace
+
+std::vector<Camera> importCameras(const tinygltf::Model& model,
+                                  std::vector<std::string>& warnings) {
     std::vector<Camera> cameras;
     for (size_t i = 0; i < model.cameras.size(); ++i) {
         const auto& src = model.cameras[i];
@@ -30,9 +39,19 @@ std::vector<Camera> importCameras(const tinygltf::Model& model) {
             cam.znear = src.perspective.znear;
             if (src.perspective.zfar > 0.0)
                 cam.zfar = src.perspective.zfar;
-            if (!(cam.yfov > 0.0 && cam.yfov < std::numbers::pi))
+            if (!(cam.yfov > 0.0) || !std::isfinite(cam.yfov))
                 throw LoadError(where + ": yfov " + std::to_string(cam.yfov) +
-                                " is outside (0, pi)");
+                                " is not a positive number");
+            if (cam.yfov >= std::numbers::pi) {
+                // The schema only asks yfov > 0; the spec says it SHOULD be less than pi and
+                // the validator warns (CAMERA_YFOV_GEQUAL_PI). A projection needs
+                // tan(yfov / 2) finite and positive, so the view is made as wide as usable.
+                std::ostringstream text;
+                text << where << ": yfov " << cam.yfov
+                     << " is not less than pi; clamped to 179 degrees (" << kWidestYfov << ")";
+                warnings.push_back(text.str());
+                cam.yfov = kWidestYfov;
+            }
             if (!(cam.znear > 0.0) || !(cam.zfar > cam.znear))
                 throw LoadError(where + ": znear " + std::to_string(cam.znear) + " / zfar " +
                                 std::to_string(cam.zfar) + " are invalid");

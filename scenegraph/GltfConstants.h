@@ -8,6 +8,9 @@
 // (`const auto type = gltf::ComponentType(accessor.componentType);`) and compare named values.
 // A value outside the list is still representable, so a switch needs its default case.
 
+#include <cstdint>
+#include <string_view>
+
 namespace penumbra::gltf {
 
 // accessor.componentType and sparse.indices.componentType
@@ -19,6 +22,19 @@ enum class ComponentType : int {
     UnsignedInt = 5125,
     Float = 5126,
 };
+
+// One of the six component types glTF 2.0 lists.
+constexpr bool isComponentType(int64_t type) {
+    return (type >= int64_t(ComponentType::Byte) &&
+            type <= int64_t(ComponentType::UnsignedShort)) ||
+           type == int64_t(ComponentType::UnsignedInt) || type == int64_t(ComponentType::Float);
+}
+
+// accessor.type: one of the seven element types glTF 2.0 lists.
+constexpr bool isAccessorType(std::string_view type) {
+    return type == "SCALAR" || type == "VEC2" || type == "VEC3" || type == "VEC4" ||
+           type == "MAT2" || type == "MAT3" || type == "MAT4";
+}
 
 // The component types indices may have (mesh.primitive.indices, sparse.indices).
 constexpr bool isIndexType(ComponentType type) {

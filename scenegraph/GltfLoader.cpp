@@ -41,9 +41,9 @@ namespace fs = std::filesystem;
 // Our scene from tinygltf's model, one object kind after another, each kind after those it
 // refers to (a material's textures, a node's mesh); the order also decides which of several
 // errors a file reports.
-Scene importModel(const tinygltf::Model& model, const LoadOptions& options,
-                  std::vector<std::string>& warnings) {
-    const AccessorReader accessors(model, options.limits);
+Scene importModel(const tinygltf::Model& model, const AccessorNotes& notes,
+                  const LoadOptions& options, std::vector<std::string>& warnings) {
+    const AccessorReader accessors(model, options.limits, notes);
     Scene scene;
     scene.images = importImages(model);
     scene.textures = importTextures(model, scene.images.size(), warnings);
@@ -53,9 +53,10 @@ Scene importModel(const tinygltf::Model& model, const LoadOptions& options,
     scene.meshes = importMeshes(model, accessors, scene.materials, warnings, options.progress);
     if (options.progress)
         options.progress->begin(LoadStage::Finishing, 0);
-    scene.cameras = importCameras(model);
-    scene.lights = importLights(model);
-    importNodes(model, accessors, scene);
+    scene.cameras = importCameras(model, warnings);
+    ImportedLights lights = importLights(model, warnings);
+    scene.lights = std::move(lights.lights);
+    importNodes(model, accessors, lights.byFileIndex, scene);
     importAnimations(model, accessors, scene, warnings);
     scene.sceneRoots = importSceneRoots(model, scene.nodeCount());
     scene.skins = importSkins(model, accessors, scene.nodeCount());
@@ -109,8 +110,10 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
 
     tinygltf::Model model = parseWithTinygltf(input, folder, options, warnings);
     restoreAfterParse(input, model);
-    decompressMeshes(model, options.limits);
-    return importModel(model, options, warnings);
+    AccessorNotes notes;
+    notes.unknownTypes = std::move(input.unknownAccessorTypes);
+    decompressMeshes(model, options.limits, notes);
+    return importModel(model, notes, options, warnings);
 }
 
 // Runs `load`, turning every failure into report.error (prefixed with `name`) and prefixing

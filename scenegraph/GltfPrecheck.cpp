@@ -1,6 +1,8 @@
 #include "GltfPrecheck.h"
 
 #include "AssetPath.h"
+#include "GltfConstants.h"
+#include "IntegralNumbers.h"
 #include "LoadError.h"
 
 #include <nlohmann/json.hpp>
@@ -147,16 +149,30 @@ void checkBufferViews(const nlohmann::json& views, const std::vector<uint64_t>& 
     }
 }
 
-// Each accessor's count within the limit (before anything is allocated for it).
-void checkAccessors(const nlohmann::json& accessors, const LoadLimits& limits) {
+// Each accessor's count within the limit (before anything is allocated for it). An unknown
+// type or componentType is a warning, as the validator has it (VALUE_NOT_IN_LIST): such an
+// accessor is an error only if something reads it (AccessorReader).
+void checkAccessors(const nlohmann::json& accessors, const LoadLimits& limits,
+                    std::vector<std::string>& warnings) {
     for (size_t i = 0; i < accessors.size(); ++i) {
         const std::string where = "accessor " + std::to_string(i);
-        if (!accessors[i].is_object())
+        const auto& a = accessors[i];
+        if (!a.is_object())
             throw LoadError(where + " is not an object");
-        const uint64_t count = unsignedMember(accessors[i], "count", 0, where);
+        const uint64_t count = unsignedMember(a, "count", 0, where);
         if (count > limits.maxAccessorElements)
             throw LoadError(where + ": count " + std::to_string(count) + " exceeds the limit of " +
                             std::to_string(limits.maxAccessorElements));
+        if (const auto type = a.find("type");
+            type != a.end() && type->is_string() && !gltf::isAccessorType(type->get<std::string>()))
+            warnings.push_back(where + ": unknown type '" + type->get<std::string>() +
+                               "' (ignored while nothing reads the accessor)");
+        if (const auto type = a.find("componentType"); type != a.end() &&
+                                                       type->is_number_integer() &&
+                                                       !gltf::isComponentType(type->get<int64_t>()))
+            warnings.push_back(where + ": unknown componentType " +
+                               std::to_string(type->get<int64_t>()) +
+                               " (ignored while nothing reads the accessor)");
     }
 }
 
@@ -184,6 +200,7 @@ void checkImages(const nlohmann::json& images, size_t viewCount) {
 nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const LoadLimits& limits,
                             std::vector<std::string>& warnings) {
     nlohmann::json doc = parseJson(text);
+    integralFloatsToIntegers(doc);
     checkAssetAndExtensions(doc, warnings);
     const auto& nodes = topArray(doc, "nodes");
     if (nodes.size() > limits.maxNodes)
@@ -192,7 +209,7 @@ nlohmann::json precheckJson(std::string_view text, const GlbChunks* glb, const L
     const std::vector<uint64_t> bufferLengths = checkBuffers(topArray(doc, "buffers"), glb, limits);
     const auto& views = topArray(doc, "bufferViews");
     checkBufferViews(views, bufferLengths);
-    checkAccessors(topArray(doc, "accessors"), limits);
+    checkAccessors(topArray(doc, "accessors"), limits, warnings);
     checkImages(topArray(doc, "images"), views.size());
     return doc;
 }

@@ -7,8 +7,8 @@
 
 namespace penumbra {
 
-std::vector<Light> importLights(const tinygltf::Model& model) {
-    std::vector<Light> lights;
+ImportedLights importLights(const tinygltf::Model& model, std::vector<std::string>& warnings) {
+    ImportedLights imported;
     for (size_t i = 0; i < model.lights.size(); ++i) {
         const auto& src = model.lights[i];
         const std::string where = indexed("light", i);
@@ -20,8 +20,13 @@ std::vector<Light> importLights(const tinygltf::Model& model) {
             light.type = LightType::Point;
         else if (src.type == "spot")
             light.type = LightType::Spot;
-        else
-            throw LoadError(where + ": unknown type '" + src.type + "'");
+        else {
+            warnings.push_back(where + ": unknown type '" + src.type +
+                               "' (KHR_lights_punctual defines directional, point and spot); "
+                               "the light is ignored");
+            imported.byFileIndex.push_back(LightId::invalid());
+            continue;
+        }
         if (src.color.size() == 3)
             light.color = {src.color[0], src.color[1], src.color[2]};
         light.intensity = float(src.intensity);
@@ -38,9 +43,10 @@ std::vector<Light> importLights(const tinygltf::Model& model) {
                             std::to_string(light.innerConeAngle) + " / outer " +
                             std::to_string(light.outerConeAngle) +
                             " must satisfy 0 <= inner <= outer <= pi/2");
-        lights.push_back(light);
+        imported.byFileIndex.push_back(LightId{imported.lights.size()});
+        imported.lights.push_back(light);
     }
-    return lights;
+    return imported;
 }
 
 } // namespace penumbra

@@ -4,11 +4,13 @@
 #include "GltfConstants.h"
 #include "LoadError.h"
 
+#include <draco/attributes/attribute_quantization_transform.h>
 #include <draco/compression/decode.h>
 #include <meshoptimizer.h>
 
 #include <cstring>
-#include <set>
+#include <map>
+#include <memory>
 #include <span>
 
 namespace penumbra {
@@ -51,10 +53,18 @@ std::span<const uint8_t> bufferRange(const tinygltf::Model& model, int64_t buffe
     return {data.data() + offset, size_t(length)};
 }
 
+// FNV-1a, 64 bits: a cheap hash to find equal decoded data.
+uint64_t fnv1a(std::span<const uint8_t> bytes) {
+    uint64_t hash = 0xcbf29ce484222325ull;
+    for (uint8_t b : bytes)
+        hash = (hash ^ b) * 0x100000001b3ull;
+    return hash;
+}
+
 class Decompressor {
 public:
-    Decompressor(tinygltf::Model& model, const LoadLimits& limits)
-        : mModel(model), mLimits(limits) {}
+    Decompressor(tinygltf::Model& model, const LoadLimits& limits, AccessorNotes& notes)
+        : mModel(model), mLimits(limits), mNotes(notes) {}
 
     void run() {
         for (size_t v = 0; v < mModel.bufferViews.size(); ++v)
@@ -213,6 +223,9 @@ private:
         draco::DecoderBuffer buffer;
         buffer.Init(reinterpret_cast<const char*>(source.data()), source.size());
         draco::Decoder decoder;
+        // POSITION stays quantized so that its grid (bits and range) can be read; dequantized
+        // below with the decoder's own transform (dequantizedValues).
+        decoder.SetSkipAttributeTransform(draco::GeometryAttribute::POSITION);
         std::unique_ptr<draco::PointCloud> cloud;
         const draco::Mesh* mesh = nullptr;
         if (triangles) {
@@ -246,28 +259,63 @@ private:
             if (!att)
                 throw LoadError(w + ": the Draco stream has no attribute with id " +
                                 std::to_string(id));
-            writeAttribute(it->second, *att, points, w);
+            double step = 0.0;
+            std::vector<uint8_t> data = attributeData(it->second, *att, points, step, w);
+            it->second = place(it->second, std::move(data), step);
         }
         if (prim.indices >= 0) {
             if (!mesh)
                 throw LoadError(where + ": a point cloud has no indices");
-            writeIndices(prim.indices, *mesh, where + " indices");
+            std::vector<uint8_t> data = indexData(prim.indices, *mesh, where + " indices");
+            prim.indices = place(prim.indices, std::move(data), 0.0);
         }
     }
 
-    tinygltf::Accessor& decodedAccessor(int index, size_t count, const std::string& where) {
+    // The declaration of accessor `index`, checked to describe `count` decoded elements.
+    const tinygltf::Accessor& declared(int index, size_t count, const std::string& where) const {
         if (index < 0 || size_t(index) >= mModel.accessors.size())
             throw LoadError(where + ": accessor " + std::to_string(index) + " does not exist");
-        if (!mDracoAccessors.insert(index).second)
-            throw LoadError(where + ": accessor " + std::to_string(index) +
-                            " is decoded by two Draco primitives");
-        auto& a = mModel.accessors[size_t(index)];
+        const auto& a = mModel.accessors[size_t(index)];
         if (a.count != count)
             throw LoadError(where + ": accessor " + std::to_string(index) + " has count " +
                             std::to_string(a.count) + ", the Draco stream decodes " +
                             std::to_string(count));
-        a.sparse.isSparse = false; // the decoded data is the whole accessor
         return a;
+    }
+
+    // Where a primitive's decoded data for accessor `index` goes; returns the accessor the
+    // primitive reads from now on. KHR_draco_mesh_compression: a primitive's accessors hold
+    // what that primitive's stream decodes. The first primitive to decode an accessor fills
+    // it; a later one that decodes the same bytes shares them; one that decodes other bytes
+    // gets its own copy of the accessor (glTF Transform merges accessors of equal values, e.g.
+    // BoxVertexColors' POSITION and COLOR_0, which Draco then quantizes with different bits).
+    int place(int index, std::vector<uint8_t> data, double step) {
+        // Looked up by a hash of the bytes, so that a file with many primitives sharing one
+        // accessor costs one comparison each, not one per earlier primitive.
+        std::multimap<uint64_t, int>& holders = mDracoHolders[index];
+        const uint64_t hash = fnv1a(data);
+        for (auto [it, end] = holders.equal_range(hash); it != end; ++it) {
+            const auto& a = mModel.accessors[size_t(it->second)];
+            const auto& held =
+                mModel.buffers[size_t(mModel.bufferViews[size_t(a.bufferView)].buffer)];
+            if (held.data == data) {
+                mDecodedBytes -= data.size(); // not kept
+                return it->second;
+            }
+        }
+        int target = index;
+        if (!holders.empty()) {
+            mModel.accessors.push_back(mModel.accessors[size_t(index)]);
+            target = int(mModel.accessors.size() - 1);
+            mNotes.copyOf[target] = index;
+        }
+        auto& a = mModel.accessors[size_t(target)];
+        a.sparse.isSparse = false; // the decoded data is the whole accessor
+        attach(a, std::move(data));
+        if (step > 0.0)
+            mNotes.quantizationStep[target] = step;
+        holders.emplace(hash, target);
+        return target;
     }
 
     void attach(tinygltf::Accessor& a, std::vector<uint8_t> data) {
@@ -279,22 +327,49 @@ private:
         a.byteOffset = 0;
     }
 
+    // Point p's value is values[mapping.mapped_index(p)] (the same attribute unless the loader
+    // dequantized it into a copy, which keeps the original's value order).
     template <typename T>
-    void convert(const draco::PointAttribute& att, size_t points, int comps, uint8_t* out,
-                 const std::string& where) {
+    void convert(const draco::PointAttribute& mapping, const draco::PointAttribute& values,
+                 size_t points, int comps, uint8_t* out, const std::string& where) {
         T value[16];
         for (size_t p = 0; p < points; ++p) {
-            const draco::AttributeValueIndex v = att.mapped_index(draco::PointIndex(uint32_t(p)));
-            if (!att.ConvertValue<T>(v, int8_t(comps), value))
+            const draco::AttributeValueIndex v =
+                mapping.mapped_index(draco::PointIndex(uint32_t(p)));
+            if (!values.ConvertValue<T>(v, int8_t(comps), value))
                 throw LoadError(where + ": value " + std::to_string(p) +
                                 " cannot be converted to the accessor's type");
             std::memcpy(out + p * sizeof(T) * size_t(comps), value, sizeof(T) * size_t(comps));
         }
     }
 
-    void writeAttribute(int index, const draco::PointAttribute& att, size_t points,
-                        const std::string& where) {
-        tinygltf::Accessor& a = decodedAccessor(index, points, where);
+    // A quantized attribute (the decoder left it so) as floats, by the same transform the
+    // decoder applies, with `step` set to one grid step; null for any other attribute.
+    static std::unique_ptr<draco::PointAttribute>
+    dequantizedValues(const draco::PointAttribute& att, double& step, const std::string& where) {
+        const draco::AttributeTransformData* transform = att.GetAttributeTransformData();
+        if (!transform || transform->transform_type() != draco::ATTRIBUTE_QUANTIZATION_TRANSFORM)
+            return nullptr;
+        draco::AttributeQuantizationTransform quantization;
+        if (!quantization.InitFromAttribute(att) || quantization.quantization_bits() < 1 ||
+            quantization.quantization_bits() > 30) // libdraco's own limits
+            throw LoadError(where + ": the Draco attribute's quantization does not decode");
+        auto floats = std::make_unique<draco::PointAttribute>();
+        floats->Init(att.attribute_type(), att.num_components(), draco::DT_FLOAT32, false,
+                     att.size());
+        if (!quantization.InverseTransformAttribute(att, floats.get()))
+            throw LoadError(where + ": the Draco attribute's quantization does not decode (" +
+                            std::to_string(quantization.quantization_bits()) + " bits)");
+        step = double(quantization.range()) /
+               double((uint64_t(1) << quantization.quantization_bits()) - 1);
+        return floats;
+    }
+
+    // Accessor `index`'s bytes decoded from `att`, tightly packed; `step`: the attribute's
+    // quantization step (0 when it was not quantized).
+    std::vector<uint8_t> attributeData(int index, const draco::PointAttribute& att, size_t points,
+                                       double& step, const std::string& where) {
+        const tinygltf::Accessor& a = declared(index, points, where);
         const int comps = tinygltf::GetNumComponentsInType(uint32_t(a.type));
         const int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
         if (comps <= 0 || comps > 16 || csize <= 0)
@@ -304,40 +379,42 @@ private:
             throw LoadError(where + ": the Draco attribute has " +
                             std::to_string(int(att.num_components())) + " components, accessor " +
                             std::to_string(index) + " has " + std::to_string(comps));
+        const std::unique_ptr<draco::PointAttribute> floats = dequantizedValues(att, step, where);
+        const draco::PointAttribute& values = floats ? *floats : att;
         std::vector<uint8_t> data = allocate(points * size_t(comps) * size_t(csize), where);
         switch (ComponentType(a.componentType)) {
         case ComponentType::Byte:
-            convert<int8_t>(att, points, comps, data.data(), where);
+            convert<int8_t>(att, values, points, comps, data.data(), where);
             break;
         case ComponentType::UnsignedByte:
-            convert<uint8_t>(att, points, comps, data.data(), where);
+            convert<uint8_t>(att, values, points, comps, data.data(), where);
             break;
         case ComponentType::Short:
-            convert<int16_t>(att, points, comps, data.data(), where);
+            convert<int16_t>(att, values, points, comps, data.data(), where);
             break;
         case ComponentType::UnsignedShort:
-            convert<uint16_t>(att, points, comps, data.data(), where);
+            convert<uint16_t>(att, values, points, comps, data.data(), where);
             break;
         case ComponentType::UnsignedInt:
-            convert<uint32_t>(att, points, comps, data.data(), where);
+            convert<uint32_t>(att, values, points, comps, data.data(), where);
             break;
         case ComponentType::Float:
-            convert<float>(att, points, comps, data.data(), where);
+            convert<float>(att, values, points, comps, data.data(), where);
             break;
         default:
             throw LoadError(where + ": componentType " + std::to_string(a.componentType) +
                             " is not a glTF 2.0 type");
         }
-        attach(a, std::move(data));
+        return data;
     }
 
-    void writeIndices(int index, const draco::Mesh& mesh, const std::string& where) {
+    std::vector<uint8_t> indexData(int index, const draco::Mesh& mesh, const std::string& where) {
         const size_t count = size_t(mesh.num_faces()) * 3;
         if (count > mLimits.maxAccessorElements)
             throw LoadError(where + ": " + std::to_string(count) +
                             " decoded indices exceed the limit of " +
                             std::to_string(mLimits.maxAccessorElements));
-        tinygltf::Accessor& a = decodedAccessor(index, count, where);
+        const tinygltf::Accessor& a = declared(index, count, where);
         const int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
         if (!gltf::isIndexType(ComponentType(a.componentType)))
             throw LoadError(where + ": componentType " + std::to_string(a.componentType) +
@@ -356,19 +433,22 @@ private:
                             size_t(csize)); // little-endian: the low bytes come first
             }
         }
-        attach(a, std::move(data));
+        return data;
     }
 
     tinygltf::Model& mModel;
     const LoadLimits& mLimits;
+    AccessorNotes& mNotes;
     size_t mDecodedBytes = 0;
-    std::set<int> mDracoAccessors;
+    // By file accessor: the accessors holding a Draco decoding of it (itself, then copies),
+    // by a hash of their bytes.
+    std::map<int, std::multimap<uint64_t, int>> mDracoHolders;
 };
 
 } // namespace
 
-void decompressMeshes(tinygltf::Model& model, const LoadLimits& limits) {
-    Decompressor(model, limits).run();
+void decompressMeshes(tinygltf::Model& model, const LoadLimits& limits, AccessorNotes& notes) {
+    Decompressor(model, limits, notes).run();
 }
 
 } // namespace penumbra

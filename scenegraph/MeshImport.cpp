@@ -97,8 +97,7 @@ private:
                 !std::isfinite(p.positions[v].z))
                 throw LoadError(where + " POSITION: vertex " + std::to_string(v) +
                                 " is not finite");
-        mAccessors.checkDeclaredBounds(
-            pos->second, {&p.positions.data()->x, p.positions.size() * 3}, where + " POSITION");
+        mAccessors.checkDeclaredBounds(pos->second, where + " POSITION");
         const size_t n = p.positions.size();
         p.normals = readAttribute<glm::vec3>(src.attributes, "NORMAL", n, where);
         p.tangents = readAttribute<glm::vec4>(src.attributes, "TANGENT", n, where);
@@ -153,10 +152,13 @@ private:
             p.targets.push_back(std::move(target));
         }
 
-        const auto& accessor = mModel.accessors[size_t(pos->second)];
-        if (accessor.minValues.size() == 3 && accessor.maxValues.size() == 3) {
-            p.bounds.min = {accessor.minValues[0], accessor.minValues[1], accessor.minValues[2]};
-            p.bounds.max = {accessor.maxValues[0], accessor.maxValues[1], accessor.maxValues[2]};
+        // Normalized integer positions declare their bounds as stored integers: the box is
+        // those converted as the positions are.
+        const AccessorReader::Bounds declared =
+            mAccessors.declaredBounds(pos->second, where + " POSITION");
+        if (declared.min.size() == 3) {
+            p.bounds.min = {declared.min[0], declared.min[1], declared.min[2]};
+            p.bounds.max = {declared.max[0], declared.max[1], declared.max[2]};
         } else {
             for (const auto& v : p.positions)
                 p.bounds.extend(glm::dvec3(v));

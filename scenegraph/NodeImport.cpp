@@ -18,7 +18,8 @@ bool allFinite(const std::vector<double>& values) {
 
 // Node `src` as `where` names it, its references checked against what `scene` already holds.
 Node convertNode(const tinygltf::Node& src, const std::string& where, const tinygltf::Model& model,
-                 const Scene& scene, const AccessorReader& accessors) {
+                 const Scene& scene, const AccessorReader& accessors,
+                 const std::vector<LightId>& lightByFileIndex) {
     Node node;
     node.name = src.name;
     if (src.matrix.size() == 16) {
@@ -60,9 +61,9 @@ Node convertNode(const tinygltf::Node& src, const std::string& where, const tiny
         node.camera = CameraId{uint32_t(src.camera)};
     if (const auto* ext = extensionValue(src.extensions, "KHR_lights_punctual")) {
         const int light = int(numberOr(*ext, "light", -1));
-        checkRef(light, scene.lights.size(), "light");
+        checkRef(light, lightByFileIndex.size(), "light");
         if (light >= 0)
-            node.light = LightId{uint32_t(light)};
+            node.light = lightByFileIndex[size_t(light)]; // invalid for an ignored light
     }
     node.weights.assign(src.weights.begin(), src.weights.end());
     if (node.weights.empty() && node.mesh.valid())
@@ -93,9 +94,11 @@ void linkChildren(const tinygltf::Model& model, Scene& scene) {
 
 } // namespace
 
-void importNodes(const tinygltf::Model& model, const AccessorReader& accessors, Scene& scene) {
+void importNodes(const tinygltf::Model& model, const AccessorReader& accessors,
+                 const std::vector<LightId>& lightByFileIndex, Scene& scene) {
     for (size_t i = 0; i < model.nodes.size(); ++i)
-        scene.addNode(convertNode(model.nodes[i], indexed("node", i), model, scene, accessors));
+        scene.addNode(convertNode(model.nodes[i], indexed("node", i), model, scene, accessors,
+                                  lightByFileIndex));
     linkChildren(model, scene);
 }
 

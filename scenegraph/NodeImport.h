@@ -12,10 +12,12 @@
 namespace penumbra {
 
 // Adds every node of the model to `scene` (whose meshes, cameras and lights are already
-// imported) and links the children lists. Throws LoadError naming the node for a non-finite
+// imported; `lightByFileIndex` maps the file's light indices to the scene's, see
+// ImportedLights) and links the children lists. Throws LoadError naming the node for a non-finite
 // or zero-quaternion transform, a mesh, skin, camera, light or child that does not exist, or a
 // node with two parents.
-void importNodes(const tinygltf::Model& model, const AccessorReader& accessors, Scene& scene);
+void importNodes(const tinygltf::Model& model, const AccessorReader& accessors,
+                 const std::vector<LightId>& lightByFileIndex, Scene& scene);
 
 // Every glTF scene of the model; throws LoadError for a listed node at or beyond `nodeCount`.
 [[nodiscard]] std::vector<SceneRoots> importSceneRoots(const tinygltf::Model& model,

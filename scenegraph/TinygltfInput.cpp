@@ -1,6 +1,7 @@
 #include "TinygltfInput.h"
 
 #include "DataUri.h"
+#include "GltfConstants.h"
 #include "LoadError.h"
 
 namespace penumbra {
@@ -103,6 +104,17 @@ TinygltfInput prepareTinygltfInput(nlohmann::json doc, const GlbChunks* glb,
             }
         }
     }
+    if (auto accessors = doc.find("accessors"); accessors != doc.end()) {
+        for (size_t i = 0; i < accessors->size(); ++i) {
+            auto& a = (*accessors)[i];
+            const auto type = a.find("type"); // precheckJson checked that `a` is an object
+            if (type == a.end() || !type->is_string() ||
+                gltf::isAccessorType(type->get_ref<const std::string&>()))
+                continue;
+            input.unknownAccessorTypes[int(i)] = type->get<std::string>();
+            *type = "SCALAR";
+        }
+    }
     input.json = doc.dump();
     return input;
 }
@@ -117,6 +129,9 @@ void restoreAfterParse(TinygltfInput& input, tinygltf::Model& model) {
     for (size_t i = 0; i < input.imageUri.size() && i < model.images.size(); ++i)
         if (input.imageUri[i])
             model.images[i].uri = *input.imageUri[i];
+    for (const auto& [index, name] : input.unknownAccessorTypes)
+        if (size_t(index) < model.accessors.size())
+            model.accessors[size_t(index)].type = -1; // no components: unreadable
     for (const auto& ix : input.indices)
         if (ix.mesh < model.meshes.size() && ix.primitive < model.meshes[ix.mesh].primitives.size())
             model.meshes[ix.mesh].primitives[ix.primitive].indices = ix.accessor;

@@ -6,7 +6,9 @@
 // So the loader parses the JSON itself, resolves those buffers and data URIs, and hands
 // tinygltf a rewritten JSON in which they are names that the loader's file callbacks answer
 // (`penumbra:resource/...`, a scheme no real URI may use: uriRefusal() refuses schemes), and
-// the primitives' "indices" are taken out and put back after parsing.
+// the primitives' "indices" are taken out and put back after parsing. An accessor whose type is
+// not a glTF 2.0 type (valid while nothing reads it) is handed over as SCALAR and its type set
+// to -1 after parsing.
 
 #include "GlbContainer.h"
 #include "GltfLoader.h"
@@ -36,6 +38,7 @@ struct TinygltfInput {
         int accessor;
     };
     std::vector<PrimitiveIndices> indices;
+    std::map<int, std::string> unknownAccessorTypes; // by accessor: the file's type
 };
 
 // The resource name a callback sees for `name` (folder/name), or "" when `path` is no resource.

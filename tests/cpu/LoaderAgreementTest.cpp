@@ -1,14 +1,18 @@
 // The loader against the glTF-Validator's rules: every file the spec allows loads (a buffer
 // without a uri, accessors without a bufferView, data URIs of any media type or percent-encoded,
-// trailing bytes after a GLB, a BOM in a .gltf), and the errors a renderer must catch before
+// trailing bytes after a GLB, a BOM in a .gltf, integers written as 3.0, unknown light types,
+// a yfov of pi or more, unused accessors of unknown types, normalized positions on their
+// min/max, sparse accessors wherever accessors go), and the errors a renderer must catch before
 // it draws are refused with an exact message (unresolved references, out-of-bounds POSITION
-// data, invalid byteStride, GLB chunk errors, a BOM in a GLB).
+// data, invalid byteStride, GLB chunk errors, a BOM in a GLB). The files of tests/data/valid
+// are valid by the validator (their README says what each holds).
 
 #include "scenegraph/GltfLoader.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -217,6 +221,9 @@ TEST_CASE("bad files from the validator's error list give their exact message") 
         {"position_outside_bounds.gltf",
          "mesh 0 primitive 0 POSITION: accessor 0: element 1 (1, 0, 0) is outside the "
          "declared min [0, 0, 0] / max [0.5, 1, 0]"},
+        {"normalized_outside_bounds.gltf", // min/max bound the stored integers, exactly
+         "mesh 0 primitive 0 POSITION: accessor 0: element 2 (0, 16385, 0) is outside the "
+         "declared min [0, 0, 0] / max [16384, 16384, 0]"},
         {"stride_not_multiple_of_4.gltf", "bufferView 0: byteStride 14 is not a multiple of 4"},
         {"stride_too_large.gltf", "bufferView 0: byteStride 256 is outside 4..252"},
     };
@@ -283,4 +290,145 @@ TEST_CASE("every index must resolve: one message for each kind of reference") {
         CHECK_FALSE(l.scene);
         CHECK(l.report.error == std::string("variant.gltf: ") + c.message);
     }
+}
+
+namespace {
+// tests/data/valid/<name>, loaded; REQUIREs that it loads.
+Loaded loadValid(const std::string& name) {
+    Loaded l;
+    l.scene = loadGltf(kData / "valid" / name, l.report);
+    REQUIRE_MESSAGE(l.scene, l.report.error);
+    return l;
+}
+json validJson(const std::string& name) {
+    return json::parse(readText(kData / "valid" / name));
+}
+} // namespace
+
+TEST_CASE("integers written with a fraction or an exponent load like integers") {
+    // "count": 3.0, "componentType": 5.123e3, "byteOffset": 3.6e1, ...: JSON has one number
+    // type, and the validator takes an integral value wherever glTF wants an integer.
+    const Loaded l = loadValid("integral_floats.gltf");
+    CHECK(l.report.warnings.empty());
+    const Primitive& p = l.scene->meshes[0].primitives[0];
+    CHECK(p.positions == std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    CHECK(p.indices == std::vector<uint32_t>{0, 1, 2});
+    CHECK(l.scene->node(NodeId{0u}).mesh == MeshId{0u});
+
+    json doc = validJson("integral_floats.gltf"); // a fraction is still not an integer
+    doc["buffers"][0]["byteLength"] = 44.5;
+    CHECK(loadJson(doc).report.error == "variant.gltf: buffer 0: byteLength is not an integer");
+    doc = validJson("integral_floats.gltf");
+    doc["meshes"][0]["primitives"][0]["indices"] = 1.5;
+    CHECK(loadJson(doc).report.error ==
+          "variant.gltf: mesh 0 primitive 0 indices: accessor index 1.5 is not an integer");
+}
+
+TEST_CASE("a light of a type KHR_lights_punctual does not define is ignored with a warning") {
+    const Loaded l = loadValid("light_unknown_type.gltf");
+    REQUIRE(l.report.warnings.size() == 1);
+    CHECK(l.report.warnings[0] ==
+          "light_unknown_type.gltf: light 1: unknown type 'area' (KHR_lights_punctual defines "
+          "directional, point and spot); the light is ignored");
+    const Scene& scene = *l.scene;
+    REQUIRE(scene.lights.size() == 2); // bulb and torch; the panel is gone
+    CHECK(scene.lights[0].name == "bulb");
+    CHECK(scene.lights[0].type == LightType::Point);
+    CHECK(scene.lights[0].intensity == 2.0f);
+    CHECK(scene.lights[1].name == "torch");
+    CHECK(scene.lights[1].type == LightType::Spot);
+    CHECK(scene.lights[1].outerConeAngle == 0.5f);
+    CHECK(scene.node(NodeId{1u}).light == LightId{0u});
+    CHECK_FALSE(scene.node(NodeId{2u}).light.valid()); // the panel's node carries nothing
+    CHECK(scene.node(NodeId{3u}).light == LightId{1u});
+}
+
+TEST_CASE("a perspective yfov of pi or more is clamped to 179 degrees with a warning") {
+    const Loaded l = loadValid("camera_yfov_pi.gltf");
+    REQUIRE(l.report.warnings.size() == 1); // the validator's CAMERA_YFOV_GEQUAL_PI
+    CHECK(l.report.warnings[0] == "camera_yfov_pi.gltf: camera 0: yfov 3.5 is not less than pi; "
+                                  "clamped to 179 degrees (3.12414)");
+    REQUIRE(l.scene->cameras.size() == 3);
+    CHECK(l.scene->cameras[0].yfov == doctest::Approx(179.0 / 180.0 * 3.14159265358979));
+    CHECK(l.scene->cameras[1].yfov == 3.14159265358979); // just under pi: kept
+    CHECK(l.scene->cameras[2].yfov == 3.1);
+    const glm::dmat4 projection = l.scene->cameras[0].projection(1.0);
+    CHECK(projection[1][1] ==
+          doctest::Approx(1.0 / std::tan(0.5 * 179.0 / 180.0 * 3.14159265358979)));
+
+    json doc = validJson("camera_yfov_pi.gltf"); // the schema's exclusiveMinimum 0: an error
+    doc["cameras"][0]["perspective"]["yfov"] = 0;
+    CHECK(loadJson(doc).report.error ==
+          "variant.gltf: camera 0: yfov 0.000000 is not a positive number");
+}
+
+TEST_CASE(
+    "unused accessors of an unknown type or componentType are warnings and reading one fails") {
+    const Loaded l = loadValid("accessor_unknown_type.gltf");
+    REQUIRE(l.report.warnings.size() == 2); // the validator's two VALUE_NOT_IN_LIST warnings
+    CHECK(l.report.warnings[0] == "accessor_unknown_type.gltf: accessor 1: unknown type 'VEC5' "
+                                  "(ignored while nothing reads the accessor)");
+    CHECK(l.report.warnings[1] == "accessor_unknown_type.gltf: accessor 2: unknown componentType "
+                                  "5130 (ignored while nothing reads the accessor)");
+    CHECK(l.scene->triangleCount() == 1);
+
+    json doc = validJson("accessor_unknown_type.gltf");
+    doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 1;
+    CHECK(loadJson(doc).report.error ==
+          "variant.gltf: mesh 0 primitive 0 POSITION: accessor 1: unknown type 'VEC5'");
+    doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 2;
+    CHECK(loadJson(doc).report.error ==
+          "variant.gltf: mesh 0 primitive 0 POSITION: accessor 2: componentType 5130 is not a "
+          "glTF 2.0 type");
+}
+
+TEST_CASE("normalized positions: min/max bound the stored integers and the box is converted") {
+    // glTF 2.0, 3.6.2.5: min/max are the stored values; `normalized` does not apply to them.
+    const Loaded l = loadValid("normalized_bounds.gltf");
+    CHECK(l.report.warnings.empty());
+    const Primitive& shorts = l.scene->meshes[0].primitives[0];
+    // Element 1 on min x (-32767 -> -1), element 2 on max x (32767 -> 1), element 3 on max y.
+    CHECK(shorts.positions == std::vector<glm::vec3>{{0, 0, 0},
+                                                     {-1, 16384 / 32767.0f, 0},
+                                                     {1, -16384 / 32767.0f, 100 / 32767.0f},
+                                                     {0, 1, -100 / 32767.0f}});
+    CHECK(shorts.bounds.min ==
+          glm::dvec3(-1.0, double(-16384 / 32767.0f), double(-100 / 32767.0f)));
+    CHECK(shorts.bounds.max == glm::dvec3(1.0, 1.0, double(100 / 32767.0f)));
+    // Unsigned bytes; element 3 is a sparse substitution lying on max y and z.
+    const Primitive& bytes = l.scene->meshes[0].primitives[1];
+    CHECK(bytes.positions == std::vector<glm::vec3>{{0, 0, 0},
+                                                    {1, 0, 0},
+                                                    {0, 128 / 255.0f, 0},
+                                                    {51 / 255.0f, 200 / 255.0f, 64 / 255.0f}});
+    CHECK(bytes.bounds.min == glm::dvec3(0.0));
+    CHECK(bytes.bounds.max == glm::dvec3(1.0, double(200 / 255.0f), double(64 / 255.0f)));
+
+    json doc = validJson("normalized_bounds.gltf"); // the sparse value one past max z
+    doc["accessors"][2]["max"][2] = 63;
+    CHECK(loadJson(doc).report.error ==
+          "variant.gltf: mesh 0 primitive 1 POSITION: accessor 2: element 3 (51, 200, 64) is "
+          "outside the declared min [0, 0, 0] / max [255, 200, 63]");
+}
+
+TEST_CASE("sparse accessors in morph targets, animation samplers and instancing") {
+    const Loaded l = loadValid("sparse_everywhere.gltf");
+    CHECK(l.report.warnings.empty());
+    const Scene& scene = *l.scene;
+    const Primitive& p = scene.meshes[0].primitives[0];
+    REQUIRE(p.targets.size() == 2);
+    // Target 0 has no bufferView (sparse on zeros), target 1 a bufferView of zeros.
+    CHECK(p.targets[0].positions ==
+          std::vector<glm::vec3>{{0, 0, 0}, {0, 0, 0}, {0, 0, 0.5f}, {0, 0, 0}});
+    CHECK(p.targets[1].positions ==
+          std::vector<glm::vec3>{{0.25f, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, -0.25f, 0}});
+    REQUIRE(scene.animations.size() == 1);
+    const AnimationSampler& sampler = scene.animations[0].samplers[0];
+    CHECK(sampler.times == std::vector<float>{0, 1, 2});
+    CHECK(sampler.values == std::vector<float>{0, 0, 1, 0.5f, 0, 1});
+    const std::vector<glm::dmat4>& instances = scene.node(NodeId{1u}).instances;
+    REQUIRE(instances.size() == 3);
+    CHECK(glm::dvec3(instances[0][3]) == glm::dvec3(2, 0, 0));
+    CHECK(glm::dvec3(instances[1][3]) == glm::dvec3(0, 3, 0));
+    CHECK(glm::dvec3(instances[2][3]) == glm::dvec3(2, 0, 0));
 }
