@@ -13,6 +13,7 @@ add_library(scenegraph
     AccessorReader.cpp
     AssetPath.cpp
     DataUri.cpp
+    DracoBoundedDecode.cpp
     GlbContainer.cpp
     GltfLoader.cpp
     GltfPrecheck.cpp

@@ -1,12 +1,14 @@
 #include "MeshDecompression.h"
 
+#include "DracoBoundedDecode.h"
 #include "ExtensionValues.h"
 #include "GltfConstants.h"
 #include "LoadError.h"
 
-#include <draco/compression/decode.h>
+#include <draco/mesh/mesh.h>
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <cstring>
 #include <set>
 #include <span>
@@ -140,6 +142,15 @@ private:
                             " is not supported (the meshoptimizer 0.18 decoder reads version 0; "
                             "version 1 needs 0.23 or later)");
 
+        // The stream must be long enough for `count` before the output exists: with this a
+        // file cannot make the loader allocate more than 64 x its meshopt streams' bytes
+        // (plus what a bufferView declares past count * byteStride).
+        const size_t minimum = minimumStreamBytes(mode, size_t(count), size_t(stride));
+        if (source.size() < minimum)
+            throw LoadError(where + ": the compressed stream (" + std::to_string(source.size()) +
+                            " bytes) is too short for count " + std::to_string(count) + " (" +
+                            mode + " needs at least " + std::to_string(minimum) + " bytes)");
+
         // The view's byteLength, zero-padded past count * byteStride, so accessors see the
         // view exactly as declared.
         std::vector<uint8_t> decoded = allocate(view.byteLength, where);
@@ -166,6 +177,26 @@ private:
             meshopt_decodeFilterExp(decoded.data(), size_t(count), size_t(stride));
         view.buffer = addBuffer(std::move(decoded));
         view.byteOffset = 0;
+    }
+
+    // The shortest stream meshoptimizer 0.18 decodes for `count` elements of `stride` bytes.
+    // TRIANGLES and INDICES: the decoders' own first check (a header byte, one byte per
+    // triangle or index, a 16- or 4-byte tail). ATTRIBUTES (vertex codec 0): a header byte,
+    // per block of vertices and per byte of the stride one 2-bit header per group of 16
+    // vertices, and the tail (the last vertex, at least 32 bytes).
+    static size_t minimumStreamBytes(const std::string& mode, size_t count, size_t stride) {
+        if (mode == "TRIANGLES")
+            return 1 + count / 3 + 16;
+        if (mode == "INDICES")
+            return 1 + count + 4;
+        const size_t blockSize = std::min<size_t>((8192 / stride) & ~size_t(15), 256);
+        const auto headerBytes = [](size_t vertices) {
+            const size_t groups = (vertices + 15) / 16;
+            return (groups + 3) / 4;
+        };
+        const size_t blocks = count / blockSize * headerBytes(blockSize) +
+                              (count % blockSize ? headerBytes(count % blockSize) : 0);
+        return 1 + blocks * stride + std::max<size_t>(stride, 32);
     }
 
     // The strides meshoptimizer's filters accept (it asserts on others).
@@ -210,32 +241,17 @@ private:
         if (!triangles && gltf::Mode(prim.mode) != gltf::Mode::Points)
             throw LoadError(where + ": mode " + std::to_string(prim.mode) +
                             " cannot be Draco-compressed (only triangles and points)");
-        draco::DecoderBuffer buffer;
-        buffer.Init(reinterpret_cast<const char*>(source.data()), source.size());
-        draco::Decoder decoder;
-        std::unique_ptr<draco::PointCloud> cloud;
-        const draco::Mesh* mesh = nullptr;
-        if (triangles) {
-            auto result = decoder.DecodeMeshFromBuffer(&buffer);
-            if (!result.ok())
-                throw LoadError(viewName + ": the Draco stream does not decode (" +
-                                result.status().error_msg_string() + ")");
-            mesh = result.value().get();
-            cloud = std::move(result).value();
-        } else {
-            auto result = decoder.DecodePointCloudFromBuffer(&buffer);
-            if (!result.ok())
-                throw LoadError(viewName + ": the Draco stream does not decode (" +
-                                result.status().error_msg_string() + ")");
-            cloud = std::move(result).value();
-        }
+        const tinygltf::Value& attributes = ext->Get("attributes");
+        const DracoBounds bounds = declaredBounds(prim, attributes, where);
+        std::unique_ptr<draco::PointCloud> cloud =
+            decodeDracoBounded(source, triangles, bounds, viewName);
+        const auto* mesh = dynamic_cast<const draco::Mesh*>(cloud.get());
         const size_t points = cloud->num_points();
         if (points > mLimits.maxAccessorElements)
             throw LoadError(viewName + ": " + std::to_string(points) +
                             " decoded points exceed the limit of " +
                             std::to_string(mLimits.maxAccessorElements));
 
-        const tinygltf::Value& attributes = ext->Get("attributes");
         for (const std::string& semantic : attributes.Keys()) {
             const std::string w = where + " " + semantic;
             const auto it = prim.attributes.find(semantic);
@@ -253,6 +269,55 @@ private:
                 throw LoadError(where + ": a point cloud has no indices");
             writeIndices(prim.indices, *mesh, where + " indices");
         }
+    }
+
+    // What the primitive's accessors declare, checked against the decoded-data budget before
+    // libdraco runs (the same bytes are charged again, one accessor at a time, as they are
+    // written).
+    DracoBounds declaredBounds(const tinygltf::Primitive& prim, const tinygltf::Value& attributes,
+                               const std::string& where) {
+        DracoBounds bounds;
+        bounds.maxElements = mLimits.maxAccessorElements;
+        uint64_t declaredBytes = 0;
+        const auto accessorBytes = [&](int index, const std::string& w) -> uint64_t {
+            if (index < 0 || size_t(index) >= mModel.accessors.size())
+                throw LoadError(w + ": accessor " + std::to_string(index) + " does not exist");
+            const auto& a = mModel.accessors[size_t(index)];
+            const int comps = tinygltf::GetNumComponentsInType(uint32_t(a.type));
+            const int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
+            return uint64_t(a.count) * uint64_t(std::max(comps, 0)) * uint64_t(std::max(csize, 0));
+        };
+        for (const std::string& semantic : attributes.Keys()) {
+            const auto it = prim.attributes.find(semantic);
+            if (it == prim.attributes.end())
+                throw LoadError(where + " " + semantic + ": the primitive has no such attribute");
+            const uint64_t bytes = accessorBytes(it->second, where + " " + semantic);
+            bounds.attributeBytes += bytes;
+            declaredBytes += bytes;
+            ++bounds.mappedAttributes;
+            const size_t count = mModel.accessors[size_t(it->second)].count;
+            const std::string name =
+                "accessor " + std::to_string(it->second) + " (" + semantic + ")";
+            if (!bounds.pointCount) {
+                bounds.pointCount = count;
+                bounds.pointAccessor = name;
+            } else if (count != *bounds.pointCount) {
+                throw LoadError(where + ": " + bounds.pointAccessor + " has count " +
+                                std::to_string(*bounds.pointCount) + ", " + name + " has count " +
+                                std::to_string(count) +
+                                " (the attributes of a Draco primitive share one count)");
+            }
+        }
+        if (prim.indices >= 0) {
+            declaredBytes += accessorBytes(prim.indices, where + " indices");
+            bounds.indexCount = mModel.accessors[size_t(prim.indices)].count;
+            bounds.indexAccessor = prim.indices;
+        }
+        if (declaredBytes > mLimits.maxFileBytes - std::min(mDecodedBytes, mLimits.maxFileBytes))
+            throw LoadError(
+                where + ": decoded data (" + std::to_string(mDecodedBytes + declaredBytes) +
+                " bytes in all) exceeds the limit of " + std::to_string(mLimits.maxFileBytes));
+        return bounds;
     }
 
     tinygltf::Accessor& decodedAccessor(int index, size_t count, const std::string& where) {

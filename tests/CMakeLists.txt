@@ -11,6 +11,7 @@ endif()
 
 add_subdirectory(cpu)
 add_subdirectory(fuzz)
+add_subdirectory(hostile)
 if(PENUMBRA_BUILD_RENDERER AND PENUMBRA_BUILD_GL_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/gl/CMakeLists.txt")
     add_subdirectory(gl)
     add_subdirectory(robustness)

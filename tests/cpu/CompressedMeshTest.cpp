@@ -77,14 +77,17 @@ std::vector<Triangle> triangles(const Primitive& p) {
 }
 } // namespace
 
-TEST_CASE("Draco: the grid decodes to exactly the source's triangles") {
+TEST_CASE("Draco: the grid decodes to exactly the source's triangles (edgebreaker, sequential)") {
     const Primitive source = loadPrimitive(kCompressed / "grid.gltf");
-    const Primitive draco = loadPrimitive(kCompressed / "grid-draco.gltf");
-    CHECK(draco.vertexCount() == source.vertexCount());
-    CHECK(draco.indices.size() == source.indices.size());
-    CHECK(triangles(draco) == triangles(source)); // lossless: encoded without quantization
-    CHECK(draco.bounds.min == source.bounds.min);
-    CHECK(draco.bounds.max == source.bounds.max);
+    for (const char* file : {"grid-draco.gltf", "grid-draco-sequential.gltf"}) {
+        CAPTURE(file);
+        const Primitive draco = loadPrimitive(kCompressed / file);
+        CHECK(draco.vertexCount() == source.vertexCount());
+        CHECK(draco.indices.size() == source.indices.size());
+        CHECK(triangles(draco) == triangles(source)); // lossless: encoded without quantization
+        CHECK(draco.bounds.min == source.bounds.min);
+        CHECK(draco.bounds.max == source.bounds.max);
+    }
 }
 
 TEST_CASE("meshopt: the grid decodes to the source's vertices and indices, EXT and KHR") {
@@ -128,11 +131,18 @@ TEST_CASE("hostile or unsupported compressed data is refused with where and why"
          "mesh 0 primitive 0 KHR_draco_mesh_compression NORMAL: the Draco stream has no "
          "attribute with id 7"},
         {replaced(draco, "\"count\": 24", "\"count\": 21"),
-         "mesh 0 primitive 0 KHR_draco_mesh_compression indices: accessor 3 has count 21, the "
-         "Draco stream decodes 24"},
+         "mesh 0 primitive 0 KHR_draco_mesh_compression bufferView 0: the Draco stream "
+         "declares 8 faces (24 indices), but indices accessor 3 has count 21"},
+        {replaced(draco, "\"count\": 9,\n   \"max\"", "\"count\": 10,\n   \"max\""),
+         "mesh 0 primitive 0 KHR_draco_mesh_compression: accessor 1 (NORMAL) has count 9, "
+         "accessor 0 (POSITION) has count 10 (the attributes of a Draco primitive share one "
+         "count)"},
         {replaced(meshopt, "\"byteLength\": 103", "\"byteLength\": 40"),
+         "bufferView 0 EXT_meshopt_compression: the compressed stream (40 bytes) is too short "
+         "for count 9 (ATTRIBUTES needs at least 45 bytes)"},
+        {replaced(meshopt, "\"byteLength\": 103", "\"byteLength\": 50"),
          "bufferView 0 EXT_meshopt_compression: the compressed stream does not decode "
-         "(meshoptimizer error -2)"},
+         "(meshoptimizer error -"},
         {replaced(meshopt, "\"filter\": \"EXPONENTIAL\"", "\"filter\": \"COLOR\""),
          "bufferView 1 EXT_meshopt_compression: filter COLOR is not supported (the "
          "meshoptimizer 0.18 decoder has no color filter; it needs 0.23 or later)"},

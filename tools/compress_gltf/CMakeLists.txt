@@ -7,7 +7,7 @@ target_link_libraries(penumbra-compress-gltf PRIVATE
 
 if(PENUMBRA_BUILD_TESTS)
     # The committed files must be exactly what the tool writes from the committed source.
-    foreach(method IN ITEMS draco meshopt)
+    foreach(method IN ITEMS draco draco-sequential meshopt)
         add_test(NAME "compressed test file ${method} is generated"
             COMMAND ${CMAKE_COMMAND}
                 "-DCOMMAND=$<TARGET_FILE:penumbra-compress-gltf>;--method;${method};${PROJECT_SOURCE_DIR}/tests/data/compressed/grid.gltf;${CMAKE_CURRENT_BINARY_DIR}/grid-${method}.gltf"

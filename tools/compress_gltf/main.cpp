@@ -1,5 +1,6 @@
 // penumbra-compress-gltf: writes a copy of a small glTF whose meshes are compressed with
-// KHR_draco_mesh_compression (libdraco's encoder, lossless: no quantization) or
+// KHR_draco_mesh_compression (libdraco's encoder, edgebreaker or sequential connectivity,
+// lossless: no quantization) or
 // EXT_meshopt_compression (libmeshoptimizer's encoder: vertex and index codecs, NORMAL with
 // the exponential filter). The output is one .gltf with its buffer in a data URI.
 //
@@ -102,7 +103,7 @@ public:
     std::vector<std::vector<uint8_t>> buffers;
 };
 
-json compressDraco(const Source& src, std::vector<uint8_t>& bin) {
+json compressDraco(const Source& src, std::vector<uint8_t>& bin, bool sequential) {
     json out = src.doc;
     out["bufferViews"] = json::array();
     for (auto& mesh : out["meshes"]) {
@@ -157,6 +158,8 @@ json compressDraco(const Source& src, std::vector<uint8_t>& bin) {
 
             draco::Encoder encoder;
             encoder.SetSpeedOptions(5, 5);
+            if (sequential) // the other connectivity coding libdraco writes
+                encoder.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);
             draco::EncoderBuffer encoded;
             if (const auto status = encoder.EncodeMeshToBuffer(dm, &encoded); !status.ok())
                 throw std::runtime_error("draco: " + status.error_msg_string());
@@ -250,9 +253,10 @@ int main(int argc, char** argv) {
     CLI::App app{"Compress a small glTF's meshes with Draco or meshoptimizer (test data)"};
     std::string method;
     fs::path input, output;
-    app.add_option("--method", method, "draco or meshopt")
+    app.add_option("--method", method,
+                   "draco (edgebreaker connectivity), draco-sequential or meshopt")
         ->required()
-        ->check(CLI::IsMember({"draco", "meshopt"}));
+        ->check(CLI::IsMember({"draco", "draco-sequential", "meshopt"}));
     app.add_option("input", input, "source .gltf")->required()->check(CLI::ExistingFile);
     app.add_option("output", output, "compressed .gltf to write")->required();
     if (std::optional<int> exitCode = penumbra::parseCommandLine(app, argc, argv))
@@ -260,7 +264,8 @@ int main(int argc, char** argv) {
     try {
         const Source src(input);
         std::vector<uint8_t> bin;
-        json out = method == "draco" ? compressDraco(src, bin) : compressMeshopt(src, bin);
+        json out = method == "meshopt" ? compressMeshopt(src, bin)
+                                       : compressDraco(src, bin, method == "draco-sequential");
         out["asset"]["generator"] = "penumbra-compress-gltf --method " + method;
         out["buffers"][0] = {
             {"byteLength", bin.size()},
