@@ -80,6 +80,12 @@ public:
         uint64_t bytes = 0;
         for (int32_t i = 0; i < cloud.num_attributes(); ++i) {
             const draco::PointAttribute* att = cloud.attribute(i);
+            // libdraco reads a DT_BOOL value by loading a stream byte as a bool, undefined
+            // behaviour for bytes other than 0 and 1 (the payload fuzzer found it); no glTF
+            // accessor holds bools.
+            if (att->data_type() == draco::DT_BOOL)
+                return "the Draco stream's attribute " + std::to_string(i) +
+                       " has data type bool, which no glTF accessor holds";
             const int32_t size = draco::DataTypeLength(att->data_type());
             bytes += uint64_t(cloud.num_points()) * uint64_t(att->num_components()) *
                      uint64_t(std::max(size, 0));
