@@ -42,3 +42,10 @@ foreach(file IN ITEMS grid-draco.gltf grid-draco-sequential.gltf grid-meshopt.gl
                 -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=triangles: +8\n"
                 -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 endforeach()
+
+# An image header of 100000 x 100000 pixels: refused on its header (a warning; the model loads
+# without the texture) before a pixel buffer exists, so decoding stays under the same limit.
+add_test(NAME "hostile image header image_huge.gltf is refused before decoding ${variant}"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${limit};$<TARGET_FILE:penumbra-info>;--decode-images;${bad}/image_huge.gltf"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=warning: image_huge.gltf: image 0 \\(huge.png\\): 100000x100000 pixels exceeds the limit of 268435456 pixels; drawn without it\n"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
