@@ -12,6 +12,11 @@ if(NOT TARGET OpenImageIO::OpenImageIO)
     add_library(OpenImageIO::OpenImageIO INTERFACE IMPORTED)
     target_link_libraries(OpenImageIO::OpenImageIO INTERFACE PkgConfig::PENUMBRA_OIIO)
 endif()
+# EXT_texture_webp and EXT_texture_avif (scenegraph/WebpImageCodec.cpp, AvifImageCodec.cpp):
+# OpenImageIO 2.4 links both libraries but premultiplies WebP's alpha and reads HEIF/AVIF only
+# from named files, so the loader calls them itself.
+pkg_check_modules(PENUMBRA_WEBP REQUIRED IMPORTED_TARGET libwebp)  # libwebp-dev
+pkg_check_modules(PENUMBRA_HEIF REQUIRED IMPORTED_TARGET libheif)  # libheif-dev
 find_package(CLI11 REQUIRED)          # libcli11-dev
 find_package(nlohmann_json REQUIRED)  # nlohmann-json3-dev
 # Compressed meshes (scenegraph/MeshDecompression.cpp): KHR_draco_mesh_compression and

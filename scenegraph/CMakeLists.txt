@@ -12,11 +12,13 @@ add_library(scenegraph
     CatmullRomSpline.cpp
     AccessorReader.cpp
     AssetPath.cpp
+    AvifImageCodec.cpp
     DataUri.cpp
     GlbContainer.cpp
     GltfLoader.cpp
     GltfPrecheck.cpp
     ImageDecoder.cpp
+    ImageFormat.cpp
     InstancingImport.cpp
     LightImport.cpp
     LoadProgress.cpp
@@ -25,6 +27,7 @@ add_library(scenegraph
     MeshDecompression.cpp
     MeshImport.cpp
     NodeImport.cpp
+    OiioImageCodec.cpp
     PhongMapping.cpp
     ReferenceCheck.cpp
     Scene.cpp
@@ -39,12 +42,13 @@ add_library(scenegraph
     TinygltfInput.cpp
     TinygltfParse.cpp
     Transform.cpp
+    WebpImageCodec.cpp
 )
 target_include_directories(scenegraph PUBLIC
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>" "$<INSTALL_INTERFACE:${PENUMBRA_INSTALL_INCLUDEDIR}>")
 target_link_libraries(scenegraph
     PUBLIC glm::glm
     PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
-        draco::draco meshoptimizer::meshoptimizer)
+        draco::draco meshoptimizer::meshoptimizer PkgConfig::PENUMBRA_WEBP PkgConfig::PENUMBRA_HEIF)
 # GLM_FORCE_CTOR_INIT would zero-initialise silently; we initialise explicitly instead.
 target_compile_definitions(scenegraph PUBLIC GLM_ENABLE_EXPERIMENTAL)

@@ -1,5 +1,7 @@
 #pragma once
-// Decodes PNG and JPEG bytes (files, GLB buffer views, data URIs) with OpenImageIO into RGBA8.
+// Decodes image bytes (files, GLB buffer views, data URIs) into RGBA8: PNG and JPEG with
+// OpenImageIO, WebP (EXT_texture_webp) with libwebp, AVIF (EXT_texture_avif) with libheif;
+// the bytes' signature picks the decoder (ImageFormat.h), never a name or mimeType.
 
 #include <cstddef>
 #include <cstdint>

@@ -24,6 +24,7 @@ packages=(
     cmake g++ make pkgconf
     libtinygltf-dev nlohmann-json3-dev libglm-dev libcli11-dev doctest-dev
     libopenimageio-dev
+    libwebp-dev libheif-dev # EXT_texture_webp, EXT_texture_avif (scenegraph/*ImageCodec.cpp)
     libdraco-dev libmeshoptimizer-dev # compressed meshes (scenegraph/MeshDecompression.cpp)
     libglew-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
     libimgui-dev libstb-dev xvfb xauth xfonts-base xdotool
