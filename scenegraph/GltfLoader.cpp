@@ -26,10 +26,20 @@ namespace penumbra {
 
 const std::vector<std::string>& supportedExtensions() {
     static const std::vector<std::string> list = {
-        "EXT_mesh_gpu_instancing", "EXT_meshopt_compression",         "KHR_draco_mesh_compression",
-        "KHR_lights_punctual",     "KHR_materials_emissive_strength", "KHR_materials_ior",
-        "KHR_materials_specular",  "KHR_materials_transmission",      "KHR_materials_unlit",
-        "KHR_mesh_quantization",   "KHR_meshopt_compression",         "KHR_texture_transform",
+        "EXT_mesh_gpu_instancing",
+        "EXT_meshopt_compression",
+        "EXT_texture_avif",
+        "EXT_texture_webp",
+        "KHR_draco_mesh_compression",
+        "KHR_lights_punctual",
+        "KHR_materials_emissive_strength",
+        "KHR_materials_ior",
+        "KHR_materials_specular",
+        "KHR_materials_transmission",
+        "KHR_materials_unlit",
+        "KHR_mesh_quantization",
+        "KHR_meshopt_compression",
+        "KHR_texture_transform",
     };
     return list;
 }
@@ -41,12 +51,12 @@ namespace fs = std::filesystem;
 // Our scene from tinygltf's model, one object kind after another, each kind after those it
 // refers to (a material's textures, a node's mesh); the order also decides which of several
 // errors a file reports.
-Scene importModel(const tinygltf::Model& model, const LoadOptions& options,
-                  std::vector<std::string>& warnings) {
+Scene importModel(const tinygltf::Model& model, const std::vector<std::string>& imageProblems,
+                  const LoadOptions& options, std::vector<std::string>& warnings) {
     const AccessorReader accessors(model, options.limits);
     Scene scene;
-    scene.images = importImages(model);
-    scene.textures = importTextures(model, scene.images.size(), warnings);
+    scene.images = importImages(model, imageProblems, warnings);
+    scene.textures = importTextures(model, imageProblems, warnings);
     scene.materials = importMaterials(model, scene.textures, scene.images, warnings);
     if (options.progress)
         options.progress->begin(LoadStage::BuildingMeshes, model.meshes.size());
@@ -110,7 +120,7 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
     tinygltf::Model model = parseWithTinygltf(input, folder, options, warnings);
     restoreAfterParse(input, model);
     decompressMeshes(model, options.limits);
-    return importModel(model, options, warnings);
+    return importModel(model, input.imageProblem, options, warnings);
 }
 
 // Runs `load`, turning every failure into report.error (prefixed with `name`) and prefixing

@@ -50,6 +50,9 @@ public:
         each("textures", "texture", [&](const json& t, const std::string& w) {
             member(t, "sampler", "samplers", "sampler", w);
             member(t, "source", "images", "source image", w);
+            for (const char* ext : {"EXT_texture_avif", "EXT_texture_webp"})
+                member(field(field(t, "extensions"), ext), "source", "images", "source image",
+                       w + " " + ext);
         });
         each("images", "image", [&](const json& i, const std::string& w) {
             member(i, "bufferView", "bufferViews", "bufferView", w);

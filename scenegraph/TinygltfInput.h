@@ -31,6 +31,9 @@ struct TinygltfInput {
     std::vector<std::optional<std::vector<uint8_t>>> bufferData;
     std::vector<std::optional<std::string>> imageUri; // the original data URIs
     std::vector<std::string> imageError;              // a data URI that did not decode
+    // Filled while parsing, by image: why it has no pixels ("image 2 (a.webp): cannot decode:
+    // ..."), or "" (it decoded, or only its header was read). May be shorter than the images.
+    std::vector<std::string> imageProblem;
     struct PrimitiveIndices {
         size_t mesh, primitive;
         int accessor;
@@ -43,7 +46,7 @@ std::string resourceName(const std::string& path, const std::string& folder);
 
 // Resolves the GLB BIN chunk, buffers without data and data URIs in `doc` (checked by
 // precheckJson) and rewrites it for tinygltf. Throws LoadError for a buffer whose data URI
-// does not decode or is shorter than its byteLength; an image's is a warning (drawn without it).
+// does not decode or is shorter than its byteLength; an image's becomes its imageProblem.
 [[nodiscard]] TinygltfInput prepareTinygltfInput(nlohmann::json doc, const GlbChunks* glb,
                                                  const LoadLimits& limits);
 

@@ -68,8 +68,18 @@ bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsi
     return false;
 }
 
-// Decodes with OpenImageIO instead of tinygltf's stb_image. A failed decode is a warning: the
-// model still loads and the slot renders as if it had no texture.
+// Records why image `index` has no pixels, for importImages() and importTextures() to report
+// (which depends on whether a texture has another image to fall back on).
+void recordImageProblem(TinygltfInput& input, int index, std::string problem) {
+    if (index < 0)
+        return;
+    if (input.imageProblem.size() <= size_t(index))
+        input.imageProblem.resize(size_t(index) + 1);
+    input.imageProblem[size_t(index)] = std::move(problem);
+}
+
+// Decodes with ImageDecoder.h (OpenImageIO, libwebp, libheif) instead of tinygltf's
+// stb_image. A failed decode is not a parse failure: the model still loads without the image.
 bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
                    const unsigned char* bytes, int size, void* user) {
     const auto* ctx = static_cast<CallbackContext*>(user);
@@ -79,10 +89,11 @@ bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::s
             return false;
         progress->step();
     }
+    const std::string where = "image " + std::to_string(index);
     if (index >= 0 && size_t(index) < ctx->input->imageError.size() &&
         !ctx->input->imageError[size_t(index)].empty()) {
-        ctx->warnings->push_back("image " + std::to_string(index) + ": " +
-                                 ctx->input->imageError[size_t(index)] + "; drawn without it");
+        recordImageProblem(*ctx->input, index,
+                           where + ": " + ctx->input->imageError[size_t(index)]);
         return true;
     }
     const DecodedImage decoded =
@@ -93,8 +104,7 @@ bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::s
                                    : !resourceName(image->uri, "").empty()
                                        ? " (data URI)"
                                        : " (" + image->uri + ")";
-        ctx->warnings->push_back("image " + std::to_string(index) + source + ": " + decoded.error +
-                                 "; drawn without it");
+        recordImageProblem(*ctx->input, index, where + source + ": " + decoded.error);
         return true;
     }
     image->width = decoded.width;

@@ -2,8 +2,8 @@
 // Internal to the loader: the tinygltf parse of the JSON that prepareTinygltfInput() rewrote.
 // tinygltf reads external files only through the loader's callbacks (resources the loader
 // resolved itself first, then files inside the asset's folder, each within the size limit; it
-// never writes) and decodes images with OpenImageIO (ImageDecoder.h), where an image that does
-// not decode is a warning and the texture is drawn without it.
+// never writes) and decodes images with ImageDecoder.h, where an image that does not decode is
+// no parse failure: why it did not goes into TinygltfInput::imageProblem.
 
 #include "GltfLoader.h"
 #include "TinygltfInput.h"
