@@ -9,7 +9,9 @@
 # tests/fuzz/payload-corpus; new coverage is merged back there, crashes land in
 # build-fuzz/payload-crashes/ (fix them, copy each into tests/fuzz/payload-corpus so CTest
 # replays it). A kind with no container slot (no WebP or AVIF container yet) is skipped with
-# a message.
+# a message. Any single allocation over 512 MiB is reported as a crash (-malloc_limit_mb; the
+# harness's limits allow 16 MiB of decoded data and 4 Mpixel images), so a decoder that sizes
+# a buffer from a hostile header is caught even where the machine could give it the memory.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-120}"
@@ -34,7 +36,7 @@ for kind in "${kinds[@]}"; do
     echo "== $kind: $(ls "$work/seeds" | wc -l) seed slots, $seconds s"
     PENUMBRA_PAYLOAD_KIND="$kind" "$fuzzer" "$work/new" "$work/seeds" tests/fuzz/payload-corpus \
         -max_total_time="$seconds" -max_len=4096 -timeout=60 \
-        -rss_limit_mb=2048 -artifact_prefix=build-fuzz/payload-crashes/"$kind"- \
+        -rss_limit_mb=2048 -malloc_limit_mb=512 -artifact_prefix=build-fuzz/payload-crashes/"$kind"- \
         -print_final_stats=1 2>&1 | tee "$work/run.log" | grep -E "^#[0-9]+ +(DONE|INITED)|stat::|ERROR|SUMMARY" || true
     # An input's first byte numbers its slot among all slots, as in the CTest replay.
     "$fuzzer" -merge=1 tests/fuzz/payload-corpus "$work/new" "$work/seeds" \
