@@ -26,10 +26,20 @@ namespace penumbra {
 
 const std::vector<std::string>& supportedExtensions() {
     static const std::vector<std::string> list = {
-        "EXT_mesh_gpu_instancing", "EXT_meshopt_compression",         "KHR_draco_mesh_compression",
-        "KHR_lights_punctual",     "KHR_materials_emissive_strength", "KHR_materials_ior",
-        "KHR_materials_specular",  "KHR_materials_transmission",      "KHR_materials_unlit",
-        "KHR_mesh_quantization",   "KHR_meshopt_compression",         "KHR_texture_transform",
+        "EXT_mesh_gpu_instancing",
+        "EXT_meshopt_compression",
+        "EXT_texture_avif",
+        "EXT_texture_webp",
+        "KHR_draco_mesh_compression",
+        "KHR_lights_punctual",
+        "KHR_materials_emissive_strength",
+        "KHR_materials_ior",
+        "KHR_materials_specular",
+        "KHR_materials_transmission",
+        "KHR_materials_unlit",
+        "KHR_mesh_quantization",
+        "KHR_meshopt_compression",
+        "KHR_texture_transform",
     };
     return list;
 }
@@ -41,21 +51,23 @@ namespace fs = std::filesystem;
 // Our scene from tinygltf's model, one object kind after another, each kind after those it
 // refers to (a material's textures, a node's mesh); the order also decides which of several
 // errors a file reports.
-Scene importModel(const tinygltf::Model& model, const LoadOptions& options,
+Scene importModel(const tinygltf::Model& model, const AccessorNotes& notes,
+                  const std::vector<std::string>& imageProblems, const LoadOptions& options,
                   std::vector<std::string>& warnings) {
-    const AccessorReader accessors(model, options.limits);
+    const AccessorReader accessors(model, options.limits, notes);
     Scene scene;
-    scene.images = importImages(model);
-    scene.textures = importTextures(model, scene.images.size(), warnings);
+    scene.images = importImages(model, imageProblems, warnings);
+    scene.textures = importTextures(model, imageProblems, warnings);
     scene.materials = importMaterials(model, scene.textures, scene.images, warnings);
     if (options.progress)
         options.progress->begin(LoadStage::BuildingMeshes, model.meshes.size());
     scene.meshes = importMeshes(model, accessors, scene.materials, warnings, options.progress);
     if (options.progress)
         options.progress->begin(LoadStage::Finishing, 0);
-    scene.cameras = importCameras(model);
-    scene.lights = importLights(model);
-    importNodes(model, accessors, scene);
+    scene.cameras = importCameras(model, warnings);
+    ImportedLights lights = importLights(model, warnings);
+    scene.lights = std::move(lights.lights);
+    importNodes(model, accessors, lights.byFileIndex, scene);
     importAnimations(model, accessors, scene, warnings);
     scene.sceneRoots = importSceneRoots(model, scene.nodeCount());
     scene.skins = importSkins(model, accessors, scene.nodeCount());
@@ -109,8 +121,10 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
 
     tinygltf::Model model = parseWithTinygltf(input, folder, options, warnings);
     restoreAfterParse(input, model);
-    decompressMeshes(model, options.limits);
-    return importModel(model, options, warnings);
+    AccessorNotes notes;
+    notes.unknownTypes = std::move(input.unknownAccessorTypes);
+    decompressMeshes(model, options.limits, notes);
+    return importModel(model, notes, input.imageProblem, options, warnings);
 }
 
 // Runs `load`, turning every failure into report.error (prefixed with `name`) and prefixing

@@ -97,8 +97,7 @@ private:
                 !std::isfinite(p.positions[v].z))
                 throw LoadError(where + " POSITION: vertex " + std::to_string(v) +
                                 " is not finite");
-        mAccessors.checkDeclaredBounds(
-            pos->second, {&p.positions.data()->x, p.positions.size() * 3}, where + " POSITION");
+        mAccessors.checkDeclaredBounds(pos->second, where + " POSITION");
         const size_t n = p.positions.size();
         p.normals = readAttribute<glm::vec3>(src.attributes, "NORMAL", n, where);
         p.tangents = readAttribute<glm::vec4>(src.attributes, "TANGENT", n, where);
@@ -153,12 +152,17 @@ private:
             p.targets.push_back(std::move(target));
         }
 
-        // The box of the positions as read: dequantized, decoded and with sparse values in.
-        // Not the declared min/max, which KHR_mesh_quantization files give in the stored
-        // integers (glTF 2.0, 5.1.11: "min/max ... of the accessor's componentType"), and which
-        // checkDeclaredBounds only holds to within a tolerance.
-        for (const auto& v : p.positions)
-            p.bounds.extend(glm::dvec3(v));
+        // Normalized integer positions declare their bounds as stored integers: the box is
+        // those converted as the positions are.
+        const AccessorReader::Bounds declared =
+            mAccessors.declaredBounds(pos->second, where + " POSITION");
+        if (declared.min.size() == 3) {
+            p.bounds.min = {declared.min[0], declared.min[1], declared.min[2]};
+            p.bounds.max = {declared.max[0], declared.max[1], declared.max[2]};
+        } else {
+            for (const auto& v : p.positions)
+                p.bounds.extend(glm::dvec3(v));
+        }
         if (p.normals.empty() && p.mode == PrimitiveMode::Triangles)
             generateFlatNormals(p);
         if (p.tangents.empty() && p.material.valid()) {

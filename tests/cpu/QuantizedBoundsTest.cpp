@@ -61,8 +61,9 @@ TEST_CASE("quantized: primitive bounds are the dequantized positions' box, not t
                 Aabb positions;
                 for (const glm::vec3& v : p.positions)
                     positions.extend(glm::dvec3(v));
-                CHECK(p.bounds.min == positions.min);
-                CHECK(p.bounds.max == positions.max);
+                // The declared min/max converted in double, the positions in float: equal to
+                // a float's rounding.
+                checkNear(p.bounds, positions, 1e-6);
             }
         // glTF Transform stores the positions as normalized shorts in -1..1 (the declared
         // min/max say -32767..32767) and gltfpack as plain unsigned shorts up to 2^14 - 1; the
