@@ -93,17 +93,30 @@ TEST_CASE("quantized: joined under one rotated node, the boxes keep their exact 
     CHECK(loose.size().z > exactWorldBounds(source).size().z + 0.3);
 }
 
+// The box of the scene's instanced node (the one with instances), as the renderer bounds it.
+Aabb instancedNodeBounds(const Scene& scene) {
+    for (NodeId id : scene.meshNodes())
+        if (!scene.node(id).instances.empty())
+            return scene.nodeBounds(id);
+    FAIL("no instanced node");
+    return {};
+}
+
 TEST_CASE("quantized: instances with integer TRANSLATION, ROTATION and SCALE bound like "
           "their float copy") {
     const Scene floats = load("instanced.gltf");
     const Scene integers = load("instanced-quantized.gltf");
-    // Nine boxes on a 2-unit grid, the widest 1 unit across (scale 255/255): the values are
-    // exact in both files, so the boxes agree to rounding.
-    const Aabb expected = floats.worldBounds();
-    CHECK(expected.min.x == doctest::Approx(-2.5));
-    CHECK(expected.max.z == doctest::Approx(2.4)); // scale 204/255 = 0.8 in z on the last row
-    checkNear(integers.worldBounds(), expected, 1e-6);
+    // Nine boxes on a 2-unit grid (x and z from -2 to 2), scaled by (1, 0.6, 0.8), (0.8, 1,
+    // 0.6) or (0.6, 0.8, 1) in turn per column, the second column turned 90 degrees about y,
+    // the third about x: the first column reaches x = -2.5, the third 2 + 0.3, every row
+    // z +-0.4 beyond its centre, and the middle column y +-0.5.
+    Aabb expected;
+    expected.extend(glm::dvec3(-2.5, -0.5, -2.4));
+    expected.extend(glm::dvec3(2.3, 0.5, 2.4));
+    checkNear(instancedNodeBounds(floats), expected, 1e-6);
+    // The integer values decode exactly to the float file's, so the boxes agree to rounding.
+    checkNear(instancedNodeBounds(integers), expected, 1e-6);
     checkNear(exactWorldBounds(integers), exactWorldBounds(floats), 1e-6);
-    const Scene packed = load("instanced-gltfpack.glb");
-    checkNear(packed.worldBounds(), expected, 1e-3);
+    // gltfpack: unsigned short positions, the dequantization in every instance's matrix.
+    checkNear(instancedNodeBounds(load("instanced-gltfpack.glb")), expected, 1e-3);
 }
