@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <string>
 
 namespace penumbra {
@@ -27,8 +28,10 @@ struct TextureTransform {
 };
 
 struct TextureRef {
-    TextureId texture;     // invalid: no texture in this slot
-    uint32_t texCoord = 0; // which TEXCOORD_n set (0 or 1); the transform's texCoord overrides it
+    TextureId texture; // invalid: no texture in this slot
+    // The primitive's texture coordinate slot, 0 or 1, that holds this texture's TEXCOORD_n
+    // set (Material::texcoordSets; the transform's texCoord overrides the textureInfo's).
+    uint32_t texCoord = 0;
     TextureTransform transform;
     float scale = 1.0f; // normalTexture.scale or occlusionTexture.strength; 1 elsewhere
 
@@ -57,6 +60,10 @@ struct Material {
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
     bool unlit = false; // KHR_materials_unlit
+    // Which TEXCOORD_n set a primitive with this material loads into its slots 0 and 1: sets 0
+    // and 1 keep their own slot, a higher set (glTF Transform's palette adds TEXCOORD_2 to a
+    // mesh that has two) takes the slot no texture of the material uses.
+    std::array<uint32_t, 2> texcoordSets{0, 1};
 };
 
 } // namespace penumbra

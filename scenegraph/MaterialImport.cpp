@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <utility>
 
 namespace penumbra {
 namespace {
@@ -61,6 +63,7 @@ public:
                                     "', using OPAQUE");
             m.alphaCutoff = float(src.alphaCutoff);
             m.doubleSided = src.doubleSided;
+            assignTexcoordSlots(m, where);
             markColorSpace(m.baseColorTexture, ColorSpace::Srgb);
             markColorSpace(m.emissiveTexture, ColorSpace::Srgb);
             markColorSpace(m.metallicRoughnessTexture, ColorSpace::Linear);
@@ -95,13 +98,49 @@ private:
             ref.transform.rotation = float(numberOr(*t, "rotation", 0.0));
             set = int(numberOr(*t, "texCoord", set));
         }
-        if (set > 1) {
-            mWarnings.push_back(where + ": TEXCOORD_" + std::to_string(set) +
-                                " is not supported (only sets 0 and 1); using TEXCOORD_0");
-            set = 0;
-        }
-        ref.texCoord = uint32_t(set);
+        ref.texCoord = uint32_t(set); // the set; assignTexcoordSlots makes it a slot
         return ref;
+    }
+
+    // The renderer draws two texture coordinate slots. Sets 0 and 1 stay in their own slot; a
+    // higher set takes a slot none of the material's textures uses, so any two sets work. A
+    // third distinct set falls back to slot 0, with a warning naming the texture.
+    void assignTexcoordSlots(Material& m, const std::string& where) {
+        const std::pair<TextureRef*, const char*> refs[] = {
+            {&m.baseColorTexture, "baseColorTexture"},
+            {&m.metallicRoughnessTexture, "metallicRoughnessTexture"},
+            {&m.normalTexture, "normalTexture"},
+            {&m.occlusionTexture, "occlusionTexture"},
+            {&m.emissiveTexture, "emissiveTexture"},
+            {&m.specularTexture, "specularTexture"},
+            {&m.specularColorTexture, "specularColorTexture"}};
+        std::array<bool, 2> taken{false, false};
+        for (const auto& [ref, name] : refs)
+            if (ref->valid() && ref->texCoord <= 1)
+                taken[ref->texCoord] = true;
+        for (const auto& [ref, name] : refs) {
+            if (!ref->valid() || ref->texCoord <= 1)
+                continue;
+            const uint32_t set = ref->texCoord;
+            std::optional<uint32_t> slot;
+            for (uint32_t s = 0; s < 2 && !slot; ++s)
+                if (taken[s] && m.texcoordSets[s] == set)
+                    slot = s; // a set placed for an earlier texture
+            for (uint32_t s = 2; s-- > 0 && !slot;)
+                if (!taken[s])
+                    slot = s; // slot 1 first: slot 0 is TEXCOORD_0's more often
+            if (!slot) {
+                mWarnings.push_back(where + " " + name + ": TEXCOORD_" + std::to_string(set) +
+                                    " is a third texture coordinate set in the material (two are "
+                                    "drawn); using TEXCOORD_" +
+                                    std::to_string(m.texcoordSets[0]));
+                ref->texCoord = 0;
+                continue;
+            }
+            taken[*slot] = true;
+            m.texcoordSets[*slot] = set;
+            ref->texCoord = *slot;
+        }
     }
 
     // KHR_materials_ior and KHR_materials_specular's factors and textures (they set the

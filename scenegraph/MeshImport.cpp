@@ -7,6 +7,7 @@
 #include "SkinImport.h"
 #include "TangentGenerator.h"
 
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -101,8 +102,14 @@ private:
         const size_t n = p.positions.size();
         p.normals = readAttribute<glm::vec3>(src.attributes, "NORMAL", n, where);
         p.tangents = readAttribute<glm::vec4>(src.attributes, "TANGENT", n, where);
-        p.texcoords[0] = readAttribute<glm::vec2>(src.attributes, "TEXCOORD_0", n, where);
-        p.texcoords[1] = readAttribute<glm::vec2>(src.attributes, "TEXCOORD_1", n, where);
+        // The two texture coordinate slots hold the sets the material's textures use
+        // (Material::texcoordSets: TEXCOORD_0 and TEXCOORD_1 unless a texture uses a higher set).
+        std::array<uint32_t, 2> sets{0, 1};
+        if (src.material >= 0 && size_t(src.material) < mMaterials.size())
+            sets = mMaterials[size_t(src.material)].texcoordSets;
+        for (size_t slot = 0; slot < 2; ++slot)
+            p.texcoords[slot] = readAttribute<glm::vec2>(
+                src.attributes, ("TEXCOORD_" + std::to_string(sets[slot])).c_str(), n, where);
         if (const auto c = src.attributes.find("COLOR_0"); c != src.attributes.end()) {
             if (mAccessors.components(c->second, where + " COLOR_0") == 3) {
                 for (const auto& rgb :

@@ -19,6 +19,7 @@ add_executable(penumbra-cpu-tests
     SceneTest.cpp
     StabilityTest.cpp
     TangentGeneratorTest.cpp
+    TextureCoordinateSetsTest.cpp
     TransformTest.cpp
 )
 # TinyGLTF only for its constants, the independent copy GltfConstantsTest compares with.
@@ -61,7 +62,7 @@ add_test(NAME "penumbra-info reports a bad file and exits 1"
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
 foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp GltfConstantsTest.cpp GltfTransformOutputsTest.cpp ImageFormatsTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
                         CameraPathTest.cpp PhongMappingTest.cpp MaterialExtensionsTest.cpp QuantizedBoundsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
-                        TransformTest.cpp)
+                        TextureCoordinateSetsTest.cpp TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
     if(bad)
         message(FATAL_ERROR "${source}: a test name contains ';': ${bad}")

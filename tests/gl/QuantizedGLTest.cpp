@@ -145,4 +145,11 @@ TEST_SUITE("gl") {
         CHECK(renderAndCompare("instanced.gltf", "instanced-gltfpack.glb").psnr >= 40.0);
     }
 
+    TEST_CASE("palette: colours drawn from glTF Transform's palette through TEXCOORD_2") {
+        // two-sets-palette.glb: the materials became one palette texture read through a third
+        // coordinate set. With only TEXCOORD_0 and _1 drawn, the palette was sampled at the
+        // mesh's own coordinates: 8 dB. Measured 49 dB at 160 x 90 (8-bit palette colours).
+        CHECK(renderAndCompare("two-sets.gltf", "two-sets-palette.glb").psnr >= 40.0);
+    }
+
 } // TEST_SUITE

@@ -129,6 +129,7 @@ function gltfFile(meshes, nodes, materials, extra = {}) {
                 POSITION: addAccessor(m.positions, 'VEC3', 5126, 34962, true),
                 NORMAL: addAccessor(m.normals, 'VEC3', 5126, 34962),
                 TEXCOORD_0: addAccessor(m.uvs, 'VEC2', 5126, 34962),
+                ...(m.twoSets ? { TEXCOORD_1: addAccessor(m.uvs.map(([u, v]) => [1 - u, v]), 'VEC2', 5126, 34962) } : {}),
             },
             indices: addAccessor(m.indices, 'SCALAR', 5123, 34963),
             material: m.material,
@@ -184,6 +185,17 @@ writeFileSync(join(folder, 'scene.gltf'), JSON.stringify(scene, null, 1) + '\n')
 const pair = gltfFile([{ name: 'box', ...box, material: 0 }],
     [scene.nodes[0], scene.nodes[1]], [textured('orange', [1, 0.55, 0.2])]);
 writeFileSync(join(folder, 'pair.gltf'), JSON.stringify(pair, null, 1) + '\n');
+
+// two-sets.gltf: the scene's boxes, ramp and ground with two texture coordinate sets each and
+// plain colour materials (no texture): glTF Transform's palette then draws their colours from a
+// palette texture through a third set, TEXCOORD_2.
+const plain = (name, rgb) => ({ name, pbrMetallicRoughness: { baseColorFactor: [...rgb, 1], metallicFactor: 0 } });
+const twoSets = gltfFile(
+    [{ name: 'box', ...box, material: 0, twoSets: true }, { name: 'ramp', ...ramp, material: 1, twoSets: true },
+     { name: 'ground', ...ground, material: 2, twoSets: true }],
+    scene.nodes.map(({ name, translation, rotation, scale }, mesh) => ({ name, mesh: [0, 0, 1, 2][mesh], translation, rotation, scale })),
+    [plain('orange', [1, 0.55, 0.2]), plain('green', [0.3, 0.9, 0.4]), plain('grey', [0.7, 0.7, 0.7])]);
+writeFileSync(join(folder, 'two-sets.gltf'), JSON.stringify(twoSets, null, 1) + '\n');
 
 // instanced.gltf: one box drawn by EXT_mesh_gpu_instancing at nine placements on a ground
 // (which their shadows fall on), all floats.
