@@ -185,6 +185,29 @@ TEST_CASE("skinned bounds follow the joints and not the mesh node") {
     CHECK(summarize(*scene).bounds.max == exact.max);
 }
 
+TEST_CASE("exact bounds of a skin 1e7 units away are its bounds at the origin, moved") {
+    // Vertex 2's weights sum to 128/255 + 0.5 = 1.00196: composed in world space that excess
+    // would move it by 0.00196 x 1e7 = 19 600 units. The renderer composes the joints relative
+    // to the first joint (render/DrawList.cpp), where the excess scales a unit-sized offset,
+    // and exactWorldBounds (which frames --camera -1) does the same.
+    LoadReport report;
+    std::optional<Scene> scene = load(skinnedTriangle({}), report);
+    REQUIRE_MESSAGE(scene, report.error);
+    scene->update(0.0);
+    const Aabb near = exactWorldBounds(*scene);
+    const glm::dvec3 offset(1e7, 5e6, -1e7);
+    Transform far;
+    far.translation = offset;
+    scene->setTransform(NodeId{3u}, far); // the joints' root
+    scene->update(0.0);
+    const Aabb moved = exactWorldBounds(*scene);
+    for (int a = 0; a < 3; ++a) {
+        INFO("axis " << a);
+        CHECK(moved.min[a] - offset[a] == doctest::Approx(near.min[a]).epsilon(1e-6));
+        CHECK(moved.max[a] - offset[a] == doctest::Approx(near.max[a]).epsilon(1e-6));
+    }
+}
+
 TEST_CASE("bad skins give their exact error") {
     struct Case {
         SkinFile file;
