@@ -31,6 +31,9 @@ packages=(
     gnuplot-nox # penumbra-bench draws its charts with it
     dpkg-dev # dpkg-shlibdeps: cpack -G DEB lists the package's run-time libraries
 )
+# Node.js and npm run the publishing tools (tools/publishing, tests/publishing); Debian's only
+# when no npm is on PATH, so a machine with its own Node.js keeps it.
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -47,6 +50,17 @@ fi
 if [ -n "${PENUMBRA_SAMPLE_ASSETS:-}" ] && [ ! -d "${PENUMBRA_SAMPLE_ASSETS}" ]; then
     echo "setup: PENUMBRA_SAMPLE_ASSETS=${PENUMBRA_SAMPLE_ASSETS} is not a folder" >&2
     exit 1
+fi
+
+# The publishing tools at the versions tools/publishing/package-lock.json pins (glTF Transform,
+# gltfpack, glTF-Validator): installed again only when node_modules is missing or the lock
+# changed since (its hash is kept inside node_modules, which npm ci replaces whole).
+lock_hash=$(sha256sum tools/publishing/package-lock.json | cut -d' ' -f1)
+lock_stamp=tools/publishing/node_modules/.penumbra-lock-sha256
+if [ "$(cat "$lock_stamp" 2>/dev/null)" != "$lock_hash" ]; then
+    echo "setup: installing the publishing tools (npm ci in tools/publishing)"
+    (cd tools/publishing && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+    echo "$lock_hash" >"$lock_stamp"
 fi
 
 cmake --preset default -DPENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS:-}" >/dev/null
@@ -66,8 +80,11 @@ if [ "$mode" = test ]; then
     if [ -x ./build-asan/bin/penumbra-sample-tests ]; then
         ./build-asan/bin/penumbra-sample-tests --minimal
     fi
-    # (10 GL accounting cycles per model instead of 50 keep the instrumented run short.)
-    ASAN_OPTIONS=detect_leaks=0 PENUMBRA_ACCOUNTING_CYCLES=10 ctest --preset asan
+    # (10 GL accounting cycles per model instead of 50 keep the instrumented run short.) The
+    # publishing suite (label `publishing`: every sample model and optimizer output drawn on
+    # llvmpipe) is left out: instrumented it would take far longer, and the loader and renderer
+    # code it runs is what the suites above already check under ASan.
+    ASAN_OPTIONS=detect_leaks=0 PENUMBRA_ACCOUNTING_CYCLES=10 ctest --preset asan -LE publishing
 else
     bash scripts/main-job.sh
 fi

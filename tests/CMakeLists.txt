@@ -26,4 +26,5 @@ if(PENUMBRA_BUILD_RENDERER AND PENUMBRA_BUILD_GL_TESTS)
     add_subdirectory(scenetests)
     add_subdirectory(benchmark)
     add_subdirectory(install) # the installed package, used by a consumer project
+    add_subdirectory(publishing) # glTF Transform and gltfpack outputs against their originals
 endif()

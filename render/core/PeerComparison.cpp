@@ -1,8 +1,10 @@
 #include "render/core/PeerComparison.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -25,6 +27,30 @@ std::vector<double> lumaPlane(const RgbaImage8& image) {
         plane[i] = (kLuma[0] * p[0] + kLuma[1] * p[1] + kLuma[2] * p[2]) / 255.0;
     }
     return plane;
+}
+
+double psnrOf(double squaredDifference, size_t values) {
+    const double meanSquared = values ? squaredDifference / double(values) : 0.0;
+    return meanSquared > 0.0 ? 10.0 * std::log10(1.0 / meanSquared)
+                             : std::numeric_limits<double>::infinity();
+}
+
+// The smallest squared RGB difference (0..1 per channel) between `from`'s pixel (x, y) and the
+// pixels of `to` in the 3x3 neighbourhood of (x, y).
+double nearestSquaredDifference(const RgbaImage8& from, const RgbaImage8& to, int x, int y) {
+    const uint8_t* p = from.at(x, y);
+    double best = std::numeric_limits<double>::infinity();
+    for (int ny = std::max(0, y - 1); ny <= std::min(to.height - 1, y + 1); ++ny)
+        for (int nx = std::max(0, x - 1); nx <= std::min(to.width - 1, x + 1); ++nx) {
+            const uint8_t* q = to.at(nx, ny);
+            double sum = 0.0;
+            for (int c = 0; c < 3; ++c) {
+                const double d = (int(p[c]) - int(q[c])) / 255.0;
+                sum += d * d;
+            }
+            best = std::min(best, sum);
+        }
+    return best;
 }
 
 void requireSameSize(const RgbaImage8& a, const RgbaImage8& b) {
@@ -58,7 +84,7 @@ PeerFigures comparePeer(const RgbaImage8& ours, const RgbaImage8& peer,
         throw std::invalid_argument("mask has " + std::to_string(mask.size()) + " entries for " +
                                     std::to_string(w) + "x" + std::to_string(h) + " pixels");
     PeerFigures f;
-    double ourSum[3] = {}, peerSum[3] = {};
+    double ourSum[3] = {}, peerSum[3] = {}, squaredDifference = 0.0, tolerantDifference = 0.0;
     for (size_t i = 0; i < mask.size(); ++i) {
         if (!mask[i])
             continue;
@@ -66,8 +92,15 @@ PeerFigures comparePeer(const RgbaImage8& ours, const RgbaImage8& peer,
         for (int c = 0; c < 3; ++c) {
             ourSum[c] += srgbToLinear(ours.pixels[i * 4 + c]);
             peerSum[c] += srgbToLinear(peer.pixels[i * 4 + c]);
+            const double d = (int(ours.pixels[i * 4 + c]) - int(peer.pixels[i * 4 + c])) / 255.0;
+            squaredDifference += d * d;
         }
+        const int x = int(i % size_t(w)), y = int(i / size_t(w));
+        tolerantDifference += std::max(nearestSquaredDifference(ours, peer, x, y),
+                                       nearestSquaredDifference(peer, ours, x, y));
     }
+    f.psnr = psnrOf(squaredDifference, 3 * f.maskedPixels);
+    f.psnrWithin1px = psnrOf(tolerantDifference, 3 * f.maskedPixels);
     if (f.maskedPixels == 0)
         return f;
     double ourLuminance = 0.0, peerLuminance = 0.0;
@@ -115,10 +148,12 @@ PeerFigures comparePeer(const RgbaImage8& ours, const RgbaImage8& peer,
 }
 
 std::string PeerFigures::summary() const {
-    char line[200];
-    std::snprintf(line, sizeof line, "mask %zu px, luminance %.3f, R %.3f G %.3f B %.3f, SSIM %.3f",
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "mask %zu px, luminance %.3f, R %.3f G %.3f B %.3f, SSIM %.3f, PSNR %.2f dB "
+                  "(%.2f within 1 px)",
                   maskedPixels, luminanceRatio, channelRatio[0], channelRatio[1], channelRatio[2],
-                  ssim);
+                  ssim, psnr, psnrWithin1px);
     return line;
 }
 

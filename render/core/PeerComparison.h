@@ -19,7 +19,18 @@ struct PeerFigures {
     double ourMean[3] = {};      // mean linear R, G, B of ours on the mask
     double peerMean[3] = {};     // the same of the peer's
     double ssim = 0.0;           // mean SSIM of the sRGB luma over the mask
-    std::string summary() const; // "mask 1234 px, luminance 0.97, R 0.95 G 0.98 B 1.01, SSIM 0.61"
+    // PSNR of the 8-bit sRGB R, G and B (as 0..1) over the mask, dB: 10 log10(1 / mean squared
+    // difference); infinity when the images agree there (or nothing is masked).
+    double psnr = 0.0;
+    // The same with a one-pixel tolerance: a pixel's error is the smallest squared difference to
+    // the other image's pixels in its 3x3 neighbourhood, the larger of the two directions. An
+    // edge that moved by less than a pixel (a silhouette or shadow-boundary pixel whose centre
+    // fell on the other side, which one flipped pixel of a small model takes PSNR to ~34 dB)
+    // costs nothing; a change of colour, or anything that moved further, counts in full.
+    double psnrWithin1px = 0.0;
+    // "mask 1234 px, luminance 0.97, R 0.95 G 0.98 B 1.01, SSIM 0.61, PSNR 31.2 dB (42.0 within
+    // 1 px)"
+    std::string summary() const;
 };
 
 // The mask: a pixel belongs to the model when, in either image, a channel differs from the

@@ -53,6 +53,10 @@ add_test(NAME "penumbra-info reports a bad file and exits 1"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-info>;${CMAKE_CURRENT_SOURCE_DIR}/../data/bad/two_parents.gltf"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=error: .*two_parents.gltf: node 2 has two parents"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+add_test(NAME "penumbra-info goes on past a bad file and exits 1"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-info>;${CMAKE_CURRENT_SOURCE_DIR}/../data/bad/two_parents.gltf;${CMAKE_CURRENT_SOURCE_DIR}/../data/triangle.gltf"
+            -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=data/triangle.gltf\nscene: .*triangles: +1\n.*error: .*two_parents.gltf: node 2 has two parents|error: .*two_parents.gltf: node 2 has two parents.*data/triangle.gltf\nscene: .*triangles: +1\n"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.

@@ -22,6 +22,7 @@ add_executable(penumbra-gl-tests
     MaterialTexturesGLTest.cpp
     PeerScene.cpp
     PeerComparisonGLTest.cpp
+    PeerFiguresTest.cpp
     TextureTransformGLTest.cpp
     BlurTestScene.cpp
     MotionBlurGLTest.cpp

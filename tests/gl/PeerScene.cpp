@@ -11,11 +11,12 @@
 
 namespace penumbra::test {
 
-PeerStage stageLikeThreeJs(Scene& scene, int width, int height) {
+PeerStage stageLikeThreeJs(Scene& scene, int width, int height,
+                           const std::optional<Aabb>& framing) {
     // The harness frames the vertices in their rest pose (no animation plays there).
     scene.setPlayingAnimations({});
     scene.update(0.0);
-    const Aabb bounds = exactWorldBounds(scene);
+    const Aabb bounds = framing ? *framing : exactWorldBounds(scene);
     if (bounds.empty())
         throw std::runtime_error("stageLikeThreeJs: the scene has empty bounds");
     const glm::dvec3 centre = bounds.center();
@@ -23,6 +24,7 @@ PeerStage stageLikeThreeJs(Scene& scene, int width, int height) {
     const double aspect = double(width) / double(height);
 
     PeerStage stage;
+    stage.framed = bounds;
     Camera& camera = stage.view.camera;
     camera.type = Camera::Type::Perspective;
     camera.yfov = 45.0 * std::numbers::pi / 180.0;

@@ -7,18 +7,24 @@
 
 #include "render/Renderer.h"
 
+#include "scenegraph/Bounds.h"
 #include "scenegraph/Scene.h"
+
+#include <optional>
 
 namespace penumbra::test {
 
 struct PeerStage {
     CameraView view;
     RenderSettings settings;
+    Aabb framed; // the bounds the camera and the sun were placed for
 };
 
 // Adds the sun to `scene` (a root of its active scene) and returns the camera and settings for
 // a width x height frame. Stops the scene's animations (the harness shows the rest pose) and
-// frames the exact bounds of its vertices, as the harness does.
-PeerStage stageLikeThreeJs(Scene& scene, int width, int height);
+// frames the exact bounds of its vertices, as the harness does, or `framing` when given (to draw
+// a second scene, such as an optimized copy, with the first one's camera and sun).
+PeerStage stageLikeThreeJs(Scene& scene, int width, int height,
+                           const std::optional<Aabb>& framing = std::nullopt);
 
 } // namespace penumbra::test

@@ -3,7 +3,8 @@
 // pictures for the comparison page. Used by scripts/compare-threejs.sh.
 //
 //     penumbra-compare-peer ours.png peer.png --background 196 203 212 [--pair pair.png]
-//         prints "mask=N luminance=L r=R g=G b=B ssim=S ours=r,g,b peer=r,g,b"
+//         prints "mask=N luminance=L r=R g=G b=B ssim=S psnr=P psnr1px=Q ours=r,g,b peer=r,g,b"
+//         (PSNRs in dB, "inf" when the masked pixels agree; psnr1px with a one-pixel tolerance)
 //     penumbra-compare-peer --sheet sheet.png --columns 2 [--half] a.png b.png ...
 //         tiles equally sized images, row by row (--half: each at half size)
 
@@ -113,11 +114,11 @@ int main(int argc, char** argv) {
                                uint8_t(background[2])};
         const auto mask = modelMask(images[0], images[1], bg);
         const PeerFigures f = comparePeer(images[0], images[1], mask);
-        std::printf("mask=%zu luminance=%.3f r=%.3f g=%.3f b=%.3f ssim=%.3f ours=%.4f,%.4f,%.4f "
-                    "peer=%.4f,%.4f,%.4f\n",
+        std::printf("mask=%zu luminance=%.3f r=%.3f g=%.3f b=%.3f ssim=%.3f psnr=%.2f "
+                    "psnr1px=%.2f ours=%.4f,%.4f,%.4f peer=%.4f,%.4f,%.4f\n",
                     f.maskedPixels, f.luminanceRatio, f.channelRatio[0], f.channelRatio[1],
-                    f.channelRatio[2], f.ssim, f.ourMean[0], f.ourMean[1], f.ourMean[2],
-                    f.peerMean[0], f.peerMean[1], f.peerMean[2]);
+                    f.channelRatio[2], f.ssim, f.psnr, f.psnrWithin1px, f.ourMean[0], f.ourMean[1],
+                    f.ourMean[2], f.peerMean[0], f.peerMean[1], f.peerMean[2]);
     } catch (const std::exception& e) {
         std::cerr << e.what() << "\n";
         return 1;
