@@ -24,16 +24,19 @@ set(suite_args --samples ${PENUMBRA_SAMPLE_ASSETS} --build ${CMAKE_BINARY_DIR}
 
 # One test per configuration, so `ctest -j` can run them side by side; each makes (or reuses)
 # its optimized files, then loads and draws every pair against its bound.
+set(config_tests)
 foreach(config meshopt-webp quantize draco-webp gltfpack-cc-mi-kn gltfpack-cc-mi)
-    add_test(NAME "publishing: ${config} outputs load and draw as their originals"
-        COMMAND ${Python3_EXECUTABLE} ${suite} check --config ${config} ${suite_args})
-    set_tests_properties("publishing: ${config} outputs load and draw as their originals"
-        PROPERTIES LABELS publishing TIMEOUT 900)
+    set(name "publishing: ${config} outputs load and draw as their originals")
+    add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${suite} check --config ${config} ${suite_args})
+    set_tests_properties(${name} PROPERTIES LABELS publishing TIMEOUT 900)
+    list(APPEND config_tests ${name})
 endforeach()
 
 # glTF-Validator + penumbra-info over tests/data (tests/data/bad: each must have a validator
 # error, but for the valid ones listed in valid-in-bad.txt) and every pipeline output.
 add_test(NAME "publishing: files the glTF-Validator passes load in penumbra-info"
     COMMAND ${Python3_EXECUTABLE} ${suite} validate ${suite_args})
+# After the configurations (DEPENDS orders, it does not require them to pass), so that its own
+# pipeline run finds every output made.
 set_tests_properties("publishing: files the glTF-Validator passes load in penumbra-info"
-    PROPERTIES LABELS publishing TIMEOUT 900)
+    PROPERTIES LABELS publishing TIMEOUT 900 DEPENDS "${config_tests}")
