@@ -24,6 +24,7 @@ add_library(scenegraph
     MaterialImport.cpp
     MeshDecompression.cpp
     MeshImport.cpp
+    PrimitiveTopology.cpp
     NodeImport.cpp
     PhongMapping.cpp
     ReferenceCheck.cpp

@@ -1,6 +1,7 @@
 #pragma once
 // CPU-side geometry: attribute arrays as glTF defines them, already decoded to float and with
-// strips and fans expanded to triangle lists, so every consumer sees one layout.
+// line strips and loops expanded to segment lists and triangle strips and fans to triangle lists
+// (scenegraph/PrimitiveTopology.h), so every consumer sees one layout per kind.
 
 #include "Bounds.h"
 #include "Ids.h"
@@ -15,7 +16,10 @@
 
 namespace penumbra {
 
-enum class PrimitiveMode { Points, Lines, LineLoop, LineStrip, Triangles };
+// What a primitive draws: points (glTF POINTS), line segments (LINES, LINE_STRIP, LINE_LOOP) or
+// triangles (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN); every element list is whole (a multiple
+// of 2 for lines, of 3 for triangles).
+enum class PrimitiveMode { Points, Lines, Triangles };
 
 struct MorphTarget {
     std::vector<glm::vec3> positions; // displacements, empty when the target has none

@@ -3,6 +3,7 @@
 #include "GltfConstants.h"
 #include "LoadError.h"
 #include "PosedBounds.h"
+#include "PrimitiveTopology.h"
 #include "ProgressStep.h"
 #include "SkinImport.h"
 #include "TangentGenerator.h"
@@ -43,18 +44,36 @@ public:
     }
 
 private:
-    static PrimitiveMode convertMode(int mode) {
-        switch (gltf::Mode(mode)) {
+    // The list a mode draws as: strips, fans and loops are expanded to it (listElements).
+    static PrimitiveMode listMode(gltf::Mode mode) {
+        switch (mode) {
         case gltf::Mode::Points:
             return PrimitiveMode::Points;
         case gltf::Mode::Lines:
-            return PrimitiveMode::Lines;
         case gltf::Mode::LineLoop:
-            return PrimitiveMode::LineLoop;
         case gltf::Mode::LineStrip:
-            return PrimitiveMode::LineStrip;
-        default: // Triangles, and strips and fans (expanded to triangles afterwards)
+            return PrimitiveMode::Lines;
+        default: // Triangles, strips and fans
             return PrimitiveMode::Triangles;
+        }
+    }
+
+    static const char* modeName(gltf::Mode mode) {
+        switch (mode) {
+        case gltf::Mode::Points:
+            return "POINTS";
+        case gltf::Mode::Lines:
+            return "LINES";
+        case gltf::Mode::LineLoop:
+            return "LINE_LOOP";
+        case gltf::Mode::LineStrip:
+            return "LINE_STRIP";
+        case gltf::Mode::TriangleStrip:
+            return "TRIANGLE_STRIP";
+        case gltf::Mode::TriangleFan:
+            return "TRIANGLE_FAN";
+        default:
+            return "TRIANGLES";
         }
     }
 
@@ -131,18 +150,8 @@ private:
                                 " materials)");
             p.material = MaterialId{uint32_t(src.material)};
         }
-        p.mode = convertMode(src.mode);
-        const auto mode = gltf::Mode(src.mode);
-        if (mode == gltf::Mode::TriangleStrip || mode == gltf::Mode::TriangleFan)
-            expandStripOrFan(p, mode == gltf::Mode::TriangleStrip);
-        if (p.mode == PrimitiveMode::Triangles && p.elementCount() % 3 != 0) {
-            mWarnings.push_back(where + ": " + std::to_string(p.elementCount()) +
-                                " elements is not a multiple of 3; the rest is dropped");
-            if (p.indices.empty())
-                for (size_t i = 0; i < n - n % 3; ++i)
-                    p.indices.push_back(uint32_t(i));
-            p.indices.resize(p.indices.size() - p.indices.size() % 3);
-        }
+        if (!listElements(p, gltf::Mode(src.mode), where))
+            return std::nullopt;
 
         for (size_t t = 0; t < src.targets.size(); ++t) {
             const std::string w = where + " target " + std::to_string(t);
@@ -174,24 +183,61 @@ private:
         return p;
     }
 
-    // Strips and fans become triangle lists so the renderer and the counts see one layout.
-    // Strips alternate winding so every triangle keeps the strip's orientation.
-    static void expandStripOrFan(Primitive& p, bool strip) {
-        std::vector<uint32_t> order = p.indices;
-        if (order.empty())
-            for (size_t i = 0; i < p.positions.size(); ++i)
-                order.push_back(uint32_t(i));
-        std::vector<uint32_t> list;
-        for (size_t i = 2; i < order.size(); ++i) {
-            if (strip && i % 2 == 1)
-                list.insert(list.end(), {order[i - 1], order[i - 2], order[i]});
-            else if (strip)
-                list.insert(list.end(), {order[i - 2], order[i - 1], order[i]});
-            else
-                list.insert(list.end(), {order[0], order[i - 1], order[i]});
+    // Strips, fans and loops become lists (PrimitiveTopology.h) so the renderer and the counts
+    // see one layout per kind. An incomplete last segment or triangle of a list is dropped with a
+    // warning, as GL (and so three.js) draws it: not at all. False, with a warning: nothing is
+    // left to draw (a strip of two vertices), and the primitive is skipped.
+    bool listElements(Primitive& p, gltf::Mode mode, const std::string& where) {
+        p.mode = listMode(mode);
+        const size_t count = p.elementCount();
+        const std::string what = where + ": " + modeName(mode) + " with " + std::to_string(count) +
+                                 (count == 1 ? " element" : " elements");
+        // Elements per point, segment or triangle; also the fewest a strip, loop or fan needs.
+        const size_t perElement = p.mode == PrimitiveMode::Lines       ? 2
+                                  : p.mode == PrimitiveMode::Triangles ? 3
+                                                                       : 1;
+        if (count < perElement) {
+            mWarnings.push_back(what +
+                                (p.mode == PrimitiveMode::Points  ? " has no point"
+                                 : p.mode == PrimitiveMode::Lines ? " has no line"
+                                                                  : " has no triangle") +
+                                "; the primitive is skipped");
+            return false;
         }
-        p.indices = std::move(list);
-        p.mode = PrimitiveMode::Triangles;
+        switch (mode) {
+        case gltf::Mode::LineStrip:
+            p.indices = lineStripToList(elementOrder(p));
+            return true;
+        case gltf::Mode::LineLoop:
+            p.indices = lineLoopToList(elementOrder(p));
+            return true;
+        case gltf::Mode::TriangleStrip:
+            p.indices = triangleStripToList(elementOrder(p));
+            return true;
+        case gltf::Mode::TriangleFan:
+            p.indices = triangleFanToList(elementOrder(p));
+            return true;
+        default:
+            break;
+        }
+        if (const size_t leftover = count % perElement; leftover != 0) {
+            mWarnings.push_back(what + ", not a multiple of " + std::to_string(perElement) +
+                                (leftover == 1 ? "; the last element is dropped"
+                                               : "; the last 2 elements are dropped"));
+            p.indices = elementOrder(p);
+            p.indices.resize(count - leftover);
+        }
+        return true;
+    }
+
+    // The order a primitive's elements are drawn in: its indices, or 0..n-1 without them.
+    static std::vector<uint32_t> elementOrder(const Primitive& p) {
+        if (!p.indices.empty())
+            return p.indices;
+        std::vector<uint32_t> order(p.positions.size());
+        for (size_t i = 0; i < order.size(); ++i)
+            order[i] = uint32_t(i);
+        return order;
     }
 
     // glTF 2.0, 3.7.2.1: "When normals are not specified, client implementations MUST

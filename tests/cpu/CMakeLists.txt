@@ -11,6 +11,7 @@ add_executable(penumbra-cpu-tests
     LoaderErrorsTest.cpp
     LoadProgressTest.cpp
     PhongMappingTest.cpp
+    PrimitiveTopologyTest.cpp
     MaterialExtensionsTest.cpp
     SceneAssemblyTest.cpp
     SceneTest.cpp
@@ -57,7 +58,7 @@ add_test(NAME "penumbra-info reports a bad file and exits 1"
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
 foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp GltfConstantsTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
-                        CameraPathTest.cpp PhongMappingTest.cpp MaterialExtensionsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
+                        CameraPathTest.cpp PhongMappingTest.cpp PrimitiveTopologyTest.cpp MaterialExtensionsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
                         TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
     if(bad)

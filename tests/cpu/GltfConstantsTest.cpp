@@ -132,17 +132,22 @@ TEST_CASE("every glTF sampler filter and wrap number maps to its Sampler value")
 }
 
 TEST_CASE("every glTF primitive mode number maps to its PrimitiveMode") {
-    // The triangle's three indices 0 1 2 drawn in each mode; strips and fans become lists.
+    // The triangle's three indices 0 1 2 drawn in each mode; strips, loops and fans become lists
+    // (the elements worked out by hand from glTF 2.0, 3.7.2.1), LINES drops its odd last index.
     struct Case {
         int mode;
         PrimitiveMode expected;
-        size_t elements;
+        std::vector<uint32_t> indices; // before flat normals unshare the triangles' vertices
+        size_t warnings;
     };
     const Case cases[] = {
-        {0, PrimitiveMode::Points, 3},    {1, PrimitiveMode::Lines, 3},
-        {2, PrimitiveMode::LineLoop, 3},  {3, PrimitiveMode::LineStrip, 3},
-        {4, PrimitiveMode::Triangles, 3}, {5, PrimitiveMode::Triangles, 3},
-        {6, PrimitiveMode::Triangles, 3},
+        {0, PrimitiveMode::Points, {0, 1, 2}, 0},
+        {1, PrimitiveMode::Lines, {0, 1}, 1},
+        {2, PrimitiveMode::Lines, {0, 1, 1, 2, 2, 0}, 0},
+        {3, PrimitiveMode::Lines, {0, 1, 1, 2}, 0},
+        {4, PrimitiveMode::Triangles, {}, 0},
+        {5, PrimitiveMode::Triangles, {}, 0},
+        {6, PrimitiveMode::Triangles, {}, 0},
     };
     for (const Case& c : cases) {
         CAPTURE(c.mode);
@@ -154,7 +159,16 @@ TEST_CASE("every glTF primitive mode number maps to its PrimitiveMode") {
         REQUIRE_MESSAGE(scene, report.error);
         const Primitive& p = scene->meshes[0].primitives[0];
         CHECK(p.mode == c.expected);
-        CHECK(p.elementCount() == c.elements);
+        CHECK(report.warnings.size() == c.warnings);
+        if (c.expected == PrimitiveMode::Triangles) {
+            // No NORMAL: flat normals unshare the one triangle's corners, in the fan's and the
+            // strip's order 1 2 0 and 0 1 2: the same triangle, the same (front-facing) normal.
+            CHECK(p.elementCount() == 3);
+            CHECK(p.normalsGenerated);
+            CHECK(p.normals[0] == glm::vec3(0.0f, 0.0f, 1.0f));
+        } else {
+            CHECK(p.indices == c.indices);
+        }
         CHECK(scene->triangleCount() == (c.mode >= 4 ? 1u : 0u));
     }
 }

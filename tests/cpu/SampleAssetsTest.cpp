@@ -420,16 +420,37 @@ TEST_CASE("specific models: scenes, cameras, sparse data, strips, transforms") {
         above += p.y > 1.0f;
     CHECK(above == 9); // indices 8, 10 and 12 occur 9 times in the index buffer
 
+    // Seven meshes over one hexagon (vertex 0 the centre, 1..6 around it), one per mode, the
+    // indices as its README lists them; the lists below are worked out by hand from them.
     auto modes = load(sampleRoot() / "Models/MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf");
-    size_t points = 0, lines = 0;
+    REQUIRE(modes->meshes.size() == 7);
     for (const Mesh& m : modes->meshes)
-        for (const Primitive& p : m.primitives) {
-            points += p.mode == PrimitiveMode::Points;
-            lines += p.mode == PrimitiveMode::Lines || p.mode == PrimitiveMode::LineLoop ||
-                     p.mode == PrimitiveMode::LineStrip;
-        }
-    CHECK(points >= 1);
-    CHECK(lines >= 3);
+        REQUIRE(m.primitives.size() == 1);
+    const auto& pointsPrim = modes->meshes[0].primitives[0];
+    CHECK(pointsPrim.mode == PrimitiveMode::Points);
+    CHECK(pointsPrim.indices == std::vector<uint32_t>{0, 1, 2, 3, 4, 5, 6});
+    const std::vector<uint32_t> lines[] = {
+        {0, 1, 0, 2, 0, 3, 0, 4, 0, 5, 0, 6},       // LINES, as stored
+        {0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 0}, // LINE_LOOP, closed by 6-0
+        {0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6},       // LINE_STRIP
+    };
+    for (size_t m = 1; m <= 3; ++m) {
+        CAPTURE(m);
+        CHECK(modes->meshes[m].primitives[0].mode == PrimitiveMode::Lines);
+        CHECK(modes->meshes[m].primitives[0].indices == lines[m - 1]);
+    }
+    // TRIANGLES, the strip 2 3 1 4 6 5 (4 triangles) and the fan 0 1 2 3 4 5 6 1 (6): every
+    // triangle faces the file's viewer (+z) only if the strip's odd triangles swap winding.
+    const size_t triangles[] = {6, 4, 6};
+    for (size_t m = 4; m <= 6; ++m) {
+        CAPTURE(m);
+        const Primitive& p = modes->meshes[m].primitives[0];
+        CHECK(p.mode == PrimitiveMode::Triangles);
+        CHECK(p.triangleCount() == triangles[m - 4]);
+        REQUIRE(p.normalsGenerated); // no NORMAL: one flat normal per triangle
+        for (const glm::vec3& n : p.normals)
+            CHECK(n == glm::vec3(0.0f, 0.0f, 1.0f));
+    }
 
     auto orientation = load(sampleRoot() / "Models/OrientationTest/glTF/OrientationTest.gltf");
     CHECK(orientation->nodeCount() > 10);
