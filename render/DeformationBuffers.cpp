@@ -148,10 +148,10 @@ void DeformationBuffers::draw(const DrawItem& item) {
     glBindVertexArray(primitive.vertexArray.id());
     const GLsizei instances = GLsizei(std::max<uint32_t>(item.instanceCount, 1));
     if (primitive.indexed)
-        glDrawElementsInstanced(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr,
-                                instances);
+        glDrawElementsInstanced(primitive.drawMode, primitive.elementCount, GL_UNSIGNED_INT,
+                                nullptr, instances);
     else
-        glDrawArraysInstanced(GL_TRIANGLES, 0, primitive.elementCount, instances);
+        glDrawArraysInstanced(primitive.drawMode, 0, primitive.elementCount, instances);
 }
 
 } // namespace penumbra

@@ -9,7 +9,8 @@ namespace penumbra {
 
 void DrawList::add(DrawItem& item, const Aabb& worldBounds, const FrameContext& frame,
                    const ViewFrustum* frustum) {
-    casterBounds.extend(worldBounds);
+    if (item.primitive->castsShadow())
+        casterBounds.extend(worldBounds);
     item.worldBounds = worldBounds;
     item.inView = !frustum || !frustum->outside(worldBounds);
     outOfView += item.inView ? 0 : 1;

@@ -1,12 +1,12 @@
 #pragma once
-// What a frame draws: one item per (mesh node, triangle primitive) of the active scene, with
+// What a frame draws: one item per (mesh node, primitive) of the active scene, with
 // the node's world matrix now and one frame ago; nodes with a singular world matrix (a zero
 // scale) are left out. Opaque and mask items come first; blended items follow, sorted back to
 // front by their bounds' centre in view space. rebuild() reuses the list's storage, so a steady
 // frame allocates nothing here.
 //
 // View-frustum culling (rebuild's cullToView): an item whose world bounds lie outside the camera's
-// clip volume is kept in the list (the shadow pass still needs it as a caster) but marked
+// clip volume is kept in the list (the shadow pass may still need it as a caster) but marked
 // !inView, and the main pass skips it. It cannot reach a pixel this frame, whatever it did last
 // frame (velocities are written only where the item is drawn now), so the image is the same.
 //
@@ -46,8 +46,10 @@ struct DrawItem {
 
 struct DrawList {
     std::vector<DrawItem> items;
-    size_t firstBlended = 0;   // items[firstBlended..] are blended, back to front
-    Aabb casterBounds;         // world bounds of everything drawn (all items cast shadows)
+    size_t firstBlended = 0; // items[firstBlended..] are blended, back to front
+    // World bounds of the items that cast shadows: every triangle primitive (points and lines
+    // cast none, GpuPrimitive::castsShadow()).
+    Aabb casterBounds;
     bool anyNodeMoved = false; // some item's world matrix (or pose) differs from last frame's
     bool anyDeformed = false;  // some item is skinned, morphed or instanced
     size_t outOfView = 0;      // items marked !inView

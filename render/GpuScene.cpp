@@ -24,6 +24,18 @@ void addAttribute(GpuPrimitive& gpu, GLuint attribute, const std::vector<T>& dat
     gpu.buffers.push_back(std::move(buffer));
 }
 
+GLenum drawMode(PrimitiveMode mode) {
+    switch (mode) {
+    case PrimitiveMode::Points:
+        return GL_POINTS;
+    case PrimitiveMode::Lines:
+        return GL_LINES;
+    case PrimitiveMode::Triangles:
+        break;
+    }
+    return GL_TRIANGLES;
+}
+
 GLint wrapMode(Wrap wrap) {
     switch (wrap) {
     case Wrap::ClampToEdge:
@@ -106,7 +118,7 @@ GpuScene::GpuScene(const Scene& scene) : mScene(&scene) {
     mMeshes.resize(scene.meshes.size());
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
         for (const Primitive& primitive : scene.meshes[m].primitives) {
-            if (primitive.mode != PrimitiveMode::Triangles || primitive.positions.empty()) {
+            if (primitive.positions.empty()) {
                 ++mSkippedPrimitives;
                 continue;
             }
@@ -130,6 +142,8 @@ GpuScene::GpuScene(const Scene& scene) : mScene(&scene) {
                 gpu.buffers.push_back(std::move(indices));
                 gpu.indexed = true;
             }
+            gpu.mode = primitive.mode;
+            gpu.drawMode = drawMode(primitive.mode);
             gpu.elementCount = GLsizei(primitive.elementCount());
             gpu.material = primitive.material;
             gpu.bounds = primitive.bounds;

@@ -16,6 +16,8 @@ namespace penumbra {
 struct GpuPrimitive {
     GlVertexArray vertexArray;
     std::vector<GlBuffer> buffers; // one per attribute, plus the index buffer
+    PrimitiveMode mode = PrimitiveMode::Triangles;
+    GLenum drawMode = GL_TRIANGLES; // GL_POINTS, GL_LINES or GL_TRIANGLES, from `mode`
     GLsizei elementCount = 0;
     bool indexed = false;
     bool hasTangents = false;
@@ -31,10 +33,14 @@ struct GpuPrimitive {
     GlBuffer morphDisplacements;
     uint32_t morphTargets = 0, morphSlots = 0, vertexCount = 0;
     int morphNormalSlot = -1, morphTangentSlot = -1;
+
+    // Points and lines are drawn unlit and neither cast nor receive shadows (docs/rendering.md,
+    // "Points and lines"): they have no area to block light with.
+    bool castsShadow() const { return mode == PrimitiveMode::Triangles; }
 };
 
 struct GpuMesh {
-    std::vector<GpuPrimitive> primitives; // triangle primitives only (points/lines are skipped)
+    std::vector<GpuPrimitive> primitives; // every primitive with vertices, in the mesh's order
 };
 
 class GpuScene {
@@ -58,7 +64,8 @@ public:
     GLuint instanceBuffer(NodeId id) const {
         return id.index() < mInstanceBuffers.size() ? mInstanceBuffers[id.index()].id() : 0;
     }
-    // Triangles skipped because their mode is points or lines (reported once by the app).
+    // Primitives not uploaded because they have no vertices (a scene built in code; the loader
+    // keeps none).
     size_t skippedPrimitives() const { return mSkippedPrimitives; }
 
 private:

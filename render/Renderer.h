@@ -51,7 +51,7 @@ struct FrameStats {
     size_t shadowMaps = 0; // 2D maps plus cube maps in use (rendered or reused)
     // Casters past the texture slots or shadows.maxPointShadows (lit unshadowed).
     size_t droppedShadowLights = 0;
-    size_t skippedPrimitives = 0; // points/lines primitives, not drawn
+    size_t skippedPrimitives = 0; // primitives without vertices, not drawn
 
     // The work done (docs/rendering.md, "Work skipping"). A pass counts once per run; the
     // shadow pass once per depth render (a 2D map, or one face of a cube map).

@@ -14,7 +14,8 @@
 // NORMAL_MAP (texture and tangents), METALLIC_ROUGHNESS_TEXTURE (per-texel m_d, m_s and s, as
 // common/material_mapping.glsl), OCCLUSION_TEXTURE (the ambient term), SPECULAR_TEXTURE and
 // SPECULAR_COLOR_TEXTURE (KHR_materials_specular: the dielectric F0), VERTEX_COLORS, ALPHA_MASK,
-// ALPHA_BLEND, UNLIT, DOUBLE_SIDED per material; DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
+// ALPHA_BLEND, UNLIT, DOUBLE_SIDED per material; POINTS_AND_LINES per primitive (unlit base
+// colour, no surface features); DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
 // SHADOW_CUBES, SHADOW_CASCADES (light 0's map is an atlas of cascades,
 // common/shadow_cascades.glsl), SHUTTER_VELOCITY (velocities between the shutter's open and close matrices),
 // SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors), CLUSTERED_LIGHTS (the loop
@@ -31,8 +32,9 @@
 #define FIRST_SINGLE_MAP 0
 #endif
 // Variants whose m_s varies per pixel: the base colour (a metal's F0) or the dielectric F0 does.
-#if defined(METALLIC_ROUGHNESS_TEXTURE) || defined(BASE_COLOR_TEXTURE) || defined(VERTEX_COLORS) || \
-    defined(SPECULAR_TEXTURE) || defined(SPECULAR_COLOR_TEXTURE)
+#if !defined(POINTS_AND_LINES) &&                                                              \
+    (defined(METALLIC_ROUGHNESS_TEXTURE) || defined(BASE_COLOR_TEXTURE) ||                     \
+     defined(VERTEX_COLORS) || defined(SPECULAR_TEXTURE) || defined(SPECULAR_COLOR_TEXTURE))
 #define PER_PIXEL_SPECULAR
 #include "common/material_mapping.glsl"
 #endif
@@ -102,6 +104,8 @@ layout(binding = TEXTURE_NORMAL) uniform sampler2D uNormalTexture;
 uniform float uMetallicFactor;
 uniform float uRoughnessFactor;
 uniform vec3 uDielectricSpecular; // F0 of the dielectric part (ior, KHR_materials_specular)
+#endif
+#if defined(PER_PIXEL_SPECULAR) || defined(POINTS_AND_LINES)
 uniform vec3 uBaseColorFactor;
 #endif
 #if defined(SPECULAR_TEXTURE) || defined(SPECULAR_COLOR_TEXTURE)
@@ -247,7 +251,11 @@ void main() {
     outShadowFactors = vec4(1.0);
 #endif
 
-#ifdef UNLIT
+#if defined(POINTS_AND_LINES)
+    // Points and lines: unlit, as three.js's PointsMaterial and LineBasicMaterial draw glTF's:
+    // the base colour factor times the texture and vertex colour.
+    outColor = finalColor(uBaseColorFactor * base.rgb, alpha);
+#elif defined(UNLIT)
     // KHR_materials_unlit: PhongMapping puts the base colour factor in m_e; the texture and
     // vertex colour multiply it as they would the diffuse colour.
     outColor = finalColor(uMaterialEmission.rgb * base.rgb, alpha);

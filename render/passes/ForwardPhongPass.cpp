@@ -107,6 +107,8 @@ PhongVariant ForwardPhongPass::variantFor(GpuScene& gpuScene, const GpuPrimitive
         variant.flags |= PhongVariant::Unlit;
     if (material.doubleSided)
         variant.flags |= PhongVariant::DoubleSided;
+    if (primitive.mode != PrimitiveMode::Triangles)
+        variant.flags |= PhongVariant::PointsAndLines;
     return variant.normalized();
 }
 
@@ -454,6 +456,9 @@ void ForwardPhongPass::setMaterialUniforms(const VariantProgram& vp, GpuScene& g
         glProgramUniform3fv(id, vp.dielectricSpecular, 1, glm::value_ptr(phong.dielectricSpecular));
         glProgramUniform3fv(id, vp.baseColorFactor, 1, glm::value_ptr(phong.baseColor));
     }
+    if (variant.has(PhongVariant::PointsAndLines)) // their unlit colour
+        glProgramUniform3fv(id, vp.baseColorFactor, 1,
+                            glm::value_ptr(glm::vec3(material.baseColorFactor)));
     if (specularTextures) {
         glProgramUniform1f(id, vp.iorF0, dielectricF0(material.ior));
         glProgramUniform1f(id, vp.specularFactor, material.specularFactor);
@@ -546,9 +551,9 @@ void ForwardPhongPass::drawItem(const VariantProgram& vp, GpuScene& gpuScene, co
     const GpuPrimitive& primitive = *item.primitive;
     glBindVertexArray(primitive.vertexArray.id());
     if (primitive.indexed)
-        glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
+        glDrawElements(primitive.drawMode, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
     else
-        glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
+        glDrawArrays(primitive.drawMode, 0, primitive.elementCount);
     ++out.instances;
 }
 

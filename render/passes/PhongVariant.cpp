@@ -34,6 +34,7 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::Instancing, "INSTANCING"},
     {PhongVariant::ClusteredLights, "CLUSTERED_LIGHTS"},
     {PhongVariant::ShadowCubeArray, "SHADOW_CUBE_ARRAY"},
+    {PhongVariant::PointsAndLines, "POINTS_AND_LINES"},
     {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
     {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
     {PhongVariant::SpecularTexture, "SPECULAR_TEXTURE"},
@@ -44,10 +45,12 @@ constexpr FlagDefine kFlagDefines[] = {
 } // namespace
 
 PhongVariant PhongVariant::normalized() const {
-    if (!has(Unlit))
+    if (readsLight())
         return *this;
     PhongVariant unlit = *this;
     unlit.flags &= ~(kLightFlags | ShadowCubeArray);
+    if (has(PointsAndLines))
+        unlit.flags &= ~(kSurfaceFlags | AdaptivePcf);
     unlit.shadowMaps2D = 0;
     unlit.shadowCubes = 0;
     unlit.shadowCascades = 0;
@@ -73,7 +76,7 @@ std::vector<ShaderDefine> PhongVariant::defines() const {
     if (has(DisplayOutput))
         defines.push_back(
             {"TONE_MAPPING", std::string(DisplayPass::toneMappingDefine(toneMapping))});
-    if (!has(Unlit)) {
+    if (readsLight()) {
         // PcfMode equals the PCF_* values (render/ShaderConstants.h).
         defines.push_back({"PCF_MODE", std::to_string(int(pcf))});
         defines.push_back({"SHADOW_MAPS_2D", std::to_string(shadowMaps2D)});

@@ -41,6 +41,9 @@ struct PhongVariant {
         ClusteredLights = 1u << 17,
         // per frame: more than MAX_SHADOW_CUBES point shadows, all in one cube-map array
         ShadowCubeArray = 1u << 18,
+        // per primitive: points or lines, drawn unlit in the base colour (docs/rendering.md,
+        // "Points and lines")
+        PointsAndLines = 1u << 19,
         // per material (high bits, so the blocks above can grow)
         MetallicRoughnessTexture = 1u << 24,
         OcclusionTexture = 1u << 25,
@@ -53,6 +56,11 @@ struct PhongVariant {
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags =
         DirectionalLights | PointLights | SpotLights | ClusteredLights;
+    // What a points-and-lines variant drops besides the light: they have no surface to shade
+    // or to face the camera with.
+    static constexpr uint32_t kSurfaceFlags = EmissiveTexture | NormalMap | Unlit | DoubleSided |
+                                              MetallicRoughnessTexture | OcclusionTexture |
+                                              SpecularTexture | SpecularColorTexture;
 
     uint32_t flags = 0;
     int shadowMaps2D = 0; // 0..MAX_SHADOW_MAPS_2D
@@ -68,8 +76,10 @@ struct PhongVariant {
     static constexpr int kMaxConstantLights = 8;
 
     bool has(Flag flag) const { return (flags & flag) != 0; }
-    // Unlit surfaces read no light: their variant drops the frame's light and shadow features.
+    // Unlit surfaces, points and lines read no light: their variant drops the frame's light and
+    // shadow features (points and lines also every surface feature, kSurfaceFlags).
     PhongVariant normalized() const;
+    bool readsLight() const { return !has(Unlit) && !has(PointsAndLines); }
     // A unique number per variant (flags, map and cascade counts, PCF mode, tone mapping), for
     // caches.
     uint64_t key() const;

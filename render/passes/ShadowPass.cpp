@@ -215,6 +215,8 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
     for (int pass = 0; pass < 2; ++pass) {
         for (const DrawItem& item : draws.items) {
             const GpuPrimitive& primitive = *item.primitive;
+            if (!primitive.castsShadow())
+                continue;
             const Material& material = gpuScene.material(primitive.material);
             const bool alphaTested = material.alphaMode != AlphaMode::Opaque;
             if (alphaTested != (pass == 1))
@@ -343,16 +345,23 @@ size_t ShadowPass::allocatedBytes() const {
 }
 
 void ShadowPass::updateCasters(const DrawList& draws) {
-    bool same = mCasters.size() == draws.items.size();
-    for (size_t i = 0; same && i < draws.items.size(); ++i)
-        same = mCasters[i] == CasterState{draws.items[i].primitive, draws.items[i].world,
-                                          draws.items[i].deformation};
-    if (same)
+    // Points and lines cast nothing: their moving changes no map.
+    size_t caster = 0;
+    bool same = true;
+    for (const DrawItem& item : draws.items) {
+        if (!item.primitive->castsShadow())
+            continue;
+        same = same && caster < mCasters.size() &&
+               mCasters[caster] == CasterState{item.primitive, item.world, item.deformation};
+        ++caster;
+    }
+    if (same && caster == mCasters.size())
         return;
     ++mCasterGeneration;
     mCasters.clear();
     for (const DrawItem& item : draws.items)
-        mCasters.push_back({item.primitive, item.world, item.deformation});
+        if (item.primitive->castsShadow())
+            mCasters.push_back({item.primitive, item.world, item.deformation});
 }
 
 bool ShadowPass::needsRender(DepthMap& depthMap, const MapKey& key, bool skipUnneededWork) {

@@ -28,6 +28,7 @@ add_executable(penumbra-gl-tests
     MotionBlurTilesGLTest.cpp
     MotionSceneGLTest.cpp
     PhongGLTest.cpp
+    PointsLinesGLTest.cpp
     RenderSettingsTest.cpp
     ShaderGLTest.cpp
     ShaderVariantGLTest.cpp
@@ -45,6 +46,7 @@ add_executable(penumbra-gl-tests
     AnisotropyGLTest.cpp
 )
 target_link_libraries(penumbra-gl-tests PRIVATE render render_benchmark render_reference render_platform scenegraph
+    nlohmann_json::nlohmann_json
     doctest::doctest)
 target_compile_definitions(penumbra-gl-tests PRIVATE
     PENUMBRA_SHADER_DIR="${PENUMBRA_SHADER_DIR}"

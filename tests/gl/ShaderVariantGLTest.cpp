@@ -267,4 +267,61 @@ TEST_SUITE("gl") {
         CHECK(plane.key() != box.key());
     }
 
+    TEST_CASE("phong variant: points and lines read no light and no surface feature") {
+        requireGlContext();
+        SceneBuilder builder;
+        Material material = matteMaterial(glm::vec3(0.5f));
+        material.doubleSided = true;
+        const MaterialId id = builder.addMaterial(material);
+        Primitive points;
+        points.mode = PrimitiveMode::Points;
+        points.positions = {glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 0.0f)};
+        points.colors.assign(2, glm::vec4(1.0f));
+        points.bounds.extend(glm::dvec3(0.0));
+        points.bounds.extend(glm::dvec3(1.0, 0.0, 0.0));
+        Primitive lines = points;
+        lines.mode = PrimitiveMode::Lines;
+        lines.colors.clear();
+        builder.addMesh(points, id, glm::dvec3(0.0));
+        builder.addMesh(lines, id, glm::dvec3(0.0));
+        builder.addMesh(makeBox(glm::vec3(0.5f)), id, glm::dvec3(0.0));
+        Scene scene = builder.finish();
+        GpuScene gpuScene(scene);
+        PhongVariant frame;
+        frame.flags = PhongVariant::DirectionalLights | PhongVariant::ShutterVelocity |
+                      PhongVariant::AdaptivePcf;
+        frame.shadowMaps2D = 1;
+        frame.constantLights = 1;
+        auto variantOf = [&](size_t node) {
+            const Node& n = scene.node(scene.meshNodes()[node]);
+            return ForwardPhongPass::variantFor(gpuScene, gpuScene.mesh(n.mesh).primitives[0],
+                                                frame);
+        };
+        const PhongVariant pointsVariant = variantOf(0);
+        CHECK(pointsVariant.flags == (PhongVariant::PointsAndLines | PhongVariant::VertexColors |
+                                      PhongVariant::ShutterVelocity));
+        CHECK(pointsVariant.shadowMaps2D == 0);
+        CHECK(pointsVariant.constantLights == 0);
+        const PhongVariant linesVariant = variantOf(1);
+        CHECK(linesVariant.flags == (PhongVariant::PointsAndLines | PhongVariant::ShutterVelocity));
+        // The triangles of the same material keep every feature, and no POINTS_AND_LINES.
+        const PhongVariant box = variantOf(2);
+        CHECK(box.flags == (PhongVariant::DirectionalLights | PhongVariant::ShutterVelocity |
+                            PhongVariant::AdaptivePcf | PhongVariant::DoubleSided));
+        CHECK(box.shadowMaps2D == 1);
+        for (const ShaderDefine& define : box.defines())
+            CHECK(define.name != "POINTS_AND_LINES");
+
+        ShaderLibrary library;
+        const auto uniforms = uniformsOf(library, pointsVariant);
+        INFO(names(uniforms));
+        CHECK(samplerCount(uniforms) == 0);
+        CHECK(find(uniforms, "uBaseColorFactor") != nullptr);
+        CHECK(find(uniforms, "uCloseModelViewProjection") != nullptr); // velocity
+        CHECK(find(uniforms, "uLightCount") == nullptr);
+        CHECK(find(uniforms, "uSceneAmbient") == nullptr);
+        CHECK(find(uniforms, "uMaterialEmission") == nullptr);
+        CHECK(find(uniforms, "uMetallicFactor") == nullptr);
+    }
+
 } // TEST_SUITE
