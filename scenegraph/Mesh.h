@@ -18,8 +18,9 @@ namespace penumbra {
 
 // What a primitive draws: points (glTF POINTS), line segments (LINES, LINE_STRIP, LINE_LOOP) or
 // triangles (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN); every element list is whole (a multiple
-// of 2 for lines, of 3 for triangles).
-enum class PrimitiveMode { Points, Lines, Triangles };
+// of 2 for lines, of 3 for triangles). The numbers are glTF's for those lists (and what the
+// benchmark's pinned scene digests hash).
+enum class PrimitiveMode { Points = 0, Lines = 1, Triangles = 4 };
 
 struct MorphTarget {
     std::vector<glm::vec3> positions; // displacements, empty when the target has none

@@ -174,6 +174,9 @@ TEST_SUITE("gl") {
                                                {0.75f, 0.25f, 1.0f, 1.0f}};
         builder.addMesh(pixelPrimitive(PrimitiveMode::Points, pixels, colors, {}),
                         builder.addMaterial(pointsMaterial()), glm::dvec3(0.0));
+        // The same points 3 units to the right, wholly outside the view: culled by their bounds.
+        builder.addMesh(pixelPrimitive(PrimitiveMode::Points, pixels, colors, {}),
+                        builder.addMaterial(pointsMaterial()), glm::dvec3(3.0, 0.0, 0.0));
         const NodeId camera = addFrontCamera(builder);
         Scene scene = builder.finish();
         const Render frame = render(scene, camera, litSettings());
@@ -196,6 +199,7 @@ TEST_SUITE("gl") {
         // The default light casts shadows, but points cast none: its map draws nothing.
         CHECK(frame.stats.shadowDraws == 0);
         CHECK(frame.stats.mainDraws == 1);
+        CHECK(frame.stats.outOfView == 1);
     }
 
     TEST_CASE("lines: a LINE_LOOP covers its closing segment, one pixel wide; a strip does not") {
