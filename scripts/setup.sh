@@ -68,7 +68,8 @@ if [ "$mode" = test ]; then
         ./build-asan/bin/penumbra-sample-tests --minimal
     fi
     # (10 GL accounting cycles per model instead of 50 keep the instrumented run short.)
-    ASAN_OPTIONS=detect_leaks=0 PENUMBRA_ACCOUNTING_CYCLES=10 ctest --preset asan
+    # Tests labelled no-asan (packaging) run once, in the plain build above.
+    ASAN_OPTIONS=detect_leaks=0 ctest --preset asan --label-exclude no-asan
 else
     bash scripts/main-job.sh
 fi

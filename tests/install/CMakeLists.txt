@@ -25,3 +25,12 @@ set_tests_properties(
     "install: a consumer project builds and runs against the installed package"
     "install: cpack makes a Debian package with the programs and shaders"
     PROPERTIES RUN_SERIAL TRUE)
+# Packaging is checked once, in the plain build: under AddressSanitizer these tests exercise
+# CMake, cpack and dpkg rather than our code (the installed programs' code runs under ASan in
+# every other test), and packing the instrumented tree cost minutes. scripts/setup.sh leaves
+# the label out of the ASan run.
+set_tests_properties(
+    "install: a consumer project builds and runs against the installed package"
+    "install: cpack makes a Debian package with the programs and shaders"
+    "install: the scene library alone configures without any GL package"
+    PROPERTIES LABELS no-asan)

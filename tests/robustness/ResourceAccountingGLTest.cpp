@@ -38,9 +38,12 @@ std::vector<fs::path> models() {
     return files;
 }
 
+// A leak shows as a difference between the census after cycle 1 and after the last, so any
+// count from 2 catches one that happens every cycle; 10 also catches one every few cycles (a
+// pool that grows in steps) and costs a fifth of the 50 this ran before (122 s of CI here).
 int cycles() {
     const char* env = std::getenv("PENUMBRA_ACCOUNTING_CYCLES");
-    return env && *env ? std::max(2, std::atoi(env)) : 50;
+    return env && *env ? std::max(2, std::atoi(env)) : 10;
 }
 
 } // namespace
