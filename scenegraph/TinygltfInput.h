@@ -6,7 +6,9 @@
 // So the loader parses the JSON itself, resolves those buffers and data URIs, and hands
 // tinygltf a rewritten JSON in which they are names that the loader's file callbacks answer
 // (`penumbra:resource/...`, a scheme no real URI may use: uriRefusal() refuses schemes), and
-// the primitives' "indices" are taken out and put back after parsing.
+// the primitives' "indices" are taken out and put back after parsing. An accessor whose type is
+// not a glTF 2.0 type (valid while nothing reads it) is handed over as SCALAR and its type set
+// to -1 after parsing.
 
 #include "GlbContainer.h"
 #include "GltfLoader.h"
@@ -31,11 +33,15 @@ struct TinygltfInput {
     std::vector<std::optional<std::vector<uint8_t>>> bufferData;
     std::vector<std::optional<std::string>> imageUri; // the original data URIs
     std::vector<std::string> imageError;              // a data URI that did not decode
+    // Filled while parsing, by image: why it has no pixels ("image 2 (a.webp): cannot decode:
+    // ..."), or "" (it decoded, or only its header was read). May be shorter than the images.
+    std::vector<std::string> imageProblem;
     struct PrimitiveIndices {
         size_t mesh, primitive;
         int accessor;
     };
     std::vector<PrimitiveIndices> indices;
+    std::map<int, std::string> unknownAccessorTypes; // by accessor: the file's type
 };
 
 // The resource name a callback sees for `name` (folder/name), or "" when `path` is no resource.
@@ -43,7 +49,7 @@ std::string resourceName(const std::string& path, const std::string& folder);
 
 // Resolves the GLB BIN chunk, buffers without data and data URIs in `doc` (checked by
 // precheckJson) and rewrites it for tinygltf. Throws LoadError for a buffer whose data URI
-// does not decode or is shorter than its byteLength; an image's is a warning (drawn without it).
+// does not decode or is shorter than its byteLength; an image's becomes its imageProblem.
 [[nodiscard]] TinygltfInput prepareTinygltfInput(nlohmann::json doc, const GlbChunks* glb,
                                                  const LoadLimits& limits);
 

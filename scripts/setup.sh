@@ -24,6 +24,7 @@ packages=(
     cmake g++ make pkgconf
     libtinygltf-dev nlohmann-json3-dev libglm-dev libcli11-dev doctest-dev
     libopenimageio-dev
+    libwebp-dev libheif-dev # EXT_texture_webp, EXT_texture_avif (scenegraph/*ImageCodec.cpp)
     libdraco-dev libmeshoptimizer-dev # compressed meshes (scenegraph/MeshDecompression.cpp)
     libglew-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
     libimgui-dev libstb-dev xvfb xauth xfonts-base xdotool
@@ -80,11 +81,12 @@ if [ "$mode" = test ]; then
     if [ -x ./build-asan/bin/penumbra-sample-tests ]; then
         ./build-asan/bin/penumbra-sample-tests --minimal
     fi
-    # (10 GL accounting cycles per model instead of 50 keep the instrumented run short.) The
-    # publishing suite (label `publishing`: every sample model and optimizer output drawn on
-    # llvmpipe) is left out: instrumented it would take far longer, and the loader and renderer
-    # code it runs is what the suites above already check under ASan.
-    ASAN_OPTIONS=detect_leaks=0 PENUMBRA_ACCOUNTING_CYCLES=10 ctest --preset asan -LE publishing
+    # (10 GL accounting cycles per model instead of 50 keep the instrumented run short.)
+    # Tests labelled no-asan run once, in the plain build above: packaging, and the publishing
+    # suite (label `publishing` too: every sample model and optimizer output drawn on llvmpipe;
+    # instrumented it would take far longer, and the loader and renderer code it runs is what
+    # the suites above already check under ASan).
+    ASAN_OPTIONS=detect_leaks=0 ctest --preset asan --label-exclude no-asan
 else
     bash scripts/main-job.sh
 fi

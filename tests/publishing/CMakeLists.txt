@@ -28,7 +28,7 @@ set(config_tests)
 foreach(config meshopt-webp quantize draco-webp gltfpack-cc-mi-kn gltfpack-cc-mi)
     set(name "publishing: ${config} outputs load and draw as their originals")
     add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${suite} check --config ${config} ${suite_args})
-    set_tests_properties(${name} PROPERTIES LABELS publishing TIMEOUT 900)
+    set_tests_properties(${name} PROPERTIES LABELS "publishing;no-asan" TIMEOUT 900)
     list(APPEND config_tests ${name})
 endforeach()
 
@@ -39,4 +39,4 @@ add_test(NAME "publishing: files the glTF-Validator passes load in penumbra-info
 # After the configurations (DEPENDS orders, it does not require them to pass), so that its own
 # pipeline run finds every output made.
 set_tests_properties("publishing: files the glTF-Validator passes load in penumbra-info"
-    PROPERTIES LABELS publishing TIMEOUT 900 DEPENDS "${config_tests}")
+    PROPERTIES LABELS "publishing;no-asan" TIMEOUT 900 DEPENDS "${config_tests}")
