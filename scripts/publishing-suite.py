@@ -55,7 +55,7 @@ THREEJS_BACKGROUND = "196 203 212"  # the harness's background, 8-bit sRGB
 # at least min(three.js's PSNR for the pair, CAP_DB) - MARGIN_DB. Why these values: see
 # docs/publishing.md ("The bound").
 CAP_DB = 40.0
-MARGIN_DB = 4.0
+MARGIN_DB = 5.0
 # Required extensions Penumbra does not implement on purpose (docs/materials.md): a valid file
 # that requires one is refused, as the spec asks, and that counts as right.
 UNSUPPORTED_REQUIRED = ["KHR_materials_iridescence"]
