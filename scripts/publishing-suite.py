@@ -20,7 +20,6 @@ import argparse
 import concurrent.futures
 import csv
 import json
-import math
 import os
 import re
 import shutil

@@ -7,7 +7,8 @@
 #   bash scripts/setup.sh          # build + main job
 #   bash scripts/setup.sh test     # build + every test, then again under ASan + UBSan (CI)
 #
-# PENUMBRA_SAMPLE_ASSETS=/path/to/glTF-Sample-Assets adds the tests over the Khronos models.
+# PENUMBRA_SAMPLE_ASSETS=/path/to/glTF-Sample-Assets adds the tests over the Khronos models
+# (with the publishing-tools suite, docs/publishing.md, which needs tools/publishing installed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
