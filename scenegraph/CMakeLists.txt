@@ -28,6 +28,7 @@ add_library(scenegraph
     MaterialImport.cpp
     MeshDecompression.cpp
     MeshImport.cpp
+    PrimitiveTopology.cpp
     NodeImport.cpp
     OiioImageCodec.cpp
     PhongMapping.cpp

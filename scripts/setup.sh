@@ -7,7 +7,8 @@
 #   bash scripts/setup.sh          # build + main job
 #   bash scripts/setup.sh test     # build + every test, then again under ASan + UBSan (CI)
 #
-# PENUMBRA_SAMPLE_ASSETS=/path/to/glTF-Sample-Assets adds the tests over the Khronos models.
+# PENUMBRA_SAMPLE_ASSETS=/path/to/glTF-Sample-Assets adds the tests over the Khronos models
+# (with the publishing-tools suite, docs/publishing.md, which needs tools/publishing installed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -32,6 +33,9 @@ packages=(
     gnuplot-nox # penumbra-bench draws its charts with it
     dpkg-dev # dpkg-shlibdeps: cpack -G DEB lists the package's run-time libraries
 )
+# Node.js and npm run the publishing tools (tools/publishing, tests/publishing); Debian's only
+# when no npm is on PATH, so a machine with its own Node.js keeps it.
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -48,6 +52,17 @@ fi
 if [ -n "${PENUMBRA_SAMPLE_ASSETS:-}" ] && [ ! -d "${PENUMBRA_SAMPLE_ASSETS}" ]; then
     echo "setup: PENUMBRA_SAMPLE_ASSETS=${PENUMBRA_SAMPLE_ASSETS} is not a folder" >&2
     exit 1
+fi
+
+# The publishing tools at the versions tools/publishing/package-lock.json pins (glTF Transform,
+# gltfpack, glTF-Validator): installed again only when node_modules is missing or the lock
+# changed since (its hash is kept inside node_modules, which npm ci replaces whole).
+lock_hash=$(sha256sum tools/publishing/package-lock.json | cut -d' ' -f1)
+lock_stamp=tools/publishing/node_modules/.penumbra-lock-sha256
+if [ "$(cat "$lock_stamp" 2>/dev/null)" != "$lock_hash" ]; then
+    echo "setup: installing the publishing tools (npm ci in tools/publishing)"
+    (cd tools/publishing && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+    echo "$lock_hash" >"$lock_stamp"
 fi
 
 cmake --preset default -DPENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS:-}" >/dev/null
@@ -68,7 +83,11 @@ if [ "$mode" = test ]; then
         ./build-asan/bin/penumbra-sample-tests --minimal
     fi
     # (10 GL accounting cycles per model instead of 50 keep the instrumented run short.)
-    ASAN_OPTIONS=detect_leaks=0 PENUMBRA_ACCOUNTING_CYCLES=10 ctest --preset asan
+    # Tests labelled no-asan run once, in the plain build above: packaging, and the publishing
+    # suite (label `publishing` too: every sample model and optimizer output drawn on llvmpipe;
+    # instrumented it would take far longer, and the loader and renderer code it runs is what
+    # the suites above already check under ASan).
+    ASAN_OPTIONS=detect_leaks=0 ctest --preset asan --label-exclude no-asan
 else
     bash scripts/main-job.sh
 fi
