@@ -117,6 +117,7 @@ void DeformationBuffers::Uniforms::locate(GLuint program) {
     morphCount = glGetUniformLocation(program, "uMorphCount");
     morphVertexCount = glGetUniformLocation(program, "uMorphVertexCount");
     morphSlots = glGetUniformLocation(program, "uMorphSlots");
+    instanceBase = glGetUniformLocation(program, "uInstanceBase");
 }
 
 void DeformationBuffers::bindDraw(GLuint program, const Uniforms& uniforms, const DrawItem& item,
@@ -143,15 +144,32 @@ void DeformationBuffers::bindDraw(GLuint program, const Uniforms& uniforms, cons
                          gpuScene.instanceBuffer(item.node));
 }
 
-void DeformationBuffers::draw(const DrawItem& item) {
+void DeformationBuffers::draw(GLuint program, const Uniforms& uniforms, const DrawItem& item,
+                              bool windingPerRun) {
     const GpuPrimitive& primitive = *item.primitive;
     glBindVertexArray(primitive.vertexArray.id());
-    const GLsizei instances = GLsizei(std::max<uint32_t>(item.instanceCount, 1));
-    if (primitive.indexed)
-        glDrawElementsInstanced(primitive.drawMode, primitive.elementCount, GL_UNSIGNED_INT,
-                                nullptr, instances);
-    else
-        glDrawArraysInstanced(primitive.drawMode, 0, primitive.elementCount, instances);
+    auto run = [&](uint32_t base, uint32_t count) {
+        if (item.instanceCount > 0)
+            glProgramUniform1i(program, uniforms.instanceBase, GLint(base));
+        if (primitive.indexed)
+            glDrawElementsInstanced(primitive.drawMode, primitive.elementCount, GL_UNSIGNED_INT,
+                                    nullptr, GLsizei(count));
+        else
+            glDrawArraysInstanced(primitive.drawMode, 0, primitive.elementCount, GLsizei(count));
+    };
+    const uint32_t mirrored = std::min(item.mirroredInstances, item.instanceCount);
+    const uint32_t kept = std::max<uint32_t>(item.instanceCount, 1) - mirrored;
+    if (kept > 0)
+        run(0, kept);
+    if (mirrored == 0)
+        return;
+    // The item's own winding follows its node's determinant (ForwardPhongPass::setDrawUniforms).
+    const bool nodeMirrors = glm::determinant(glm::dmat3(item.world)) < 0.0;
+    if (windingPerRun)
+        glFrontFace(nodeMirrors ? GL_CCW : GL_CW);
+    run(kept, mirrored);
+    if (windingPerRun)
+        glFrontFace(nodeMirrors ? GL_CW : GL_CCW);
 }
 
 } // namespace penumbra

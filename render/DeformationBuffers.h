@@ -35,13 +35,17 @@ public:
     struct Uniforms {
         GLint jointBase = -1, jointCount = -1, influenceSets = -1;
         GLint morphBase = -1, morphCount = -1, morphVertexCount = -1, morphSlots = -1;
+        GLint instanceBase = -1;
         void locate(GLuint program);
     };
     // Sets a draw's deformation uniforms and binds its primitive's and node's buffers.
     static void bindDraw(GLuint program, const Uniforms& uniforms, const DrawItem& item,
                          const GpuScene& gpuScene);
-    // The draw call of an item (instanced when it has instances).
-    static void draw(const DrawItem& item);
+    // The draw call of an item (instanced when it has instances). Mirroring instances are a
+    // second run; with `windingPerRun` (passes that cull faces) it is drawn with the front face
+    // flipped from the item's (its node's determinant), which is restored after.
+    static void draw(GLuint program, const Uniforms& uniforms, const DrawItem& item,
+                     bool windingPerRun);
 
     // The matrices as uploaded (tests read them back against their own).
     const std::vector<glm::mat4>& jointMatrices() const { return mJoints; }

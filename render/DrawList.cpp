@@ -108,6 +108,7 @@ void DrawList::addDeformed(GpuScene& gpuScene, const FrameContext& frame,
             if (determinant == 0.0 || !std::isfinite(determinant))
                 continue;
             item.instanceCount = uint32_t(node.instances.size());
+            item.mirroredInstances = gpuScene.mirroredInstances(id);
             item.localBounds = rigidPrimitiveBounds(source, node);
             anyNodeMoved = anyNodeMoved || item.world != item.previousWorld;
         }

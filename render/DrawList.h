@@ -38,6 +38,7 @@ struct DrawItem {
     SkinId skin;                            // valid: skinned by this skin
     bool morphed = false;                   // morph targets with the node's weights
     uint32_t instanceCount = 0;             // > 0: EXT_mesh_gpu_instancing
+    uint32_t mirroredInstances = 0;         // of those, the last ones mirror (GpuScene)
     uint32_t jointBase = 0, jointCount = 0; // into the frame's joint matrices
     uint32_t morphBase = 0, morphCount = 0; // into the frame's active morph weights
     uint64_t deformation = 0;               // changes whenever the frame's poses change

@@ -154,11 +154,20 @@ GpuScene::GpuScene(const Scene& scene) : mScene(&scene) {
     }
 
     mInstanceBuffers.resize(scene.nodeCount());
+    mMirroredInstances.assign(scene.nodeCount(), 0);
     for (size_t i = 0; i < scene.nodeCount(); ++i) {
         const std::vector<glm::dmat4>& instances = scene.node(NodeId{i}).instances;
         if (instances.empty())
             continue;
-        const std::vector<glm::mat4> matrices(instances.begin(), instances.end());
+        // One draw call has one winding: the mirroring instances go last, for a second run.
+        std::vector<glm::mat4> matrices;
+        matrices.reserve(instances.size());
+        for (bool mirrored : {false, true})
+            for (const glm::dmat4& instance : instances)
+                if ((glm::determinant(glm::dmat3(instance)) < 0.0) == mirrored) {
+                    matrices.emplace_back(instance);
+                    mMirroredInstances[i] += mirrored ? 1 : 0;
+                }
         mInstanceBuffers[i] = storageBuffer(matrices.data(), matrices.size() * sizeof(glm::mat4),
                                             "instance-matrices");
     }

@@ -60,9 +60,15 @@ public:
     // (RenderSettings::textureAnisotropy; 1: plain trilinear). Sets the samplers only when
     // it changes.
     void setMaxAnisotropy(int samples);
-    // The instance matrices of an EXT_mesh_gpu_instancing node (0 when it has none).
+    // The instance matrices of an EXT_mesh_gpu_instancing node (0 when it has none): those that
+    // keep the winding first, then those that mirror it (negative determinant), each in the
+    // node's order.
     GLuint instanceBuffer(NodeId id) const {
         return id.index() < mInstanceBuffers.size() ? mInstanceBuffers[id.index()].id() : 0;
+    }
+    // How many of the node's instances mirror (the last ones of instanceBuffer).
+    uint32_t mirroredInstances(NodeId id) const {
+        return id.index() < mMirroredInstances.size() ? mMirroredInstances[id.index()] : 0;
     }
     // Primitives not uploaded because they have no vertices (a scene built in code; the loader
     // keeps none).
@@ -75,8 +81,9 @@ private:
     Material mDefaultMaterial;
     PhongMaterial mDefaultPhongMaterial;
     std::vector<GlSampler> mSamplers;
-    int mMaxAnisotropy = 0;                 // 0: not set yet
-    std::vector<GlBuffer> mInstanceBuffers; // per node; empty handles for the others
+    int mMaxAnisotropy = 0;                   // 0: not set yet
+    std::vector<GlBuffer> mInstanceBuffers;   // per node; empty handles for the others
+    std::vector<uint32_t> mMirroredInstances; // per node
     std::map<std::pair<uint32_t, bool>, GlTexture> mTextures;
     size_t mSkippedPrimitives = 0;
 };

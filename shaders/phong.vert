@@ -90,7 +90,7 @@ void main() {
 #endif
 #endif
 #ifdef INSTANCING
-    mat4 instance = instanceMatrices[gl_InstanceID];
+    mat4 instance = instanceMatrix();
     position = instance * position;
     previousPosition = instance * previousPosition;
     closePosition = instance * closePosition;

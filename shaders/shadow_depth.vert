@@ -43,7 +43,7 @@ void main() {
     position = skinMatrix(0) * position;
 #endif
 #ifdef INSTANCING
-    position = instanceMatrices[gl_InstanceID] * position;
+    position = instanceMatrix() * position;
 #endif
     gl_Position = uLightModelViewProjection * position;
 }

@@ -544,7 +544,7 @@ void ForwardPhongPass::drawItem(const VariantProgram& vp, GpuScene& gpuScene, co
     ++out.draws;
     if (item.deformed()) {
         DeformationBuffers::bindDraw(vp.program->id(), vp.deformation, item, gpuScene);
-        DeformationBuffers::draw(item);
+        DeformationBuffers::draw(vp.program->id(), vp.deformation, item, true);
         out.instances += std::max<size_t>(item.instanceCount, 1);
         return;
     }

@@ -254,7 +254,7 @@ void ShadowPass::renderDepth(GpuScene& gpuScene, const DrawList& draws,
             }
             if (item.deformed()) {
                 DeformationBuffers::bindDraw(program.id(), entry.uniforms, item, gpuScene);
-                DeformationBuffers::draw(item);
+                DeformationBuffers::draw(program.id(), entry.uniforms, item, false); // no culling
                 ++mOut.draws;
                 continue;
             }

@@ -145,6 +145,18 @@ TEST_SUITE("gl") {
         CHECK(renderAndCompare("instanced.gltf", "instanced-gltfpack.glb").psnr >= 40.0);
     }
 
+    TEST_CASE("instancing: mirrored instances keep their outside out") {
+        // Two of the four ramps mirror (an odd number of negative scale factors), one is turned
+        // by two. As nodes each draw has its winding; as instances of one node the mirrored
+        // ones were drawn with the node's winding, inside out: 12 dB. They are drawn in a
+        // second run with the other winding: identical to the nodes (the same float matrices),
+        // and gltfpack's meshopt-compressed instances of the nodes 56 dB.
+        const Agreement exact = renderAndCompare("mirrored.gltf", "mirrored-instanced.gltf");
+        CHECK(exact.modelPixels > 250); // measured 333 of 96 x 54
+        CHECK(exact.psnr == INFINITY);
+        CHECK(renderAndCompare("mirrored.gltf", "mirrored-gltfpack.glb").psnr >= 45.0);
+    }
+
     TEST_CASE("palette: colours drawn from glTF Transform's palette through TEXCOORD_2") {
         // two-sets-palette.glb: the materials became one palette texture read through a third
         // coordinate set. With only TEXCOORD_0 and _1 drawn, the palette was sampled at the

@@ -197,6 +197,29 @@ const twoSets = gltfFile(
     [plain('orange', [1, 0.55, 0.2]), plain('green', [0.3, 0.9, 0.4]), plain('grey', [0.7, 0.7, 0.7])]);
 writeFileSync(join(folder, 'two-sets.gltf'), JSON.stringify(twoSets, null, 1) + '\n');
 
+// mirrored.gltf: four ramps placed by nodes, two of them mirrored (an odd number of negative
+// scale factors), one turned by two negative factors (a rotation, not a mirror);
+// mirrored-instanced.gltf: the same four placements as EXT_mesh_gpu_instancing instances of one
+// node, all floats. One draw call has one winding, so the mirrored instances need their own.
+const rampPlacements = [
+    { translation: [-1.8, 0, 0], rotation: axisAngle([0, 1, 0], 20), scale: [1, 1, 1] },
+    { translation: [-0.6, 0, 0], rotation: axisAngle([0, 1, 0], 20), scale: [-1, 1, 1] },
+    { translation: [0.6, 0, 0], rotation: axisAngle([0, 1, 0], 20), scale: [1, 1, -0.8] },
+    { translation: [1.8, 1, 0], rotation: axisAngle([0, 1, 0], 20), scale: [-1, -1, 1] },
+];
+const rampMaterial = [textured('green', [0.3, 0.9, 0.4])];
+const mirrored = gltfFile([{ name: 'ramp', ...ramp, material: 0 }],
+    rampPlacements.map((p, i) => ({ name: 'Ramp' + i, mesh: 0, ...p })), rampMaterial);
+writeFileSync(join(folder, 'mirrored.gltf'), JSON.stringify(mirrored, null, 1) + '\n');
+const mirroredInstanced = gltfFile([{ name: 'ramp', ...ramp, material: 0 }],
+    [{ name: 'Ramps', mesh: 0, instances: {
+        TRANSLATION: { values: rampPlacements.map((p) => p.translation), componentType: 5126 },
+        ROTATION: { values: rampPlacements.map((p) => p.rotation), componentType: 5126 },
+        SCALE: { values: rampPlacements.map((p) => p.scale), componentType: 5126 },
+    } }], rampMaterial,
+    { extensionsUsed: ['EXT_mesh_gpu_instancing'], extensionsRequired: ['EXT_mesh_gpu_instancing'] });
+writeFileSync(join(folder, 'mirrored-instanced.gltf'), JSON.stringify(mirroredInstanced, null, 1) + '\n');
+
 // instanced.gltf: one box drawn by EXT_mesh_gpu_instancing at nine placements on a ground
 // (which their shadows fall on), all floats.
 // instanced-quantized.gltf: the same boxes with every attribute in the integer types
