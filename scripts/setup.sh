@@ -57,9 +57,16 @@ fi
 # The publishing tools at the versions tools/publishing/package-lock.json pins (glTF Transform,
 # gltfpack, glTF-Validator): installed again only when node_modules is missing or the lock
 # changed since (its hash is kept inside node_modules, which npm ci replaces whole).
+# Only the tests use them, so the main job needs neither them nor the npm registry. glTF
+# Transform 4.5.1 and sharp state Node.js 20 or later; Debian 12's own nodejs is 18.
 lock_hash=$(sha256sum tools/publishing/package-lock.json | cut -d' ' -f1)
 lock_stamp=tools/publishing/node_modules/.penumbra-lock-sha256
-if [ "$(cat "$lock_stamp" 2>/dev/null)" != "$lock_hash" ]; then
+if [ "$mode" = test ] && [ "$(cat "$lock_stamp" 2>/dev/null)" != "$lock_hash" ]; then
+    node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
+    if [ "$node_major" -lt 20 ]; then
+        echo "setup: warning: Node.js $(node --version 2>/dev/null) is older than the 20 that" \
+            "glTF Transform 4.5.1 states; the publishing tests may fail" >&2
+    fi
     echo "setup: installing the publishing tools (npm ci in tools/publishing)"
     (cd tools/publishing && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
     echo "$lock_hash" >"$lock_stamp"
