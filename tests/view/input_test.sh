@@ -64,7 +64,9 @@ sleep 0.5
 xdotool key --window "$window" F12
 wait_for_shot 0003
 
-xdotool key --window "$window" Escape
+# The viewer closes its window on the key press, so xdotool's key release can meet a window
+# that is already gone (X error BadWindow, exit 1): what counts is that the viewer exits.
+xdotool key --window "$window" Escape || true
 for _ in $(seq 300); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
 if kill -0 $pid 2>/dev/null; then echo "FAIL: Esc did not close the viewer"; exit 1; fi
 trap - EXIT
