@@ -75,7 +75,7 @@ add_test(NAME view_keys_mouse_resize
             ${PENUMBRA_DEFAULT_SCENE} ${CMAKE_CURRENT_BINARY_DIR}/input)
 # A shadow size for a light the start-up scene does not have: refused once it is loaded (exit 2).
 add_test(NAME view_refuses_light_shadow_size_for_missing_light
-    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${PENUMBRA_XVFB_RUN};-a;-s;-screen 0 640x480x24;$<TARGET_FILE:penumbra-view>;--width;64;--height;64;--light-shadow-size;9=512;--frames;1;--screenshot;${CMAKE_CURRENT_BINARY_DIR}/light9.png"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${PENUMBRA_XVFB_RUN};-a;-f;${CMAKE_CURRENT_BINARY_DIR}/light9-Xauthority;-s;-screen 0 640x480x24;$<TARGET_FILE:penumbra-view>;--width;64;--height;64;--light-shadow-size;9=512;--frames;1;--screenshot;${CMAKE_CURRENT_BINARY_DIR}/light9.png"
             -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --light-shadow-size: shadows.mapSizePerLight: light 9 but the scene has 2 lights \\(0..1\\)"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 # One Xvfb at a time: two `xvfb-run -a` starting together can pick the same display number.
