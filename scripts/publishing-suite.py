@@ -54,7 +54,20 @@ THREEJS_BACKGROUND = "196 203 212"  # the harness's background, 8-bit sRGB
 # at least min(three.js's PSNR for the pair, CAP_DB) - MARGIN_DB. Why these values: see
 # docs/publishing.md ("The bound").
 CAP_DB = 40.0
-MARGIN_DB = 5.0
+MARGIN_DB = 2.0
+# Pairs under their bound today, each with its measured figure (PSNR within 1 px, dB) and the
+# issue that owns it. Such a pair fails when it falls more than GAP_SLACK_DB under its figure
+# (llvmpipe draws these bit-identically run to run) and also when it reaches its bound, so that
+# the entry is dropped and the fix shows.
+GAP_SLACK_DB = 0.1
+KNOWN_GAPS = {
+    # Specular glints on the thin metal stem, moved by the quantized normals and UVs (and WebP):
+    # the sharp classic lobe sparkles more than GGX; the second, GGX-fitted lobe is issue 22's.
+    ("LightsPunctualLamp", "meshopt-webp"): (34.83, "issue 22 (smooth metals)"),
+    ("LightsPunctualLamp", "draco-webp"): (36.12, "issue 22 (smooth metals)"),
+    ("LightsPunctualLamp", "gltfpack-cc-mi-kn"): (36.34, "issue 22 (smooth metals)"),
+    ("LightsPunctualLamp", "gltfpack-cc-mi"): (36.34, "issue 22 (smooth metals)"),
+}
 # Required extensions Penumbra does not implement on purpose (docs/materials.md): a valid file
 # that requires one is refused, as the spec asks, and that counts as right.
 UNSUPPORTED_REQUIRED = ["KHR_materials_iridescence"]
@@ -336,6 +349,17 @@ def check_config(config, samples, layout, args, info, checker):
                                   f", but TOOL_DEFECTS says it draws {expected}: update the entry"))
             elif int(f["mask"]) < MIN_MASK:
                 row["note"] = f"draws {f['mask']} pixels, fewer than {MIN_MASK}: nothing to compare"
+            elif (row["model"], config) in KNOWN_GAPS:
+                figure, owner = KNOWN_GAPS[(row["model"], config)]
+                if psnr >= float(row["bound"]):
+                    row["note"] = (f"PSNR within 1 px {psnr:.2f} dB now meets the bound {row['bound']} dB: "
+                                   f"drop the pair from KNOWN_GAPS")
+                elif psnr < figure - GAP_SLACK_DB:
+                    row["note"] = (f"known gap got worse: PSNR within 1 px {psnr:.2f} dB < its figure "
+                                   f"{figure:.2f} dB (bound {row['bound']} dB, {owner})")
+                else:
+                    row["verdict"] = "known gap"
+                    row["note"] = f"known gap: {psnr:.2f} dB against the bound {row['bound']} dB, owned by {owner}"
             elif psnr >= float(row["bound"]):
                 row["verdict"] = "pass"
             else:
@@ -470,6 +494,7 @@ def measure_threejs(samples, layout, args, compare):
 
 
 REASONS = [  # (pattern in a failure's note, the short reason the table gives)
+    (r"known gap: .*owned by (.*)$", "known gap ({0})"),
     (r"tool defect", "tool defect (TOOL_DEFECTS)"),
     (r"the original is refused .* the output, without that extension, loads", "not compared: the original requires an extension Penumbra does not implement"),
     (r"refused like the original: .*requires extension (\w+)", "refused like the original (requires {0})"),
@@ -572,7 +597,7 @@ def main():
         failed = sum(1 for r in rows if r["verdict"] == "FAIL")
         passed = sum(1 for r in rows if r["verdict"] == "pass")
         print(f"{passed} pairs pass, {failed} fail, {len(rows) - passed - failed} neither (not compared, "
-              f"or a listed tool defect) ({time.monotonic() - started:.0f} s)")
+              f"a listed tool defect or a known gap) ({time.monotonic() - started:.0f} s)")
         return 1 if failed else 0
     if args.command == "validate":
         return validate(samples, layout, args, find_program(args, "penumbra-info", "info"))
