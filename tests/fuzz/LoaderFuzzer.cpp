@@ -3,6 +3,7 @@
 // Built with clang's -fsanitize=fuzzer by the `fuzz` preset; ReplayMain.cpp runs the same
 // function over saved inputs in the ordinary test build.
 
+#include "FuzzOptions.h"
 #include "scenegraph/GltfLoader.h"
 
 #include <cstdint>
@@ -20,21 +21,10 @@ std::filesystem::path emptyFolder() {
     return folder;
 }
 
-penumbra::LoadOptions fuzzOptions() {
-    // Limits small enough that a legal-but-huge declaration is refused quickly instead of
-    // allocating gigabytes inside the fuzzer's memory limit.
-    penumbra::LoadOptions options;
-    options.limits.maxFileBytes = size_t(16) << 20;
-    options.limits.maxImagePixels = size_t(1) << 22;
-    options.limits.maxNodes = 1 << 16;
-    options.limits.maxAccessorElements = size_t(1) << 20;
-    return options;
-}
-
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    static const penumbra::LoadOptions options = fuzzOptions();
+    static const penumbra::LoadOptions options = penumbra::fuzz::fuzzOptions();
     // The first byte picks the name, so the .glb-by-extension path is explored too.
     const char* name = size > 0 && (data[0] & 1) ? "input.glb" : "input.gltf";
     penumbra::LoadReport report;

@@ -13,6 +13,7 @@
 // writes one seed input per chosen slot (the container's own payload) into DIR at start-up
 // (scripts/fuzz-payloads.sh uses both).
 
+#include "FuzzOptions.h"
 #include "scenegraph/DataUri.h"
 #include "scenegraph/GltfLoader.h"
 
@@ -151,15 +152,6 @@ fs::path emptyFolder() {
     return folder;
 }
 
-penumbra::LoadOptions fuzzOptions() {
-    penumbra::LoadOptions options; // the limits LoaderFuzzer.cpp uses
-    options.limits.maxFileBytes = size_t(16) << 20;
-    options.limits.maxImagePixels = size_t(1) << 22;
-    options.limits.maxNodes = 1 << 16;
-    options.limits.maxAccessorElements = size_t(1) << 20;
-    return options;
-}
-
 } // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -205,7 +197,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     target["byteLength"] = payload.size();
     const std::string text = doc.dump();
 
-    static const penumbra::LoadOptions options = fuzzOptions();
+    static const penumbra::LoadOptions options = penumbra::fuzz::fuzzOptions();
     penumbra::LoadReport report;
     auto scene =
         penumbra::loadGltfFromMemory({reinterpret_cast<const uint8_t*>(text.data()), text.size()},
