@@ -5,9 +5,13 @@
 # contact sheet. Needs Chromium and the peer harness, so it is not part of the CTest run
 # (tests/gl/PeerComparisonGLTest.cpp keeps committed three.js pictures of a few models instead).
 #
-#   scripts/compare-threejs.sh [--peers DIR] [--size 640x360] [--out DIR] [--page FILE] [MODEL...]
+#   scripts/compare-threejs.sh [--peers DIR] [--size 640x360] [--out DIR] [--page FILE]
+#       [--threejs-from DIR2] [--penumbra-arg ARG]... [MODEL...]
 #
 # DIR: a writable copy of ../shared/peers with `npm ci` run in DIR/threejs (Chromium from apt).
+# DIR2: an earlier run's --out; its MODEL/threejs.png (same size) is used instead of running
+# Chromium again, e.g. to compare a Penumbra setting (--penumbra-arg --specular-lobes
+# --penumbra-arg 2) against the same three.js pictures.
 # MODEL: names under $PENUMBRA_SAMPLE_ASSETS/Models (default: every model with a glTF or GLB).
 # Ambient: three.js's AmbientLight(0.6) reflects 0.6 / pi of the base colour (Lambert), so
 # Penumbra gets --ambient 0.6/pi; its sun (intensity 2.5) is the scene's own light in both.
@@ -20,6 +24,8 @@ peers=""
 size=640x360
 out=$repo/build/threejs-comparison
 page=""
+threejs_from=""
+penumbra_args=()
 models=()
 while [ $# -gt 0 ]; do
     case $1 in
@@ -27,7 +33,9 @@ while [ $# -gt 0 ]; do
     --size) size=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --page) page=$2; shift 2 ;;
-    -h | --help) sed -n 2,13p "$0"; exit 0 ;;
+    --threejs-from) threejs_from=$2; shift 2 ;;
+    --penumbra-arg) penumbra_args+=("$2"); shift 2 ;;
+    -h | --help) sed -n 2,18p "$0"; exit 0 ;;
     *) models+=("$1"); shift ;;
     esac
 done
@@ -97,11 +105,13 @@ json.dump(g, open(sys.argv[1], 'w'))" "$work/scene/scene.gltf"
     camera=$((camera - 1))
     if ! "$bin/penumbra-render" "$work/scene/scene.gltf" --camera "$camera" --width "$width" --height "$height" \
         --no-blur --no-default-light --ambient 0.190986 0.190986 0.190986 --background 0.55 0.6 0.66 \
-        --output "$work/penumbra.png" >"$work/penumbra.log" 2>&1; then
+        ${penumbra_args[@]+"${penumbra_args[@]}"} --output "$work/penumbra.png" >"$work/penumbra.log" 2>&1; then
         echo "| $m | - | - | - | - | - | Penumbra: $(tail -1 "$work/penumbra.log") |" >>"$table"
         continue
     fi
-    if ! (cd "$peers/threejs" && timeout 300 node bench.mjs --scene "$file" --gl llvmpipe --width "$width" \
+    if [ -n "$threejs_from" ] && [ -f "$threejs_from/$m/threejs.png" ]; then
+        cp "$threejs_from/$m/threejs.png" "$work/threejs.png"
+    elif ! (cd "$peers/threejs" && timeout 300 node bench.mjs --scene "$file" --gl llvmpipe --width "$width" \
         --height "$height" --frames 1 --warmup 0 --no-ground --out "$work/threejs.png") >"$work/threejs.log" 2>&1; then
         echo "| $m | - | - | - | - | - | three.js: $(grep -m1 -i error "$work/threejs.log" || tail -1 "$work/threejs.log") |" >>"$table"
         continue

@@ -20,7 +20,8 @@
 // common/shadow_cascades.glsl), SHUTTER_VELOCITY (velocities between the shutter's open and close matrices),
 // SHADOW_FACTOR_OUTPUT (debug: lights 0..3's shadow factors), CLUSTERED_LIGHTS (the loop
 // walks the fragment's cluster list, common/light_clusters.glsl) and DISPLAY_OUTPUT with
-// TONE_MAPPING (common/display_encoding.glsl) per frame. The light array is in shader order (render/core/LightTable.h):
+// TONE_MAPPING (common/display_encoding.glsl) per frame, and SPECULAR_TAIL (`--specular-lobes 2`:
+// a second lobe k2 max(N.H, 0)^s2 fitted to GGX's tail, common/specular_tail.glsl) per frame. The light array is in shader order (render/core/LightTable.h):
 // light i < SHADOW_MAPS_2D uses 2D map i, the next SHADOW_CUBES lights cube map i - SHADOW_MAPS_2D.
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
@@ -36,7 +37,12 @@
     (defined(METALLIC_ROUGHNESS_TEXTURE) || defined(BASE_COLOR_TEXTURE) ||                     \
      defined(VERTEX_COLORS) || defined(SPECULAR_TEXTURE) || defined(SPECULAR_COLOR_TEXTURE))
 #define PER_PIXEL_SPECULAR
+#endif
+#if defined(PER_PIXEL_SPECULAR) || (defined(SPECULAR_TAIL) && !defined(POINTS_AND_LINES))
 #include "common/material_mapping.glsl"
+#endif
+#ifdef SPECULAR_TAIL
+#include "common/specular_tail.glsl"
 #endif
 
 in vec3 vPosition;
@@ -104,6 +110,9 @@ layout(binding = TEXTURE_NORMAL) uniform sampler2D uNormalTexture;
 uniform float uMetallicFactor;
 uniform float uRoughnessFactor;
 uniform vec3 uDielectricSpecular; // F0 of the dielectric part (ior, KHR_materials_specular)
+#endif
+#if defined(SPECULAR_TAIL) && !defined(PER_PIXEL_SPECULAR)
+uniform float uRoughnessFactor; // the tail lobe's (k2, s2) follow roughness
 #endif
 #if defined(PER_PIXEL_SPECULAR) || defined(POINTS_AND_LINES)
 uniform vec3 uBaseColorFactor;
@@ -194,8 +203,13 @@ bool incidence(Light light, out vec3 L, out float attenuation) {
 }
 
 // One light's term of the sum, given its shadow factor.
+#ifdef SPECULAR_TAIL
+vec3 lightTerm(Light light, vec3 L, float attenuation, float shadow, vec3 N, vec3 V, vec3 ma,
+               vec3 md, vec3 ms, float shininess, vec3 msTail, float tailShininess) {
+#else
 vec3 lightTerm(Light light, vec3 L, float attenuation, float shadow, vec3 N, vec3 V, vec3 ma,
                vec3 md, vec3 ms, float shininess) {
+#endif
     float NdotL = dot(N, L);
     vec3 diffuse = md * light.diffuse.rgb * max(NdotL, 0.0); // eq. 2.1
     vec3 specular = vec3(0.0);
@@ -205,6 +219,11 @@ vec3 lightTerm(Light light, vec3 L, float attenuation, float shadow, vec3 N, vec
         float RdotV = max(dot(R, V), 0.0);
         float lobe = shininess > 0.0 ? pow(RdotV, shininess) : 1.0;
         specular = ms * light.specular.rgb * lobe; // 2.2
+#ifdef SPECULAR_TAIL
+        // The second lobe, on the half vector: GGX's tail past the first lobe's fall-off.
+        float NdotH = max(dot(N, normalize(L + V)), 0.0);
+        specular += msTail * light.specular.rgb * pow(NdotH, tailShininess);
+#endif
     }
     return attenuation * (ma * light.ambient.rgb + shadow * (diffuse + specular));
 }
@@ -354,6 +373,17 @@ void main() {
                                  uRoughnessFactor) *
              specularLobeScale(shininess);
 #endif
+#ifdef SPECULAR_TAIL
+    // m_s carries specularLobeScale(s) k1 on top of the reflectance; the tail lobe's k2 replaces
+    // it: msTail = reflectance k2.
+#ifdef METALLIC_ROUGHNESS_TEXTURE
+    vec2 tail = specularTail(roughness);
+#else
+    vec2 tail = specularTail(uRoughnessFactor);
+#endif
+    vec3 msTail = ms * (tail.x / specularLobeScale(shininess));
+    float tailShininess = tail.y;
+#endif
 #ifdef OCCLUSION_TEXTURE
     // glTF: occlusion (R) darkens indirect light only, blended in by its strength.
     float occlusion = texture(uOcclusionTexture, slotTexcoord(uOcclusionSlot)).r;
@@ -376,7 +406,12 @@ void main() {
         if (!incidence(light, L, attenuation))
             continue;
         float shadow = shadowOf(i, geometricNormal, mapShadow);
+#ifdef SPECULAR_TAIL
+        color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms, shininess, msTail,
+                           tailShininess);
+#else
         color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms, shininess);
+#endif
     }
     outColor = finalColor(color, alpha);
 #endif

@@ -99,6 +99,12 @@ std::vector<BenchConfig> knobSweep(const RenderSettings& base) {
         s.motionBlur.source = source;
         add(configs, "motionBlur.source", name, s);
     }
+    {
+        // The tail lobe's cost: one more pow and a half vector per light and fragment.
+        RenderSettings s = base;
+        s.specularLobes = base.specularLobes == 2 ? 1 : 2;
+        add(configs, "specularLobes", std::to_string(s.specularLobes), s);
+    }
     for (const auto& [name, format] : depthFormatNames()) {
         RenderSettings s = base;
         s.depth.format = format;

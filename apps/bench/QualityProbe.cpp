@@ -10,15 +10,15 @@ namespace penumbra::bench {
 
 namespace {
 
-// Everything but the blur settings decides what a sub-frame looks like: configurations that
-// differ only in their blur share one accumulated reference.
+// Everything but the blur settings decides what a sub-frame looks like (the shadows and the
+// specular lobes): configurations that differ only in their blur share one accumulated reference.
 std::string shadingKey(const RenderSettings& s) {
     std::ostringstream key;
     const ShadowSettings& sh = s.shadows;
     key << s.width << "x" << s.height << " shadows " << sh.enabled << " " << sh.mapSize << " "
         << int(sh.pcf) << " " << sh.constantBias << " " << sh.slopeBias << " " << sh.slopeBiasUnits
         << " " << sh.normalOffset << " " << sh.poissonRadius << " " << sh.adaptivePcf << " "
-        << sh.cascades << " " << sh.cascadeSplitLambda;
+        << sh.cascades << " " << sh.cascadeSplitLambda << " lobes " << s.specularLobes;
     return key.str();
 }
 

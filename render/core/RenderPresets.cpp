@@ -29,6 +29,7 @@ struct PresetKnobs {
     int blurSamples;
     bool bilinearTaps;
     float blurTapsPerPixel;
+    int specularLobes;
 };
 
 // Shadows: measured on the bundled scene at 1280x720 (docs/benchmark.md, "Presets"): against
@@ -50,14 +51,21 @@ struct PresetKnobs {
 // pass's texels) with 8 bilinear samples is the cheapest setting measured at 38 dB (38.06;
 // 7 samples 37.98, 6 samples 37.85). On the bundled scene's short blurs the cap of 8 taps
 // seldom binds (0.5 taps per pixel of blur).
+// Specular lobes (docs/materials.md, "Smooth metals: the tail lobe"): `accurate` takes the tail
+// lobe (smooth metals off the mirror direction as glTF viewers show them; OrientationTest's
+// luminance ratio to three.js 0.70 -> 0.97). Its cost is one half vector and one pow per light
+// and fragment; 12 interleaved frame pairs on the bundled, lamp and orientation scenes could not
+// tell it from the loaded machine's noise (ratios 0.52-1.41, median 1.05), so `fast` and
+// `balanced` keep one lobe, whose images and measured rows in docs/benchmark.md stay as they
+// are, until a quiet `penumbra-bench --sections sweep` (its specularLobes row) says otherwise.
 PresetKnobs knobsOf(Preset preset) {
     switch (preset) {
     case Preset::Fast:
-        return {512, PcfMode::Nearest, 4, false, 0.5f};
+        return {512, PcfMode::Nearest, 4, false, 0.5f, 1};
     case Preset::Balanced:
-        return {512, PcfMode::Hardware2x2, 8, true, 0.5f};
+        return {512, PcfMode::Hardware2x2, 8, true, 0.5f, 1};
     case Preset::Accurate:
-        return {4096, PcfMode::Hardware2x2, 16, true, 1.0f};
+        return {4096, PcfMode::Hardware2x2, 16, true, 1.0f, 2};
     }
     return knobsOf(Preset::Balanced);
 }
@@ -71,6 +79,7 @@ RenderSettings withPreset(RenderSettings base, Preset preset) {
     base.motionBlur.samples = knobs.blurSamples;
     base.motionBlur.bilinearTaps = knobs.bilinearTaps;
     base.motionBlur.tapsPerPixel = knobs.blurTapsPerPixel;
+    base.specularLobes = knobs.specularLobes;
     return base;
 }
 

@@ -129,6 +129,10 @@ struct RenderSettings {
     glm::vec3 ambient{0.03f}; // scene ambient a_scene (GL_LIGHT_MODEL_AMBIENT), linear
     glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f}; // background, linear
     SpotFalloff spotFalloff = SpotFalloff::Smooth;
+    // Specular lobes per light: 1, the mapping's max(R.V, 0)^s (docs/materials.md); 2 adds a
+    // second lobe on N.H fitted to GGX's power-law tail (shaders/common/specular_tail.glsl), so
+    // smooth metals light up off the mirror direction as in glTF viewers. 1..2.
+    int specularLobes = 1;
     ToneMapping toneMapping = ToneMapping::Clamp;
     float exposure = 1.0f; // multiplies the HDR colour before tone mapping, 0..1e6
     DepthSettings depth;

@@ -103,6 +103,10 @@ std::vector<Setting> makeSchema() {
             "spotFalloff", "--spot-falloff", "spotFalloff", "spot falloff", spotFalloffNames(),
             "spot cone edge: smooth (KHR_lights_punctual t^2) or linear (the source's ramp)",
             [](R& s) -> SpotFalloff& { return s.spotFalloff; }),
+        integer("specularLobes", "--specular-lobes", "specularLobes", "specular lobes", {1, 2},
+                "specular lobes per light: 1 the classic Phong lobe, 2 adds a lobe fitted to "
+                "GGX's tail (smooth metals off the mirror direction)",
+                [](R& s) -> int& { return s.specularLobes; }),
         choice<ToneMapping>("toneMapping", "--tonemap", "toneMapping", "tone map",
                             toneMappingNames(), "tone mapping after the exposure",
                             [](R& s) -> ToneMapping& { return s.toneMapping; }),

@@ -75,6 +75,8 @@ PhongVariant ForwardPhongPass::frameVariant(const Inputs& in) {
     }
     if (in.clusters)
         frame.flags |= PhongVariant::ClusteredLights;
+    if (in.settings.specularLobes == 2)
+        frame.flags |= PhongVariant::SpecularTail;
     return frame;
 }
 
@@ -455,6 +457,8 @@ void ForwardPhongPass::setMaterialUniforms(const VariantProgram& vp, GpuScene& g
         glProgramUniform1f(id, vp.roughnessFactor, material.roughnessFactor);
         glProgramUniform3fv(id, vp.dielectricSpecular, 1, glm::value_ptr(phong.dielectricSpecular));
         glProgramUniform3fv(id, vp.baseColorFactor, 1, glm::value_ptr(phong.baseColor));
+    } else if (variant.has(PhongVariant::SpecularTail)) {
+        glProgramUniform1f(id, vp.roughnessFactor, material.roughnessFactor); // (k2, s2)
     }
     if (variant.has(PhongVariant::PointsAndLines)) // their unlit colour
         glProgramUniform3fv(id, vp.baseColorFactor, 1,

@@ -35,6 +35,7 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::ClusteredLights, "CLUSTERED_LIGHTS"},
     {PhongVariant::ShadowCubeArray, "SHADOW_CUBE_ARRAY"},
     {PhongVariant::PointsAndLines, "POINTS_AND_LINES"},
+    {PhongVariant::SpecularTail, "SPECULAR_TAIL"},
     {PhongVariant::MetallicRoughnessTexture, "METALLIC_ROUGHNESS_TEXTURE"},
     {PhongVariant::OcclusionTexture, "OCCLUSION_TEXTURE"},
     {PhongVariant::SpecularTexture, "SPECULAR_TEXTURE"},

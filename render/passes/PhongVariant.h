@@ -44,6 +44,8 @@ struct PhongVariant {
         // per primitive: points or lines, drawn unlit in the base colour (docs/rendering.md,
         // "Points and lines")
         PointsAndLines = 1u << 19,
+        // per frame: RenderSettings::specularLobes 2, the second lobe fitted to GGX's tail
+        SpecularTail = 1u << 20,
         // per material (high bits, so the blocks above can grow)
         MetallicRoughnessTexture = 1u << 24,
         OcclusionTexture = 1u << 25,
@@ -55,7 +57,7 @@ struct PhongVariant {
     };
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags =
-        DirectionalLights | PointLights | SpotLights | ClusteredLights;
+        DirectionalLights | PointLights | SpotLights | ClusteredLights | SpecularTail;
     // What a points-and-lines variant drops besides the light: they have no surface to shade
     // or to face the camera with.
     static constexpr uint32_t kSurfaceFlags = EmissiveTexture | NormalMap | Unlit | DoubleSided |

@@ -18,6 +18,7 @@ add_executable(penumbra-cpu-tests
     QuantizedBoundsTest.cpp
     SceneAssemblyTest.cpp
     SceneTest.cpp
+    SpecularTailTest.cpp
     StabilityTest.cpp
     TangentGeneratorTest.cpp
     TextureCoordinateSetsTest.cpp
@@ -28,6 +29,7 @@ target_link_libraries(penumbra-cpu-tests PRIVATE scenegraph doctest::doctest
     nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 target_compile_definitions(penumbra-cpu-tests PRIVATE
     PENUMBRA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+    PENUMBRA_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
 doctest_discover_tests(penumbra-cpu-tests TEST_PREFIX "cpu: ")
 
@@ -66,7 +68,7 @@ add_test(NAME "penumbra-info goes on past a bad file and exits 1"
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
 foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp GltfConstantsTest.cpp GltfTransformOutputsTest.cpp ImageFormatsTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
-                        CameraPathTest.cpp PhongMappingTest.cpp PrimitiveTopologyTest.cpp MaterialExtensionsTest.cpp QuantizedBoundsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
+                        CameraPathTest.cpp PhongMappingTest.cpp PrimitiveTopologyTest.cpp MaterialExtensionsTest.cpp QuantizedBoundsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp SpecularTailTest.cpp
                         TextureCoordinateSetsTest.cpp TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
     if(bad)

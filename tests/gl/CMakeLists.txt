@@ -20,6 +20,7 @@ add_executable(penumbra-gl-tests
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp
     MaterialTexturesGLTest.cpp
+    SpecularTailGLTest.cpp
     PeerScene.cpp
     PeerComparisonGLTest.cpp
     PeerFiguresTest.cpp

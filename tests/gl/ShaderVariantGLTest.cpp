@@ -101,6 +101,31 @@ TEST_SUITE("gl") {
         CHECK(clustered.normalized().key() == plain.normalized().key());
     }
 
+    TEST_CASE("phong variant: two specular lobes add the roughness uniform, unlit drops them") {
+        requireGlContext();
+        ShaderLibrary library;
+        PhongVariant one;
+        one.flags = PhongVariant::DirectionalLights;
+        PhongVariant two = one;
+        two.flags |= PhongVariant::SpecularTail;
+        const auto oneUniforms = uniformsOf(library, one);
+        const auto twoUniforms = uniformsOf(library, two);
+        INFO(names(twoUniforms));
+        // The tail lobe's (k2, s2) follow the material's roughness; one lobe reads none.
+        CHECK(find(oneUniforms, "uRoughnessFactor") == nullptr);
+        CHECK(find(twoUniforms, "uRoughnessFactor") != nullptr);
+        CHECK(oneUniforms.size() + 1 == twoUniforms.size());
+        CHECK(one.key() != two.key());
+        bool defined = false;
+        for (const ShaderDefine& define : two.defines())
+            defined = defined || define.name == "SPECULAR_TAIL";
+        CHECK(defined);
+        // An unlit material reads no light: the same variant with one lobe or two.
+        one.flags |= PhongVariant::Unlit;
+        two.flags |= PhongVariant::Unlit;
+        CHECK(one.normalized().key() == two.normalized().key());
+    }
+
     TEST_CASE("phong variant: textures, mask and spot lights add exactly their uniforms") {
         requireGlContext();
         ShaderLibrary library;

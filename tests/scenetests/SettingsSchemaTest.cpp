@@ -5,6 +5,7 @@
 
 #include "render/core/SettingsSchema.h"
 #include "common/SettingsOptions.h"
+#include "render/core/RenderPresets.h"
 #include "render/sequence/SceneTestSuite.h"
 
 #include <doctest/doctest.h>
@@ -141,7 +142,9 @@ TEST_SUITE("settings schema") {
                           "--no-skip",
                           "--blur-separate",
                           "--spot-falloff",
-                          "linear"},
+                          "linear",
+                          "--specular-lobes",
+                          "2"},
                          s) == "");
         CHECK((s.shadows.pcf == PcfMode::Poisson)); // choices ignore case, as before
         CHECK((s.motionBlur.source == VelocitySource::Shutter));
@@ -156,19 +159,22 @@ TEST_SUITE("settings schema") {
         CHECK_FALSE(s.skipUnneededWork);
         CHECK_FALSE(s.motionBlur.fuseWithDisplay);
         CHECK((s.spotFalloff == SpotFalloff::Linear));
+        CHECK(s.specularLobes == 2);
 
         RenderSettings j;
         REQUIRE(parseSuite({{"pcf", "grid64"},
                             {"motionBlur", false},
                             {"ambient", 0.5},
                             {"lightShadowSize", {{"0", 256}}},
-                            {"blurBilinearTaps", false}},
+                            {"blurBilinearTaps", false},
+                            {"specularLobes", 2}},
                            j) == "");
         CHECK((j.shadows.pcf == PcfMode::Grid64));
         CHECK_FALSE(j.motionBlur.enabled);
         CHECK(j.ambient == glm::vec3(0.5f));
         CHECK(j.shadows.mapSizePerLight == std::vector<int>{256});
         CHECK_FALSE(j.motionBlur.bilinearTaps);
+        CHECK(j.specularLobes == 2);
     }
 
     TEST_CASE(
@@ -296,6 +302,20 @@ TEST_SUITE("settings schema") {
         CHECK((s.shadows.pcf == PcfMode::Grid64));
         CHECK(s.shadows.mapSize == 4096); // the preset's
         CHECK(s.motionBlur.samples == 16);
+        CHECK(s.specularLobes == 2); // accurate: the tail lobe (docs/materials.md)
+        RenderSettings lobes;
+        REQUIRE(parseCli({"--preset", "accurate", "--specular-lobes", "1"}, lobes) == "");
+        CHECK(lobes.specularLobes == 1);
+    }
+
+    TEST_CASE("the presets' specular lobes: the tail lobe only in accurate") {
+        CHECK(withPreset(RenderSettings{}, Preset::Fast).specularLobes == 1);
+        CHECK(withPreset(RenderSettings{}, Preset::Balanced).specularLobes == 1);
+        CHECK(withPreset(RenderSettings{}, Preset::Accurate).specularLobes == 2);
+        RenderSettings s;
+        CHECK(s.specularLobes == 1); // the default draws exactly as before the setting
+        s.specularLobes = 3;
+        CHECK(s.validate() == "specularLobes = 3 is outside 1..2");
     }
 
     TEST_CASE("light indices are checked against the scene's lights") {
@@ -323,6 +343,8 @@ TEST_SUITE("settings schema") {
             table.find("| `shadows.mapSize` | 1024 | 1..8192 | `--shadow-size` | `shadowSize` |") !=
             std::string::npos);
         CHECK(table.find("| `motionBlur.tileSize` | 16 | 0 or 4..256 | `--blur-tile` |") !=
+              std::string::npos);
+        CHECK(table.find("| `specularLobes` | 1 | 1..2 | `--specular-lobes` | `specularLobes` |") !=
               std::string::npos);
         CHECK(table.find("| `shadows.pcf` | grid16 | hw, grid4, grid16, grid64, poisson, nearest "
                          "| `--pcf` | `pcf` |") != std::string::npos);
