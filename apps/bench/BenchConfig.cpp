@@ -133,6 +133,22 @@ std::vector<BenchConfig> presetCandidates(const RenderSettings& base) {
     return configs;
 }
 
+std::vector<BenchConfig> blurDefaultNeighbours(const RenderSettings& base) {
+    std::vector<BenchConfig> configs;
+    configs.push_back({"defaults", "defaults", "-", base});
+    for (int samples : {6, 32}) {
+        RenderSettings s = base;
+        s.motionBlur.samples = samples;
+        configs.push_back({"defaults", "motionBlur.samples", std::to_string(samples), s});
+    }
+    for (float clamp : {16.0f, 64.0f}) {
+        RenderSettings s = base;
+        s.motionBlur.maxBlurPixels = clamp;
+        configs.push_back({"defaults", "motionBlur.maxBlurPixels", std::to_string(int(clamp)), s});
+    }
+    return configs;
+}
+
 std::vector<BenchConfig> namedPresets(const RenderSettings& base) {
     std::vector<BenchConfig> configs;
     for (Preset preset : {Preset::Fast, Preset::Balanced, Preset::Accurate})

@@ -33,6 +33,10 @@ std::vector<BenchConfig> knobSweep(const RenderSettings& base);
 // Combinations the presets are chosen from (map size x PCF x blur samples).
 std::vector<BenchConfig> presetCandidates(const RenderSettings& base);
 
+// The default blur knobs chosen on the motion scene (12 samples, the 32-pixel clamp) and their
+// neighbours: 6 and 32 samples, clamps of 16 and 64 pixels (`--sections defaults`).
+std::vector<BenchConfig> blurDefaultNeighbours(const RenderSettings& base);
+
 // fast, balanced and accurate as render/core/RenderPresets.cpp defines them.
 std::vector<BenchConfig> namedPresets(const RenderSettings& base);
 

@@ -124,6 +124,15 @@ std::optional<BenchScene> loadScene(const std::string& name, const BenchOptions&
                             std::to_string(info.spinners) + " spinning boxes, a dolly" +
                             (info.skinnedModel.empty() ? "" : ", a running " + info.skinnedModel);
         return bench;
+    } else if (name == "motion-heldout") {
+        MotionSceneInfo info;
+        bench.scene = buildHeldOutMotionScene(&info);
+        bench.camera = firstCamera(bench.scene);
+        bench.description = "held-out motion: camera turning left at 1.3 rad/s while travelling "
+                            "sideways, " +
+                            std::to_string(info.spinners) +
+                            " spinning boxes, a lift and a crossing slab";
+        return bench;
     } else {
         if (options.samples.empty()) {
             error = "the stress scene needs --samples or PENUMBRA_SAMPLE_ASSETS";
@@ -519,6 +528,17 @@ void measurePresets(Session& session, BenchScene& bench, QualityProbe& probe, do
         reportBalancedTarget(session, *balanced, bench.name == "demo");
 }
 
+// The default blur knobs chosen on the motion scene (12 bilinear samples, the 32-pixel clamp;
+// docs/performance.md, step 9) against their neighbours, all at the defaults' shading (one
+// shared reference): more samples or a longer clamp should buy little where they were chosen.
+void measureBlurDefaults(Session& session, BenchScene& bench, QualityProbe& probe,
+                         double baselineGpu) {
+    std::vector<Run::Row> rows;
+    for (const BenchConfig& config : blurDefaultNeighbours(session.run.base()))
+        rows.push_back(session.run.measure(bench, config, &probe, baselineGpu));
+    session.writeSection("The default blur knobs and their neighbours", rows, kSummaryColumns);
+}
+
 // Still frames with and without skipping unneeded work, with and without a casting light.
 // Ratios here are to the bare main pass on a still frame (the first row).
 void measureWorkSkipping(Session& session, BenchScene& bench) {
@@ -593,6 +613,8 @@ bool benchmarkScene(Session& session, const std::string& name) {
         measurePresets(session, *bench, probe, baselineGpu);
     if (wants(options.sections, "balanced"))
         measureBalancedCandidates(session, *bench, probe, baselineGpu);
+    if (wants(options.sections, "defaults"))
+        measureBlurDefaults(session, *bench, probe, baselineGpu);
     if (wants(options.sections, "skipping"))
         measureWorkSkipping(session, *bench);
     return true;

@@ -29,15 +29,20 @@ void addRunOptions(CLI::App& app, BenchOptions& options) {
     app.add_option("--samples", options.samples,
                    "glTF-Sample-Assets folder (default $PENUMBRA_SAMPLE_ASSETS); the lamp and "
                    "stress scenes need it, the motion scene adds its running Fox from it");
-    app.add_option("--scenes", options.scenes, "scenes: demo lamp stress city motion")
+    app.add_option("--scenes", options.scenes,
+                   "scenes: demo lamp stress city motion motion-heldout (the second long-motion "
+                   "scene, not in the default run)")
         ->delimiter(',')
-        ->check(CLI::IsMember({"demo", "lamp", "stress", "city", "motion"}))
+        ->check(CLI::IsMember({"demo", "lamp", "stress", "city", "motion", "motion-heldout"}))
         ->capture_default_str();
     app.add_option("--sections", options.sections,
-                   "what to run: sweep blur presets balanced skipping scaling (balanced: the "
-                   "balanced preset's candidates, not in the default run)")
+                   "what to run: sweep blur presets balanced defaults skipping scaling "
+                   "(balanced: the balanced preset's candidates; defaults: the default blur "
+                   "knobs chosen on the motion scene and their neighbours; neither in the "
+                   "default run)")
         ->delimiter(',')
-        ->check(CLI::IsMember({"sweep", "blur", "presets", "balanced", "skipping", "scaling"}))
+        ->check(CLI::IsMember(
+            {"sweep", "blur", "presets", "balanced", "defaults", "skipping", "scaling"}))
         ->capture_default_str();
     app.add_option("--presets", options.presets, "which presets the presets section measures")
         ->delimiter(',')

@@ -26,9 +26,10 @@ NodeId addRoot(Scene& scene, Node node) {
     return id;
 }
 
-// The generated scenes' sun: 3 lux from above and behind the default camera, casting shadows,
-// the scene's light 0 (its first light) and a root of its first scene.
-void addSun(Scene& scene) {
+// The generated scenes' sun: 3 lux from above and behind the default camera (or along
+// `direction`), casting shadows, the scene's light 0 (its first light) and a root of its first
+// scene.
+void addSun(Scene& scene, glm::dvec3 direction = glm::dvec3(-0.4, -1.0, -0.6)) {
     Light sun;
     sun.name = "Sun";
     sun.type = LightType::Directional;
@@ -37,8 +38,7 @@ void addSun(Scene& scene) {
     Node sunNode;
     sunNode.name = "Sun";
     sunNode.light = LightId{scene.lights.size() - 1};
-    sunNode.trs.rotation =
-        glm::quatLookAt(glm::normalize(glm::dvec3(-0.4, -1.0, -0.6)), glm::dvec3(0, 1, 0));
+    sunNode.trs.rotation = glm::quatLookAt(glm::normalize(direction), glm::dvec3(0, 1, 0));
     addRoot(scene, std::move(sunNode));
 }
 
@@ -799,6 +799,172 @@ std::optional<Scene> buildMotionScene(const std::filesystem::path& samples, std:
     addSun(scene);
     addPanningCamera(scene);
     return finishScene(std::move(scene), "motion scene", summary, info, error);
+}
+
+// --- The held-out motion scene ---------------------------------------------------------------
+
+namespace {
+
+// Everything here differs from the motion scene's choices on purpose (the presets' knobs were
+// chosen there): the room's shape and checker size, the camera's turn (left, slower, pitched
+// down) and its sideways travel (parallax), the boxes' sizes, axes and speeds, a box moving up
+// and down and one crossing against the pan instead of one coming at the camera, the sun.
+constexpr double kHeldOutTurn = 1.3;    // rad/s, turning left about +y
+constexpr double kHeldOutPitch = -0.12; // rad, looking slightly down
+constexpr double kHeldOutTravel = 0.8;  // m/s along +x
+constexpr double kHeldOutEye = 1.3;
+constexpr double kHallHalfX = 10.0, kHallHalfZ = 6.0, kHallWall = 3.0;
+constexpr double kHeldOutChecker = 3.2; // metres per texture repeat: squares of 0.4 m
+
+glm::dvec3 heldOutEyeAt(double t) {
+    return {-1.5 + kHeldOutTravel * t, kHeldOutEye, 0.5};
+}
+
+glm::dvec3 heldOutHeadingAt(double t) {
+    const double yaw = kHeldOutTurn * t;
+    return {-std::sin(yaw), 0.0, -std::cos(yaw)};
+}
+
+void addHall(Scene& scene) {
+    const float hx = float(kHallHalfX), hz = float(kHallHalfZ), wall = float(kHallWall);
+    const float repeat = float(kHeldOutChecker);
+    Mesh hall;
+    hall.name = "Hall";
+    hall.primitives.push_back(texturedQuad({-hx, 0, hz}, {2 * hx, 0, 0}, {0, 0, -2 * hz},
+                                           {2 * hx / repeat, 2 * hz / repeat}, MaterialId{0u}));
+    const glm::vec3 corners[4] = {{-hx, 0, -hz}, {hx, 0, -hz}, {hx, 0, hz}, {-hx, 0, hz}};
+    for (int side = 0; side < 4; ++side) {
+        const glm::vec3 a = corners[side], b = corners[(side + 1) % 4];
+        hall.primitives.push_back(texturedQuad(a, b - a, {0, wall, 0},
+                                               {glm::length(b - a) / repeat, wall / repeat},
+                                               MaterialId{size_t(3 - side % 3)}));
+    }
+    for (const Primitive& p : hall.primitives) {
+        hall.bounds.min = glm::min(hall.bounds.min, p.bounds.min);
+        hall.bounds.max = glm::max(hall.bounds.max, p.bounds.max);
+    }
+    Node node;
+    node.name = "Hall";
+    node.mesh = addMesh(scene, std::move(hall));
+    addRoot(scene, std::move(node));
+}
+
+// Six boxes of 0.6-1.3 m, 2.5-5.5 m from the camera's path, some lifted, each turning once per
+// 0.6-1.4 s about its own axis (x, z or tilted ones). Returns how many.
+size_t addHeldOutSpinners(Scene& scene) {
+    const glm::dvec3 axes[6] = {{1, 0, 0}, {0, 0, 1},   {0.3, 1, -0.8},
+                                {0, 1, 0}, {1, 0.2, 1}, {-0.6, 1, 0.4}};
+    const MeshId boxes[4] = {addMesh(scene, meshOf("CheckerBox", texturedUnitBox(MaterialId{0u}))),
+                             addMesh(scene, meshOf("CheckerBox", texturedUnitBox(MaterialId{1u}))),
+                             addMesh(scene, meshOf("CheckerBox", texturedUnitBox(MaterialId{2u}))),
+                             addMesh(scene, meshOf("CheckerBox", texturedUnitBox(MaterialId{3u})))};
+    for (int i = 0; i < 6; ++i) {
+        const double angle = std::numbers::pi * (20.0 + 60.0 * i) / 180.0;
+        const double distance = 2.5 + 3.0 * hashUnit(uint64_t(i) + 311u);
+        const double size = 0.6 + 0.7 * hashUnit(uint64_t(i) + 512u);
+        const double period = 0.6 + 0.8 * hashUnit(uint64_t(i) + 733u);
+        Node spinner;
+        spinner.name = "HeldOutSpinner" + std::to_string(i);
+        spinner.mesh = boxes[i % 4];
+        spinner.trs.scale = glm::dvec3(size);
+        spinner.trs.translation = glm::dvec3(distance * std::sin(angle), i % 3 == 1 ? 0.8 : 0.1,
+                                             0.5 - distance * std::cos(angle));
+        const NodeId id = addRoot(scene, std::move(spinner));
+        scene.animations.push_back(spin(id, 0.7 * i, period, int(std::ceil(kMotionLoop / period)),
+                                        glm::normalize(axes[i])));
+    }
+    return 6;
+}
+
+// Motion the tuned scene lacks: a box moving up and down (2.2 m in 0.55 s each way) ahead of
+// the camera at the evaluated frame, and a slab crossing the view 5 m away at 4 m/s to the
+// camera's right, against the pan (which moves the room to the right on screen, faster).
+void addHeldOutMovers(Scene& scene) {
+    const glm::dvec3 toward = heldOutHeadingAt(kEvaluatedTime);
+    const glm::dvec3 right(-toward.z, 0.0, toward.x);
+    const glm::dvec3 eye = heldOutEyeAt(kEvaluatedTime);
+    const glm::dvec3 ground(eye.x, 0.0, eye.z);
+    Node lift;
+    lift.name = "Lift";
+    lift.mesh = addMesh(scene, meshOf("LiftBox", texturedUnitBox(MaterialId{2u})));
+    lift.trs.scale = glm::dvec3(0.6);
+    const NodeId liftId = addRoot(scene, std::move(lift));
+    const glm::dvec3 liftAt = ground + 3.5 * toward - 0.9 * right;
+    std::vector<float> times;
+    std::vector<glm::dvec3> heights;
+    for (int key = 0; key * 0.55 <= kMotionLoop + 0.55; ++key) {
+        times.push_back(float(0.55 * key));
+        heights.push_back(liftAt + glm::dvec3(0.0, key % 2 ? 2.2 : 0.0, 0.0));
+    }
+    scene.animations.push_back(path(liftId, times, heights));
+
+    Node slab;
+    slab.name = "Slab";
+    slab.mesh = addMesh(scene, meshOf("SlabBox", texturedUnitBox(MaterialId{1u})));
+    slab.trs.scale = glm::dvec3(1.4, 1.1, 0.3);
+    // Turned to face the camera at the evaluated frame.
+    slab.trs.rotation = glm::angleAxis(kHeldOutTurn * kEvaluatedTime, glm::dvec3(0, 1, 0));
+    const NodeId slabId = addRoot(scene, std::move(slab));
+    const glm::dvec3 centre = ground + 5.0 * toward + glm::dvec3(0.0, 0.3, 0.0);
+    scene.animations.push_back(path(slabId, {0.0f, float(kMotionLoop)},
+                                    {centre - kEvaluatedTime * 4.0 * right,
+                                     centre + (kMotionLoop - kEvaluatedTime) * 4.0 * right}));
+}
+
+// The camera: turning left at kHeldOutTurn, pitched down, travelling sideways (keys every
+// quarter second: the turn about +y at a constant speed after a fixed pitch is exact under
+// slerp, the travel is linear).
+void addHeldOutCamera(Scene& scene) {
+    Camera camera;
+    camera.name = "HeldOut";
+    camera.yfov = 0.8;
+    camera.znear = 0.1;
+    camera.zfar = 60.0;
+    scene.cameras.push_back(camera);
+    Node cameraNode;
+    cameraNode.name = "HeldOut";
+    cameraNode.camera = CameraId{scene.cameras.size() - 1};
+    const NodeId cameraId = addRoot(scene, std::move(cameraNode));
+    AnimationSampler turn, travel;
+    turn.components = 4;
+    travel.components = 3;
+    for (int key = 0; key <= int(4 * kMotionLoop); ++key) {
+        const double t = 0.25 * key;
+        const glm::dquat q = glm::angleAxis(kHeldOutTurn * t, glm::dvec3(0, 1, 0)) *
+                             glm::angleAxis(kHeldOutPitch, glm::dvec3(1, 0, 0));
+        turn.times.push_back(float(t));
+        turn.values.insert(turn.values.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
+        const glm::dvec3 eye = heldOutEyeAt(t);
+        travel.times.push_back(float(t));
+        travel.values.insert(travel.values.end(), {float(eye.x), float(eye.y), float(eye.z)});
+    }
+    Animation animation;
+    animation.name = "HeldOutCamera";
+    animation.samplers.push_back(std::move(turn));
+    animation.samplers.push_back(std::move(travel));
+    animation.channels.push_back({0, cameraId, AnimationPath::Rotation});
+    animation.channels.push_back({1, cameraId, AnimationPath::Translation});
+    scene.animations.push_back(std::move(animation));
+}
+
+} // namespace
+
+Scene buildHeldOutMotionScene(MotionSceneInfo* info) {
+    Scene scene;
+    addTintedCheckers(scene);
+    scene.sceneRoots.push_back({"HeldOutMotion", {}});
+    addHall(scene);
+    MotionSceneInfo summary;
+    summary.spinners = addHeldOutSpinners(scene);
+    addHeldOutMovers(scene);
+    addSun(scene, glm::dvec3(0.5, -1.0, 0.3));
+    addHeldOutCamera(scene);
+    std::string error;
+    std::optional<Scene> finished =
+        finishScene(std::move(scene), "held-out motion scene", summary, info, error);
+    if (!finished) // built from constants: a failure here is a bug in this file
+        throw std::logic_error(error);
+    return std::move(*finished);
 }
 
 } // namespace penumbra

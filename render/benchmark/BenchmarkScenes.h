@@ -6,7 +6,8 @@
 // - the city: a grid of box buildings with ranged street lights, seen from street level, for the
 //   tables of cost against lights, nodes and the visible fraction (culling, clustered lights);
 // - the motion scene: long, fast motion (a camera pan, spinning and approaching boxes, a running
-//   Fox) over checkered surfaces, where the motion blur's knobs change its error.
+//   Fox) over checkered surfaces, where the motion blur's knobs change its error; and a second,
+//   held-out one that differs in every choice, to check the knobs chosen on the first.
 
 #include "scenegraph/Scene.h"
 
@@ -77,5 +78,15 @@ struct MotionSceneInfo {
 // about 21 pixels. Returns nullopt with `error` naming the file that failed.
 std::optional<Scene> buildMotionScene(const std::filesystem::path& samples, std::string& error,
                                       MotionSceneInfo* info = nullptr);
+
+// A second long-motion scene, held out: the presets' knobs were chosen on the motion scene, so
+// their figures here say whether the choice carries to motion it was not made on
+// (tests/benchmark/CheckHeldOutMotion.cmake, docs/benchmark.md). Differs in every choice: a
+// 20 x 12 m hall (3 m walls, squares of 0.4 m), a camera at 1.3 m turning left at 1.3 rad/s,
+// pitched down 0.12 rad and travelling sideways at 0.8 m/s; 6 checkered boxes of 0.6-1.3 m
+// turning once per 0.6-1.4 s about x, z and tilted axes; a box moving up and down 3.5 m ahead
+// and a slab crossing 5 m away at 4 m/s against the pan; the sun from another side. No sample
+// models: the same scene with or without PENUMBRA_SAMPLE_ASSETS. Every animation covers 0..4 s.
+Scene buildHeldOutMotionScene(MotionSceneInfo* info = nullptr);
 
 } // namespace penumbra

@@ -29,11 +29,15 @@ add_test(NAME "penumbra-bench --sections balanced writes the candidates' table a
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-balanced
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBalancedCandidates.cmake)
-add_test(NAME "penumbra-bench: the balanced preset scores at least 38 dB on the motion scene"
+add_test(NAME "penumbra-bench: the balanced preset holds its floor on the motion scene (38 dB with the Fox)"
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-balanced-motion
             "-DSAMPLES=${PENUMBRA_SAMPLE_ASSETS}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBalancedMotion.cmake)
+add_test(NAME "penumbra-bench: the presets and default blur knobs hold on the held-out motion scene"
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
+            -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-heldout-motion
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckHeldOutMotion.cmake)
 add_test(NAME "penumbra-bench refuses an unknown name in --presets"
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-bench>;--presets;bogus"
             -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=--presets: bogus not in \\{fast,balanced,accurate\\}"

@@ -20,7 +20,23 @@ if(NOT out MATCHES "motion preset preset=balanced: [^\n]*PSNR ([0-9.]+) dB")
     message(FATAL_ERROR "no PSNR for the balanced preset on the motion scene:\n${out}")
 endif()
 set(psnr "${CMAKE_MATCH_1}")
-if(psnr LESS 38.0)
-    message(FATAL_ERROR "balanced scores ${psnr} dB on the motion scene, under 38 dB:\n${out}")
+# The floor and its margin. With the Fox (SAMPLES) the floor is the target, 38 dB: measured
+# 38.06, margin 0.06 dB (7 blur taps instead of 8 give 37.98 and fail). Without it the scene
+# scores 39.44 and the target alone would let a change cost 1.4 dB unnoticed in a plain clone,
+# so the floor is the figure less 0.15 dB, less than one knob step at these knobs (6 -> 8 blur
+# taps: 0.21 dB), the same step as the held-out scene's check (CheckHeldOutMotion.cmake).
+if(SAMPLES)
+    set(measured 38.06)
+    set(floor 38.00)
+    set(reason "the target")
+else()
+    set(measured 39.44)
+    set(floor 39.29)
+    set(reason "the figure without the Fox less 0.15 dB")
 endif()
-message(STATUS "balanced on the motion scene: ${psnr} dB (>= 38)")
+if(psnr LESS floor)
+    message(FATAL_ERROR "balanced scores ${psnr} dB on the motion scene, under its floor ${floor} dB "
+        "(${reason}; measured ${measured}):\n${out}")
+endif()
+message(STATUS "balanced on the motion scene: ${psnr} dB, floor ${floor} dB (${reason}; measured "
+    "${measured})")
