@@ -52,3 +52,4 @@ if(PENUMBRA_BUILD_TESTS)
 endif()
 
 include(cmake/Install.cmake) # install rules, the exported CMake package, CPack
+include(cmake/SuiteSummary.cmake) # last: which test suites are off, and why

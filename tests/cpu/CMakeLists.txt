@@ -40,10 +40,7 @@ if(PENUMBRA_SAMPLE_ASSETS)
     target_compile_definitions(penumbra-sample-tests PRIVATE
         PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}")
     doctest_discover_tests(penumbra-sample-tests TEST_PREFIX "samples: ")
-else()
-    message(STATUS "PENUMBRA_SAMPLE_ASSETS is not set: the sample-model tests are not built "
-        "(see README: clone KhronosGroup/glTF-Sample-Assets and pass its folder)")
-endif()
+endif() # without the folder, configure's summary says so (cmake/SuiteSummary.cmake)
 
 # The dependency rule: scenegraph/ includes no OpenGL, GLEW, GLFW or EGL header.
 add_test(NAME "scenegraph has no GL includes"

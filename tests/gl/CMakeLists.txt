@@ -8,6 +8,7 @@ add_executable(penumbra-gl-tests
     StabilityHelpers.cpp
     DeformationHelpers.cpp
     DeformationGLTest.cpp
+    DeformationModelsGLTest.cpp
     AdaptivePcfGLTest.cpp
     ReferenceGLTest.cpp
     ClusteredLightsGLTest.cpp
@@ -21,9 +22,7 @@ add_executable(penumbra-gl-tests
     MaterialGLTest.cpp
     MaterialTexturesGLTest.cpp
     PeerScene.cpp
-    PeerComparisonGLTest.cpp
     PeerFiguresTest.cpp
-    TextureTransformGLTest.cpp
     BlurTestScene.cpp
     MotionBlurGLTest.cpp
     MotionBlurTilesGLTest.cpp
@@ -56,7 +55,11 @@ target_compile_definitions(penumbra-gl-tests PRIVATE
     PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}"
     PENUMBRA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     PENUMBRA_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+# The tests over Khronos sample models are only built with the folder (configure's summary
+# lists them when it is not set); DeformationGLTest compiles its cases out the same way, and
+# DeformationModelsGLTest covers skinning, morphing and instancing on committed models either way.
 if(PENUMBRA_SAMPLE_ASSETS)
+    target_sources(penumbra-gl-tests PRIVATE PeerComparisonGLTest.cpp TextureTransformGLTest.cpp)
     target_compile_definitions(penumbra-gl-tests PRIVATE PENUMBRA_HAVE_SAMPLE_ASSETS)
 endif()
 # Each test case runs in its own process (its own EGL context), so one failure cannot hide others.
