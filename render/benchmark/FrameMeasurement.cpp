@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <string_view>
 
 namespace penumbra {
 
@@ -16,6 +17,9 @@ const Spread& Measurement::passTime(const std::string& name) const {
 }
 
 namespace {
+
+constexpr size_t kMainPass = 1; // "main" in kMeasuredPasses
+static_assert(std::string_view(kMeasuredPasses[kMainPass]) == "main");
 
 // Renders and times the frames of one setup, one at a time, keeping every timed frame's figures
 // until summarize().
@@ -77,6 +81,7 @@ public:
             result.pass[p] = penumbra::summarize(mPassTimes[p]);
         result.gpuTotal = penumbra::summarize(mTotals);
         result.wall = penumbra::summarize(mWalls);
+        result.frames = {mPassTimes[kMainPass], mTotals, mWalls};
         if (mOptions.heapAllocations && mOptions.frames > 0)
             result.heapAllocationsPerFrame = double(mAllocations) / double(mOptions.frames);
         return result;
@@ -102,16 +107,6 @@ private:
     ShutterMotion mMotion;
     Measurement mResult;
 };
-
-// Element-wise second / first (pairs where first is 0 are left out), summarised.
-Spread pairRatios(const std::vector<double>& first, const std::vector<double>& second) {
-    std::vector<double> ratios;
-    for (size_t i = 0; i < first.size() && i < second.size(); ++i) {
-        if (first[i] > 0.0)
-            ratios.push_back(second[i] / first[i]);
-    }
-    return summarize(ratios);
-}
 
 } // namespace
 

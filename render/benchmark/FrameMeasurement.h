@@ -32,12 +32,18 @@ struct MeasureOptions {
 
 inline constexpr const char* kMeasuredPasses[] = {"shadow", "main", "motion-blur", "display"};
 
+// Every timed frame's figures, in the order rendered (milliseconds).
+struct FrameTimes {
+    std::vector<double> main, gpuTotal, wall;
+};
+
 struct Measurement {
     Spread pass[std::size(kMeasuredPasses)]; // in kMeasuredPasses order (0 when it did not run)
     Spread gpuTotal;                         // per-frame sum of the passes
     Spread wall;                             // milliseconds from render() to glFinish()
     double heapAllocationsPerFrame = -1.0;   // inside render(), timed frames; -1: not counted
     FrameStats lastFrame;
+    FrameTimes frames; // what the spreads above summarise
 
     const Spread& passTime(const std::string& name) const;
 };
@@ -58,7 +64,7 @@ struct MeasuredSetup {
 struct PairedMeasurement {
     Measurement first, second;
     // second / first per frame pair (the two frames rendered back to back), then summarised:
-    // the ratio as both sides saw the same machine.
+    // the ratio as both sides saw the same machine (pairRatios() of first.frames, second.frames).
     Spread mainRatio, gpuRatio, wallRatio;
 };
 

@@ -27,4 +27,13 @@ Spread summarize(std::span<const double> values) {
     return spread;
 }
 
+Spread pairRatios(std::span<const double> first, std::span<const double> second) {
+    std::vector<double> ratios;
+    for (size_t i = 0; i < first.size() && i < second.size(); ++i) {
+        if (first[i] > 0.0)
+            ratios.push_back(second[i] / first[i]);
+    }
+    return summarize(ratios);
+}
+
 } // namespace penumbra

@@ -18,4 +18,9 @@ struct Spread {
 Spread summarize(std::span<const double> values);
 double percentile(std::span<const double> sortedValues, double fraction);
 
+// Two setups timed frame by frame: second[i] / first[i] for every pair (a pair whose first time
+// is 0 is left out), summarised. The median of per-pair ratios, not the ratio of the medians: a
+// slow stretch of the machine falls on both frames of a pair and cancels.
+Spread pairRatios(std::span<const double> first, std::span<const double> second);
+
 } // namespace penumbra

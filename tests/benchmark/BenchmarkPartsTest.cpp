@@ -33,6 +33,32 @@ TEST_CASE("percentiles interpolate between order statistics") {
     CHECK(summarize(std::span<const double>{}).median == 0.0);
 }
 
+TEST_CASE("per-pair ratios: a known cost ratio survives a slow stretch, the ratio of medians "
+          "would not") {
+    // The second setup costs exactly 3x the first; frame pairs 2 and 3 ran on a machine 4x and
+    // 10x slower (both frames of the pair). Every pair's ratio is 3.
+    const std::array<double, 5> first{2.0, 2.0, 8.0, 20.0, 2.0};
+    const std::array<double, 5> second{6.0, 6.0, 24.0, 60.0, 6.0};
+    const Spread ratio = pairRatios(first, second);
+    CHECK(ratio.count == 5);
+    CHECK(ratio.median == doctest::Approx(3.0));
+    CHECK(ratio.p10 == doctest::Approx(3.0));
+    CHECK(ratio.p90 == doctest::Approx(3.0));
+    // Pairs of cost ratio 3, 1 and 4: the median pair says 3, while the sides' medians (2 and 3)
+    // would say 1.5.
+    const std::array<double, 3> a{1.0, 2.0, 3.0}, b{3.0, 2.0, 12.0};
+    const Spread mixed = pairRatios(a, b);
+    CHECK(mixed.median == doctest::Approx(3.0));
+    CHECK(summarize(b).median / summarize(a).median == doctest::Approx(1.5));
+    CHECK(mixed.p10 == doctest::Approx(1.4)); // sorted 1, 3, 4: position 0.2 between 1 and 3
+    CHECK(mixed.p90 == doctest::Approx(3.8)); // position 1.8 between 3 and 4
+    // A pair whose first time is 0 (the pass did not run) is left out, not divided by.
+    const std::array<double, 3> withZero{0.0, 5.0, 10.0}, other{7.0, 10.0, 40.0};
+    const Spread skipped = pairRatios(withZero, other);
+    CHECK(skipped.count == 2);
+    CHECK(skipped.median == doctest::Approx(3.0)); // 2 and 4
+}
+
 TEST_CASE("the Pareto front keeps exactly the non-dominated points") {
     // cost, error: (1, 5) (2, 3) (3, 4) dominated by (2, 3), (4, 1), (2, 6) dominated, (5, 1)
     // dominated by (4, 1).

@@ -38,10 +38,13 @@ foreach(i RANGE 1 8)
     if(NOT row MATCHES "^lights,1000,1000,[0-9]+,[0-9.]+,${lights},on,${clustered},[0-9]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,([0-9.]+),[0-9.]+,([0-9.]*),([0-9.]*),0.0$")
         message(FATAL_ERROR "lights row ${i} (${lights} lights, clustered ${clustered}): ${row}")
     endif()
-    # The rows with lights are timed interleaved with the city without: their main-pass ratio
-    # is the median of per-pair ratios, between its 10th and 90th percentiles.
-    if(i GREATER 1 AND (CMAKE_MATCH_2 STREQUAL "" OR CMAKE_MATCH_1 LESS CMAKE_MATCH_2 OR CMAKE_MATCH_1 GREATER CMAKE_MATCH_3))
-        message(FATAL_ERROR "lights row ${i}: main_ratio ${CMAKE_MATCH_1} not within its pairs' p10..p90 (${CMAKE_MATCH_2}..${CMAKE_MATCH_3}): ${row}")
+    # The rows with lights are timed interleaved with the city without, so they carry the spread
+    # of their per-pair ratios (the reference row has none). Whether that ratio is the median of
+    # per-pair ratios is checked on known inputs, not here: BenchmarkPartsTest's "per-pair
+    # ratios" and FrameMeasurementGLTest's paired measurement (with one timed frame, as here,
+    # p10, median and p90 are one number, so comparing them would test nothing).
+    if(i GREATER 1 AND (CMAKE_MATCH_2 STREQUAL "" OR CMAKE_MATCH_3 STREQUAL ""))
+        message(FATAL_ERROR "lights row ${i}: no spread of per-pair ratios (p10 '${CMAKE_MATCH_2}', p90 '${CMAKE_MATCH_3}'): ${row}")
     endif()
 endforeach()
 list(GET lines 1 none)

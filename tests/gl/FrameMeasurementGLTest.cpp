@@ -8,7 +8,9 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 using namespace penumbra;
 using namespace penumbra::test;
@@ -75,9 +77,29 @@ TEST_SUITE("gl") {
         CHECK(pair.second.wall.count == 5);
         CHECK(pair.mainRatio.count == 5);
         CHECK(pair.wallRatio.count == 5);
-        CHECK(pair.mainRatio.p10 <= pair.mainRatio.median);
-        CHECK(pair.mainRatio.median <= pair.mainRatio.p90);
-        CHECK(pair.mainRatio.median > 0.0);
+        // The ratio is taken per frame pair, from the frames each side timed: recomputed here
+        // from the two sides' own frame times (the median of 5 is the third ratio in order; the
+        // 10th percentile lies 0.4 of the way from the first to the second), it is the same
+        // number. The arithmetic on a known cost ratio is BenchmarkPartsTest's "per-pair ratios".
+        REQUIRE(pair.first.frames.main.size() == 5);
+        REQUIRE(pair.second.frames.main.size() == 5);
+        REQUIRE(pair.second.frames.wall.size() == 5);
+        std::vector<double> main, wall;
+        for (size_t i = 0; i < 5; ++i) {
+            REQUIRE(pair.first.frames.main[i] > 0.0);
+            main.push_back(pair.second.frames.main[i] / pair.first.frames.main[i]);
+            wall.push_back(pair.second.frames.wall[i] / pair.first.frames.wall[i]);
+        }
+        std::sort(main.begin(), main.end());
+        std::sort(wall.begin(), wall.end());
+        CHECK(pair.mainRatio.median == doctest::Approx(main[2]));
+        CHECK(pair.mainRatio.p10 == doctest::Approx(main[0] + 0.4 * (main[1] - main[0])));
+        CHECK(pair.mainRatio.p90 == doctest::Approx(main[3] + 0.6 * (main[4] - main[3])));
+        CHECK(pair.wallRatio.median == doctest::Approx(wall[2]));
+        // Each side's spread summarises its own frames (the median of 5: the third in order).
+        std::vector<double> firstMain = pair.first.frames.main;
+        std::sort(firstMain.begin(), firstMain.end());
+        CHECK(pair.first.passTime("main").median == doctest::Approx(firstMain[2]));
     }
 
     TEST_CASE("paired frame measurement refuses two setups on one renderer") {
