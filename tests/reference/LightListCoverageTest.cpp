@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 using namespace penumbra;
 using namespace penumbra::test;
@@ -144,9 +145,24 @@ TEST_CASE("light-list coverage: reaching lights counted per pixel, none lost by 
     for (size_t count : coverage.walkedHistogram)
         histogramPixels += count;
     CHECK(histogramPixels == coverage.pixels);
-    CHECK(coverage.walkedP50 <= coverage.walkedP90);
-    CHECK(coverage.walkedP90 <= coverage.walkedP99);
-    CHECK(coverage.walkedP99 <= coverage.maxWalked);
+    // The percentiles, mean and maximum from the histogram by another route: every pixel's
+    // count in order, the percentile the order statistic of rank ceil(share x pixels).
+    std::vector<uint32_t> walked;
+    for (size_t n = 0; n < coverage.walkedHistogram.size(); ++n)
+        walked.insert(walked.end(), coverage.walkedHistogram[n], uint32_t(n));
+    REQUIRE(walked.size() == coverage.pixels);
+    const auto rank = [&](double share) {
+        return walked[size_t(std::ceil(share * double(walked.size()))) - 1];
+    };
+    CHECK(coverage.walkedP50 == rank(0.5));
+    CHECK(coverage.walkedP90 == rank(0.9));
+    CHECK(coverage.walkedP99 == rank(0.99));
+    CHECK(coverage.maxWalked == walked.back());
+    double walkedSum = 0.0;
+    for (uint32_t n : walked)
+        walkedSum += n;
+    CHECK(coverage.meanWalked == doctest::Approx(walkedSum / double(walked.size())));
+    CHECK(coverage.walkedP50 < coverage.walkedP99); // the lists differ across the plane
 
     SurfacePoints smaller = traceSurfacePoints(lit.scene, lit.camera, 48, 48);
     CHECK_THROWS_WITH_AS(measureLightLists(clusters, frame, smaller, lights),
