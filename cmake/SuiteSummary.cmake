@@ -33,15 +33,16 @@ else()
     if(PENUMBRA_SAMPLE_ASSETS)
         _suite("Sample-asset suites" ON "PENUMBRA_SAMPLE_ASSETS=${PENUMBRA_SAMPLE_ASSETS}")
     else()
-        set(_left "penumbra-sample-tests")
+        set(_left "penumbra-sample-tests (every sample model against its JSON)")
         if(_gl)
-            string(APPEND _left "; GL: DeformationGLTest (the Khronos layer of skinning, morphing "
-                "and instancing), PeerComparisonGLTest, TextureTransformGLTest, the golden test's "
-                "sample cases; the animation scene-test suite; the publishing suite; the benchmark's "
-                "sample scenes and the motion scene's Fox")
+            string(APPEND _left "; GL: DeformationGLTest's 13 cases (the Khronos layer of skinning, "
+                "morphing and instancing; DeformationModelsGLTest still runs), PeerComparisonGLTest, "
+                "TextureTransformGLTest, the golden test's sample cases, the steady-state and "
+                "resource-accounting sample models, the viewer's DamagedHelmet load; the animation "
+                "scene-test suite; the publishing suite; the benchmark's lamp and stress scenes and "
+                "the motion scene's Fox")
         endif()
-        _suite("Sample-asset suites" OFF "PENUMBRA_SAMPLE_ASSETS not set: ${_left} are not built; "
-            "clone KhronosGroup/glTF-Sample-Assets and pass its folder, see README")
+        _suite("Sample-asset suites" OFF "PENUMBRA_SAMPLE_ASSETS not set. Not built or not run: ${_left}. Clone KhronosGroup/glTF-Sample-Assets and pass its folder, see README")
     endif()
     if(NOT _gl)
         _suite("Publishing suite" OFF "needs the GL tests")

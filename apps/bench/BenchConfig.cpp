@@ -133,7 +133,7 @@ std::vector<BenchConfig> presetCandidates(const RenderSettings& base) {
     return configs;
 }
 
-std::vector<BenchConfig> blurDefaultNeighbours(const RenderSettings& base) {
+std::vector<BenchConfig> defaultNeighbours(const RenderSettings& base) {
     std::vector<BenchConfig> configs;
     configs.push_back({"defaults", "defaults", "-", base});
     for (int samples : {6, 32}) {
@@ -145,6 +145,25 @@ std::vector<BenchConfig> blurDefaultNeighbours(const RenderSettings& base) {
         RenderSettings s = base;
         s.motionBlur.maxBlurPixels = clamp;
         configs.push_back({"defaults", "motionBlur.maxBlurPixels", std::to_string(int(clamp)), s});
+    }
+    {
+        RenderSettings s = base;
+        s.motionBlur.tapsPerPixel = 0.0f; // every moving pixel takes all its samples
+        configs.push_back({"defaults", "motionBlur.tapsPerPixel", "off", s});
+    }
+    // Shadow knobs: judged by their misclassification (no accumulated reference needed).
+    {
+        RenderSettings s = base;
+        s.shadows.adaptivePcf = false;
+        BenchConfig config{"defaults", "shadows.adaptivePcf", "off", s};
+        config.measurePsnr = false;
+        configs.push_back(config);
+        s = base;
+        s.shadows.constantBias = s.shadows.slopeBias = s.shadows.slopeBiasUnits = 0.0f;
+        s.shadows.normalOffset = 0.0f;
+        BenchConfig none{"defaults", "shadows.bias", "none", s};
+        none.measurePsnr = false;
+        configs.push_back(none);
     }
     return configs;
 }

@@ -33,9 +33,11 @@ std::vector<BenchConfig> knobSweep(const RenderSettings& base);
 // Combinations the presets are chosen from (map size x PCF x blur samples).
 std::vector<BenchConfig> presetCandidates(const RenderSettings& base);
 
-// The default blur knobs chosen on the motion scene (12 samples, the 32-pixel clamp) and their
-// neighbours: 6 and 32 samples, clamps of 16 and 64 pixels (`--sections defaults`).
-std::vector<BenchConfig> blurDefaultNeighbours(const RenderSettings& base);
+// Defaults chosen on one scene and their neighbours (`--sections defaults`, to check them on
+// another): blur samples 6 and 32 around 12, clamps of 16 and 64 pixels around 32 (chosen on
+// the motion scene), taps per pixel off against 1, the PCF early-out off and no bias at all
+// (chosen on the bundled scene; these two judged by misclassification only).
+std::vector<BenchConfig> defaultNeighbours(const RenderSettings& base);
 
 // fast, balanced and accurate as render/core/RenderPresets.cpp defines them.
 std::vector<BenchConfig> namedPresets(const RenderSettings& base);

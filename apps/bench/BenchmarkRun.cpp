@@ -528,15 +528,14 @@ void measurePresets(Session& session, BenchScene& bench, QualityProbe& probe, do
         reportBalancedTarget(session, *balanced, bench.name == "demo");
 }
 
-// The default blur knobs chosen on the motion scene (12 bilinear samples, the 32-pixel clamp;
-// docs/performance.md, step 9) against their neighbours, all at the defaults' shading (one
-// shared reference): more samples or a longer clamp should buy little where they were chosen.
-void measureBlurDefaults(Session& session, BenchScene& bench, QualityProbe& probe,
-                         double baselineGpu) {
+// The defaults chosen on one scene (BenchConfig.h, defaultNeighbours()) against their
+// neighbours, all at the defaults' shading but for the shadow rows (one shared reference).
+void measureDefaultNeighbours(Session& session, BenchScene& bench, QualityProbe& probe,
+                              double baselineGpu) {
     std::vector<Run::Row> rows;
-    for (const BenchConfig& config : blurDefaultNeighbours(session.run.base()))
+    for (const BenchConfig& config : defaultNeighbours(session.run.base()))
         rows.push_back(session.run.measure(bench, config, &probe, baselineGpu));
-    session.writeSection("The default blur knobs and their neighbours", rows, kSummaryColumns);
+    session.writeSection("The defaults and their neighbours", rows, kSummaryColumns);
 }
 
 // Still frames with and without skipping unneeded work, with and without a casting light.
@@ -614,7 +613,7 @@ bool benchmarkScene(Session& session, const std::string& name) {
     if (wants(options.sections, "balanced"))
         measureBalancedCandidates(session, *bench, probe, baselineGpu);
     if (wants(options.sections, "defaults"))
-        measureBlurDefaults(session, *bench, probe, baselineGpu);
+        measureDefaultNeighbours(session, *bench, probe, baselineGpu);
     if (wants(options.sections, "skipping"))
         measureWorkSkipping(session, *bench);
     return true;

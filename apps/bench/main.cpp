@@ -37,9 +37,8 @@ void addRunOptions(CLI::App& app, BenchOptions& options) {
         ->capture_default_str();
     app.add_option("--sections", options.sections,
                    "what to run: sweep blur presets balanced defaults skipping scaling "
-                   "(balanced: the balanced preset's candidates; defaults: the default blur "
-                   "knobs chosen on the motion scene and their neighbours; neither in the "
-                   "default run)")
+                   "(balanced: the balanced preset's candidates; defaults: the defaults chosen "
+                   "on one scene and their neighbours; neither in the default run)")
         ->delimiter(',')
         ->check(CLI::IsMember(
             {"sweep", "blur", "presets", "balanced", "defaults", "skipping", "scaling"}))

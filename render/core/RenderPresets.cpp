@@ -50,6 +50,10 @@ struct PresetKnobs {
 // pass's texels) with 8 bilinear samples is the cheapest setting measured at 38 dB (38.06;
 // 7 samples 37.98, 6 samples 37.85). On the bundled scene's short blurs the cap of 8 taps
 // seldom binds (0.5 taps per pixel of blur).
+// Held out: on a second long-motion scene none of this was chosen on (`--scenes motion-heldout`,
+// tests/benchmark/CheckHeldOutMotion.cmake) fast scores 32.20, balanced 34.74, accurate 34.43 dB:
+// balanced misses 38 there, as does every blur knob (32 samples: 35.15 dB; the silhouettes of
+// what moves against the pan bound it), while the knobs' order and knees hold.
 PresetKnobs knobsOf(Preset preset) {
     switch (preset) {
     case Preset::Fast:

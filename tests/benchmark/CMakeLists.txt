@@ -34,7 +34,7 @@ add_test(NAME "penumbra-bench: the balanced preset holds its floor on the motion
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-balanced-motion
             "-DSAMPLES=${PENUMBRA_SAMPLE_ASSETS}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckBalancedMotion.cmake)
-add_test(NAME "penumbra-bench: the presets and default blur knobs hold on the held-out motion scene"
+add_test(NAME "penumbra-bench: the presets and tuned defaults hold on the held-out motion scene"
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:penumbra-bench>
             -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/bench-heldout-motion
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckHeldOutMotion.cmake)

@@ -5,8 +5,10 @@
 # reference. PSNR and misclassification are deterministic on llvmpipe (the same on every run).
 #
 # Measured (llvmpipe, Mesa 22.3.6), dB: unblurred 24.18; fast 32.20, balanced 34.74, accurate
-# 34.43; defaults (12 bilinear, 32 px clamp) 35.13, 6 samples 34.96, 32 samples 35.15, clamp 16
-# 32.26, clamp 64 35.13. Misclassified: fast 0.511%, balanced 0.585%, accurate 0.080%.
+# 34.43; defaults (12 bilinear, 32 px clamp, 1 tap per pixel of blur) 35.13, 6 samples 34.96,
+# 32 samples 35.15, clamp 16 32.26, clamp 64 35.13, taps per pixel off 35.13. Misclassified:
+# fast 0.511%, balanced 0.585%, accurate 0.080%; defaults 0.526%, PCF early-out off 0.526%, no
+# bias 5.733%.
 #
 # What is asserted, and why:
 # - Every preset keeps its figure within kStep = 0.15 dB: less than one knob step at these knobs
@@ -24,6 +26,10 @@
 #   (motion scene: 5.7), so the clamp binds here and 32 is long enough; fast is the least
 #   accurate preset; accurate's 4096 map misclassifies least (its shadows were chosen on the
 #   bundled scene) and fast's nearest tap less than balanced's hw tap at the same 512 map.
+# - The defaults chosen on the bundled scene: 1 tap per pixel of blur loses at most 0.05 dB
+#   against every pixel taking all its samples (bundled scene: it gained 0.05); the PCF early-out
+#   adds no misclassified pixel (docs/performance.md step 1); without any bias at least 3x the
+#   defaults' pixels are misclassified (acne; bundled scene: 8.6x).
 execute_process(
     COMMAND "${BENCH}" --scenes motion-heldout --sections presets,defaults --warmup 0 --frames 1
             -o "${OUTPUT}"
@@ -98,6 +104,33 @@ if(longer GREATER 5)
 endif()
 if(shorter LESS 100)
     string(APPEND failures "a 16-pixel clamp loses only ${shorter} x0.01 dB: the held-out scene's blurs are too short to test the clamp\n")
+endif()
+
+read_row("defaults motionBlur.tapsPerPixel=off" allTaps ignored)
+math(EXPR perPixelLoss "${allTaps} - ${defaults}")
+string(APPEND report "  taps per pixel off: ${perPixelLoss} x0.01 dB better than 1 per pixel\n")
+if(perPixelLoss GREATER 5)
+    string(APPEND failures "1 tap per pixel of blur loses ${perPixelLoss} x0.01 dB against all samples\n")
+endif()
+# The shadow rows have no PSNR: misclassification only (thousandths of a percent).
+function(read_misclassified label out_value)
+    string(REPLACE "." "\\." pattern "${label}")
+    if(NOT out MATCHES "motion-heldout ${pattern}: [^\n]*misclassified ([0-9]+)\\.([0-9][0-9][0-9])%")
+        message(FATAL_ERROR "no row '${label}' with a misclassification on the held-out scene:\n${out}")
+    endif()
+    math(EXPR value "${CMAKE_MATCH_1} * 1000 + 1${CMAKE_MATCH_2} - 1000")
+    set(${out_value} ${value} PARENT_SCOPE)
+endfunction()
+read_row("defaults defaults=-" ignored defaultsMisclassified)
+read_misclassified("defaults shadows.adaptivePcf=off" noEarlyOut)
+read_misclassified("defaults shadows.bias=none" noBias)
+string(APPEND report "  misclassified (x0.001 %): defaults ${defaultsMisclassified}, early-out off ${noEarlyOut}, no bias ${noBias}\n")
+if(defaultsMisclassified GREATER noEarlyOut)
+    string(APPEND failures "the PCF early-out adds misclassified pixels: ${defaultsMisclassified} against ${noEarlyOut} without it (x0.001 %)\n")
+endif()
+math(EXPR acneFloor "3 * ${defaultsMisclassified}")
+if(noBias LESS acneFloor)
+    string(APPEND failures "without bias only ${noBias} x0.001 % misclassified, under 3x the defaults' ${defaultsMisclassified}: the bias no longer matters here\n")
 endif()
 
 if(failures)
