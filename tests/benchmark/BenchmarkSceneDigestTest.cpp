@@ -87,6 +87,33 @@ TEST_CASE("the motion scene without sample models is exactly the pinned one") {
                                                     .skinning = kEmptyHash});
 }
 
+// The figures of tests/benchmark/CheckHeldOutMotion.cmake and docs/benchmark.md were measured
+// on exactly this scene: a change to it changes them, and must update them with these values.
+TEST_CASE("the held-out motion scene is exactly the pinned one") {
+    MotionSceneInfo info;
+    Scene scene = buildHeldOutMotionScene(&info);
+    CHECK(info.spinners == 6);
+    CHECK(info.skinnedModel.empty());
+    CHECK(info.triangles == 10 + 8 * 12); // the hall; 6 spinners, the lift and the slab
+    // The hall, 6 spinners, the lift, the slab, the sun, the camera.
+    checkDigest(digestScene(scene, kMotionTimes), {.nodes = 11,
+                                                   .meshes = 7,
+                                                   .materials = 4,
+                                                   .textures = 1,
+                                                   .images = 1,
+                                                   .cameras = 1,
+                                                   .lights = 1,
+                                                   .animations = 9,
+                                                   .skins = 0,
+                                                   .hierarchy = 0x518ba87dc336561eull,
+                                                   .worldMatrices = 0xfe030e00ea6c0c3full,
+                                                   .geometry = 0x9ae652b3c4ba53f8ull,
+                                                   .appearance = 0x12036a5fdc7fa5f7ull,
+                                                   .lightsCameras = 0xe37730016a2e7048ull,
+                                                   .animationKeys = 0x65e469cb7268044cull,
+                                                   .skinning = kEmptyHash});
+}
+
 #ifdef PENUMBRA_SAMPLE_ASSETS
 // Also pins the Fox as the loader reads Fox.glb: a loader change that alters its data changes
 // these values too.
