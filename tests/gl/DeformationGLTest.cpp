@@ -2,7 +2,9 @@
 // outputs read back with transform feedback against an independent double-precision reference,
 // velocities against the finite difference of positions at two times, shadows and images against
 // the same geometry baked rigid on the CPU, far-from-origin stability, and where two animation
-// times differ.
+// times differ. On the Khronos sample models: built with PENUMBRA_SAMPLE_ASSETS only (configure's
+// summary says when it is not); DeformationModelsGLTest.cpp is the first layer, on committed
+// models, in every build.
 
 #include "DeformationHelpers.h"
 #include "GlTestContext.h"
