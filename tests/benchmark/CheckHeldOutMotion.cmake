@@ -15,7 +15,8 @@
 #   (6 -> 12 blur samples: 0.17 dB here; 6 -> 8 at balanced's shading: 0.21 dB on the motion
 #   scene), so a change that costs as much as halving the samples fails, while another
 #   rasteriser's last-digit differences do not. The same step as CheckBalancedMotion.cmake.
-# - balanced's 38 dB target (issue 14, met on the motion scene) is a known gap here: no blur knob
+# - balanced's 38 dB target (issue 14, met on the motion scene) is a known gap here, owned by
+#   issue 23 (the blur and the presets' re-choice on the motion scene): no blur knob
 #   reaches it (the best, 32 samples, is 35.15 dB); the error sits on the silhouettes of objects
 #   moving against the pan (the gather does not spread a moving object's blur past its edge:
 #   docs/performance.md step 3, "Not done"). The check fails if it gets worse and also if it
