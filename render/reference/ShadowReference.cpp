@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +39,62 @@ LightRay towardsLight(const PhongLight& light, const glm::vec3& lightPosition,
     return ray;
 }
 
+// What the tracing threads share (read-only while they run): the scene, the camera's rays and
+// the lights at their camera-relative positions.
+struct ShadowTracer {
+    const EmbreeScene& rtc;
+    const PrimaryRays& primary;
+    const std::vector<PhongLight>& lights;
+    const std::vector<glm::vec3>& lightPositions;
+    float relativeOffset = 0.0f;
+
+    // Whether nothing blocks light `l` from `hit`; `cosine` is N.L, which side of the surface
+    // the shadow ray starts on.
+    bool unoccluded(RTCIntersectContext& context, const SurfaceHit& hit, size_t l,
+                    const LightRay& toLight, float cosine) const {
+        const glm::vec3 point = hit.point, normal = hit.normal;
+        const float scale =
+            std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z), 1e-4f});
+        // Off the surface on the light's side, so the ray cannot hit the triangle it starts on.
+        const glm::vec3 start =
+            point + (cosine >= 0.0f ? normal : -normal) * (relativeOffset * scale);
+        const float tfar = std::isinf(toLight.distance)
+                               ? toLight.distance
+                               : glm::length(lightPositions[l] - start) * (1.0f - 1e-6f);
+        return !rtc.occluded(context, start, toLight.direction, 0.0f, tfar);
+    }
+
+    // n x n primary rays through pixel (x, y): per light, how many of the hits it lights
+    // (`lit`) and the sum of their N.L where it reaches (`facing`). Returns the hits.
+    int tracePixel(RTCIntersectContext& context, int x, int y, int n, std::vector<float>& lit,
+                   std::vector<float>& facing, size_t& primaryRays, size_t& shadowRays) const {
+        std::fill(lit.begin(), lit.end(), 0.0f);
+        std::fill(facing.begin(), facing.end(), 0.0f);
+        int hits = 0;
+        for (int sy = 0; sy < n; ++sy) {
+            for (int sx = 0; sx < n; ++sx) {
+                glm::vec3 origin, direction;
+                primary.make(x + (sx + 0.5) / n, y + (sy + 0.5) / n, origin, direction);
+                const std::optional<SurfaceHit> hit =
+                    rtc.intersect(context, origin, direction, primary.tnear, primary.tfar);
+                ++primaryRays;
+                if (!hit)
+                    continue;
+                ++hits;
+                for (size_t l = 0; l < lights.size(); ++l) {
+                    const LightRay toLight = towardsLight(lights[l], lightPositions[l], hit->point);
+                    const float cosine = glm::dot(hit->normal, toLight.direction);
+                    facing[l] += toLight.reaches ? cosine : 0.0f;
+                    ++shadowRays;
+                    if (unoccluded(context, *hit, l, toLight, cosine))
+                        lit[l] += 1.0f;
+                }
+            }
+        }
+        return hits;
+    }
+};
+
 } // namespace
 
 ShadowReference traceShadowReference(const Scene& scene, const CameraView& camera, int width,
@@ -55,6 +112,7 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
     std::vector<glm::vec3> lightPositions;
     for (const PhongLight& light : lights)
         lightPositions.push_back(glm::vec3(glm::dvec3(light.position) - cameraPosition));
+    const ShadowTracer tracer{rtc, primary, lights, lightPositions, options.relativeOffset};
 
     ShadowReference out;
     out.width = width;
@@ -63,7 +121,6 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
     out.visibility.assign(lights.size() * size_t(width) * size_t(height), -1.0f);
     out.nDotL.assign(out.visibility.size(), -2.0f);
 
-    const int n = options.samplesPerAxis;
     std::atomic<int> nextRow{0};
     std::atomic<size_t> primaryCount{0}, shadowCount{0};
     auto work = [&] {
@@ -73,43 +130,8 @@ ShadowReference traceShadowReference(const Scene& scene, const CameraView& camer
         size_t primaryRays = 0, shadowRays = 0;
         for (int y = nextRow++; y < height; y = nextRow++) {
             for (int x = 0; x < width; ++x) {
-                std::fill(lit.begin(), lit.end(), 0.0f);
-                std::fill(facing.begin(), facing.end(), 0.0f);
-                int hits = 0;
-                for (int sy = 0; sy < n; ++sy) {
-                    for (int sx = 0; sx < n; ++sx) {
-                        glm::vec3 origin, direction;
-                        primary.make(x + (sx + 0.5) / n, y + (sy + 0.5) / n, origin, direction);
-                        const std::optional<SurfaceHit> hit =
-                            rtc.intersect(context, origin, direction, primary.tnear, primary.tfar);
-                        ++primaryRays;
-                        if (!hit)
-                            continue;
-                        ++hits;
-                        const glm::vec3 point = hit->point, normal = hit->normal;
-                        const float scale = std::max(
-                            {std::abs(point.x), std::abs(point.y), std::abs(point.z), 1e-4f});
-                        for (size_t l = 0; l < lights.size(); ++l) {
-                            const LightRay toLight =
-                                towardsLight(lights[l], lightPositions[l], point);
-                            const float cosine = glm::dot(normal, toLight.direction);
-                            facing[l] += toLight.reaches ? cosine : 0.0f;
-                            // Off the surface on the light's side, so the ray cannot hit the
-                            // triangle it starts on.
-                            const glm::vec3 start = point + (cosine >= 0.0f ? normal : -normal) *
-                                                                (options.relativeOffset * scale);
-                            const float tfar =
-                                std::isinf(toLight.distance)
-                                    ? toLight.distance
-                                    : glm::length(lightPositions[l] - start) * (1.0f - 1e-6f);
-                            const bool blocked =
-                                rtc.occluded(context, start, toLight.direction, 0.0f, tfar);
-                            ++shadowRays;
-                            if (!blocked)
-                                lit[l] += 1.0f;
-                        }
-                    }
-                }
+                const int hits = tracer.tracePixel(context, x, y, options.samplesPerAxis, lit,
+                                                   facing, primaryRays, shadowRays);
                 if (hits == 0)
                     continue;
                 for (size_t l = 0; l < lights.size(); ++l) {
