@@ -11,7 +11,10 @@ namespace penumbra::bench {
 
 struct BenchOptions {
     std::filesystem::path output = "bench-out";
-    std::filesystem::path samples; // glTF-Sample-Assets folder; empty: scenes from it are skipped
+    // glTF-Sample-Assets folder. Empty: a scene that needs it (lamp, stress) is an error and
+    // the run exits 1; the motion scene runs without its skinned model; the triangle scaling
+    // table is left out.
+    std::filesystem::path samples;
     std::vector<std::string> scenes{"demo", "lamp", "stress", "motion"};
     std::vector<std::string> sections{"sweep", "presets", "skipping", "scaling"};
     std::vector<std::string> presets{"fast", "balanced", "accurate"}; // what "presets" measures

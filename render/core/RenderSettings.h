@@ -167,8 +167,9 @@ struct RenderSettings {
     bool frustumCulling = true;
     // Clustered light lists: with at least this many ranged point and spot lights (and a
     // perspective camera) each fragment loops only over the lights whose range reaches its
-    // screen tile and depth slice (16 x 9 x 24 clusters), plus the directional and unranged
-    // lights. 0: never. The same image up to float rounding (docs/rendering.md). 0..65536.
+    // screen tile and depth slice (LightClusters.h: 16 x 9 tiles x 48 slices), plus the
+    // directional and unranged lights. 0: never. The same terms in the same order as the full
+    // loop, so the same image (docs/rendering.md). 0..65536.
     int clusteredLightThreshold = 16;
 
     // Empty when every value is in the schema's range, else e.g.

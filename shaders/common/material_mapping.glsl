@@ -1,6 +1,7 @@
 // The per-texel form of scenegraph/PhongMapping.cpp's toPhongMaterial, for variants that sample
 // a metallicRoughness texture: the same constants and formulas, so a texture of one value gives
-// the pixels of the same value as factors (tests/gl/MaterialGLTest.cpp checks it).
+// the pixels of the same value as factors (tests/gl/MaterialTexturesGLTest.cpp checks it: "a
+// uniform metallicRoughness texture gives the factors' pixels").
 
 const float kMinShininess = 0.0;
 const float kMaxShininess = 8192.0;

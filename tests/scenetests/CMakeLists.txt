@@ -6,13 +6,15 @@ set(run_scene_test "${CMAKE_CURRENT_SOURCE_DIR}/RunSceneTest.cmake")
 set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
 
 add_executable(penumbra-scenetest-tests ${PROJECT_SOURCE_DIR}/tests/cpu/main.cpp
+    RenderingDocsTest.cpp
     SceneTestLibraryTest.cpp
     SettingsSchemaTest.cpp)
 target_link_libraries(penumbra-scenetest-tests PRIVATE render_sequence scenegraph penumbra_cli
     doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(penumbra-scenetest-tests PRIVATE
     PENUMBRA_ASSET_DIR="${PENUMBRA_ASSET_DIR}"
-    PENUMBRA_SCENETEST_DATA="${scenetest_data}")
+    PENUMBRA_SCENETEST_DATA="${scenetest_data}"
+    PENUMBRA_RENDERING_DOC="${PROJECT_SOURCE_DIR}/docs/rendering.md")
 doctest_discover_tests(penumbra-scenetest-tests TEST_PREFIX "scenetest: ")
 
 add_executable(penumbra-sequence-gl-tests ${PROJECT_SOURCE_DIR}/tests/cpu/main.cpp
@@ -107,7 +109,7 @@ add_test(NAME "penumbra-render suite update rewrites the references"
             -P ${run_scene_test})
 
 # CTest splits names at ';' (see tests/cpu): refuse them here too.
-foreach(source IN ITEMS SceneTestLibraryTest.cpp SequenceGLTest.cpp)
+foreach(source IN ITEMS RenderingDocsTest.cpp SceneTestLibraryTest.cpp SequenceGLTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
     if(bad)
         message(FATAL_ERROR "${source}: a test name contains ';': ${bad}")
@@ -120,6 +122,8 @@ add_test(NAME "render/sequence has no GL includes"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGlFree.cmake)
 
 # The settings table in docs/rendering.md is the schema's (penumbra-render --settings-markdown).
+# The limits its prose quotes (shadow maps, point shadows, cluster grid, cascades, constant light
+# count) are checked against the code's constants by RenderingDocsTest.cpp ("scenetest: docs/...").
 add_test(NAME "docs/rendering.md's settings table matches the settings schema"
     COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:penumbra-render>
             -DDOC=${PROJECT_SOURCE_DIR}/docs/rendering.md
