@@ -1,16 +1,10 @@
 #include "SceneLoadJob.h"
 
-#include <chrono>
+#include "SteadySeconds.h"
+
 #include <new>
 
 namespace penumbra {
-
-namespace {
-double nowSeconds() {
-    using Clock = std::chrono::steady_clock;
-    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
-} // namespace
 
 SceneLoadJob::SceneLoadJob(std::string path)
     : mPath(std::move(path)), mStartSeconds(nowSeconds()), mThread([this] { run(); }) {}

@@ -3,6 +3,7 @@
 #include "ImGuiLayer.h"
 #include "PathCamera.h"
 #include "SceneLoadJob.h"
+#include "SteadySeconds.h"
 
 #include "render/Renderer.h"
 #include "render/core/SettingsSchema.h"
@@ -17,7 +18,6 @@
 
 #include <GLFW/glfw3.h>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 
@@ -35,11 +35,6 @@ const char* lightTypeName(LightType type) {
         return "spot";
     }
     return "?";
-}
-
-double nowSeconds() {
-    using Clock = std::chrono::steady_clock;
-    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
 }
 
 } // namespace

@@ -8,8 +8,10 @@
 // float or unsigned short/int accessor of a triangle primitive, with POSITION, NORMAL and
 // TEXCOORD_0 attributes only; anything else is refused.
 
+#include "scenegraph/AssetPath.h"
 #include "scenegraph/DataUri.h"
 #include "scenegraph/GltfConstants.h"
+#include "scenegraph/LoadError.h"
 
 #include "common/CommandLine.h"
 
@@ -30,30 +32,23 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-std::vector<uint8_t> readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw std::runtime_error("cannot read " + path.string());
-    return {std::istreambuf_iterator<char>(in), {}};
+// A test-data tool reads small files: 256 MiB is far beyond any of them.
+constexpr size_t kMaxInputBytes = size_t(256) << 20;
+
+// The loader's own readers (scenegraph/AssetPath.h, DataUri.h), with the file in the message.
+std::vector<uint8_t> readInput(const fs::path& path) {
+    try {
+        return penumbra::readFile(path, kMaxInputBytes);
+    } catch (const penumbra::LoadError& e) {
+        throw std::runtime_error(path.string() + ": " + e.what());
+    }
 }
 
-std::vector<uint8_t> decodeBase64(const std::string& text) {
-    std::vector<uint8_t> out;
-    uint32_t bits = 0;
-    int held = 0;
-    for (char c : text) {
-        const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-        const char* p = std::strchr(table, c);
-        if (c == '=' || !p)
-            break;
-        bits = bits << 6 | uint32_t(p - table);
-        held += 6;
-        if (held >= 8) {
-            held -= 8;
-            out.push_back(uint8_t(bits >> held));
-        }
-    }
-    return out;
+std::vector<uint8_t> decodeBuffer(const std::string& uri, size_t index) {
+    penumbra::DataUri data = penumbra::decodeDataUri(uri, kMaxInputBytes);
+    if (!data.error.empty())
+        throw std::runtime_error("buffer " + std::to_string(index) + ": " + data.error);
+    return std::move(data.bytes);
 }
 
 void appendAligned(std::vector<uint8_t>& bin, const void* data, size_t size) {
@@ -65,13 +60,13 @@ void appendAligned(std::vector<uint8_t>& bin, const void* data, size_t size) {
 
 class Source {
 public:
-    explicit Source(const fs::path& path) : doc(json::parse(readFile(path))) {
+    explicit Source(const fs::path& path) : doc(json::parse(readInput(path))) {
         for (const auto& b : doc["buffers"]) {
             const std::string uri = b.at("uri");
             if (uri.rfind("data:", 0) == 0)
-                buffers.push_back(decodeBase64(uri.substr(uri.find(',') + 1)));
+                buffers.push_back(decodeBuffer(uri, buffers.size()));
             else
-                buffers.push_back(readFile(path.parent_path() / uri));
+                buffers.push_back(readInput(path.parent_path() / uri));
         }
     }
 
