@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace penumbra {
 
@@ -16,6 +17,44 @@ namespace {
 OIIO::ImageBuf wrap(const RgbaImage8& image) {
     const OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
     return OIIO::ImageBuf(spec, const_cast<uint8_t*>(image.pixels.data()));
+}
+
+OIIO::ImageBuf wrap(const RgbaImageF& image) {
+    const OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
+    return OIIO::ImageBuf(spec, const_cast<float*>(image.pixels.data()));
+}
+
+template <typename Image>
+std::optional<ImageComparison> compareRgb(const Image& rendered, const Image& reference,
+                                          double pixelThreshold, std::string& error) {
+    if (rendered.width != reference.width || rendered.height != reference.height) {
+        error = "the render is " + std::to_string(rendered.width) + "x" +
+                std::to_string(rendered.height) + " but the reference is " +
+                std::to_string(reference.width) + "x" + std::to_string(reference.height);
+        return std::nullopt;
+    }
+    const OIIO::ImageBuf a = wrap(rendered), b = wrap(reference);
+    OIIO::ROI rgb = a.roi();
+    rgb.chbegin = 0;
+    rgb.chend = 3; // alpha is always opaque in the display image; leave it out of the metrics
+    const OIIO::ImageBufAlgo::CompareResults r =
+        OIIO::ImageBufAlgo::compare(a, b, float(pixelThreshold), float(pixelThreshold), rgb, 1);
+    // OpenImageIO 2.4 also raises `error` when pixels exceed the fail threshold; only an error
+    // without failing pixels is a real one (the sizes and formats were checked above).
+    if (r.error && r.nfail == 0) {
+        error = "ImageBufAlgo::compare failed: " + OIIO::geterror();
+        return std::nullopt;
+    }
+    ImageComparison result;
+    result.rmse = r.rms_error;
+    result.psnr = r.rms_error > 0.0 ? r.PSNR : std::numeric_limits<double>::infinity();
+    result.meanDifference = r.meanerror;
+    result.maxDifference = r.maxerror;
+    result.maxX = r.maxx;
+    result.maxY = r.maxy;
+    result.pixelsOverThreshold = size_t(r.nfail);
+    result.pixelCount = size_t(rendered.width) * rendered.height;
+    return result;
 }
 
 std::string format(const char* pattern, double a, double b) {
@@ -60,34 +99,13 @@ std::optional<RgbaImage8> readReference(const std::filesystem::path& file, std::
 std::optional<ImageComparison> compareImages(const RgbaImage8& rendered,
                                              const RgbaImage8& reference, double pixelThreshold,
                                              std::string& error) {
-    if (rendered.width != reference.width || rendered.height != reference.height) {
-        error = "the render is " + std::to_string(rendered.width) + "x" +
-                std::to_string(rendered.height) + " but the reference is " +
-                std::to_string(reference.width) + "x" + std::to_string(reference.height);
-        return std::nullopt;
-    }
-    const OIIO::ImageBuf a = wrap(rendered), b = wrap(reference);
-    OIIO::ROI rgb = a.roi();
-    rgb.chbegin = 0;
-    rgb.chend = 3; // alpha is always opaque in the display image; leave it out of the metrics
-    const OIIO::ImageBufAlgo::CompareResults r =
-        OIIO::ImageBufAlgo::compare(a, b, float(pixelThreshold), float(pixelThreshold), rgb, 1);
-    // OpenImageIO 2.4 also raises `error` when pixels exceed the fail threshold; only an error
-    // without failing pixels is a real one (the sizes and formats were checked above).
-    if (r.error && r.nfail == 0) {
-        error = "ImageBufAlgo::compare failed: " + OIIO::geterror();
-        return std::nullopt;
-    }
-    ImageComparison result;
-    result.rmse = r.rms_error;
-    result.psnr = r.rms_error > 0.0 ? r.PSNR : std::numeric_limits<double>::infinity();
-    result.meanDifference = r.meanerror;
-    result.maxDifference = r.maxerror;
-    result.maxX = r.maxx;
-    result.maxY = r.maxy;
-    result.pixelsOverThreshold = size_t(r.nfail);
-    result.pixelCount = size_t(rendered.width) * rendered.height;
-    return result;
+    return compareRgb(rendered, reference, pixelThreshold, error);
+}
+
+std::optional<ImageComparison> compareImages(const RgbaImageF& rendered,
+                                             const RgbaImageF& reference, double pixelThreshold,
+                                             std::string& error) {
+    return compareRgb(rendered, reference, pixelThreshold, error);
 }
 
 RgbaImage8 differenceHeatMap(const RgbaImage8& rendered, const RgbaImage8& reference,

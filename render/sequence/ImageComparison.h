@@ -11,6 +11,7 @@
 
 #include "render/image/Image.h"
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -28,6 +29,8 @@ struct ComparisonTolerances {
     double maxDifference = 1.0;     // the largest channel difference, 0..1; 1: not checked
 };
 
+// Differences are in the images' own units: 0..1 per 8-bit level / 255, the float value for
+// linear float images.
 struct ImageComparison {
     double rmse = 0.0;
     double psnr = 0.0; // dB; infinite for identical images
@@ -37,6 +40,8 @@ struct ImageComparison {
     size_t pixelsOverThreshold = 0;
     size_t pixelCount = 0;
 
+    // maxDifference in 8-bit levels (0..255), for 8-bit comparisons.
+    int maxLevels() const { return int(std::lround(maxDifference * 255.0)); }
     double overThresholdShare() const {
         return pixelCount ? double(pixelsOverThreshold) / double(pixelCount) : 0.0;
     }
@@ -51,9 +56,16 @@ struct ImageComparison {
 [[nodiscard]] std::optional<RgbaImage8> readReference(const std::filesystem::path& file,
                                                       std::string& error);
 
-// nullopt when the sizes differ (error says both sizes).
+// nullopt when the sizes differ (error says both sizes). A pixel counts in
+// pixelsOverThreshold when one of its R, G, B channels differs by more than pixelThreshold
+// (0: any difference at all).
 [[nodiscard]] std::optional<ImageComparison> compareImages(const RgbaImage8& rendered,
                                                            const RgbaImage8& reference,
+                                                           double pixelThreshold,
+                                                           std::string& error);
+// The same for linear float images (HDR colour, velocity), differences in their values.
+[[nodiscard]] std::optional<ImageComparison> compareImages(const RgbaImageF& rendered,
+                                                           const RgbaImageF& reference,
                                                            double pixelThreshold,
                                                            std::string& error);
 

@@ -2,6 +2,7 @@
 // vertex colours, alpha mask and blend order, normal maps and mirrored (negative-scale) nodes.
 
 #include "GlTestContext.h"
+#include "ImageDifference.h"
 #include "PhongReference.h"
 #include "TestScenes.h"
 
@@ -208,10 +209,7 @@ TEST_SUITE("gl") {
         const RgbaImage8 normal = renderBox(1.0), mirrored = renderBox(-1.0);
         // The box is symmetric, so mirroring it must not change the picture; wrong winding would
         // cull the visible faces and show the inside instead.
-        int worst = 0;
-        for (size_t i = 0; i < normal.pixels.size(); ++i)
-            worst = std::max(worst, std::abs(int(normal.pixels[i]) - int(mirrored.pixels[i])));
-        CHECK(worst <= 2);
+        CHECK(imageDifference(normal, mirrored).maxLevels() <= 2);
     }
 
     TEST_CASE("geometry: a scene 5e6 units from the origin renders like the same scene at it") {
@@ -243,13 +241,11 @@ TEST_SUITE("gl") {
         };
         const RgbaImage8 near = renderAt(glm::dvec3(0.0));
         const RgbaImage8 far = renderAt(glm::dvec3(5e6, 0.0, -5e6));
-        int worst = 0, lit = 0;
-        for (size_t i = 0; i < near.pixels.size(); ++i) {
-            worst = std::max(worst, std::abs(int(near.pixels[i]) - int(far.pixels[i])));
-            lit += i % 4 == 0 && near.pixels[i] > 60;
-        }
+        int lit = 0;
+        for (size_t i = 0; i < near.pixels.size(); i += 4)
+            lit += near.pixels[i] > 60;
         CHECK(lit > 200); // the spot lights a good part of the frame
-        CHECK(worst <= 3);
+        CHECK(imageDifference(near, far).maxLevels() <= 3);
     }
 
 } // TEST_SUITE

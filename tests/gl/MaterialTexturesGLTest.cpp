@@ -4,6 +4,7 @@
 // ambient term by its strength.
 
 #include "GlTestContext.h"
+#include "ImageDifference.h"
 #include "TestScenes.h"
 
 #include "render/passes/PhongVariant.h"
@@ -104,10 +105,7 @@ float srgbToLinear(uint8_t value) {
 }
 
 int largestDifference(const RgbaImage8& a, const RgbaImage8& b) {
-    int worst = 0;
-    for (size_t i = 0; i < a.pixels.size(); ++i)
-        worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
-    return worst;
+    return imageDifference(a, b).maxLevels();
 }
 
 double meanLevel(const RgbaImage8& image) {

@@ -4,6 +4,7 @@
 
 #include "BlurTestScene.h"
 #include "GlTestContext.h"
+#include "ImageDifference.h"
 #include "TestScenes.h"
 
 #include <doctest/doctest.h>
@@ -64,28 +65,6 @@ RgbaImageF render(const BlurScene& s, const RenderSettings& settings) {
     return renderFrame(s, settings).hdr;
 }
 
-struct Difference {
-    int changed = 0; // pixels with any channel different
-    double max = 0.0, rms = 0.0;
-};
-
-Difference difference(const RgbaImageF& a, const RgbaImageF& b) {
-    Difference d;
-    double sum = 0.0;
-    for (size_t p = 0; p < a.pixels.size(); p += 4) {
-        double pixel = 0.0;
-        for (size_t k = 0; k < 3; ++k) {
-            const double e = std::abs(double(a.pixels[p + k]) - b.pixels[p + k]);
-            pixel = std::max(pixel, e);
-            sum += e * e;
-        }
-        d.changed += pixel > 0.0 ? 1 : 0;
-        d.max = std::max(d.max, pixel);
-    }
-    d.rms = std::sqrt(sum / double(a.pixels.size() / 4 * 3));
-    return d;
-}
-
 } // namespace
 
 TEST_SUITE("gl") {
@@ -97,9 +76,9 @@ TEST_SUITE("gl") {
         const RgbaImageF untiled = render(moving, blurSettings());
         RenderSettings off = blurSettings();
         off.motionBlur.enabled = false;
-        const Difference blurred = difference(untiled, render(moving, off));
-        REQUIRE(blurred.changed > 200);      // the box's edges blur
-        for (int tile : {16, 7, 128, 256}) { // 7 leaves partial tiles at the right and top
+        const ImageComparison blurred = imageDifference(untiled, render(moving, off));
+        REQUIRE(blurred.pixelsOverThreshold > 200); // the box's edges blur
+        for (int tile : {16, 7, 128, 256}) {        // 7 leaves partial tiles at the right and top
             CAPTURE(tile);
             RenderSettings tiled = blurSettings();
             tiled.motionBlur.tileSize = tile;
@@ -197,7 +176,8 @@ TEST_SUITE("gl") {
             const RgbaImageF separateHdr = renderer.readHdr();
             CHECK(separateHdr.pixels == fusedHdr.pixels);
             // The scene does blur: the HDR colour is not the unblurred one.
-            CHECK(difference(separateHdr, renderer.readUnblurredHdr()).changed > 100);
+            CHECK(imageDifference(separateHdr, renderer.readUnblurredHdr()).pixelsOverThreshold >
+                  100);
         }
     }
 
@@ -229,20 +209,20 @@ TEST_SUITE("gl") {
             RenderSettings adaptive = blurSettings();
             adaptive.motionBlur.tapsPerPixel = taps;
             const RgbaImageF image = render(moving, adaptive);
-            const Difference d = difference(image, fixed);
-            MESSAGE(taps << " taps per pixel against 16 taps: " << d.changed
-                         << " pixels differ, max " << d.max << ", rms " << d.rms);
+            const ImageComparison d = imageDifference(image, fixed);
+            MESSAGE(taps << " taps per pixel against 16 taps: " << d.pixelsOverThreshold
+                         << " pixels differ, max " << d.maxDifference << ", rms " << d.rmse);
             // Still pixels (the wall away from the box) are untouched either way.
             CHECK(image.at(4, 4)[0] == unblurred.at(4, 4)[0]);
             CHECK(image.at(kSize - 4, kSize / 2)[2] == unblurred.at(kSize - 4, kSize / 2)[2]);
             // Fewer taps along the same blur: the mean moves by less than the edge contrast.
-            CHECK(d.rms < previousRms); // more taps per pixel, closer to the 16-tap blur
-            previousRms = d.rms;
+            CHECK(d.rmse < previousRms); // more taps per pixel, closer to the 16-tap blur
+            previousRms = d.rmse;
             // Measured at 1 tap per pixel (10 taps instead of 16 on a 9-pixel blur): max 0.0032,
             // rms 0.00022 of a 0.8 grey edge.
             if (taps >= 1.0f) {
-                CHECK(d.max < 0.01);
-                CHECK(d.rms < 0.001);
+                CHECK(d.maxDifference < 0.01);
+                CHECK(d.rmse < 0.001);
             }
         }
     }

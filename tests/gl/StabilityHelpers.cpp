@@ -1,5 +1,7 @@
 #include "StabilityHelpers.h"
 
+#include "ImageDifference.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -32,12 +34,7 @@ size_t countNonFinite(const RgbaImageF& image) {
 }
 
 float maxAbsDifference(const RgbaImageF& a, const RgbaImageF& b) {
-    if (a.pixels.size() != b.pixels.size())
-        return std::numeric_limits<float>::infinity();
-    float worst = 0.0f;
-    for (size_t i = 0; i < a.pixels.size(); ++i)
-        worst = std::max(worst, std::abs(a.pixels[i] - b.pixels[i]));
-    return worst;
+    return float(imageDifference(a, b).maxDifference);
 }
 
 float maxDifferenceWithinOnePixel(const RgbaImageF& a, const RgbaImageF& b) {

@@ -18,7 +18,7 @@ RenderSettings plainSettings(int width, int height);
 
 // NaN or infinite values among all channels.
 size_t countNonFinite(const RgbaImageF& image);
-// Largest |a - b| over all channels (the images have the same size).
+// Largest |a - b| over R, G and B (ImageDifference.h; the test fails when the sizes differ).
 float maxAbsDifference(const RgbaImageF& a, const RgbaImageF& b);
 // Largest distance of a pixel of b (rgb, per channel) outside the range of a's values in its 3x3
 // neighbourhood: 0 when b is a with its edges shifted by at most one pixel (a value between two

@@ -123,6 +123,48 @@ TEST_CASE("image comparison measures RMSE, PSNR, max difference and the share ov
     CHECK(r->failures(strict).size() == 4);
 }
 
+TEST_CASE("image comparison with threshold 0 counts every pixel that differs at all") {
+    const RgbaImage8 reference = flat(8, 4, 100);
+    RgbaImage8 rendered = reference;
+    rendered.pixels[3 * 4 + 2] = 101; // one level in blue
+    rendered.pixels[9 * 4 + 0] = 97;  // three levels in red
+    rendered.pixels[20 * 4 + 3] = 0;  // alpha is not compared
+    std::string error;
+    const auto r = compareImages(rendered, reference, 0.0, error);
+    REQUIRE_MESSAGE(r, error);
+    CHECK(r->pixelsOverThreshold == 2);
+    CHECK(r->maxLevels() == 3);
+    CHECK(r->maxX == 1);
+    CHECK(r->maxY == 1);
+    CHECK(r->meanDifference == doctest::Approx(4.0 / 255.0 / 96.0).epsilon(1e-4));
+}
+
+TEST_CASE("float image comparison measures the values' own differences") {
+    RgbaImageF reference;
+    reference.width = 4;
+    reference.height = 2;
+    reference.pixels.assign(4 * 2 * 4, 1.5f);
+    RgbaImageF rendered = reference;
+    rendered.pixels[5 * 4 + 1] = 4.0f;  // 2.5 over in green: HDR values are not clamped
+    rendered.pixels[6 * 4 + 0] = 1.25f; // 0.25 under in red
+    std::string error;
+    const auto r = compareImages(rendered, reference, 0.0, error);
+    REQUIRE_MESSAGE(r, error);
+    CHECK(r->pixelsOverThreshold == 2);
+    CHECK(r->maxDifference == doctest::Approx(2.5));
+    CHECK(r->maxX == 1);
+    CHECK(r->maxY == 1);
+    CHECK(r->rmse == doctest::Approx(std::sqrt((2.5 * 2.5 + 0.25 * 0.25) / 24.0)));
+    const auto loose = compareImages(rendered, reference, 0.5, error);
+    REQUIRE_MESSAGE(loose, error);
+    CHECK(loose->pixelsOverThreshold == 1);
+    RgbaImageF smaller = reference;
+    smaller.height = 1;
+    smaller.pixels.resize(4 * 4);
+    CHECK_FALSE(compareImages(rendered, smaller, 0.0, error));
+    CHECK(error == "the render is 4x2 but the reference is 4x1");
+}
+
 TEST_CASE("image comparison refuses different sizes") {
     std::string error;
     CHECK_FALSE(compareImages(flat(4, 4, 0), flat(4, 5, 0), 0.1, error));
