@@ -180,6 +180,8 @@ GpuScene::GpuScene(const Scene& scene) : mScene(&scene) {
         glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_S, wrapMode(texture.sampler.wrapS));
         glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_T, wrapMode(texture.sampler.wrapT));
         mSamplers.push_back(std::move(sampler));
+        mAnisotropic.push_back(texture.sampler.mipFilter != MipFilter::None &&
+                               texture.sampler.magFilter == Filter::Linear);
     }
 }
 
@@ -190,13 +192,9 @@ void GpuScene::setMaxAnisotropy(int samples) {
     GLfloat driverMax = 1.0f;
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &driverMax);
     const float value = std::min(float(samples), std::max(driverMax, 1.0f));
-    for (size_t i = 0; i < mSamplers.size(); ++i) {
-        // Only mipmapped, magnified-linear sampling: with anisotropy, llvmpipe blends texels
-        // even for NEAREST samplers, which pixel art must not get.
-        const Sampler& s = mScene->textures[i].sampler;
-        if (s.mipFilter != MipFilter::None && s.magFilter == Filter::Linear)
+    for (size_t i = 0; i < mSamplers.size(); ++i)
+        if (mAnisotropic[i])
             glSamplerParameterf(mSamplers[i].id(), GL_TEXTURE_MAX_ANISOTROPY, value);
-    }
 }
 
 const Material& GpuScene::material(MaterialId id) const {
@@ -210,7 +208,8 @@ const PhongMaterial& GpuScene::phongMaterial(MaterialId id) const {
 }
 
 GLuint GpuScene::texture(TextureId id, bool srgb) {
-    if (!id.valid() || id.index() >= mScene->textures.size())
+    // Only the upload's textures: each needs the sampler made for it.
+    if (!id.valid() || id.index() >= mSamplers.size() || id.index() >= mScene->textures.size())
         return 0;
     const auto key = std::make_pair(id.value, srgb);
     if (auto found = mTextures.find(key); found != mTextures.end())

@@ -53,12 +53,17 @@ public:
     const Material& material(MaterialId id) const;
     const PhongMaterial& phongMaterial(MaterialId id) const;
     // The GL texture of a scene texture, decoded as sRGB (base colour, emissive) or linear;
-    // 0 when the image was not decoded. Created on first use.
+    // 0 when the image was not decoded or the texture is not one of the upload's (added to
+    // the Scene since). Created on first use.
     GLuint texture(TextureId id, bool srgb);
-    GLuint sampler(TextureId id) const { return mSamplers[id.index()].id(); }
+    // The upload's sampler of a texture; 0 for a texture the upload does not have.
+    GLuint sampler(TextureId id) const {
+        return id.valid() && id.index() < mSamplers.size() ? mSamplers[id.index()].id() : 0;
+    }
     // The most anisotropic samples per lookup of the mipmapped, linearly magnified textures
     // (RenderSettings::textureAnisotropy; 1: plain trilinear). Sets the samplers only when
-    // it changes.
+    // it changes, from the filters they were made with: it reads nothing of the Scene, whose
+    // texture list may have changed since the upload.
     void setMaxAnisotropy(int samples);
     // The instance matrices of an EXT_mesh_gpu_instancing node (0 when it has none): those that
     // keep the winding first, then those that mirror it (negative determinant), each in the
@@ -81,6 +86,10 @@ private:
     Material mDefaultMaterial;
     PhongMaterial mDefaultPhongMaterial;
     std::vector<GlSampler> mSamplers;
+    // Per sampler: mipmapped with a linear magnification filter, the only ones that get
+    // anisotropic filtering (with it, llvmpipe blends texels even for NEAREST samplers, which
+    // pixel art must not get).
+    std::vector<bool> mAnisotropic;
     int mMaxAnisotropy = 0;                   // 0: not set yet
     std::vector<GlBuffer> mInstanceBuffers;   // per node; empty handles for the others
     std::vector<uint32_t> mMirroredInstances; // per node

@@ -46,9 +46,10 @@ public:
 private:
     friend class Renderer;
     GpuSceneHandle(std::unique_ptr<GpuScene> gpuScene, uint64_t sceneIdentity);
-    // Mutable through a const handle: GpuScene creates each texture on its first use and sets
-    // its samplers' anisotropy from the frame's settings; neither changes what it holds.
-    GpuScene& gpuScene() const { return *mGpuScene; }
+    // Rendering changes the upload (GpuScene creates each texture on its first use and sets
+    // its samplers' anisotropy from the frame's settings), so only a mutable handle gives it.
+    const GpuScene& gpuScene() const { return *mGpuScene; }
+    GpuScene& gpuScene() { return *mGpuScene; }
 
     std::unique_ptr<GpuScene> mGpuScene;
     uint64_t mSerial = 0;

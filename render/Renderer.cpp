@@ -129,7 +129,7 @@ FrameStats Renderer::render(const Scene& scene, const CameraView& camera,
     return render(mSceneUpload, camera, settings, motion);
 }
 
-FrameStats Renderer::render(const GpuSceneHandle& gpuScene, const CameraView& camera,
+FrameStats Renderer::render(GpuSceneHandle& gpuScene, const CameraView& camera,
                             const RenderSettings& settings, const ShutterMotion* motion) {
     if (gpuScene.empty())
         throw std::invalid_argument("Renderer::render(): the GPU scene handle is empty "

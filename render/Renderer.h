@@ -92,8 +92,10 @@ public:
     // frame's renders every shadow map anew. With `motion` (the velocity source `shutter`):
     // velocities from its open and close matrices instead of previous/current (the raster
     // itself stays at the scene's current matrices); std::invalid_argument when settings ask
-    // for `shutter` without a motion or the motion does not hold a matrix per node.
-    FrameStats render(const GpuSceneHandle& gpuScene, const CameraView& camera,
+    // for `shutter` without a motion or the motion does not hold a matrix per node. The
+    // handle is not const: the frame creates textures in the upload on their first use and
+    // sets its samplers' anisotropy.
+    FrameStats render(GpuSceneHandle& gpuScene, const CameraView& camera,
                       const RenderSettings& settings, const ShutterMotion* motion = nullptr);
 
     // The same from a Scene (for tests and short programs): the renderer keeps one upload,

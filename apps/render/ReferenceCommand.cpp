@@ -53,7 +53,7 @@ int runReferenceReport(Scene& scene, const CameraSource& camera, bool stillCamer
     measured.keepHdr = true; // the report reads the HDR images
     {
         // Freed at the brace, before renderAccumulationReference() uploads the scene again.
-        const GpuSceneHandle gpuScene = renderer.upload(scene);
+        GpuSceneHandle gpuScene = renderer.upload(scene);
         renderer.render(gpuScene, view, measured, motion ? &*motion : nullptr);
     }
     const RgbaImageF final = renderer.readHdr();

@@ -10,7 +10,7 @@ SequenceRenderer::SequenceRenderer(Renderer& renderer, Scene& scene, CameraSourc
     : mRenderer(renderer), mScene(scene), mOwnUpload(renderer.upload(scene)), mGpuScene(mOwnUpload),
       mCamera(std::move(camera)), mSettings(std::move(settings)), mFps(fps) {}
 
-SequenceRenderer::SequenceRenderer(Renderer& renderer, Scene& scene, const GpuSceneHandle& gpuScene,
+SequenceRenderer::SequenceRenderer(Renderer& renderer, Scene& scene, GpuSceneHandle& gpuScene,
                                    CameraSource camera, RenderSettings settings, double fps)
     : mRenderer(renderer), mScene(scene), mGpuScene(gpuScene), mCamera(std::move(camera)),
       mSettings(std::move(settings)), mFps(fps) {

@@ -26,7 +26,7 @@ public:
     SequenceRenderer(Renderer& renderer, Scene& scene, CameraSource camera, RenderSettings settings,
                      double fps);
     // With `gpuScene`, an upload of `scene` the caller keeps (a suite's cases of one scene).
-    SequenceRenderer(Renderer& renderer, Scene& scene, const GpuSceneHandle& gpuScene,
+    SequenceRenderer(Renderer& renderer, Scene& scene, GpuSceneHandle& gpuScene,
                      CameraSource camera, RenderSettings settings, double fps);
     // mGpuScene may refer to mOwnUpload: not copied, not moved.
     SequenceRenderer(const SequenceRenderer&) = delete;
@@ -38,8 +38,8 @@ public:
 private:
     Renderer& mRenderer;
     Scene& mScene;
-    GpuSceneHandle mOwnUpload;       // empty when the caller gave its upload
-    const GpuSceneHandle& mGpuScene; // mOwnUpload or the caller's
+    GpuSceneHandle mOwnUpload; // empty when the caller gave its upload
+    GpuSceneHandle& mGpuScene; // mOwnUpload or the caller's
     CameraSource mCamera;
     RenderSettings mSettings;
     double mFps;

@@ -272,7 +272,7 @@ int renderFrame(RenderCommand& c, Scene& scene, NodeId cameraNode, const GlConte
     settings.keepHdr = settings.keepHdr || exrOutput;
     try {
         Renderer renderer(c.shaderDir);
-        const GpuSceneHandle gpuScene = renderer.upload(scene);
+        GpuSceneHandle gpuScene = renderer.upload(scene);
         // The first frame compiles the shaders; --stats times a second, identical frame so the
         // numbers show the passes alone.
         FrameStats frame = renderer.render(gpuScene, camera, settings, shutterMotion);

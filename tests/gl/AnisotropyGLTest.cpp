@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
+#include <vector>
 
 using namespace penumbra;
 using namespace penumbra::test;
@@ -54,15 +56,27 @@ Scene stripedGround(Filter magFilter) {
     return scene;
 }
 
-RgbaImage8 render(const Scene& scene, int anisotropy) {
-    Renderer renderer;
+RenderSettings settingsWith(int anisotropy) {
     RenderSettings settings;
     settings.width = kWidth;
     settings.height = kHeight;
     settings.motionBlur.enabled = false;
     settings.shadows.enabled = false;
     settings.textureAnisotropy = anisotropy;
-    (void)renderer.render(scene, scene.cameraNodes().front(), settings);
+    return settings;
+}
+
+// The scene as a fresh Renderer (nothing cached) draws it.
+RgbaImage8 render(const Scene& scene, int anisotropy) {
+    Renderer renderer;
+    (void)renderer.render(scene, scene.cameraNodes().front(), settingsWith(anisotropy));
+    return renderer.readDisplay();
+}
+
+RgbaImage8 renderHandle(Renderer& renderer, GpuSceneHandle& gpuScene, int anisotropy) {
+    const Scene& scene = gpuScene.scene();
+    (void)renderer.render(gpuScene, CameraView::fromNode(scene, scene.cameraNodes().front()),
+                          settingsWith(anisotropy));
     return renderer.readDisplay();
 }
 
@@ -110,6 +124,60 @@ TEST_SUITE("gl") {
         requireGlContext();
         const Scene scene = stripedGround(Filter::Nearest);
         CHECK(render(scene, 1).pixels == render(scene, 16).pixels);
+    }
+
+    TEST_CASE("texture anisotropy: a Scene replaced in the same storage gets its own samplers' "
+              "anisotropy") {
+        requireGlContext();
+        // The Scene overload keeps one upload keyed by identity: the second scene, built where
+        // the first lived, has another sampler (NEAREST), and the anisotropy changes with it.
+        const RgbaImage8 linear1 = render(stripedGround(Filter::Linear), 1);
+        const RgbaImage8 nearest16 = render(stripedGround(Filter::Nearest), 16);
+        REQUIRE(linear1.pixels != nearest16.pixels);
+        Renderer renderer;
+        std::optional<Scene> storage;
+        storage.emplace(stripedGround(Filter::Linear));
+        const Scene* first = &*storage;
+        (void)renderer.render(*storage, storage->cameraNodes().front(), settingsWith(1));
+        CHECK(renderer.readDisplay().pixels == linear1.pixels);
+        storage.reset();
+        storage.emplace(stripedGround(Filter::Nearest));
+        REQUIRE(&*storage == first);
+        (void)renderer.render(*storage, storage->cameraNodes().front(), settingsWith(16));
+        CHECK(renderer.readDisplay().pixels == nearest16.pixels);
+    }
+
+    TEST_CASE("texture anisotropy: changing it reads the upload's samplers, not the Scene's "
+              "texture list edited since") {
+        requireGlContext();
+        Scene scene = stripedGround(Filter::Linear);
+        Renderer renderer;
+        GpuSceneHandle gpuScene = renderer.upload(scene);
+        CHECK(renderHandle(renderer, gpuScene, 1).pixels == render(scene, 1).pixels);
+
+        SUBCASE("a texture list in new storage, its sampler now NEAREST") {
+            // The upload's GL sampler still magnifies linearly, so it takes the anisotropy:
+            // the stripes keep their contrast as in the first test (reading the edited list
+            // would leave the sampler trilinear, contrast under 1).
+            const RgbaImage8 expected = render(scene, 16);
+            std::vector<Texture> edited = scene.textures;
+            edited[0].sampler.magFilter = Filter::Nearest;
+            edited.push_back(edited[0]);
+            scene.textures = std::move(edited);
+            const RgbaImage8 image = renderHandle(renderer, gpuScene, 16);
+            CHECK(rowContrast(image, 32, 40) > 8.0);
+            CHECK(image.pixels == expected.pixels);
+        }
+        SUBCASE("an empty texture list, its storage freed") {
+            // The old list's memory is gone (AddressSanitizer reports a read of it); the
+            // ground's texture is no longer one of the Scene's, so it is drawn untextured:
+            // white, no stripes.
+            std::vector<Texture>().swap(scene.textures);
+            const RgbaImage8 image = renderHandle(renderer, gpuScene, 16);
+            CHECK(rowContrast(image, 32, 40) == 0.0);
+            CHECK(rowContrast(image, 56, 64) == 0.0);
+            CHECK(image.at(kWidth / 2, kHeight - 1)[1] == 255);
+        }
     }
 
     TEST_CASE("texture anisotropy: the default is 8, and 0 or 17 samples are refused") {

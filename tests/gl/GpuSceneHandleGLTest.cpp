@@ -5,6 +5,7 @@
 // Each image is compared with the same scene rendered by a fresh Renderer.
 
 #include "GlTestContext.h"
+#include "ImageDifference.h"
 #include "TestScenes.h"
 
 #include <doctest/doctest.h>
@@ -70,11 +71,7 @@ RgbaImage8 freshImage(const Scene& scene) {
 
 // Pixels (of 64 x 64) where two images differ.
 size_t differingPixels(const RgbaImage8& a, const RgbaImage8& b) {
-    REQUIRE(a.pixels.size() == b.pixels.size());
-    size_t count = 0;
-    for (size_t p = 0; p < a.pixels.size(); p += 4)
-        count += std::equal(&a.pixels[p], &a.pixels[p] + 4, &b.pixels[p]) ? 0 : 1;
-    return count;
+    return imageDifference(a, b).pixelsOverThreshold;
 }
 
 } // namespace
@@ -110,14 +107,14 @@ TEST_SUITE("gl") {
             storage.emplace(makeScene(Variant::RedBox));
             const Scene* addressA = &*storage;
             {
-                const GpuSceneHandle gpuA = renderer.upload(*storage);
+                GpuSceneHandle gpuA = renderer.upload(*storage);
                 renderer.render(gpuA, viewOf(*storage), smallSettings());
                 CHECK(differingPixels(renderer.readDisplay(), expectedA) == 0);
             }
             storage.reset();
             storage.emplace(makeScene(Variant::GreenSphere));
             REQUIRE(&*storage == addressA);
-            const GpuSceneHandle gpuB = renderer.upload(*storage);
+            GpuSceneHandle gpuB = renderer.upload(*storage);
             const FrameStats stats = renderer.render(gpuB, viewOf(*storage), smallSettings());
             CHECK(differingPixels(renderer.readDisplay(), expectedB) == 0);
             CHECK(stats.shadowMapsRendered == 1);
@@ -134,7 +131,7 @@ TEST_SUITE("gl") {
         const RgbaImage8 expectedB = freshImage(sceneB);
 
         Renderer renderer;
-        const GpuSceneHandle gpuA = renderer.upload(sceneA);
+        GpuSceneHandle gpuA = renderer.upload(sceneA);
         GpuSceneHandle gpuB = renderer.upload(sceneB);
         CHECK(gpuA.serial() != gpuB.serial());
         CHECK(&gpuA.scene() == &sceneA);
@@ -155,7 +152,7 @@ TEST_SUITE("gl") {
         CHECK(again.shadowMapsRendered == 0);
         CHECK(again.shadowMapsReused == 1);
         const uint64_t serialB = gpuB.serial();
-        const GpuSceneHandle movedB = std::move(gpuB);
+        GpuSceneHandle movedB = std::move(gpuB);
         CHECK(movedB.serial() == serialB);
         CHECK(gpuB.empty());
         CHECK(gpuB.serial() == 0);
@@ -168,7 +165,7 @@ TEST_SUITE("gl") {
               "refused") {
         requireGlContext();
         Renderer renderer;
-        const GpuSceneHandle empty;
+        GpuSceneHandle empty;
         CHECK_THROWS_WITH_AS(renderer.render(empty, CameraView{}, smallSettings()),
                              "Renderer::render(): the GPU scene handle is empty (default-built or "
                              "moved from); pass one from upload()",
@@ -180,7 +177,7 @@ TEST_SUITE("gl") {
 
         std::optional<Scene> storage;
         storage.emplace(makeScene(Variant::RedBox));
-        const GpuSceneHandle stale = renderer.upload(*storage);
+        GpuSceneHandle stale = renderer.upload(*storage);
         const uint64_t uploaded = storage->identity();
         CHECK(stale.sceneIdentity() == uploaded);
         storage.reset();

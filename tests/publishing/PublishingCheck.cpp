@@ -94,7 +94,7 @@ std::optional<Drawing> draw(Renderer& renderer, const fs::path& file, int width,
     test::PeerStage stage = test::stageLikeThreeJs(*scene, width, height, framing);
     stage.settings.shadows.enabled = shadows;
     scene->update(0.0);
-    const GpuSceneHandle upload = renderer.upload(*scene);
+    GpuSceneHandle upload = renderer.upload(*scene);
     renderer.render(upload, stage.view, stage.settings);
     return Drawing{renderer.readDisplay(), stage.framed, report.warnings.size()};
 }

@@ -5,12 +5,14 @@
 #include "render/platform/EglContext.h"
 #include "render/platform/GlLoader.h"
 #include "render/sequence/FrameSequence.h"
+#include "render/sequence/ImageComparison.h"
 #include "scenegraph/CameraPathJson.h"
 #include "scenegraph/GltfLoader.h"
 
 #include <doctest/doctest.h>
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -104,10 +106,10 @@ TEST_SUITE("gl") {
         unblurred.motionBlur.enabled = false;
         const CameraSource camera = CameraSource::fromPath(demoPath());
         auto difference = [](const RgbaImage8& a, const RgbaImage8& b) {
-            double sum = 0.0;
-            for (size_t i = 0; i < a.pixels.size(); ++i)
-                sum += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
-            return sum;
+            std::string error;
+            const std::optional<ImageComparison> c = compareImages(a, b, 0.0, error);
+            REQUIRE_MESSAGE(c, error);
+            return c->meanDifference;
         };
         const RgbaImage8 sharp =
             SequenceRenderer(renderer, scene, camera, unblurred, 6.0).renderAt(2.0).display;
@@ -126,7 +128,7 @@ TEST_SUITE("gl") {
         Scene scene = demoScene();
         const CameraSource camera = CameraSource::fromPath(demoPath());
         Renderer renderer;
-        const GpuSceneHandle shared = renderer.upload(scene);
+        GpuSceneHandle shared = renderer.upload(scene);
         const RgbaImage8 own =
             SequenceRenderer(renderer, scene, camera, tinySettings(), 6.0).renderAt(1.5).display;
         const RgbaImage8 withShared =
@@ -137,15 +139,15 @@ TEST_SUITE("gl") {
 
         // A handle of another scene (or none) is refused.
         Scene other = demoScene();
-        const GpuSceneHandle otherUpload = renderer.upload(other);
+        GpuSceneHandle otherUpload = renderer.upload(other);
         const std::string message = "SequenceRenderer: the GPU scene handle is not an upload of "
                                     "the scene it is given with";
         CHECK_THROWS_WITH_AS(
             SequenceRenderer(renderer, scene, otherUpload, camera, tinySettings(), 6.0),
             message.c_str(), std::invalid_argument);
-        CHECK_THROWS_WITH_AS(
-            SequenceRenderer(renderer, scene, GpuSceneHandle(), camera, tinySettings(), 6.0),
-            message.c_str(), std::invalid_argument);
+        GpuSceneHandle none;
+        CHECK_THROWS_WITH_AS(SequenceRenderer(renderer, scene, none, camera, tinySettings(), 6.0),
+                             message.c_str(), std::invalid_argument);
     }
 
 } // TEST_SUITE

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     settings.width = 64;
     settings.height = 36;
     penumbra::Renderer renderer(SHADERS);
-    const penumbra::GpuSceneHandle gpuScene = renderer.upload(*scene);
+    penumbra::GpuSceneHandle gpuScene = renderer.upload(*scene);
     const auto stats =
         renderer.render(gpuScene, penumbra::CameraView::framing(*scene, 64.0 / 36.0), settings);
     const penumbra::RgbaImage8 image = renderer.readDisplay();
