@@ -169,8 +169,9 @@ TEST_SUITE("gl") {
             CHECK(image.pixels == expected.pixels);
         }
         SUBCASE("an empty texture list, its storage freed") {
-            // The old list's memory is gone (AddressSanitizer reports a read of it); the
-            // ground's texture is no longer one of the Scene's, so it is drawn untextured:
+            // The list is empty and its storage freed: reading it per sampler goes through a
+            // null pointer (code that did crashed here, SIGSEGV, also under AddressSanitizer).
+            // The ground's texture is no longer one of the Scene's, so it is drawn untextured:
             // white, no stripes.
             std::vector<Texture>().swap(scene.textures);
             const RgbaImage8 image = renderHandle(renderer, gpuScene, 16);
