@@ -1,5 +1,6 @@
-// Binding points shared by the shaders and render/ShaderBindings.h (kept equal by
-// tests/gl/ShaderBindingsTest.cpp, which includes this file from C++). Only #defines here.
+// Binding points shared by the shaders and the C++ code, which #includes this file itself
+// (render/passes/ForwardPhongPass.h and the passes' .cpp files), so each number exists once.
+// Only #defines here.
 #define ATTRIBUTE_POSITION 0
 #define ATTRIBUTE_NORMAL 1
 #define ATTRIBUTE_TANGENT 2
