@@ -21,8 +21,10 @@ add_executable(penumbra-gl-tests
     MaterialGLTest.cpp
     MaterialTexturesGLTest.cpp
     PeerScene.cpp
+    PeerTargets.cpp
     PeerComparisonGLTest.cpp
     PeerFiguresTest.cpp
+    PeerTargetsTest.cpp
     TextureTransformGLTest.cpp
     BlurTestScene.cpp
     MotionBlurGLTest.cpp
