@@ -10,6 +10,7 @@ add_executable(penumbra-gl-tests
     DeformationGLTest.cpp
     AdaptivePcfGLTest.cpp
     ReferenceGLTest.cpp
+    ReferenceImagesGLTest.cpp
     ClusteredLightsGLTest.cpp
     ContextGLTest.cpp
     CullingGLTest.cpp
@@ -49,7 +50,7 @@ add_executable(penumbra-gl-tests
     AnisotropyGLTest.cpp
     QuantizedGLTest.cpp
 )
-target_link_libraries(penumbra-gl-tests PRIVATE render render_benchmark render_reference render_platform scenegraph
+target_link_libraries(penumbra-gl-tests PRIVATE render render_benchmark render_reference render_platform render_sequence scenegraph
     nlohmann_json::nlohmann_json
     doctest::doctest)
 target_compile_definitions(penumbra-gl-tests PRIVATE

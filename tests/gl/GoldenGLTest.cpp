@@ -1,13 +1,14 @@
 // Whole frames against committed golden images: the bundled demo scene and two Khronos sample
-// models. Regenerate every golden with one command (then review the PNGs before committing):
+// models. Regenerate every golden with one command (then review the PNGs, and run the
+// independent checks of tests/references.json, ReferenceImagesGLTest, in the same commit):
 //
 //     PENUMBRA_UPDATE_GOLDENS=1 ctest --test-dir build -R golden
 //
-// Tolerance, per 8-bit channel: max 80 levels and mean 0.3 levels. llvmpipe renders these
-// frames bit-identically run to run (measured difference 0); the slack is for other drivers,
-// whose rasterisers may resolve a silhouette or a shadow-map texel edge on the other side of
-// a pixel centre (one pixel flips fully, hence the max), while a real regression moves many
-// pixels (the shadow-less demo frame below is 4x over the mean limit).
+// Tolerance, per 8-bit channel, keyed by the GL renderer string (kDriverTolerances): 0 on
+// llvmpipe, which the goldens are made on and which renders these frames bit-identically; a
+// stated slack for other drivers, whose rasterisers may resolve a silhouette or a shadow-map
+// texel edge on the other side of a pixel centre (one pixel flips fully, hence the max), while a
+// real regression moves many pixels (the shadow-less demo frame below is 4x over the loose mean).
 
 #include "GlTestContext.h"
 
@@ -17,6 +18,10 @@
 
 #include <doctest/doctest.h>
 
+#include <GL/glew.h>
+
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -26,8 +31,65 @@ using namespace penumbra::test;
 
 namespace {
 
+// The loose tolerance: a driver's own rounding of edges, never a moved shadow or object.
 constexpr int kMaxThreshold = 80;
 constexpr double kMeanThreshold = 0.3;
+
+struct DriverTolerance {
+    const char* rendererContains; // matched case-insensitively in GL_RENDERER
+    int max;                      // largest channel difference, levels
+    double mean;                  // mean channel difference, levels
+    const char* reason;
+};
+
+// One row per driver with a stated slack; the first match wins. Only llvmpipe has been measured
+// (the CI driver): the hardware rows hold the loose tolerance until someone measures them on
+// that GPU and writes the figure here.
+const DriverTolerance kDriverTolerances[] = {
+    {"llvmpipe", 0, 0.0,
+     "Mesa's llvmpipe made the goldens and draws them bit-identically (measured max 0, mean 0 "
+     "on all three, Mesa 22.3.6, LLVM 15)"},
+    {"NVIDIA", kMaxThreshold, kMeanThreshold,
+     "not measured: hardware rasterisation and filtering round edges differently"},
+    {"Radeon", kMaxThreshold, kMeanThreshold,
+     "not measured: hardware rasterisation and filtering round edges differently"},
+    {"Intel", kMaxThreshold, kMeanThreshold,
+     "not measured: hardware rasterisation and filtering round edges differently"},
+};
+
+std::string lowerCase(std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return text;
+}
+
+// The row for `renderer`, or nullptr for a driver without one.
+const DriverTolerance* driverTolerance(const std::string& renderer) {
+    for (const DriverTolerance& row : kDriverTolerances)
+        if (lowerCase(renderer).find(lowerCase(row.rendererContains)) != std::string::npos)
+            return &row;
+    return nullptr;
+}
+
+struct Tolerance {
+    int max;
+    double mean;
+};
+
+// The current context's tolerance; an unknown driver gets the loose one, with a note.
+Tolerance currentTolerance() {
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string renderer = name ? name : "";
+    if (const DriverTolerance* row = driverTolerance(renderer)) {
+        MESSAGE("golden tolerance for " << renderer << ": max " << row->max << ", mean "
+                                        << row->mean << " (" << std::string(row->reason) << ")");
+        return {row->max, row->mean};
+    }
+    MESSAGE("golden tolerance: no stated slack for the renderer '"
+            << renderer << "': using the loose max " << kMaxThreshold << ", mean " << kMeanThreshold
+            << " (add a row to kDriverTolerances once measured)");
+    return {kMaxThreshold, kMeanThreshold};
+}
 // Box/glTF-Draco against Box/glTF (measured on llvmpipe: see the test).
 constexpr size_t kDracoPixels = 24; // of 96 x 96; measured 12, all single silhouette pixels
 constexpr double kDracoMean = 0.1;  // measured 0.059
@@ -99,14 +161,15 @@ void checkGolden(const GoldenCase& c) {
     REQUIRE(expected);
     const Difference d = compare(image, *expected);
     MESSAGE(c.name << ": max " << d.max << ", mean " << d.mean);
-    if (d.max > kMaxThreshold || d.mean > kMeanThreshold) {
+    const Tolerance tolerance = currentTolerance();
+    if (d.max > tolerance.max || d.mean > tolerance.mean) {
         const auto actual = std::filesystem::temp_directory_path() / (c.name + "-actual.png");
         const std::string writeError = writeImage8(actual, image);
         MESSAGE(
             (writeError.empty() ? "wrote the differing frame to " + actual.string() : writeError));
     }
-    CHECK(d.max <= kMaxThreshold);
-    CHECK(d.mean <= kMeanThreshold);
+    CHECK(d.max <= tolerance.max);
+    CHECK(d.mean <= tolerance.mean);
 }
 
 GoldenCase demoCase() {
@@ -121,7 +184,20 @@ TEST_SUITE("gl") {
         checkGolden(demoCase());
     }
 
-    TEST_CASE("golden: the tolerance catches a frame without shadows") {
+    TEST_CASE("golden: the tolerance is keyed by the renderer string") {
+        REQUIRE(driverTolerance("llvmpipe (LLVM 15.0.6, 256 bits)"));
+        CHECK(driverTolerance("llvmpipe (LLVM 15.0.6, 256 bits)")->max == 0);
+        CHECK(driverTolerance("llvmpipe (LLVM 15.0.6, 256 bits)")->mean == 0.0);
+        CHECK(driverTolerance("LLVMPIPE")->max == 0);
+        REQUIRE(driverTolerance("NVIDIA H100 80GB HBM3/PCIe/SSE2"));
+        CHECK(driverTolerance("NVIDIA H100 80GB HBM3/PCIe/SSE2")->max == kMaxThreshold);
+        CHECK(driverTolerance("AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.6)"));
+        CHECK(driverTolerance("Mesa Intel(R) UHD Graphics 620 (KBL GT2)"));
+        CHECK(driverTolerance("softpipe") == nullptr);
+        CHECK(driverTolerance("") == nullptr);
+    }
+
+    TEST_CASE("golden: the loose tolerance still catches a frame without shadows") {
         GoldenCase c = demoCase();
         c.adjust = [](RenderSettings& s) { s.shadows.enabled = false; };
         const RgbaImage8 image = renderCase(c);

@@ -11,14 +11,7 @@
 #include "PeerScene.h"
 #include "PeerTargets.h"
 
-#include "render/core/PeerComparison.h"
-#include "render/image/ImageIo.h"
-
-#include "scenegraph/GltfLoader.h"
-
 #include <doctest/doctest.h>
-
-#include <filesystem>
 
 using namespace penumbra;
 using namespace penumbra::test;
@@ -29,27 +22,13 @@ TEST_SUITE("gl") {
     TEST_CASE("peer comparison: the sample models meet the target against three.js's pictures, "
               "or their known gap") {
         requireGlContext();
-        const std::filesystem::path data = std::filesystem::path(PENUMBRA_TEST_DATA) / "threejs";
         for (const PeerCase& c : peerCases()) {
             CAPTURE(c.model);
-            LoadReport report;
-            std::optional<Scene> scene =
-                loadGltf(std::filesystem::path(PENUMBRA_SAMPLE_ASSETS) / "Models" / c.file, report);
-            INFO(report.error);
-            REQUIRE(scene);
-            scene->setPlayingAnimations({}); // the harness's rest pose
-            scene->update(0.0);
-            PeerStage stage = stageLikeThreeJs(*scene, 320, 180);
-            scene->update(0.0);
-            Renderer renderer;
-            renderer.render(*scene, stage.view, stage.settings);
-            const RgbaImage8 ours = renderer.readDisplay();
             std::string error;
-            const auto peer = readImage8(data / (c.model + ".png"), error);
+            const std::optional<PeerFigures> figures = compareWithThreeJs(c, error);
             INFO(error);
-            REQUIRE(peer);
-            const uint8_t background[3] = {196, 203, 212};
-            const PeerFigures f = comparePeer(ours, *peer, modelMask(ours, *peer, background));
+            REQUIRE(figures);
+            const PeerFigures& f = *figures;
             MESSAGE(c.model << ": " << f.summary());
             CHECK(f.maskedPixels > 1000);
             for (const std::string& failure : peerTargetFailures(c.model, f, peerKnownGaps()))

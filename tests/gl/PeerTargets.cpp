@@ -19,13 +19,16 @@ const std::vector<PeerCase>& peerCases() {
         {"SpecularTest", "SpecularTest/glTF/SpecularTest.gltf"},
         {"BoxVertexColors", "BoxVertexColors/glTF/BoxVertexColors.gltf"},
         {"VertexColorTest", "VertexColorTest/glTF/VertexColorTest.gltf"},
+        // EXT_mesh_gpu_instancing: the independent check of the animation suite's instancing
+        // reference (tests/references.json), which Embree's rest-pose meshes cannot check.
+        {"SimpleInstancing", "SimpleInstancing/glTF/SimpleInstancing.gltf"},
     };
     return cases;
 }
 
 const std::vector<PeerKnownGap>& peerKnownGaps() {
     // Measured on llvmpipe against tests/data/threejs (PeerComparisonGLTest's MESSAGE lines,
-    // 2026-12-24). The other eight models meet the target on every figure.
+    // 2026-12-24). The other nine models meet the target on every figure.
     static const std::string smoothMetals = "issue 22 (smooth metals)";
     static const std::vector<PeerKnownGap> gaps = {
         // Smooth bronze a few centimetres from 15-180 cd lights: GGX's power-law tail makes
