@@ -5,6 +5,7 @@
 #include "SequenceCommand.h"
 
 #include "render/image/ImageIo.h"
+#include "render/platform/GlLoader.h"
 #include "render/sequence/JUnitReport.h"
 #include "render/sequence/SceneTestSuite.h"
 #include "scenegraph/GltfLoader.h"
@@ -188,7 +189,8 @@ std::optional<CameraSource> caseCamera(const SceneTestCase& c, const Scene& scen
 // One frame of a case: rendered, written to `outDir`, judged against its reference (or made
 // the reference); a render or write failure is the frame's error, not the suite's end.
 SceneTestResult runFrame(SequenceRenderer& frames, const SceneTestCase& c, size_t index,
-                         const std::filesystem::path& outDir, bool update) {
+                         const std::filesystem::path& outDir, bool update,
+                         const std::string& glRenderer) {
     const auto start = std::chrono::steady_clock::now();
     SceneTestResult result{c.name, c.frameName(index), SceneTestResult::Outcome::Passed, "", "",
                            0.0};
@@ -197,12 +199,15 @@ SceneTestResult runFrame(SequenceRenderer& frames, const SceneTestCase& c, size_
         const std::filesystem::path render = outDir / (c.fileStem(index) + ".png");
         if (std::string writeError = writeImage8(render, frame.display); !writeError.empty())
             throw std::runtime_error(writeError);
+        const RendererTolerances* forDriver = c.tolerancesFor(glRenderer);
         const Verdict verdict =
             judge(frame.display, c.referenceFor(index), outDir / (c.fileStem(index) + ".diff.png"),
-                  c.tolerances, update);
+                  forDriver ? forDriver->tolerances : c.tolerances, update);
         result.outcome = verdict.outcome;
         result.message = verdict.message;
         result.details = verdict.details;
+        if (forDriver && !update)
+            result.details += "; tolerances for renderer '" + forDriver->renderer + "'";
     } catch (const std::exception& e) {
         result.outcome = SceneTestResult::Outcome::Error;
         result.message = e.what();
@@ -215,7 +220,8 @@ SceneTestResult runFrame(SequenceRenderer& frames, const SceneTestCase& c, size_
 // Every frame of one case into `results`; a case that cannot run (its scene, settings or
 // camera) gives each of its frames that error.
 void runCase(Renderer& renderer, SceneCache& scenes, const SceneTestCase& c,
-             const SceneTestOptions& options, std::vector<SceneTestResult>& results) {
+             const SceneTestOptions& options, const std::string& glRenderer,
+             std::vector<SceneTestResult>& results) {
     auto fail = [&](const std::string& message) {
         for (size_t i = 0; i < c.times.size(); ++i)
             results.push_back(
@@ -241,7 +247,7 @@ void runCase(Renderer& renderer, SceneCache& scenes, const SceneTestCase& c,
     SequenceRenderer frames(renderer, *scene, cached->gpuScene, std::move(*camera), c.settings,
                             c.fps);
     for (size_t i = 0; i < c.times.size(); ++i)
-        results.push_back(runFrame(frames, c, i, options.outputDir, options.update));
+        results.push_back(runFrame(frames, c, i, options.outputDir, options.update, glRenderer));
 }
 
 // One line per frame and the totals on stdout, the JUnit report if asked for. Returns the exit
@@ -286,10 +292,11 @@ int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
             return 2;
         }
     Renderer renderer(shaderDir);
+    const std::string glRenderer = glRendererName(); // picks a case's rendererTolerances
     SceneCache scenes;
     std::vector<SceneTestResult> results;
     for (const SceneTestCase& c : suite->cases)
-        runCase(renderer, scenes, c, options, results);
+        runCase(renderer, scenes, c, options, glRenderer, results);
     return reportSuite(*suite, results, options);
 }
 

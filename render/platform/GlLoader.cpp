@@ -85,4 +85,9 @@ std::string glVersionDescription() {
     return std::string(version ? version : "?") + " / " + (renderer ? renderer : "?");
 }
 
+std::string glRendererName() {
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    return renderer ? renderer : "";
+}
+
 } // namespace penumbra

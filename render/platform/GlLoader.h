@@ -13,4 +13,7 @@ namespace penumbra {
 // "4.5 (Core Profile) Mesa 22.3.6 / llvmpipe (LLVM 15.0.6, 256 bits)" for logs.
 std::string glVersionDescription();
 
+// GL_RENDERER of the current context ("llvmpipe (LLVM 15.0.6, 256 bits)"); "" without one.
+std::string glRendererName();
+
 } // namespace penumbra

@@ -4,6 +4,7 @@
 #include "scenegraph/JsonFields.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 
@@ -142,8 +143,37 @@ std::filesystem::path scenePath(const std::string& value, const std::filesystem:
     return std::filesystem::path(root) / value.substr(prefix.size());
 }
 
+// "rendererTolerances": [{"renderer": "llvmpipe", "tolerances": {...}}, ...], each entry's
+// tolerances over the case's own (which are known once the whole case is read).
+void applyRendererTolerances(const json& list, SceneTestCase& c, const std::string& where) {
+    c.rendererTolerances.clear();
+    for (size_t i = 0; i < list.size(); ++i) {
+        const json& entry = list[i];
+        const std::string at = where + "rendererTolerances[" + std::to_string(i) + "]: ";
+        if (!entry.is_object())
+            fail(at,
+                 "expected an object with \"renderer\" and \"tolerances\", got " + shown(entry));
+        rejectUnknownFields(entry, {"renderer", "tolerances"}, at);
+        if (!entry.contains("renderer") || !entry.contains("tolerances"))
+            fail(at, "needs both 'renderer' and 'tolerances'");
+        RendererTolerances r;
+        r.renderer = asText(entry["renderer"], "renderer", at); // non-empty: "" would match all
+        if (!entry["tolerances"].is_object())
+            fail(at, "field 'tolerances': expected an object, got " + shown(entry["tolerances"]));
+        r.tolerances = c.tolerances;
+        applyTolerances(entry["tolerances"], r.tolerances, at);
+        c.rendererTolerances.push_back(std::move(r));
+    }
+}
+
+std::string lowerCase(std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char ch) { return char(std::tolower(ch)); });
+    return text;
+}
+
 void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem::path& folder,
-                     const std::string& where) {
+                     const std::string& where, json& rendererTolerances) {
     for (const auto& [key, value] : object.items()) {
         if (key == "name") {
             c.name = asText(value, key, where);
@@ -183,6 +213,10 @@ void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem
             if (!value.is_object())
                 fail(where, "field 'tolerances': expected an object, got " + shown(value));
             applyTolerances(value, c.tolerances, where);
+        } else if (key == "rendererTolerances") {
+            if (!value.is_array())
+                fail(where, "field 'rendererTolerances': expected an array, got " + shown(value));
+            rendererTolerances = value; // read once the case's own tolerances are known
         } else {
             fail(where, "unknown field '" + key + "' (a typo?)");
         }
@@ -190,6 +224,14 @@ void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem
 }
 
 } // namespace
+
+const RendererTolerances* SceneTestCase::tolerancesFor(const std::string& renderer) const {
+    const std::string name = lowerCase(renderer);
+    for (const RendererTolerances& r : rendererTolerances)
+        if (name.find(lowerCase(r.renderer)) != std::string::npos)
+            return &r;
+    return nullptr;
+}
 
 std::filesystem::path SceneTestCase::referenceFor(size_t index) const {
     if (times.size() <= 1)
@@ -230,6 +272,7 @@ std::optional<SceneTestSuite> parseSceneTestSuite(const std::string& text,
             root.contains("name") ? asText(root["name"], "name", "") : file.stem().string();
         const std::filesystem::path folder = file.parent_path();
         SceneTestCase defaults;
+        json defaultRendererTolerances = json::array();
         if (root.contains("defaults")) {
             if (!root["defaults"].is_object())
                 fail("", "field 'defaults': expected an object");
@@ -238,7 +281,7 @@ std::optional<SceneTestSuite> parseSceneTestSuite(const std::string& text,
                 if (d.contains(perCase))
                     fail("defaults: ", std::string("field '") + perCase +
                                            "' belongs to each case, not to the defaults");
-            applyCaseFields(d, defaults, folder, "defaults: ");
+            applyCaseFields(d, defaults, folder, "defaults: ", defaultRendererTolerances);
         }
         if (!root.contains("cases") || !root["cases"].is_array() || root["cases"].empty())
             fail("", "field 'cases': expected a non-empty array of cases");
@@ -252,8 +295,12 @@ std::optional<SceneTestSuite> parseSceneTestSuite(const std::string& text,
                 where =
                     "case " + std::to_string(i) + " (" + entry["name"].get<std::string>() + "): ";
             SceneTestCase c = defaults;
-            // Settings and tolerances merge field by field with the defaults; the rest replaces.
-            applyCaseFields(entry, c, folder, where);
+            // Settings and tolerances merge field by field with the defaults; the rest replaces
+            // (rendererTolerances too, applied over the case's merged tolerances).
+            json rendererTolerances = defaultRendererTolerances;
+            applyCaseFields(entry, c, folder, where, rendererTolerances);
+            applyRendererTolerances(rendererTolerances, c,
+                                    entry.contains("rendererTolerances") ? where : "defaults: ");
             if (!entry.contains("name"))
                 fail(where, "field 'name' is missing");
             if (c.scene.empty())

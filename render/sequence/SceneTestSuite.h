@@ -18,6 +18,13 @@
 
 namespace penumbra {
 
+// Tolerances for one GL driver: a driver that draws the references bit-identically (llvmpipe,
+// which made ours) can be held to 0 while other drivers keep the suite's slack.
+struct RendererTolerances {
+    std::string renderer;            // matched case-insensitively as a part of GL_RENDERER
+    ComparisonTolerances tolerances; // the case's tolerances with this entry's fields over them
+};
+
 struct SceneTestCase {
     std::string name;
     std::filesystem::path scene;      // resolved against the suite file's folder
@@ -28,6 +35,11 @@ struct SceneTestCase {
     RenderSettings settings;
     std::filesystem::path reference; // one time: this file; several: name_<index>.ext
     ComparisonTolerances tolerances;
+    std::vector<RendererTolerances> rendererTolerances; // the first that matches wins
+
+    // The tolerances for the GL renderer string `renderer` ("llvmpipe (LLVM 15.0.6, 256 bits)"):
+    // the first rendererTolerances entry it contains, else nullptr (then `tolerances` apply).
+    const RendererTolerances* tolerancesFor(const std::string& renderer) const;
 
     std::filesystem::path referenceFor(size_t timeIndex) const;
     std::string frameName(size_t timeIndex) const; // "t=1.5"

@@ -203,6 +203,78 @@ TEST_CASE("suite errors name the file, the case and the field") {
     CHECK(error == "/nonexistent/suite.json: cannot open the suite file");
 }
 
+TEST_CASE("renderer tolerances: the first entry the GL renderer string contains wins") {
+    std::string error;
+    const auto suite = parseSceneTestSuite(
+        R"({"defaults": {"scene": "a.gltf", "tolerances": {"pixelThreshold": 0.2},
+                         "rendererTolerances": [
+                             {"renderer": "llvmpipe", "tolerances": {"maxRmse": 0, "maxDifference": 0}},
+                             {"renderer": "LLVM", "tolerances": {"maxRmse": 0.5}}]},
+            "cases": [{"name": "x", "reference": "x.png", "tolerances": {"maxRmse": 0.005}},
+                      {"name": "y", "reference": "y.png",
+                       "rendererTolerances": [{"renderer": "NVIDIA", "tolerances": {"maxRmse": 0.02}}]}]})",
+        "/suites/s.json", error);
+    REQUIRE_MESSAGE(suite, error);
+    const SceneTestCase& x = suite->cases[0];
+    CHECK(x.tolerances.maxRmse == 0.005);
+    const RendererTolerances* llvmpipe = x.tolerancesFor("llvmpipe (LLVM 15.0.6, 256 bits)");
+    REQUIRE(llvmpipe);
+    CHECK(llvmpipe->renderer == "llvmpipe");
+    CHECK(llvmpipe->tolerances.maxRmse == 0.0);
+    CHECK(llvmpipe->tolerances.maxDifference == 0.0);
+    CHECK(llvmpipe->tolerances.pixelThreshold == 0.2);          // the case's, not overridden
+    CHECK(llvmpipe->tolerances.maxOverThreshold == 0.01);       // the default
+    CHECK(x.tolerancesFor("LLVMPIPE")->renderer == "llvmpipe"); // any case
+    CHECK(x.tolerancesFor("AMD Radeon (radeonsi, LLVM 15.0.6)")->renderer == "LLVM");
+    CHECK(x.tolerancesFor("NVIDIA H100 80GB HBM3/PCIe/SSE2") == nullptr);
+    // A case's own list replaces the defaults' one.
+    const SceneTestCase& y = suite->cases[1];
+    CHECK(y.tolerancesFor("llvmpipe (LLVM 15.0.6, 256 bits)") == nullptr);
+    REQUIRE(y.tolerancesFor("NVIDIA H100 80GB HBM3/PCIe/SSE2"));
+    CHECK(y.tolerancesFor("NVIDIA H100 80GB HBM3/PCIe/SSE2")->tolerances.maxRmse == 0.02);
+    CHECK(y.tolerancesFor("NVIDIA H100 80GB HBM3/PCIe/SSE2")->tolerances.pixelThreshold == 0.2);
+}
+
+TEST_CASE("renderer tolerances: errors name the entry and the field") {
+    const std::string scene = R"("scene": "a.gltf", "reference": "r.png")";
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
+                     R"(, "rendererTolerances": {"renderer": "llvmpipe"}}]})") ==
+          "/suites/s.json: case 0 (x): field 'rendererTolerances': expected an array, got "
+          "{\"renderer\":\"llvmpipe\"}");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
+                     R"(, "rendererTolerances": [{"renderer": "llvmpipe"}]}]})") ==
+          "/suites/s.json: case 0 (x): rendererTolerances[0]: needs both 'renderer' and "
+          "'tolerances'");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
+                     R"(, "rendererTolerances": [{"renderer": "", "tolerances": {}}]}]})") ==
+          "/suites/s.json: case 0 (x): rendererTolerances[0]: field 'renderer': expected a "
+          "non-empty string, got \"\"");
+    CHECK(suiteError(R"({"defaults": {"rendererTolerances": [{"renderer": "llvmpipe",
+                     "tolerances": {"maxRmse": 2}}]}, "cases": [{"name": "x", )" +
+                     scene + "}]}") ==
+          "/suites/s.json: defaults: rendererTolerances[0]: tolerances: field 'maxRmse': 2 is "
+          "outside 0..1");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
+                     R"(, "rendererTolerances": [{"renderer": "a", "tolerance": {}}]}]})")
+              .find("rendererTolerances[0]: unknown field 'tolerance'") != std::string::npos);
+}
+
+TEST_CASE("renderer tolerances: our suites hold llvmpipe, which made their references, to 0") {
+    std::string error;
+    const auto suite = loadSceneTestSuite(PENUMBRA_ASSET_DIR "/suites/demo_suite.json", error);
+    REQUIRE_MESSAGE(suite, error);
+    for (const SceneTestCase& c : suite->cases) {
+        CAPTURE(c.name);
+        const RendererTolerances* exact = c.tolerancesFor("llvmpipe (LLVM 15.0.6, 256 bits)");
+        REQUIRE(exact);
+        CHECK(exact->tolerances.maxRmse == 0.0);
+        CHECK(exact->tolerances.maxOverThreshold == 0.0);
+        CHECK(exact->tolerances.maxDifference == 0.0);
+        CHECK(c.tolerancesFor("NVIDIA H100 80GB HBM3/PCIe/SSE2") == nullptr);
+        CHECK(c.tolerances.maxRmse > 0.0); // other drivers keep the suite's slack
+    }
+}
+
 TEST_CASE("suite paths resolve against the suite file's folder") {
     std::string error;
     const auto suite = parseSceneTestSuite(
