@@ -2,7 +2,7 @@
 // Figures for a side-by-side of one model rendered by Penumbra and by a peer renderer (three.js)
 // with the same camera, sun and background: measured only on the pixels the model covers, so
 // the background does not dominate. scripts/compare-threejs.sh prints them for every sample
-// model; tests/gl/PeerComparisonGLTest.cpp keeps a handful within bounds.
+// model; tests/gl/PeerComparisonGLTest.cpp holds eleven to the target (tests/gl/PeerTargets.h).
 
 #include "render/image/Image.h"
 
