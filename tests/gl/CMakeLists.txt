@@ -23,6 +23,7 @@ add_executable(penumbra-gl-tests
     MaterialTexturesGLTest.cpp
     PeerScene.cpp
     PeerTargets.cpp
+    ThreeJsComparison.cpp
     PeerComparisonGLTest.cpp
     PeerFiguresTest.cpp
     PeerTargetsTest.cpp

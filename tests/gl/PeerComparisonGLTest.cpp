@@ -8,8 +8,8 @@
 // without the list being updated.
 
 #include "GlTestContext.h"
-#include "PeerScene.h"
 #include "PeerTargets.h"
+#include "ThreeJsComparison.h"
 
 #include <doctest/doctest.h>
 

@@ -5,8 +5,6 @@
 // 2.5 lux from (-0.6, 1.2, 0.7), ambient 0.6 (three.js reflects 0.6 / pi of the base colour),
 // the harness's background. Lets a CTest render what the script rendered, without Python.
 
-#include "PeerTargets.h"
-
 #include "render/Renderer.h"
 
 #include "scenegraph/Bounds.h"
@@ -28,10 +26,5 @@ struct PeerStage {
 // a second scene, such as an optimized copy, with the first one's camera and sun).
 PeerStage stageLikeThreeJs(Scene& scene, int width, int height,
                            const std::optional<Aabb>& framing = std::nullopt);
-
-// Loads `c`'s model from PENUMBRA_SAMPLE_ASSETS, renders it with that set-up at 320x180 and
-// compares it with its committed three.js picture (tests/data/threejs/<model>.png) on the
-// model's pixels. Nullopt with `error` when the model or the picture does not load.
-std::optional<PeerFigures> compareWithThreeJs(const PeerCase& c, std::string& error);
 
 } // namespace penumbra::test

@@ -8,8 +8,8 @@
 // image passed and by how much.
 
 #include "GlTestContext.h"
-#include "PeerScene.h"
 #include "PeerTargets.h"
+#include "ThreeJsComparison.h"
 
 #include "render/AccumulationReference.h"
 #include "render/reference/ErrorMetrics.h"
