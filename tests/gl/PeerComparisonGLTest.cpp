@@ -5,7 +5,7 @@
 // channel within 0.8-1.25, SSIM >= 0.87), or miss it only where a known gap is listed, by no
 // more than its measured figure. So a change of the material mapping that moves a model away
 // from the glTF BRDF's look fails here without Chromium, and so does a fix that closes a gap
-// without the list being updated.
+// without the list being updated. Built only with PENUMBRA_SAMPLE_ASSETS (tests/gl/CMakeLists.txt).
 
 #include "GlTestContext.h"
 #include "PeerTargets.h"
@@ -16,7 +16,6 @@
 using namespace penumbra;
 using namespace penumbra::test;
 
-#ifdef PENUMBRA_HAVE_SAMPLE_ASSETS
 TEST_SUITE("gl") {
 
     TEST_CASE("peer comparison: the sample models meet the target against three.js's pictures, "
@@ -36,4 +35,3 @@ TEST_SUITE("gl") {
         }
     }
 }
-#endif
