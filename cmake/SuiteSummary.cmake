@@ -37,7 +37,8 @@ else()
         if(_gl)
             string(APPEND _left "; GL: DeformationGLTest's 13 cases (the Khronos layer of skinning, "
                 "morphing and instancing; DeformationModelsGLTest still runs), PeerComparisonGLTest, "
-                "TextureTransformGLTest, the golden test's sample cases, the steady-state and "
+                "TextureTransformGLTest, the golden test's sample cases, the independent checks of the "
+                "sample references (ReferenceImagesGLTest), the steady-state and "
                 "resource-accounting sample models, the viewer's DamagedHelmet load; the animation "
                 "scene-test suite; the publishing suite; the benchmark's lamp and stress scenes and "
                 "the motion scene's Fox")
