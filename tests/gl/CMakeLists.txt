@@ -11,6 +11,7 @@ add_executable(penumbra-gl-tests
     DeformationModelsGLTest.cpp
     AdaptivePcfGLTest.cpp
     ReferenceGLTest.cpp
+    ReferenceImagesGLTest.cpp
     ClusteredLightsGLTest.cpp
     ContextGLTest.cpp
     CullingGLTest.cpp
@@ -22,7 +23,10 @@ add_executable(penumbra-gl-tests
     MaterialGLTest.cpp
     MaterialTexturesGLTest.cpp
     PeerScene.cpp
+    PeerTargets.cpp
+    ThreeJsComparison.cpp
     PeerFiguresTest.cpp
+    PeerTargetsTest.cpp
     BlurTestScene.cpp
     MotionBlurGLTest.cpp
     MotionBlurTilesGLTest.cpp
