@@ -1,5 +1,5 @@
 # `cmake --install build --prefix PREFIX` lays Penumbra out as
-#   PREFIX/bin/penumbra-{info,render,view,bench,make-demo-scene}
+#   PREFIX/bin/penumbra-{info,render,view,bench,make-demo-scene,slurm}
 #   PREFIX/share/penumbra/{shaders,assets}       found by the programs relative to themselves
 #   PREFIX/include/penumbra/{scenegraph,render,shaders/common}/...
 #   PREFIX/lib/libscenegraph.a, librender*.a
@@ -29,6 +29,7 @@ if(PENUMBRA_BUILD_RENDERER)
     install(TARGETS penumbra-render EXPORT PenumbraTargets
         RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
     install(TARGETS penumbra-view penumbra-bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+    install(PROGRAMS apps/render/penumbra-slurm DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()
 install(TARGETS penumbra-make-demo-scene RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 

@@ -28,4 +28,5 @@ if(PENUMBRA_BUILD_RENDERER AND PENUMBRA_BUILD_GL_TESTS)
     add_subdirectory(benchmark)
     add_subdirectory(install) # the installed package, used by a consumer project
     add_subdirectory(publishing) # glTF Transform and gltfpack outputs against their originals
+    add_subdirectory(slurm) # penumbra-slurm on a one-node Slurm cluster started for the test
 endif()

@@ -15,3 +15,7 @@ target_link_libraries(penumbra-render PRIVATE render render_platform render_sequ
 target_compile_definitions(penumbra-render PRIVATE
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}"
     PENUMBRA_VERSION="${PROJECT_VERSION}")
+
+# penumbra-slurm (docs/farms.md): penumbra-render as a Slurm array job. A bash script, copied
+# beside penumbra-render (it runs the one next to it) and installed with it.
+configure_file(penumbra-slurm "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/penumbra-slurm" COPYONLY)

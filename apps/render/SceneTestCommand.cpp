@@ -30,6 +30,13 @@ void addSceneTestOptions(CLI::App& app, SceneTestOptions& options) {
     app.add_option("--junit", options.junit, "write a JUnit XML report of the suite");
     app.add_option("--output-dir", options.outputDir, "folder for a suite's renders and heat maps")
         ->capture_default_str();
+    app.add_flag("--list-cases", options.listCases,
+                 "with --suite: print the case names (after --case), one a line, and exit");
+    app.add_option("--merge-junit", options.mergeJUnit,
+                   "render nothing: merge these JUnit reports of suite runs (e.g. a farm's "
+                   "tasks) into --junit, print the summary, exit as the whole suite would; a "
+                   "missing report counts as an error")
+        ->expected(1, -1);
     app.add_flag("--update", options.update,
                  "rewrite the references with the new renders (after reviewing them)");
     ComparisonTolerances& t = options.tolerances;
@@ -246,7 +253,7 @@ void runCase(Renderer& renderer, SceneCache& scenes, const SceneTestCase& c,
 
 // One line per frame and the totals on stdout, the JUnit report if asked for. Returns the exit
 // code: 2 for any error (the report not written included), else 1 for any failure, else 0.
-int reportSuite(const SceneTestSuite& suite, const std::vector<SceneTestResult>& results,
+int reportSuite(const std::string& suiteName, const std::vector<SceneTestResult>& results,
                 const SceneTestOptions& options) {
     int passed = 0, failed = 0, errors = 0;
     for (const SceneTestResult& r : results) {
@@ -259,10 +266,10 @@ int reportSuite(const SceneTestSuite& suite, const std::vector<SceneTestResult>&
         std::cout << label << " " << r.caseName << " " << r.frameName << ": "
                   << (r.message.empty() ? "" : r.message + " | ") << r.details << "\n";
     }
-    std::cout << "suite " << suite.name << ": " << passed << " passed, " << failed << " failed, "
+    std::cout << "suite " << suiteName << ": " << passed << " passed, " << failed << " failed, "
               << errors << " errors" << (options.update ? " (references updated)" : "") << "\n";
     if (!options.junit.empty())
-        if (std::string writeError = writeJUnitReport(options.junit, suite.name, results);
+        if (std::string writeError = writeJUnitReport(options.junit, suiteName, results);
             !writeError.empty()) {
             std::cerr << "error: " << writeError << "\n";
             return 2;
@@ -290,7 +297,33 @@ int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
     std::vector<SceneTestResult> results;
     for (const SceneTestCase& c : suite->cases)
         runCase(renderer, scenes, c, options, results);
-    return reportSuite(*suite, results, options);
+    return reportSuite(suite->name, results, options);
+}
+
+std::optional<int> runSuiteQuery(const SceneTestOptions& options) {
+    if (!options.mergeJUnit.empty()) {
+        std::vector<std::filesystem::path> files(options.mergeJUnit.begin(),
+                                                 options.mergeJUnit.end());
+        const JUnitReport merged = mergeJUnitReports(files, "merged");
+        return reportSuite(merged.suiteName, merged.results, options);
+    }
+    if (!options.listCases)
+        return std::nullopt;
+    std::string error;
+    std::optional<SceneTestSuite> suite = loadSceneTestSuite(options.suite, error);
+    if (!suite) {
+        std::cerr << "error: " << error << "\n";
+        return 2;
+    }
+    if (!options.cases.empty())
+        if (std::string problem = keepOnlyCases(*suite, options.cases, options.suite);
+            !problem.empty()) {
+            std::cerr << "error: " << problem << "\n";
+            return 2;
+        }
+    for (const SceneTestCase& c : suite->cases)
+        std::cout << c.name << "\n";
+    return 0;
 }
 
 } // namespace penumbra

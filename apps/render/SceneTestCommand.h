@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ struct SceneTestOptions {
     std::string junit;                           // JUnit XML report (suites)
     std::string outputDir = "scene-test-output"; // renders and heat maps of a suite
     bool update = false;                         // rewrite the references instead of comparing
+    bool listCases = false;                      // print the suite's case names and exit
+    std::vector<std::string> mergeJUnit;         // reports to merge into `junit`
     ComparisonTolerances tolerances;
 };
 
@@ -32,5 +35,8 @@ void addSceneTestOptions(CLI::App& app, SceneTestOptions& options);
 [[nodiscard]] int runCompare(SequenceRenderer& frames, double time, const std::string& output,
                              const SceneTestOptions& options);
 [[nodiscard]] int runSuite(const SceneTestOptions& options, const std::string& shaderDir);
+// --list-cases and --merge-junit, which need neither a scene nor a GL context: the exit code,
+// or nullopt when neither was asked for.
+[[nodiscard]] std::optional<int> runSuiteQuery(const SceneTestOptions& options);
 
 } // namespace penumbra

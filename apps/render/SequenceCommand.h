@@ -19,6 +19,9 @@ struct SequenceOptions {
     std::string video;   // .mp4 etc. through ffmpeg; empty: none
     int progressEvery = 10;
     bool quiet = false;
+    bool skipExisting = false; // keep frames whose files exist
+    bool printFrames = false;  // print "FIRST LAST" of the range, render nothing
+    bool checkFrames = false;  // check the range's files exist (then --video), render nothing
 };
 
 void addSequenceOptions(CLI::App& app, SequenceOptions& options);
@@ -26,6 +29,12 @@ void addSequenceOptions(CLI::App& app, SequenceOptions& options);
 // The camera for --path: the JSON path, or (for "gltf") the camera node. nullopt + error.
 [[nodiscard]] std::optional<CameraSource> pathCameraSource(const std::string& path,
                                                            NodeId cameraNode, std::string& error);
+
+// --print-frames and --check-frames, which need no GL context: their exit code, or nullopt
+// when neither was asked for.
+[[nodiscard]] std::optional<int> runSequenceQuery(Scene& scene, NodeId cameraNode,
+                                                  const SequenceOptions& options,
+                                                  const std::string& pattern, double fps);
 
 // Renders the frames; `pattern` is the -o value with one %d field. Returns the exit code.
 [[nodiscard]] int runSequence(Scene& scene, NodeId cameraNode, const SequenceOptions& options,

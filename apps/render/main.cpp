@@ -131,8 +131,15 @@ std::string usageError(const CLI::App& app, const RenderCommand& c) {
     if (std::string error = modeConflict(app, c.still, c.sequence, c.sceneTests, c.reference);
         !error.empty())
         return error;
-    if (c.sequence.path.empty() && (!c.sequence.frames.empty() || !c.sequence.video.empty()))
-        return "--frames and --video go with --path";
+    if (c.sequence.path.empty() &&
+        (!c.sequence.frames.empty() || !c.sequence.video.empty() || c.sequence.skipExisting ||
+         c.sequence.printFrames || c.sequence.checkFrames))
+        return "--frames, --video, --skip-existing, --print-frames and --check-frames go with "
+               "--path";
+    if (c.sceneTests.listCases && c.sceneTests.suite.empty())
+        return "--list-cases goes with --suite";
+    if (!c.sceneTests.mergeJUnit.empty() && c.sceneTests.junit.empty())
+        return "--merge-junit needs --junit, the merged report to write";
     if (c.sceneTests.update && c.sceneTests.compare.empty() && c.sceneTests.suite.empty())
         return "--update goes with --compare or --suite";
     // Refuse an unknown image format before spending time on loading and rendering.
@@ -316,19 +323,11 @@ int main(int argc, char** argv) {
         return kUsageErrorExitCode;
     }
 
+    if (std::optional<int> exitCode = runSuiteQuery(command.sceneTests))
+        return *exitCode;
     std::optional<Scene> scene = loadScene(command.scenePath);
     if (!scene)
         return 1;
-    std::string error;
-    auto context =
-        EglContext::tryCreate({.deviceIndex = command.device, .debug = command.glDebug}, error);
-    if (!context || !(error = loadGlFunctions()).empty()) {
-        std::cerr << "error: " << error << "\n";
-        return 1;
-    }
-    if (command.glDebug)
-        enableGlDebugLog();
-
     // The scene decides which light indices exist (a suite checks each case's own scene).
     if (std::string error = checkLightIndices(command.settings, scene->lights.size());
         command.sceneTests.suite.empty() && !error.empty()) {
@@ -345,6 +344,23 @@ int main(int argc, char** argv) {
     }
     const NodeId cameraNode =
         command.cameraIndex >= 0 ? cameras[size_t(command.cameraIndex)] : NodeId{};
+
+    // --path --print-frames / --check-frames answer from the scene alone, on machines (a
+    // scheduler's login node) that may have no GPU.
+    if (!command.sequence.path.empty())
+        if (std::optional<int> exitCode =
+                runSequenceQuery(*scene, cameraNode, command.sequence, command.output, command.fps))
+            return *exitCode;
+
+    std::string error;
+    auto context =
+        EglContext::tryCreate({.deviceIndex = command.device, .debug = command.glDebug}, error);
+    if (!context || !(error = loadGlFunctions()).empty()) {
+        std::cerr << "error: " << error << "\n";
+        return 1;
+    }
+    if (command.glDebug)
+        enableGlDebugLog();
 
     if (std::optional<int> exitCode = runOtherMode(command, *scene, cameraNode))
         return *exitCode;

@@ -6,6 +6,8 @@
 #include <cctype>
 #include <system_error>
 
+#include <unistd.h>
+
 namespace penumbra {
 
 namespace {
@@ -51,19 +53,33 @@ std::string write(const std::filesystem::path& path, int width, int height, cons
         if (ec)
             return cannotWrite(path, "cannot create its folder: " + ec.message());
     }
+    // The format follows the final name; the pixels go to a temporary file beside it, renamed
+    // over the final name once complete (rename within a folder is atomic), so a process
+    // killed mid-write leaves no partial image under the real name.
     auto out = OIIO::ImageOutput::create(path.string());
     if (!out)
         return cannotWrite(path, OIIO::geterror());
+    const std::filesystem::path temporary = temporaryImageName(path);
     OIIO::ImageSpec spec(width, height, channels, stored);
     spec.attribute("oiio:ColorSpace", colorSpace);
     // Our alpha is straight, as PNG's is: without this OpenImageIO would divide colour by it.
     spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (!out->open(path.string(), spec))
+    std::error_code ec;
+    if (!out->open(temporary.string(), spec)) {
+        std::filesystem::remove(temporary, ec);
         return cannotWrite(path, out->geterror());
+    }
     const bool written = out->write_image(given, data);
     const bool closed = out->close();
-    if (!written || !closed)
+    if (!written || !closed) {
+        std::filesystem::remove(temporary, ec);
         return cannotWrite(path, out->geterror());
+    }
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) {
+        std::filesystem::remove(temporary, ec);
+        return cannotWrite(path, "cannot rename " + temporary.string() + " to it: " + ec.message());
+    }
     return {};
 }
 
@@ -108,6 +124,19 @@ std::optional<Image> read(const std::filesystem::path& path, std::string& error,
 }
 
 } // namespace
+
+std::filesystem::path temporaryImageName(const std::filesystem::path& path) {
+    const std::string name = "." + path.stem().string() + kTemporaryImageMark +
+                             std::to_string(getpid()) + path.extension().string();
+    return path.has_parent_path() ? path.parent_path() / name : std::filesystem::path(name);
+}
+
+bool isTemporaryImageOf(const std::filesystem::path& candidate, const std::filesystem::path& path) {
+    const std::string name = candidate.filename().string();
+    const std::string prefix = "." + path.stem().string() + kTemporaryImageMark;
+    return name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0 &&
+           candidate.extension() == path.extension();
+}
 
 std::string writeImage8(const std::filesystem::path& path, const RgbaImage8& image) {
     if (std::string problem = shapeProblem(image); !problem.empty())

@@ -9,6 +9,9 @@
 
 #include <doctest/doctest.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -161,6 +164,53 @@ TEST_CASE("writing refuses an unknown extension and an image whose size does not
     const std::filesystem::path emptyF = kOut / "empty.exr";
     CHECK(writeImageF(emptyF, RgbaImageF{}) ==
           emptyF.string() + ": cannot write the image: the image is 0x0");
+}
+
+// Every file in `folder`, names only.
+static std::vector<std::string> filesIn(const std::filesystem::path& folder) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+TEST_CASE("writes go through a hidden temporary file that is renamed over the image") {
+    const std::filesystem::path folder = kOut / "atomic";
+    std::filesystem::remove_all(folder);
+    const std::filesystem::path file = folder / "frame_00007.png";
+    const std::filesystem::path temporary = temporaryImageName(file);
+    CHECK(temporary.parent_path() == folder);
+    CHECK(temporary.filename().string() ==
+          ".frame_00007.partial-" + std::to_string(getpid()) + ".png");
+    CHECK(isTemporaryImageOf(folder / ".frame_00007.partial-99.png", file));
+    CHECK_FALSE(isTemporaryImageOf(folder / ".frame_00007.partial-99.exr", file));
+    CHECK_FALSE(isTemporaryImageOf(folder / ".frame_00017.partial-99.png", file));
+    CHECK_FALSE(isTemporaryImageOf(folder / "frame_00007.png", file));
+
+    // A second write replaces the first whole; neither leaves its temporary file behind.
+    REQUIRE(writeImage8(file, gradient(4, 2)) == "");
+    const RgbaImage8 second = gradient(3, 5);
+    REQUIRE(writeImage8(file, second) == "");
+    CHECK(filesIn(folder) == std::vector<std::string>{"frame_00007.png"});
+    std::string error;
+    const std::optional<RgbaImage8> back = readImage8(file, error);
+    REQUIRE_MESSAGE(back, error);
+    CHECK(back->width == 3);
+    CHECK(back->pixels == second.pixels);
+}
+
+TEST_CASE("a write that cannot be renamed into place says so and leaves no temporary file") {
+    // The name is taken by a folder that is not empty: rename(2) refuses to replace it.
+    const std::filesystem::path folder = kOut / "atomic-blocked";
+    std::filesystem::remove_all(folder);
+    const std::filesystem::path file = folder / "taken.png";
+    std::filesystem::create_directories(file / "inside");
+    const std::string error = writeImage8(file, gradient(2, 2));
+    CHECK(error.starts_with(file.string() + ": cannot write the image: cannot rename " +
+                            temporaryImageName(file).string() + " to it: "));
+    CHECK(filesIn(folder) == std::vector<std::string>{"taken.png"});
+    CHECK(std::filesystem::is_directory(file / "inside"));
 }
 
 TEST_CASE("flipRows reverses the rows and keeps each row's pixels in order") {

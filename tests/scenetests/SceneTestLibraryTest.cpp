@@ -242,6 +242,54 @@ TEST_CASE("JUnit XML is well-formed and counts passes, failures and errors") {
     CHECK(std::filesystem::file_size(file) == junitXml("demo", results).size());
 }
 
+TEST_CASE("JUnit reports read back as written and merge in order, a missing part an error") {
+    const std::vector<SceneTestResult> first{
+        {"plain", "t=0", SceneTestResult::Outcome::Passed, "", "RMSE 0 & <fine>", 0.5},
+        {"odd \"name\"", "t=1.5", SceneTestResult::Outcome::Failed, "RMSE 0.2 > 0.01",
+         "RMSE 0.2; heat map out/odd.diff.png", 0.25}};
+    const std::vector<SceneTestResult> second{
+        {"broken", "t=2", SceneTestResult::Outcome::Error, "ref.png: cannot read", "", 0.125}};
+    const auto folder = std::filesystem::temp_directory_path() / "penumbra-junit-merge";
+    std::filesystem::remove_all(folder);
+    REQUIRE(writeJUnitReport(folder / "task_0.xml", "demo.x", first).empty());
+    REQUIRE(writeJUnitReport(folder / "task_1.xml", "demo.x", second).empty());
+
+    std::string error;
+    const std::optional<JUnitReport> back = readJUnitReport(folder / "task_0.xml", error);
+    REQUIRE_MESSAGE(back, error);
+    CHECK(back->suiteName == "demo.x");
+    REQUIRE(back->results.size() == 2);
+    for (size_t i = 0; i < 2; ++i) {
+        CHECK(back->results[i].caseName == first[i].caseName);
+        CHECK(back->results[i].frameName == first[i].frameName);
+        CHECK(back->results[i].outcome == first[i].outcome);
+        CHECK(back->results[i].message == first[i].message);
+        CHECK(back->results[i].details == first[i].details);
+        CHECK(back->results[i].seconds == first[i].seconds);
+    }
+
+    const JUnitReport merged = mergeJUnitReports(
+        {folder / "task_0.xml", folder / "task_9.xml", folder / "task_1.xml"}, "fallback");
+    CHECK(merged.suiteName == "demo.x");
+    REQUIRE(merged.results.size() == 4);
+    CHECK(merged.results[2].caseName == "task_9");
+    CHECK(merged.results[2].outcome == SceneTestResult::Outcome::Error);
+    CHECK(merged.results[2].message == (folder / "task_9.xml").string() +
+                                           ": cannot read the JUnit report (its part of the run "
+                                           "did not finish)");
+    CHECK(merged.results[3].caseName == "broken");
+    // The merged report is the one a single run of all the cases writes, plus the missing part.
+    std::vector<SceneTestResult> all = first;
+    all.push_back(merged.results[2]);
+    all.push_back(second[0]);
+    CHECK(junitXml(merged.suiteName, merged.results) == junitXml("demo.x", all));
+
+    std::ofstream(folder / "other.xml") << "<testsuites><testsuite>";
+    CHECK_FALSE(readJUnitReport(folder / "other.xml", error));
+    CHECK(error == (folder / "other.xml").string() +
+                       ": not a JUnit report of penumbra-render (no complete <testsuite>)");
+}
+
 TEST_CASE("frame ranges parse A to B, open ends and single frames") {
     std::string error;
     auto range = parseFrameRange("10:19", 100, error);
