@@ -32,6 +32,9 @@ packages=(
     libembree-dev # the ray-cast shadow reference (render/reference)
     gnuplot-nox # penumbra-bench draws its charts with it
     dpkg-dev # dpkg-shlibdeps: cpack -G DEB lists the package's run-time libraries
+    # penumbra-slurm's test runs a one-node Slurm cluster (tests/slurm, docs/farms.md) and
+    # checks the video it assembles, so ffmpeg (penumbra-render --video) too.
+    munge slurmctld slurmd slurm-client ffmpeg
 )
 # Node.js and npm run the publishing tools (tools/publishing, tests/publishing); Debian's only
 # when no npm is on PATH, so a machine with its own Node.js keeps it.

@@ -47,6 +47,26 @@ add_test(NAME "penumbra-render path says clearly when ffmpeg is missing"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=ffmpeg is not on PATH, so no video was made"
             "-DEXPECT_FILES=${out}/video/f_00.png" -DCLEAN=${out}/video -P ${run_scene_test})
 
+# The job-script helpers penumbra-slurm uses (docs/farms.md): the range, the check that names
+# missing frames, the merge that turns a missing task report into an error. No GL needed.
+add_test(NAME "penumbra-render print-frames gives the range of the sequence"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--path;${PENUMBRA_ASSET_DIR}/paths/demo_orbit.json;--fps;4;--frames;40:;-o;${out}/print/f_%02d.png;--print-frames"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=^40 47\n$" -P ${run_scene_test})
+add_test(NAME "penumbra-render check-frames names the missing frames and exits 1"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--path;${PENUMBRA_ASSET_DIR}/paths/demo_orbit.json;--fps;1;--frames;2:4;-o;${out}/check-missing/f_%02d.png;--check-frames"
+            -DEXPECT_EXIT=1
+            "-DEXPECT_OUTPUT=error: 3 of the 3 frames 2..4 are missing, e.g. [^ ]*check-missing/f_02.png; missing frames: 2 3 4"
+            -DCLEAN=${out}/check-missing -P ${run_scene_test})
+add_test(NAME "penumbra-render merge-junit counts a missing task report as an error"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--merge-junit;${out}/merge/task_0.xml;--junit;${out}/merge/junit.xml"
+            -DEXPECT_EXIT=2
+            "-DEXPECT_OUTPUT=ERROR task_0 report: [^\n]*task_0.xml: cannot read the JUnit report.*suite merged: 0 passed, 0 failed, 1 errors"
+            -DMATCH_FILE=${out}/merge/junit.xml "-DMATCH_REGEX=tests=\"1\" failures=\"0\" errors=\"1\""
+            -DCLEAN=${out}/merge -P ${run_scene_test})
+
 # --compare: a passing frame, a failing one (heat map written, exit 1), a corrupt reference.
 set(reference0 "${PENUMBRA_ASSET_DIR}/suites/demo_suite/file-camera_0.png")
 add_test(NAME "penumbra-render compare passes against its own reference"

@@ -34,6 +34,13 @@ show_logs() {
     done
 }
 
+# A start that failed half-way: the logs, then whatever did start is stopped again.
+given_up() {
+    show_logs
+    stop
+    fail "$@"
+}
+
 pid_alive() { [ -f "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null; }
 
 # Stops the daemon whose pid file is $1 and waits (up to 10 s) for it to exit; SIGKILL after.
@@ -73,17 +80,21 @@ start() {
         rm -rf "$dir"
     fi
     mkdir -p "$dir"/{munge,state,spool,log}
+    # A Unix socket's path has at most 107 bytes: a deep build folder gets a short one in /tmp.
+    local socket_dir=$dir/munge
+    if [ ${#socket_dir} -gt 90 ]; then
+        socket_dir=$(mktemp -d /tmp/penumbra-munge.XXXXXX)
+        echo "$socket_dir" >"$dir/socket-dir"
+    fi
+    local socket=$socket_dir/socket
     # munged refuses a key or socket folder that others can write to.
     chmod 700 "$dir" "$dir/munge"
     dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 status=none
     chmod 400 "$dir/munge/munge.key"
-    munged --force --socket="$dir/munge/socket" --key-file="$dir/munge/munge.key" \
+    munged --force --socket="$socket" --key-file="$dir/munge/munge.key" \
         --pid-file="$dir/munge.pid" --seed-file="$dir/munge/seed" \
         --log-file="$dir/log/munged.log" ||
-        {
-            show_logs
-            fail "munged did not start"
-        }
+        given_up "munged did not start"
 
     # Ports from one derived from the folder, so two build trees rarely collide.
     local base=$((20000 + $(cksum <<<"$dir" | cut -d' ' -f1) % 20000))
@@ -102,7 +113,7 @@ SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket=$dir/munge/socket,cred_expire=5
+AuthInfo=socket=$socket,cred_expire=5
 StateSaveLocation=$dir/state
 SlurmdSpoolDir=$dir/spool/%n
 SlurmctldPidFile=$dir/slurmctld.pid
@@ -135,14 +146,8 @@ EOF
     echo "export SLURM_CONF=$dir/slurm.conf" >"$dir/env"
     export SLURM_CONF="$dir/slurm.conf"
 
-    slurmctld -i -f "$SLURM_CONF" || {
-        show_logs
-        fail "slurmctld did not start"
-    }
-    slurmd -N localhost -f "$SLURM_CONF" || {
-        show_logs
-        fail "slurmd did not start"
-    }
+    slurmctld -i -f "$SLURM_CONF" || given_up "slurmctld did not start"
+    slurmd -N localhost -f "$SLURM_CONF" || given_up "slurmd did not start"
     # Up when the node reports idle (slurmd registered with slurmctld); 30 s at most.
     for _ in $(seq 150); do
         if state=$(sinfo -h -N -o '%t' 2>/dev/null) && [ "$state" = idle ]; then
@@ -150,8 +155,7 @@ EOF
         fi
         sleep 0.2
     done
-    show_logs
-    fail "the node did not become idle within 30 s (sinfo says '${state:-nothing}')"
+    given_up "the node did not become idle within 30 s (sinfo says '${state:-nothing}')"
 }
 
 stop() {
@@ -168,6 +172,10 @@ stop() {
     stop_daemon "$dir/slurmd.pid"
     stop_daemon "$dir/slurmctld.pid"
     stop_daemon "$dir/munge.pid"
+    if [ -f "$dir/socket-dir" ]; then
+        rm -rf "$(cat "$dir/socket-dir")"
+        rm -f "$dir/socket-dir"
+    fi
 }
 
 case "$action" in
