@@ -93,7 +93,8 @@ if [ "$mode" = test ]; then
         ./build-asan/bin/penumbra-sample-tests --minimal
     fi
     # (10 GL accounting cycles per model instead of 50 keep the instrumented run short.)
-    # Tests labelled no-asan run once, in the plain build above: packaging, and the publishing
+    # Tests labelled no-asan run once, in the plain build above: packaging, the Slurm farm
+    # tests (tests/slurm: a local cluster running penumbra-slurm's jobs), and the publishing
     # suite (label `publishing` too: every sample model and optimizer output drawn on llvmpipe;
     # instrumented it would take far longer, and the loader and renderer code it runs is what
     # the suites above already check under ASan).
