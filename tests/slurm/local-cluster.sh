@@ -43,20 +43,24 @@ given_up() {
 
 pid_alive() { [ -f "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null; }
 
-# Stops the daemon whose pid file is $1 and waits (up to 10 s) for it to exit; SIGKILL after.
-stop_daemon() {
-    local pidfile=$1 pid
-    [ -f "$pidfile" ] || return 0
-    pid=$(cat "$pidfile")
-    if kill -0 "$pid" 2>/dev/null; then
-        kill -TERM "$pid" 2>/dev/null || true
+# Stops the daemons whose pid files are given, together (each takes about 2 s to exit), and
+# waits up to 10 s for them; SIGKILL after that.
+stop_daemons() {
+    local pidfile pids=()
+    for pidfile in "$@"; do
+        if pid_alive "$pidfile"; then
+            pids+=("$(cat "$pidfile")")
+            kill -TERM "${pids[-1]}" 2>/dev/null || true
+        fi
+    done
+    for pid in "${pids[@]}"; do
         for _ in $(seq 100); do
             kill -0 "$pid" 2>/dev/null || break
             sleep 0.1
         done
         kill -0 "$pid" 2>/dev/null && kill -KILL "$pid" 2>/dev/null
-    fi
-    rm -f "$pidfile"
+    done
+    rm -f "$@"
 }
 
 # A TCP port on 127.0.0.1 that nothing listens on, starting the search at $1.
@@ -169,9 +173,8 @@ stop() {
             sleep 0.1
         done
     fi
-    stop_daemon "$dir/slurmd.pid"
-    stop_daemon "$dir/slurmctld.pid"
-    stop_daemon "$dir/munge.pid"
+    stop_daemons "$dir/slurmd.pid" "$dir/slurmctld.pid"
+    stop_daemons "$dir/munge.pid" # last: slurmd and slurmctld talk through it until they end
     if [ -f "$dir/socket-dir" ]; then
         rm -rf "$(cat "$dir/socket-dir")"
         rm -f "$dir/socket-dir"
