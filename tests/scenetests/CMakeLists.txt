@@ -6,13 +6,15 @@ set(run_scene_test "${CMAKE_CURRENT_SOURCE_DIR}/RunSceneTest.cmake")
 set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
 
 add_executable(penumbra-scenetest-tests ${PROJECT_SOURCE_DIR}/tests/cpu/main.cpp
+    RenderingDocsTest.cpp
     SceneTestLibraryTest.cpp
     SettingsSchemaTest.cpp)
 target_link_libraries(penumbra-scenetest-tests PRIVATE render_sequence scenegraph penumbra_cli
     doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(penumbra-scenetest-tests PRIVATE
     PENUMBRA_ASSET_DIR="${PENUMBRA_ASSET_DIR}"
-    PENUMBRA_SCENETEST_DATA="${scenetest_data}")
+    PENUMBRA_SCENETEST_DATA="${scenetest_data}"
+    PENUMBRA_RENDERING_DOC="${PROJECT_SOURCE_DIR}/docs/rendering.md")
 doctest_discover_tests(penumbra-scenetest-tests TEST_PREFIX "scenetest: ")
 
 add_executable(penumbra-sequence-gl-tests ${PROJECT_SOURCE_DIR}/tests/cpu/main.cpp
@@ -46,6 +48,26 @@ add_test(NAME "penumbra-render path says clearly when ffmpeg is missing"
             "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--path;gltf;--fps;1;--width;32;--height;18;--quiet;-o;${out}/video/f_%02d.png;--video;${out}/video/v.mp4"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=ffmpeg is not on PATH, so no video was made"
             "-DEXPECT_FILES=${out}/video/f_00.png" -DCLEAN=${out}/video -P ${run_scene_test})
+
+# The job-script helpers penumbra-slurm uses (docs/farms.md): the range, the check that names
+# missing frames, the merge that turns a missing task report into an error. No GL needed.
+add_test(NAME "penumbra-render print-frames gives the range of the sequence"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--path;${PENUMBRA_ASSET_DIR}/paths/demo_orbit.json;--fps;4;--frames;40:;-o;${out}/print/f_%02d.png;--print-frames"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=^40 47\n$" -P ${run_scene_test})
+add_test(NAME "penumbra-render check-frames names the missing frames and exits 1"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--path;${PENUMBRA_ASSET_DIR}/paths/demo_orbit.json;--fps;1;--frames;2:4;-o;${out}/check-missing/f_%02d.png;--check-frames"
+            -DEXPECT_EXIT=1
+            "-DEXPECT_OUTPUT=error: 3 of the 3 frames 2..4 are missing, e.g. [^ ]*check-missing/f_02.png; missing frames: 2 3 4"
+            -DCLEAN=${out}/check-missing -P ${run_scene_test})
+add_test(NAME "penumbra-render merge-junit counts a missing task report as an error"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--merge-junit;${out}/merge/task_0.xml;--junit;${out}/merge/junit.xml"
+            -DEXPECT_EXIT=2
+            "-DEXPECT_OUTPUT=ERROR task_0 report: [^\n]*task_0.xml: cannot read the JUnit report.*suite merged: 0 passed, 0 failed, 1 errors"
+            -DMATCH_FILE=${out}/merge/junit.xml "-DMATCH_REGEX=tests=\"1\" failures=\"0\" errors=\"1\""
+            -DCLEAN=${out}/merge -P ${run_scene_test})
 
 # --compare: a passing frame, a failing one (heat map written, exit 1), a corrupt reference.
 set(reference0 "${PENUMBRA_ASSET_DIR}/suites/demo_suite/file-camera_0.png")
@@ -107,7 +129,7 @@ add_test(NAME "penumbra-render suite update rewrites the references"
             -P ${run_scene_test})
 
 # CTest splits names at ';' (see tests/cpu): refuse them here too.
-foreach(source IN ITEMS SceneTestLibraryTest.cpp SequenceGLTest.cpp)
+foreach(source IN ITEMS RenderingDocsTest.cpp SceneTestLibraryTest.cpp SequenceGLTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
     if(bad)
         message(FATAL_ERROR "${source}: a test name contains ';': ${bad}")
@@ -120,6 +142,8 @@ add_test(NAME "render/sequence has no GL includes"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckGlFree.cmake)
 
 # The settings table in docs/rendering.md is the schema's (penumbra-render --settings-markdown).
+# The limits its prose quotes (shadow maps, point shadows, cluster grid, cascades, constant light
+# count) are checked against the code's constants by RenderingDocsTest.cpp ("scenetest: docs/...").
 add_test(NAME "docs/rendering.md's settings table matches the settings schema"
     COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:penumbra-render>
             -DDOC=${PROJECT_SOURCE_DIR}/docs/rendering.md
