@@ -35,8 +35,8 @@ TEST_CASE("the settings widgets draw every schema entry of the panel in a headle
     for (const Setting& s : settingsSchema())
         expected += !s.label.empty() && s.kind != SettingKind::PerLightSizes ? 1 : 0;
     CHECK(drawn == expected);
-    // 38 entries less width, height, shadowFactorOutput and the per-light sizes.
-    CHECK(expected == 34);
+    // 39 entries less width, height, shadowFactorOutput and the per-light sizes.
+    CHECK(expected == 35);
     CHECK(ImGui::GetDrawData()->TotalVtxCount > 0);
     CHECK(settings.validate() == ""); // drawing edits nothing
     ImGui::DestroyContext();
