@@ -28,6 +28,17 @@ include(GNUInstallDirs)
 # Where `cmake --install` puts the headers; the libraries' INSTALL_INTERFACE include folder.
 set(PENUMBRA_INSTALL_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}/penumbra")
 
+# The installed libraries (scenegraph, render_image, render_core, render_platform, render) are
+# static archives unless BUILD_SHARED_LIBS is on; the programs' own parts (render_sequence,
+# render_reference, render_benchmark) stay static either way. cmake/Install.cmake names them
+# libpenumbra-*.{a,so} and gives the shared ones their SONAME.
+option(BUILD_SHARED_LIBS "Build the installed libraries as shared objects (libpenumbra-*.so)" OFF)
+if(BUILD_SHARED_LIBS)
+    # An installed program or library finds the others in the same prefix, wherever it was
+    # moved (the build tree keeps CMake's absolute build RPATH).
+    set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+
 include(cmake/Dependencies.cmake)
 
 # Where the programs find their data when run from the build tree; installed copies look next

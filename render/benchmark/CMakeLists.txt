@@ -1,6 +1,6 @@
 # What penumbra-bench is built from: timing many frames (GL), the benchmark scenes, statistics,
 # Pareto fronts, result tables and gnuplot charts (GL-free, unit-tested in tests/benchmark).
-add_library(render_benchmark
+add_library(render_benchmark STATIC # the programs' own part: not installed, never shared
     BenchmarkScenes.cpp
     BlurTapCost.cpp
     ShadowTapCost.cpp

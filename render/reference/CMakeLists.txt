@@ -2,7 +2,7 @@
 # points ray-cast the scene with Intel Embree 3 (libembree-dev; EmbreeScene.h); the light-list
 # coverage counts the lights the clustered lists hand each fragment against those reaching it;
 # the error metrics compare read-back images with references. The accumulated motion-blur reference needs the Renderer and lives in render/.
-add_library(render_reference
+add_library(render_reference STATIC # the programs' own part: not installed, never shared
     EmbreeScene.cpp
     ErrorMetrics.cpp
     LightListCoverage.cpp

@@ -7,14 +7,30 @@ set(install_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 add_test(NAME "install: a consumer project builds and runs against the installed package"
     COMMAND ${CMAKE_COMMAND}
         -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${install_work}/consumer
-        -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+        -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
         -DCXX_FLAGS=${CMAKE_CXX_FLAGS} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+        "-DCXX=${CMAKE_CXX_COMPILER_LAUNCHER} ${CMAKE_CXX_COMPILER}"
         -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckInstall.cmake)
 
 add_test(NAME "install: cpack makes a Debian package with the programs and shaders"
     COMMAND ${CMAKE_COMMAND}
         -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${install_work}/deb
         -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckDebianPackage.cmake)
+
+# The shared-library build (BUILD_SHARED_LIBS=ON), each in a build folder of its own, kept
+# between runs. The scene library alone is installed, moved and run; the renderer's four
+# libraries are built and inspected only, since installing them means building every program.
+# Both folders lie at the same depth, so the second compiles the scene library from the cache.
+add_test(NAME "install: the shared scene library has its SONAME and runs installed and moved"
+    COMMAND ${CMAKE_COMMAND}
+        -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${install_work}/shared-scene -DRENDERER=OFF
+        -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckSharedLibraries.cmake)
+add_test(NAME "install: the shared renderer libraries link with every symbol and have SONAMEs"
+    COMMAND ${CMAKE_COMMAND}
+        -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${install_work}/shared-all -DRENDERER=ON
+        -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckSharedLibraries.cmake)
 
 add_test(NAME "install: the scene library alone configures without any GL package"
     COMMAND ${CMAKE_COMMAND}
@@ -24,6 +40,8 @@ add_test(NAME "install: the scene library alone configures without any GL packag
 set_tests_properties(
     "install: a consumer project builds and runs against the installed package"
     "install: cpack makes a Debian package with the programs and shaders"
+    "install: the shared scene library has its SONAME and runs installed and moved"
+    "install: the shared renderer libraries link with every symbol and have SONAMEs"
     PROPERTIES RUN_SERIAL TRUE)
 # Packaging is checked once, in the plain build: under AddressSanitizer these tests exercise
 # CMake, cpack and dpkg rather than our code (the installed programs' code runs under ASan in
@@ -32,5 +50,7 @@ set_tests_properties(
 set_tests_properties(
     "install: a consumer project builds and runs against the installed package"
     "install: cpack makes a Debian package with the programs and shaders"
+    "install: the shared scene library has its SONAME and runs installed and moved"
+    "install: the shared renderer libraries link with every symbol and have SONAMEs"
     "install: the scene library alone configures without any GL package"
     PROPERTIES LABELS no-asan)
