@@ -103,5 +103,9 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # headless rendering needs an EGL driver besides (Mesa's, or a GPU vendor's).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl-mesa0, libgl1-mesa-dri")
+# Building against the libraries (find_package or pkg-config) needs their dependencies' headers.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "pkgconf, libglm-dev, libtinygltf-dev, nlohmann-json3-dev, \
+libdraco-dev, libmeshoptimizer-dev, libopenimageio-dev, libwebp-dev, libheif-dev, libglew-dev, \
+libglfw3-dev, libegl-dev, libgl-dev")
 set(CPACK_GENERATOR DEB)
 include(CPack)

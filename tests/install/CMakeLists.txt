@@ -1,7 +1,9 @@
 # The installed Penumbra, as a user gets it: `cmake --install` into a temporary prefix, moved
 # elsewhere (programs must find their data relative to themselves), a consumer project built
-# against it with find_package(Penumbra), its scene suite run through penumbra_add_scene_suite();
-# the Debian package; and a scene-library-only configure that needs no GL package.
+# against it with find_package(Penumbra), its scene suite run through penumbra_add_scene_suite(),
+# and the same consumer built with pkg-config and make; the Debian package, unpacked into a
+# scratch root and run from there; the shared-library build; and a scene-library-only configure
+# that needs no GL package.
 set(install_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 
 add_test(NAME "install: a consumer project builds and runs against the installed package"
@@ -36,7 +38,7 @@ add_test(NAME "install: the scene library alone configures without any GL packag
     COMMAND ${CMAKE_COMMAND}
         -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${install_work}/scene-only
         -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckSceneLibraryOnly.cmake)
-# The three share nothing on disk, but each builds or packs a whole tree: not beside the GL tests.
+# They share nothing on disk, but each builds or packs a whole tree: not beside the GL tests.
 set_tests_properties(
     "install: a consumer project builds and runs against the installed package"
     "install: cpack makes a Debian package with the programs and shaders"
