@@ -19,18 +19,12 @@ add_test(NAME "install: cpack makes a Debian package with the programs and shade
         -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${install_work}/deb
         -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckDebianPackage.cmake)
 
-# The shared-library build (BUILD_SHARED_LIBS=ON), each in a build folder of its own, kept
-# between runs. The scene library alone is installed, moved and run; the renderer's four
-# libraries are built and inspected only, since installing them means building every program.
-# Both folders lie at the same depth, so the second compiles the scene library from the cache.
-add_test(NAME "install: the shared scene library has its SONAME and runs installed and moved"
+# The shared-library build (BUILD_SHARED_LIBS=ON), in a build folder of its own that is kept
+# between runs: the five libraries' SONAMEs and links, penumbra-info on the shared scene library,
+# installed and moved (CheckSharedLibraries.cmake).
+add_test(NAME "install: the shared libraries have versioned SONAMEs and run installed and moved"
     COMMAND ${CMAKE_COMMAND}
-        -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${install_work}/shared-scene -DRENDERER=OFF
-        -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckSharedLibraries.cmake)
-add_test(NAME "install: the shared renderer libraries link with every symbol and have SONAMEs"
-    COMMAND ${CMAKE_COMMAND}
-        -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${install_work}/shared-all -DRENDERER=ON
+        -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${install_work}/shared
         -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckSharedLibraries.cmake)
 
@@ -42,8 +36,7 @@ add_test(NAME "install: the scene library alone configures without any GL packag
 set_tests_properties(
     "install: a consumer project builds and runs against the installed package"
     "install: cpack makes a Debian package with the programs and shaders"
-    "install: the shared scene library has its SONAME and runs installed and moved"
-    "install: the shared renderer libraries link with every symbol and have SONAMEs"
+    "install: the shared libraries have versioned SONAMEs and run installed and moved"
     PROPERTIES RUN_SERIAL TRUE)
 # Packaging is checked once, in the plain build: under AddressSanitizer these tests exercise
 # CMake, cpack and dpkg rather than our code (the installed programs' code runs under ASan in
@@ -52,7 +45,6 @@ set_tests_properties(
 set_tests_properties(
     "install: a consumer project builds and runs against the installed package"
     "install: cpack makes a Debian package with the programs and shaders"
-    "install: the shared scene library has its SONAME and runs installed and moved"
-    "install: the shared renderer libraries link with every symbol and have SONAMEs"
+    "install: the shared libraries have versioned SONAMEs and run installed and moved"
     "install: the scene library alone configures without any GL package"
     PROPERTIES LABELS no-asan)

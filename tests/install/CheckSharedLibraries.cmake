@@ -1,10 +1,11 @@
-# cmake -DSOURCE_DIR=... -DWORK=... [-DLAUNCHER=ccache] -DRENDERER=ON|OFF -P CheckSharedLibraries.cmake
-# The shared-library build (BUILD_SHARED_LIBS=ON): configured in WORK/build and built only as far
-# as the check needs (the libraries and penumbra-info, at -O0 without debug information: this
-# checks linking, not speed). Each library must be a shared object whose SONAME carries the
-# project's name and version, link with every symbol resolved (--no-undefined), and
-# penumbra-info must load the bundled scene through libpenumbra-scenegraph.so. With
-# RENDERER=OFF the scene-library build is also installed, moved, and run from there.
+# cmake -DSOURCE_DIR=... -DWORK=... [-DLAUNCHER=ccache] -P CheckSharedLibraries.cmake
+# The shared-library build (BUILD_SHARED_LIBS=ON) in WORK/build, built only as far as the check
+# needs: the five libraries and penumbra-info, at -O0 without debug information (this checks
+# linking, not speed). Each library must be a shared object whose SONAME carries the project's
+# name and version, linked with every symbol resolved (--no-undefined), and penumbra-info must
+# load the bundled scene through libpenumbra-scenegraph.so. Installing the renderer would mean
+# building every program, so the same folder is then configured without it (nothing compiles
+# again: the scene library's flags do not change), installed, moved and run from there.
 function(run)
     cmake_parse_arguments(PARSE_ARGV 0 arg "" "EXPECT" "COMMAND")
     execute_process(COMMAND ${arg_COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out
@@ -29,37 +30,30 @@ function(expect_dynamic file)
     endforeach()
 endfunction()
 
-# The build folder is kept between runs (every option is passed again, so an old cache cannot
-# leak in); the compiler cache makes the first build of a fresh machine the only slow one.
+# The build folder is kept between runs, so only the first build of a fresh tree compiles the
+# libraries; every option is passed each time, so no old cache entry leaks in.
 set(build "${WORK}/build")
-set(launcher "")
+set(options -DBUILD_SHARED_LIBS=ON -DPENUMBRA_BUILD_TESTS=OFF -DPENUMBRA_WERROR=ON
+    -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=" "-DCMAKE_CXX_FLAGS=")
 if(LAUNCHER)
-    set(launcher "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}")
+    list(APPEND options "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}")
 endif()
-run(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${build}" -DBUILD_SHARED_LIBS=ON
-    -DPENUMBRA_BUILD_RENDERER=${RENDERER} -DPENUMBRA_BUILD_TESTS=OFF -DPENUMBRA_WERROR=ON
-    -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=" "-DCMAKE_CXX_FLAGS=" ${launcher})
-set(libraries scenegraph)
-set(targets scenegraph penumbra-info)
-if(RENDERER)
-    list(APPEND libraries render-image render-core render-platform render)
-    list(APPEND targets render)
-else()
-    list(APPEND targets penumbra-make-demo-scene) # installed too
-endif()
-run(COMMAND ${CMAKE_COMMAND} --build "${build}" -j 2 --target ${targets})
+run(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${build}" ${options}
+    -DPENUMBRA_BUILD_RENDERER=ON)
+run(COMMAND ${CMAKE_COMMAND} --build "${build}" -j 2 --target render penumbra-info)
 
 file(READ "${SOURCE_DIR}/CMakeLists.txt" top)
 if(NOT top MATCHES "project\\(Penumbra VERSION ([0-9]+)\\.([0-9]+)\\.([0-9]+)")
     message(FATAL_ERROR "no project version in ${SOURCE_DIR}/CMakeLists.txt")
 endif()
 set(version "${CMAKE_MATCH_1}.${CMAKE_MATCH_2}.${CMAKE_MATCH_3}")
-if(CMAKE_MATCH_1 EQUAL 0)
+if(CMAKE_MATCH_1 EQUAL 0) # the ABI may change with each minor version before 1.0
     set(soversion "${CMAKE_MATCH_1}.${CMAKE_MATCH_2}")
 else()
     set(soversion "${CMAKE_MATCH_1}")
 endif()
 
+set(libraries scenegraph render-image render-core render-platform render)
 foreach(library IN LISTS libraries)
     file(GLOB_RECURSE found "${build}/libpenumbra-${library}.so.${version}")
     file(GLOB_RECURSE archives "${build}/libpenumbra-${library}.a")
@@ -74,24 +68,26 @@ expect_dynamic("${info}" "Shared library: [libpenumbra-scenegraph.so.${soversion
 run(COMMAND "${info}" EXPECT "triangles: +3116\n")
 run(COMMAND ldd "${info}" EXPECT "libpenumbra-scenegraph.so.${soversion} => ${build}/")
 
-if(NOT RENDERER)
-    # Installed and moved: the program finds the library beside it through $ORIGIN.
-    set(staged "${WORK}/staged")
-    set(prefix "${WORK}/prefix")
-    file(REMOVE_RECURSE "${staged}" "${prefix}")
-    run(COMMAND ${CMAKE_COMMAND} --install "${build}" --prefix "${staged}")
-    file(RENAME "${staged}" "${prefix}")
-    file(GLOB installed RELATIVE "${prefix}/lib" "${prefix}/lib/lib*")
-    list(SORT installed)
-    set(expected libpenumbra-scenegraph.so libpenumbra-scenegraph.so.${soversion}
-        libpenumbra-scenegraph.so.${version})
-    if(NOT installed STREQUAL expected)
-        message(FATAL_ERROR "${prefix}/lib holds '${installed}', expected '${expected}'")
-    endif()
-    expect_dynamic("${prefix}/bin/penumbra-info" "Library runpath: [$ORIGIN/../lib]")
-    run(COMMAND "${prefix}/bin/penumbra-info" EXPECT "triangles: +3116\n")
-    run(COMMAND ldd "${prefix}/bin/penumbra-info"
-        EXPECT "libpenumbra-scenegraph.so.${soversion} => ${prefix}/bin/../lib/")
+# Installed and moved: the program finds the library beside it through $ORIGIN.
+run(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${build}" ${options}
+    -DPENUMBRA_BUILD_RENDERER=OFF)
+run(COMMAND ${CMAKE_COMMAND} --build "${build}" -j 2
+    --target scenegraph penumbra-info penumbra-make-demo-scene)
+set(staged "${WORK}/staged")
+set(prefix "${WORK}/prefix")
+file(REMOVE_RECURSE "${staged}" "${prefix}")
+run(COMMAND ${CMAKE_COMMAND} --install "${build}" --prefix "${staged}")
+file(RENAME "${staged}" "${prefix}")
+file(GLOB installed RELATIVE "${prefix}/lib" "${prefix}/lib/lib*")
+list(SORT installed)
+set(expected libpenumbra-scenegraph.so libpenumbra-scenegraph.so.${soversion}
+    libpenumbra-scenegraph.so.${version})
+if(NOT installed STREQUAL expected)
+    message(FATAL_ERROR "${prefix}/lib holds '${installed}', expected '${expected}'")
 endif()
-message(STATUS "shared build: ${libraries} have SONAME libpenumbra-*.so.${soversion}; "
-    "penumbra-info runs on libpenumbra-scenegraph.so")
+expect_dynamic("${prefix}/bin/penumbra-info" "Library runpath: [$ORIGIN/../lib]")
+run(COMMAND "${prefix}/bin/penumbra-info" EXPECT "triangles: +3116\n")
+run(COMMAND ldd "${prefix}/bin/penumbra-info"
+    EXPECT "libpenumbra-scenegraph.so.${soversion} => ${prefix}/bin/../lib/")
+message(STATUS "shared build: ${libraries} have SONAME libpenumbra-*.so.${soversion} and link "
+    "with no undefined symbol; penumbra-info runs on libpenumbra-scenegraph.so, installed too")
