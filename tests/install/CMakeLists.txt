@@ -21,7 +21,8 @@ add_test(NAME "install: cpack makes a Debian package with the programs and shade
 
 # The shared-library build (BUILD_SHARED_LIBS=ON), in a build folder of its own that is kept
 # between runs: the five libraries' SONAMEs and links, penumbra-info on the shared scene library,
-# installed and moved (CheckSharedLibraries.cmake).
+# installed and moved (CheckSharedLibraries.cmake). A fresh tree compiles about 80 files for it
+# at -O0; -DRENDERER=OFF would check the scene library alone, for about half of that.
 add_test(NAME "install: the shared libraries have versioned SONAMEs and run installed and moved"
     COMMAND ${CMAKE_COMMAND}
         -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${install_work}/shared

@@ -1,4 +1,4 @@
-# cmake -DSOURCE_DIR=... -DWORK=... [-DLAUNCHER=ccache] -P CheckSharedLibraries.cmake
+# cmake -DSOURCE_DIR=... -DWORK=... [-DLAUNCHER=ccache] [-DRENDERER=OFF] -P CheckSharedLibraries.cmake
 # The shared-library build (BUILD_SHARED_LIBS=ON) in WORK/build, built only as far as the check
 # needs: the five libraries and penumbra-info, at -O0 without debug information (this checks
 # linking, not speed). Each library must be a shared object whose SONAME carries the project's
@@ -6,6 +6,10 @@
 # load the bundled scene through libpenumbra-scenegraph.so. Installing the renderer would mean
 # building every program, so the same folder is then configured without it (nothing compiles
 # again: the scene library's flags do not change), installed, moved and run from there.
+# RENDERER=OFF checks the scene library alone (about half the compiling of a fresh build).
+if(NOT DEFINED RENDERER)
+    set(RENDERER ON)
+endif()
 function(run)
     cmake_parse_arguments(PARSE_ARGV 0 arg "" "EXPECT" "COMMAND")
     execute_process(COMMAND ${arg_COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out
@@ -38,9 +42,18 @@ set(options -DBUILD_SHARED_LIBS=ON -DPENUMBRA_BUILD_TESTS=OFF -DPENUMBRA_WERROR=
 if(LAUNCHER)
     list(APPEND options "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}")
 endif()
+set(libraries scenegraph)
+if(RENDERER)
+    list(APPEND libraries render-image render-core render-platform render)
+    run(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${build}" ${options}
+        -DPENUMBRA_BUILD_RENDERER=ON)
+    run(COMMAND ${CMAKE_COMMAND} --build "${build}" -j 2 --target render penumbra-info)
+endif()
+# Without the renderer, for the install below (and the only build when RENDERER is off).
 run(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${build}" ${options}
-    -DPENUMBRA_BUILD_RENDERER=ON)
-run(COMMAND ${CMAKE_COMMAND} --build "${build}" -j 2 --target render penumbra-info)
+    -DPENUMBRA_BUILD_RENDERER=OFF)
+run(COMMAND ${CMAKE_COMMAND} --build "${build}" -j 2
+    --target scenegraph penumbra-info penumbra-make-demo-scene)
 
 file(READ "${SOURCE_DIR}/CMakeLists.txt" top)
 if(NOT top MATCHES "project\\(Penumbra VERSION ([0-9]+)\\.([0-9]+)\\.([0-9]+)")
@@ -53,7 +66,6 @@ else()
     set(soversion "${CMAKE_MATCH_1}")
 endif()
 
-set(libraries scenegraph render-image render-core render-platform render)
 foreach(library IN LISTS libraries)
     file(GLOB_RECURSE found "${build}/libpenumbra-${library}.so.${version}")
     file(GLOB_RECURSE archives "${build}/libpenumbra-${library}.a")
@@ -69,10 +81,6 @@ run(COMMAND "${info}" EXPECT "triangles: +3116\n")
 run(COMMAND ldd "${info}" EXPECT "libpenumbra-scenegraph.so.${soversion} => ${build}/")
 
 # Installed and moved: the program finds the library beside it through $ORIGIN.
-run(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${build}" ${options}
-    -DPENUMBRA_BUILD_RENDERER=OFF)
-run(COMMAND ${CMAKE_COMMAND} --build "${build}" -j 2
-    --target scenegraph penumbra-info penumbra-make-demo-scene)
 set(staged "${WORK}/staged")
 set(prefix "${WORK}/prefix")
 file(REMOVE_RECURSE "${staged}" "${prefix}")
