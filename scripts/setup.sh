@@ -32,6 +32,9 @@ packages=(
     libembree-dev # the ray-cast shadow reference (render/reference)
     gnuplot-nox # penumbra-bench draws its charts with it
     dpkg-dev # dpkg-shlibdeps: cpack -G DEB lists the package's run-time libraries
+    # penumbra-slurm's test runs a one-node Slurm cluster (tests/slurm, docs/farms.md) and
+    # checks the video it assembles, so ffmpeg (penumbra-render --video) too.
+    munge slurmctld slurmd slurm-client ffmpeg
 )
 # Node.js and npm run the publishing tools (tools/publishing, tests/publishing); Debian's only
 # when no npm is on PATH, so a machine with its own Node.js keeps it.
@@ -90,7 +93,8 @@ if [ "$mode" = test ]; then
         ./build-asan/bin/penumbra-sample-tests --minimal
     fi
     # (10 GL accounting cycles per model instead of 50 keep the instrumented run short.)
-    # Tests labelled no-asan run once, in the plain build above: packaging, and the publishing
+    # Tests labelled no-asan run once, in the plain build above: packaging, the Slurm farm
+    # tests (tests/slurm: a local cluster running penumbra-slurm's jobs), and the publishing
     # suite (label `publishing` too: every sample model and optimizer output drawn on llvmpipe;
     # instrumented it would take far longer, and the loader and renderer code it runs is what
     # the suites above already check under ASan).

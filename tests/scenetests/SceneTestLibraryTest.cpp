@@ -123,6 +123,48 @@ TEST_CASE("image comparison measures RMSE, PSNR, max difference and the share ov
     CHECK(r->failures(strict).size() == 4);
 }
 
+TEST_CASE("image comparison with threshold 0 counts every pixel that differs at all") {
+    const RgbaImage8 reference = flat(8, 4, 100);
+    RgbaImage8 rendered = reference;
+    rendered.pixels[3 * 4 + 2] = 101; // one level in blue
+    rendered.pixels[9 * 4 + 0] = 97;  // three levels in red
+    rendered.pixels[20 * 4 + 3] = 0;  // alpha is not compared
+    std::string error;
+    const auto r = compareImages(rendered, reference, 0.0, error);
+    REQUIRE_MESSAGE(r, error);
+    CHECK(r->pixelsOverThreshold == 2);
+    CHECK(r->maxLevels() == 3);
+    CHECK(r->maxX == 1);
+    CHECK(r->maxY == 1);
+    CHECK(r->meanDifference == doctest::Approx(4.0 / 255.0 / 96.0).epsilon(1e-4));
+}
+
+TEST_CASE("float image comparison measures the values' own differences") {
+    RgbaImageF reference;
+    reference.width = 4;
+    reference.height = 2;
+    reference.pixels.assign(4 * 2 * 4, 1.5f);
+    RgbaImageF rendered = reference;
+    rendered.pixels[5 * 4 + 1] = 4.0f;  // 2.5 over in green: HDR values are not clamped
+    rendered.pixels[6 * 4 + 0] = 1.25f; // 0.25 under in red
+    std::string error;
+    const auto r = compareImages(rendered, reference, 0.0, error);
+    REQUIRE_MESSAGE(r, error);
+    CHECK(r->pixelsOverThreshold == 2);
+    CHECK(r->maxDifference == doctest::Approx(2.5));
+    CHECK(r->maxX == 1);
+    CHECK(r->maxY == 1);
+    CHECK(r->rmse == doctest::Approx(std::sqrt((2.5 * 2.5 + 0.25 * 0.25) / 24.0)));
+    const auto loose = compareImages(rendered, reference, 0.5, error);
+    REQUIRE_MESSAGE(loose, error);
+    CHECK(loose->pixelsOverThreshold == 1);
+    RgbaImageF smaller = reference;
+    smaller.height = 1;
+    smaller.pixels.resize(4 * 4);
+    CHECK_FALSE(compareImages(rendered, smaller, 0.0, error));
+    CHECK(error == "the render is 4x2 but the reference is 4x1");
+}
+
 TEST_CASE("image comparison refuses different sizes") {
     std::string error;
     CHECK_FALSE(compareImages(flat(4, 4, 0), flat(4, 5, 0), 0.1, error));
@@ -203,6 +245,78 @@ TEST_CASE("suite errors name the file, the case and the field") {
     CHECK(error == "/nonexistent/suite.json: cannot open the suite file");
 }
 
+TEST_CASE("renderer tolerances: the first entry the GL renderer string contains wins") {
+    std::string error;
+    const auto suite = parseSceneTestSuite(
+        R"({"defaults": {"scene": "a.gltf", "tolerances": {"pixelThreshold": 0.2},
+                         "rendererTolerances": [
+                             {"renderer": "llvmpipe", "tolerances": {"maxRmse": 0, "maxDifference": 0}},
+                             {"renderer": "LLVM", "tolerances": {"maxRmse": 0.5}}]},
+            "cases": [{"name": "x", "reference": "x.png", "tolerances": {"maxRmse": 0.005}},
+                      {"name": "y", "reference": "y.png",
+                       "rendererTolerances": [{"renderer": "NVIDIA", "tolerances": {"maxRmse": 0.02}}]}]})",
+        "/suites/s.json", error);
+    REQUIRE_MESSAGE(suite, error);
+    const SceneTestCase& x = suite->cases[0];
+    CHECK(x.tolerances.maxRmse == 0.005);
+    const RendererTolerances* llvmpipe = x.tolerancesFor("llvmpipe (LLVM 15.0.6, 256 bits)");
+    REQUIRE(llvmpipe);
+    CHECK(llvmpipe->renderer == "llvmpipe");
+    CHECK(llvmpipe->tolerances.maxRmse == 0.0);
+    CHECK(llvmpipe->tolerances.maxDifference == 0.0);
+    CHECK(llvmpipe->tolerances.pixelThreshold == 0.2);          // the case's, not overridden
+    CHECK(llvmpipe->tolerances.maxOverThreshold == 0.01);       // the default
+    CHECK(x.tolerancesFor("LLVMPIPE")->renderer == "llvmpipe"); // any case
+    CHECK(x.tolerancesFor("AMD Radeon (radeonsi, LLVM 15.0.6)")->renderer == "LLVM");
+    CHECK(x.tolerancesFor("NVIDIA H100 80GB HBM3/PCIe/SSE2") == nullptr);
+    // A case's own list replaces the defaults' one.
+    const SceneTestCase& y = suite->cases[1];
+    CHECK(y.tolerancesFor("llvmpipe (LLVM 15.0.6, 256 bits)") == nullptr);
+    REQUIRE(y.tolerancesFor("NVIDIA H100 80GB HBM3/PCIe/SSE2"));
+    CHECK(y.tolerancesFor("NVIDIA H100 80GB HBM3/PCIe/SSE2")->tolerances.maxRmse == 0.02);
+    CHECK(y.tolerancesFor("NVIDIA H100 80GB HBM3/PCIe/SSE2")->tolerances.pixelThreshold == 0.2);
+}
+
+TEST_CASE("renderer tolerances: errors name the entry and the field") {
+    const std::string scene = R"("scene": "a.gltf", "reference": "r.png")";
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
+                     R"(, "rendererTolerances": {"renderer": "llvmpipe"}}]})") ==
+          "/suites/s.json: case 0 (x): field 'rendererTolerances': expected an array, got "
+          "{\"renderer\":\"llvmpipe\"}");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
+                     R"(, "rendererTolerances": [{"renderer": "llvmpipe"}]}]})") ==
+          "/suites/s.json: case 0 (x): rendererTolerances[0]: needs both 'renderer' and "
+          "'tolerances'");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
+                     R"(, "rendererTolerances": [{"renderer": "", "tolerances": {}}]}]})") ==
+          "/suites/s.json: case 0 (x): rendererTolerances[0]: field 'renderer': expected a "
+          "non-empty string, got \"\"");
+    CHECK(suiteError(R"({"defaults": {"rendererTolerances": [{"renderer": "llvmpipe",
+                     "tolerances": {"maxRmse": 2}}]}, "cases": [{"name": "x", )" +
+                     scene + "}]}") ==
+          "/suites/s.json: defaults: rendererTolerances[0]: tolerances: field 'maxRmse': 2 is "
+          "outside 0..1");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene +
+                     R"(, "rendererTolerances": [{"renderer": "a", "tolerance": {}}]}]})")
+              .find("rendererTolerances[0]: unknown field 'tolerance'") != std::string::npos);
+}
+
+TEST_CASE("renderer tolerances: our suites hold llvmpipe, which made their references, to 0") {
+    std::string error;
+    const auto suite = loadSceneTestSuite(PENUMBRA_ASSET_DIR "/suites/demo_suite.json", error);
+    REQUIRE_MESSAGE(suite, error);
+    for (const SceneTestCase& c : suite->cases) {
+        CAPTURE(c.name);
+        const RendererTolerances* exact = c.tolerancesFor("llvmpipe (LLVM 15.0.6, 256 bits)");
+        REQUIRE(exact);
+        CHECK(exact->tolerances.maxRmse == 0.0);
+        CHECK(exact->tolerances.maxOverThreshold == 0.0);
+        CHECK(exact->tolerances.maxDifference == 0.0);
+        CHECK(c.tolerancesFor("NVIDIA H100 80GB HBM3/PCIe/SSE2") == nullptr);
+        CHECK(c.tolerances.maxRmse > 0.0); // other drivers keep the suite's slack
+    }
+}
+
 TEST_CASE("suite paths resolve against the suite file's folder") {
     std::string error;
     const auto suite = parseSceneTestSuite(
@@ -240,6 +354,54 @@ TEST_CASE("JUnit XML is well-formed and counts passes, failures and errors") {
     const auto file = std::filesystem::temp_directory_path() / "penumbra-junit" / "r.xml";
     REQUIRE(writeJUnitReport(file, "demo", results).empty());
     CHECK(std::filesystem::file_size(file) == junitXml("demo", results).size());
+}
+
+TEST_CASE("JUnit reports read back as written and merge in order, a missing part an error") {
+    const std::vector<SceneTestResult> first{
+        {"plain", "t=0", SceneTestResult::Outcome::Passed, "", "RMSE 0 & <fine>", 0.5},
+        {"odd \"name\"", "t=1.5", SceneTestResult::Outcome::Failed, "RMSE 0.2 > 0.01",
+         "RMSE 0.2; heat map out/odd.diff.png", 0.25}};
+    const std::vector<SceneTestResult> second{
+        {"broken", "t=2", SceneTestResult::Outcome::Error, "ref.png: cannot read", "", 0.125}};
+    const auto folder = std::filesystem::temp_directory_path() / "penumbra-junit-merge";
+    std::filesystem::remove_all(folder);
+    REQUIRE(writeJUnitReport(folder / "task_0.xml", "demo.x", first).empty());
+    REQUIRE(writeJUnitReport(folder / "task_1.xml", "demo.x", second).empty());
+
+    std::string error;
+    const std::optional<JUnitReport> back = readJUnitReport(folder / "task_0.xml", error);
+    REQUIRE_MESSAGE(back, error);
+    CHECK(back->suiteName == "demo.x");
+    REQUIRE(back->results.size() == 2);
+    for (size_t i = 0; i < 2; ++i) {
+        CHECK(back->results[i].caseName == first[i].caseName);
+        CHECK(back->results[i].frameName == first[i].frameName);
+        CHECK(back->results[i].outcome == first[i].outcome);
+        CHECK(back->results[i].message == first[i].message);
+        CHECK(back->results[i].details == first[i].details);
+        CHECK(back->results[i].seconds == first[i].seconds);
+    }
+
+    const JUnitReport merged = mergeJUnitReports(
+        {folder / "task_0.xml", folder / "task_9.xml", folder / "task_1.xml"}, "fallback");
+    CHECK(merged.suiteName == "demo.x");
+    REQUIRE(merged.results.size() == 4);
+    CHECK(merged.results[2].caseName == "task_9");
+    CHECK(merged.results[2].outcome == SceneTestResult::Outcome::Error);
+    CHECK(merged.results[2].message == (folder / "task_9.xml").string() +
+                                           ": cannot read the JUnit report (its part of the run "
+                                           "did not finish)");
+    CHECK(merged.results[3].caseName == "broken");
+    // The merged report is the one a single run of all the cases writes, plus the missing part.
+    std::vector<SceneTestResult> all = first;
+    all.push_back(merged.results[2]);
+    all.push_back(second[0]);
+    CHECK(junitXml(merged.suiteName, merged.results) == junitXml("demo.x", all));
+
+    std::ofstream(folder / "other.xml") << "<testsuites><testsuite>";
+    CHECK_FALSE(readJUnitReport(folder / "other.xml", error));
+    CHECK(error == (folder / "other.xml").string() +
+                       ": not a JUnit report of penumbra-render (no complete <testsuite>)");
 }
 
 TEST_CASE("frame ranges parse A to B, open ends and single frames") {
