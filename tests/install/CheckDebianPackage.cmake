@@ -31,6 +31,7 @@ set(deb "${debs}")
 run(COMMAND dpkg-deb --contents "${deb}")
 set(contents "${output}")
 foreach(path ./usr/bin/penumbra-render ./usr/bin/penumbra-view ./usr/bin/penumbra-info
+        ./usr/bin/penumbra-slurm
         ./usr/share/penumbra/shaders/phong.frag ./usr/share/penumbra/assets/demo/demo.gltf
         ./usr/lib/cmake/Penumbra/PenumbraConfig.cmake ./usr/include/penumbra/scenegraph/Scene.h
         ./usr/lib/pkgconfig/penumbra.pc ./usr/lib/pkgconfig/penumbra-scenegraph.pc
@@ -87,6 +88,10 @@ endif()
 file(GLOB programs "${root}/usr/bin/*")
 set(checked "")
 foreach(program IN LISTS programs)
+    file(READ "${program}" magic LIMIT 4 HEX)
+    if(NOT magic STREQUAL "7f454c46") # a script (penumbra-slurm) loads no library itself
+        continue()
+    endif()
     run(COMMAND readelf --dynamic "${program}")
     string(REGEX MATCHALL "Shared library: \\[[^]\n]+\\]" needed "${output}")
     foreach(entry IN LISTS needed)
