@@ -3,6 +3,7 @@
 add_library(scenegraph
     Animation.cpp
     AnimationImport.cpp
+    AnimationSelection.cpp
     Bounds.cpp
     Camera.cpp
     CameraImport.cpp

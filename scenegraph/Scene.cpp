@@ -152,9 +152,40 @@ void Scene::setPlayingAnimations(std::vector<AnimationId> ids) {
     mPlayingAll = false;
 }
 
+void Scene::playAllAnimations() {
+    mPlaying.clear();
+    mPlayingAll = true;
+}
+
+void Scene::rememberRestPose(size_t node) {
+    if (mHasRestPose.size() < mNodes.size()) { // sized once, on the first animated frame
+        mHasRestPose.resize(mNodes.size(), 0);
+        mRestPoses.resize(mNodes.size());
+    }
+    if (mHasRestPose[node])
+        return;
+    const Node& n = mNodes[node];
+    mRestPoses[node] = {n.trs, n.matrix, n.weights};
+    mHasRestPose[node] = 1;
+}
+
+void Scene::restoreRestPose() {
+    for (size_t i = 0; i < mHasRestPose.size() && i < mNodes.size(); ++i) {
+        if (!mHasRestPose[i])
+            continue;
+        Node& node = mNodes[i];
+        node.trs = mRestPoses[i].trs;
+        node.matrix = mRestPoses[i].matrix;
+        node.weights = mRestPoses[i].weights;
+        mLocalDirty[i] = 1;
+        mHasRestPose[i] = 0;
+    }
+}
+
 void Scene::applyAnimation(const Animation& animation, double time) {
     for (const AnimationChannel& channel : animation.channels) {
         const size_t i = channel.node.index();
+        rememberRestPose(i);
         Node& node = mNodes[i];
         Transform trs = node.trs;
         sampleChannel(animation, channel, time, {&trs, &node.weights});

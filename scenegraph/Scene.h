@@ -27,8 +27,8 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <span>
-
 #include <string>
 #include <vector>
 
@@ -76,10 +76,32 @@ public:
     // A camera cut or teleport: the next update() starts a new history.
     void resetHistory() { mHistoryValid = false; }
 
-    // Which animations update() applies; by default all of them.
+    // Which animations update() applies, in this order (a later one wins a channel both
+    // animate); by default all of them, in file order. A clip that stops playing leaves its
+    // nodes where it last put them; AnimationSelection.h (the names the programs accept)
+    // calls restoreRestPose() first, so that the result does not depend on what played before.
     void setPlayingAnimations(std::vector<AnimationId> ids);
+    void playAllAnimations();
+    // Puts every node an animation has written back to the transform and morph weights it had
+    // before the first animation touched it (as loaded, or as set in code before then).
+    void restoreRestPose();
+    bool playingAllAnimations() const { return mPlayingAll; }
+    // The chosen ids (empty when all play: see playingAllAnimations()).
     const std::vector<AnimationId>& playingAnimations() const { return mPlaying; }
     void applyAnimation(const Animation& animation, double time);
+
+    // Calls f(animation) for each playing animation, in order (all of them by default).
+    template <typename F>
+    void forEachPlayingAnimation(F&& f) const {
+        if (mPlayingAll) {
+            for (const Animation& a : animations)
+                f(a);
+            return;
+        }
+        for (AnimationId id : mPlaying)
+            if (id.index() < animations.size())
+                f(animations[id.index()]);
+    }
 
     // The world matrices the playing animations give at `time`, without changing the scene:
     // animations applied to copies of the local transforms, composed parent first. `out` gets
@@ -136,18 +158,13 @@ public:
     uint64_t identity() const { return mIdentity.value(); }
 
 private:
-    // Calls f(animation) for each playing animation, in order (all of them by default).
-    template <typename F>
-    void forEachPlayingAnimation(F&& f) const {
-        if (mPlayingAll) {
-            for (const Animation& a : animations)
-                f(a);
-            return;
-        }
-        for (AnimationId id : mPlaying)
-            if (id.index() < animations.size())
-                f(animations[id.index()]);
-    }
+    // A node as it was before an animation first wrote it (see setPlayingAnimations()).
+    struct RestPose {
+        Transform trs;
+        std::optional<glm::dmat4> matrix;
+        std::vector<float> weights;
+    };
+    void rememberRestPose(size_t node);
 
     std::vector<Node> mNodes;
     std::vector<glm::dmat4> mWorld;
@@ -162,6 +179,8 @@ private:
     std::vector<NodeId> mActiveOrder;
     std::vector<AnimationId> mPlaying;
     bool mPlayingAll = true;
+    std::vector<uint8_t> mHasRestPose; // 1: mRestPoses[node] holds its pose before animation
+    std::vector<RestPose> mRestPoses;
     bool mHistoryValid = false;
     size_t mActiveScene = 0;
     UniqueSerial mIdentity;

@@ -1,5 +1,6 @@
 #include "SceneSummary.h"
 
+#include "AnimationSelection.h"
 #include "VertexBounds.h"
 
 #include <algorithm>
@@ -91,9 +92,14 @@ std::string describe(const Scene& scene) {
         out << ", at " << vec(glm::dvec3(scene.worldMatrix(id)[3])) << "\n";
     }
     out << "animations:  " << s.animations << " (" << s.animationChannels << " channels)\n";
-    for (const Animation& a : scene.animations)
-        out << "  - " << orUnnamed(a.name) << ": " << a.channels.size() << " channels, "
-            << a.startTime() << " .. " << a.endTime() << " s\n";
+    // Index, name and duration as --animation and its errors name the clips.
+    for (size_t i = 0; i < scene.animations.size(); ++i) {
+        const Animation& a = scene.animations[i];
+        char keys[64];
+        std::snprintf(keys, sizeof keys, "keys %.4g .. %.4g s", a.startTime(), a.endTime());
+        out << "  - " << clipLabel(scene.animations, i) << ", " << a.channels.size()
+            << (a.channels.size() == 1 ? " channel, " : " channels, ") << keys << "\n";
+    }
     // What moves besides nodes (docs/animation.md), only when the file has it.
     size_t morphed = 0, maxTargets = 0, instanced = 0, instances = 0;
     for (const Mesh& mesh : scene.meshes)

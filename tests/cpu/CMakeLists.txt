@@ -2,6 +2,7 @@
 add_executable(penumbra-cpu-tests
     main.cpp
     AnimationTest.cpp
+    AnimationSelectionTest.cpp
     AssetPathTest.cpp
     CameraPathTest.cpp
     CompressedMeshTest.cpp
@@ -63,9 +64,21 @@ add_test(NAME "penumbra-info goes on past a bad file and exits 1"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=data/triangle.gltf\nscene: .*triangles: +1\n.*error: .*two_parents.gltf: node 2 has two parents|error: .*two_parents.gltf: node 2 has two parents.*data/triangle.gltf\nscene: .*triangles: +1\n"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 
+# Each clip's index, name, duration, channels and key range, exactly (the names --animation takes).
+add_test(NAME "penumbra-info lists the animation clips with their names and durations"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-info>;${CMAKE_CURRENT_SOURCE_DIR}/../data/animation/clips.gltf"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=\nanimations:  3 \\(3 channels\\)\n  - 0: Rise, 1 s, 1 channel, keys 0 \\.\\. 1 s\n  - 1: Turn, 2 s, 1 channel, keys 0 \\.\\. 2 s\n  - 2: Sink, 1 s, 1 channel, keys 0\\.5 \\.\\. 1\\.5 s\nbounds: "
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+if(PENUMBRA_SAMPLE_ASSETS)
+    add_test(NAME "penumbra-info lists Fox's three clips"
+        COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-info>;${PENUMBRA_SAMPLE_ASSETS}/Models/Fox/glTF/Fox.gltf"
+                -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=\nanimations:  3 \\(63 channels\\)\n  - 0: Survey, 3\\.417 s, 21 channels, keys 0 \\.\\. 3\\.417 s\n  - 1: Walk, 0\\.7083 s, 21 channels, keys 0 \\.\\. 0\\.7083 s\n  - 2: Run, 1\\.158 s, 21 channels, keys 0 \\.\\. 1\\.158 s\nskins: "
+                -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+endif()
+
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
-foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp GltfConstantsTest.cpp GltfTransformOutputsTest.cpp ImageFormatsTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
+foreach(source IN ITEMS AnimationTest.cpp AnimationSelectionTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp GltfConstantsTest.cpp GltfTransformOutputsTest.cpp ImageFormatsTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
                         CameraPathTest.cpp PhongMappingTest.cpp PrimitiveTopologyTest.cpp MaterialExtensionsTest.cpp QuantizedBoundsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
                         TextureCoordinateSetsTest.cpp TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
