@@ -100,9 +100,12 @@ namespace {
         return "easeIn " + std::to_string(options.easeIn) + " + easeOut " +
                std::to_string(options.easeOut) + " must be >= 0 and fit the duration " +
                std::to_string(duration);
-    if (!(options.znear > 0.0) || !(options.zfar > options.znear))
-        return "znear " + std::to_string(options.znear) + " and zfar " +
-               std::to_string(options.zfar) + " must satisfy 0 < znear < zfar";
+    if (options.znear && !(*options.znear > 0.0))
+        return "znear " + std::to_string(*options.znear) + " must be > 0";
+    if (options.zfar && !(*options.zfar > options.znear.value_or(0.0)))
+        return "zfar " + std::to_string(*options.zfar) +
+               (options.znear ? " must be > znear " + std::to_string(*options.znear)
+                              : std::string(" must be > 0"));
     if (options.ends == PathEnds::Loop) {
         const CameraKeyframe& a = keys.front();
         const CameraKeyframe& b = keys.back();

@@ -53,8 +53,10 @@ struct CameraPathOptions {
     bool constantSpeed = false;
     double easeIn = 0.0;  // seconds of constant acceleration from rest at the start
     double easeOut = 0.0; // seconds of constant deceleration to rest at the end
-    double znear = 0.1;
-    double zfar = 1000.0;
+    // Clip planes; unset, each follows the scene's bounds frame by frame (clipPlanesAround()
+    // in render/core/CameraView.h), as a framing camera's do.
+    std::optional<double> znear;
+    std::optional<double> zfar;
 };
 
 struct CameraPose {

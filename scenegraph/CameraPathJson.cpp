@@ -166,8 +166,10 @@ std::string cameraPathToJson(const CameraPath& path) {
     root["constantSpeed"] = options.constantSpeed;
     root["easeIn"] = options.easeIn;
     root["easeOut"] = options.easeOut;
-    root["znear"] = options.znear;
-    root["zfar"] = options.zfar;
+    if (options.znear)
+        root["znear"] = *options.znear;
+    if (options.zfar)
+        root["zfar"] = *options.zfar;
     json keys = json::array();
     for (const CameraKeyframe& key : path.keyframes()) {
         json entry;

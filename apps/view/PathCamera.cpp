@@ -2,16 +2,9 @@
 
 namespace penumbra {
 
-CameraView pathCameraView(const CameraPath& path, double time, double previousTime) {
-    const CameraPose pose = path.sample(time);
-    CameraView view;
-    view.world = pose.worldMatrix();
-    view.previousWorld = path.sample(previousTime).worldMatrix();
-    view.camera.type = Camera::Type::Perspective;
-    view.camera.yfov = pose.yfov;
-    view.camera.znear = path.options().znear;
-    view.camera.zfar = path.options().zfar;
-    return view;
+CameraView pathCameraView(const CameraPath& path, const Scene& scene, double time,
+                          double previousTime) {
+    return pathView(path, scene, time, previousTime);
 }
 
 } // namespace penumbra

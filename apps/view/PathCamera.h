@@ -8,7 +8,9 @@
 
 namespace penumbra {
 
-// previousTime == time after a cut (no blur).
-CameraView pathCameraView(const CameraPath& path, double time, double previousTime);
+// previousTime == time after a cut (no blur). The path's own planes, else planes around the
+// scene's bounds (pathView() in render/core/CameraView.h), as penumbra-render's.
+CameraView pathCameraView(const CameraPath& path, const Scene& scene, double time,
+                          double previousTime);
 
 } // namespace penumbra

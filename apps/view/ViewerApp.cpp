@@ -310,7 +310,7 @@ void ViewerApp::handleMouse(double seconds) {
         // its pose.
         const double time = mState.clock.time();
         camera.takeOver(mState.cameraChoice == kPathCamera
-                            ? pathCameraView(*mCameraPath, time, time)
+                            ? pathCameraView(*mCameraPath, *mScene, time, time)
                             : CameraView::fromNode(*mScene, mCameraNodes[mState.cameraChoice]),
                         bounds);
         mState.cameraChoice = kViewerCamera;
@@ -402,7 +402,7 @@ void ViewerApp::dropCallback(GLFWwindow* window, int count, const char** paths) 
 
 CameraView ViewerApp::currentView() const {
     if (mState.cameraChoice == kPathCamera && mCameraPath)
-        return pathCameraView(*mCameraPath, mState.clock.time(), mPreviousTime);
+        return pathCameraView(*mCameraPath, *mScene, mState.clock.time(), mPreviousTime);
     if (mState.cameraChoice >= 0 && mState.cameraChoice < int(mCameraNodes.size()))
         return CameraView::fromNode(*mScene, mCameraNodes[size_t(mState.cameraChoice)]);
     return mState.camera.view(mScene->worldBounds());

@@ -47,6 +47,34 @@ CameraView CameraView::framing(const Scene& scene, double aspect, glm::dvec3 dir
     return view;
 }
 
+ClipPlanes clipPlanesAround(const Aabb& bounds, glm::dvec3 eye) {
+    if (bounds.empty())
+        return {};
+    const double radius = std::max(glm::length(bounds.size()) * 0.5, 1e-6);
+    const double distance = glm::length(eye - bounds.center());
+    return {.znear = std::max(distance - radius * 1.5, std::max(distance, radius) * 1e-3),
+            .zfar = distance + radius * 1.5};
+}
+
+CameraView pathView(const CameraPath& path, const Scene& scene, double time, double previousTime) {
+    CameraView view;
+    const CameraPose now = path.sample(time);
+    view.world = now.worldMatrix();
+    view.previousWorld = path.sample(previousTime).worldMatrix();
+    view.camera.type = Camera::Type::Perspective;
+    view.camera.yfov = now.yfov;
+    const CameraPathOptions& options = path.options();
+    ClipPlanes planes;
+    if (!options.znear || !options.zfar)
+        planes = clipPlanesAround(scene.worldBounds(), now.position);
+    // One plane given: the other from the bounds, kept on its side of it.
+    view.camera.znear = options.znear.value_or(
+        options.zfar && planes.znear >= *options.zfar ? *options.zfar * 1e-3 : planes.znear);
+    view.camera.zfar = options.zfar.value_or(
+        options.znear && planes.zfar <= *options.znear ? *options.znear * 2.0 : planes.zfar);
+    return view;
+}
+
 FrameContext makeFrame(const Scene& scene, const CameraView& camera, int width, int height,
                        bool reversedZ) {
     FrameContext frame;

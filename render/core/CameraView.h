@@ -5,6 +5,7 @@
 
 #include "render/core/FrameContext.h"
 #include "scenegraph/Camera.h"
+#include "scenegraph/CameraPath.h"
 #include "scenegraph/Scene.h"
 
 #include <glm/glm.hpp>
@@ -38,6 +39,22 @@ struct CameraView {
         previousCamera.reset();
     }
 };
+
+// Near and far planes that enclose `bounds` seen from `eye`, for any scene size: far = the distance
+// to the bounds' centre + 1.5 radii, near = that distance - 1.5 radii but no closer than 1/1000 of
+// the larger of the distance and the radius (the eye inside the bounds). The viewer camera's rule;
+// a framing camera's planes are the same. Empty bounds: 0.1 and 1000.
+struct ClipPlanes {
+    double znear = 0.1;
+    double zfar = 1000.0;
+};
+ClipPlanes clipPlanesAround(const Aabb& bounds, glm::dvec3 eye);
+
+// A camera path's view at `time`, its previous frame the path at `previousTime` (equal: no
+// motion). The path's znear and zfar where it sets them, else clipPlanesAround() the scene's
+// bounds as they are now (Scene::worldBounds(), which contains every posed vertex), so the frame
+// depends only on its time.
+CameraView pathView(const CameraPath& path, const Scene& scene, double time, double previousTime);
 
 // The frame's camera values as the renderer uses them: the image's aspect wins over the camera's
 // aspectRatio, and the far plane ends at the scene's far side (finite even for an infinite

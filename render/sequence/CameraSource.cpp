@@ -19,19 +19,10 @@ CameraSource CameraSource::framing() {
 }
 
 CameraView CameraSource::viewAt(const Scene& scene, double time, double dt, double aspect) const {
-    if (mPath) {
-        CameraView view;
-        const CameraPose now = mPath->sample(time);
-        view.world = now.worldMatrix();
-        // The previous frame comes from the path too, not from last frame's state, so a frame
-        // does not depend on which frames were rendered before it.
-        view.previousWorld = mPath->sample(time - dt).worldMatrix();
-        view.camera.type = Camera::Type::Perspective;
-        view.camera.yfov = now.yfov;
-        view.camera.znear = mPath->options().znear;
-        view.camera.zfar = mPath->options().zfar;
-        return view;
-    }
+    // The previous frame comes from the path too, not from last frame's state, so a frame does
+    // not depend on which frames were rendered before it.
+    if (mPath)
+        return pathView(*mPath, scene, time, time - dt);
     if (mNode.valid())
         return CameraView::fromNode(scene, mNode);
     return CameraView::framing(scene, aspect);

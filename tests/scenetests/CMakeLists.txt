@@ -12,6 +12,7 @@ target_link_libraries(penumbra-scenetest-tests PRIVATE render_sequence scenegrap
     doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(penumbra-scenetest-tests PRIVATE
     PENUMBRA_ASSET_DIR="${PENUMBRA_ASSET_DIR}"
+    PENUMBRA_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     PENUMBRA_SCENETEST_DATA="${scenetest_data}")
 doctest_discover_tests(penumbra-scenetest-tests TEST_PREFIX "scenetest: ")
 
@@ -23,7 +24,12 @@ target_link_libraries(penumbra-sequence-gl-tests PRIVATE render render_platform 
     scenegraph doctest::doctest)
 target_compile_definitions(penumbra-sequence-gl-tests PRIVATE
     PENUMBRA_ASSET_DIR="${PENUMBRA_ASSET_DIR}"
+    PENUMBRA_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+    PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}"
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
+if(PENUMBRA_SAMPLE_ASSETS)
+    target_compile_definitions(penumbra-sequence-gl-tests PRIVATE PENUMBRA_HAVE_SAMPLE_ASSETS)
+endif()
 doctest_discover_tests(penumbra-sequence-gl-tests TEST_PREFIX "sequence: ")
 
 # --frames A:B through the CLI: the same names and bytes as the full run, for a JSON path and

@@ -8,6 +8,7 @@
 #include "render/sequence/JUnitReport.h"
 #include "render/sequence/SceneTestSuite.h"
 #include "scenegraph/CameraPathJson.h"
+#include "scenegraph/GltfLoader.h"
 
 #include <doctest/doctest.h>
 
@@ -328,4 +329,102 @@ TEST_CASE("shutter motion: the path's and the nodes' matrices at the centred shu
     CHECK(nodeMotion.cameraOpen[3].x == doctest::Approx(2.0 * 1.9375));
     CHECK(nodeMotion.cameraClose[3].x == doctest::Approx(2.0 * 2.0625));
     CHECK(nodeMotion.openWorld.size() == 1);
+}
+
+namespace {
+
+Scene loadSmallBox() {
+    LoadReport report;
+    std::optional<Scene> scene = loadGltf(PENUMBRA_TEST_DATA "/small_scale/box_7mm.gltf", report);
+    REQUIRE_MESSAGE(scene, report.error);
+    scene->update(0.0);
+    return std::move(*scene);
+}
+
+CameraPath smallOrbit(CameraPathOptions options = {}) {
+    std::string error;
+    std::optional<CameraPath> loaded =
+        loadCameraPath(PENUMBRA_TEST_DATA "/small_scale/orbit_7mm.json", error);
+    REQUIRE_MESSAGE(loaded, error);
+    options.orientation = loaded->options().orientation;
+    std::optional<CameraPath> path = CameraPath::create(loaded->keyframes(), options, error);
+    REQUIRE_MESSAGE(path, error);
+    return *path;
+}
+
+} // namespace
+
+TEST_CASE("a camera path without znear and zfar encloses the scene's bounds, at any size") {
+    const Scene scene = loadSmallBox();
+    const CameraPath path = smallOrbit();
+    CHECK_FALSE(path.options().znear);
+    CHECK_FALSE(path.options().zfar);
+    for (double t : {0.0, 0.4, 1.0}) {
+        CAPTURE(t);
+        const CameraView view = CameraSource::fromPath(path).viewAt(scene, t, 1.0 / 30, 1.5);
+        // The box's corners from the file: 7 mm, centre (0.003, 0.003, -0.0015).
+        const glm::dvec3 centre(0.003, 0.003, -0.0015);
+        const double radius = 0.0035 * std::sqrt(3.0);
+        const double distance = glm::length(path.sample(t).position - centre);
+        CHECK(view.camera.znear == doctest::Approx(distance - 1.5 * radius));
+        CHECK(view.camera.zfar == doctest::Approx(distance + 1.5 * radius));
+        // Every corner's depth lies between the planes (the old default znear 0.1 clipped all).
+        const glm::dmat4 toView = view.view();
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::dvec3 p =
+                centre +
+                0.0035 * glm::dvec3(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+            const double depth = -(toView * glm::dvec4(p, 1.0)).z;
+            CHECK(depth > view.camera.znear);
+            CHECK(depth < view.camera.zfar);
+        }
+    }
+    // Inside the bounds the near plane stays 1/1000 of the radius away.
+    Scene inside;
+    REQUIRE(inside.finalize() == "");
+    Aabb box;
+    box.extend(glm::dvec3(-1.0));
+    box.extend(glm::dvec3(1.0));
+    const ClipPlanes planes = clipPlanesAround(box, glm::dvec3(0.0));
+    CHECK(planes.znear == doctest::Approx(std::sqrt(3.0) * 1e-3));
+    CHECK(planes.zfar == doctest::Approx(1.5 * std::sqrt(3.0)));
+    CHECK(clipPlanesAround(Aabb{}, glm::dvec3(0.0)).znear == 0.1); // nothing to enclose
+}
+
+TEST_CASE("a camera path's own znear and zfar are kept exactly") {
+    const Scene scene = loadSmallBox();
+    CameraPathOptions options;
+    options.znear = 0.0123;
+    options.zfar = 4.56;
+    const CameraView both = CameraSource::fromPath(smallOrbit(options)).viewAt(scene, 0.5, 0.1, 1);
+    CHECK(both.camera.znear == 0.0123);
+    CHECK(both.camera.zfar == 4.56);
+    // One plane given: the other from the bounds, on its side of the given one.
+    options.zfar.reset();
+    const CameraView nearOnly =
+        CameraSource::fromPath(smallOrbit(options)).viewAt(scene, 0.5, 0.1, 1);
+    CHECK(nearOnly.camera.znear == 0.0123);
+    const double distance =
+        glm::length(smallOrbit().sample(0.5).position - glm::dvec3(0.003, 0.003, -0.0015));
+    CHECK(nearOnly.camera.zfar == doctest::Approx(distance + 1.5 * 0.0035 * std::sqrt(3.0)));
+    options.znear = 1.0; // beyond the whole scene: far stays beyond near
+    CHECK(CameraSource::fromPath(smallOrbit(options)).viewAt(scene, 0.5, 0.1, 1).camera.zfar ==
+          2.0);
+    // The demo orbit's file sets 0.1 and 100.
+    std::string error;
+    auto demo = loadCameraPath(PENUMBRA_ASSET_DIR "/paths/demo_orbit.json", error);
+    REQUIRE_MESSAGE(demo, error);
+    const CameraView view = CameraSource::fromPath(*demo).viewAt(scene, 1.0, 0.1, 1);
+    CHECK(view.camera.znear == 0.1);
+    CHECK(view.camera.zfar == 100.0);
+    // Saved, a path writes only the planes it sets.
+    const auto file = std::filesystem::temp_directory_path() / "penumbra-path-planes.json";
+    REQUIRE(saveCameraPath(file, smallOrbit()) == "");
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text.find("znear") == std::string::npos);
+    CHECK(text.find("zfar") == std::string::npos);
+    auto reloaded = loadCameraPath(file, error);
+    REQUIRE_MESSAGE(reloaded, error);
+    CHECK_FALSE(reloaded->options().znear);
 }

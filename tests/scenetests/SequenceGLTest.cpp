@@ -5,6 +5,7 @@
 #include "render/platform/EglContext.h"
 #include "render/platform/GlLoader.h"
 #include "render/sequence/FrameSequence.h"
+#include "scenegraph/CameraPath.h"
 #include "scenegraph/CameraPathJson.h"
 #include "scenegraph/GltfLoader.h"
 
@@ -66,9 +67,100 @@ std::vector<RgbaImage8> render(const CameraSource& camera, const std::vector<int
     return images;
 }
 
+// Pixels not of the (black) background.
+size_t coveredPixels(const RgbaImage8& image) {
+    size_t covered = 0;
+    for (size_t i = 0; i < image.pixels.size(); i += 4)
+        covered += (image.pixels[i] | image.pixels[i + 1] | image.pixels[i + 2]) != 0 ? 1 : 0;
+    return covered;
+}
+
+// Two look-at keys 2.5 radii from the centre of the scene's bounds, a quarter turn apart.
+CameraPath pathAround(const Scene& scene, CameraPathOptions options) {
+    const Aabb bounds = scene.worldBounds();
+    const glm::dvec3 c = bounds.center();
+    const double r = 0.5 * glm::length(bounds.size());
+    options.orientation = OrientationBlend::LookAt;
+    std::vector<CameraKeyframe> keys(2);
+    keys[0].time = 0.0;
+    keys[0].position = c + r * glm::dvec3(1.5, 1.0, 1.7);
+    keys[1].time = 1.0;
+    keys[1].position = c + r * glm::dvec3(1.7, 1.0, -1.5);
+    for (CameraKeyframe& key : keys)
+        key.target = c;
+    std::string error;
+    std::optional<CameraPath> path = CameraPath::create(keys, options, error);
+    REQUIRE_MESSAGE(path, error);
+    return *path;
+}
+
+// The frame at t = 0.5 of a path round `scene`: its covered pixels with the planes from the
+// bounds, and with the old fixed default planes 0.1 and 1000.
+std::pair<size_t, size_t> coverageAroundSmallScene(Scene& scene) {
+    scene.update(0.0);
+    Renderer renderer;
+    const GpuSceneHandle upload = renderer.upload(scene);
+    RenderSettings settings = tinySettings();
+    settings.width = 64;
+    settings.height = 48;
+    CameraPathOptions oldDefaults;
+    oldDefaults.znear = 0.1;
+    oldDefaults.zfar = 1000.0;
+    auto coverage = [&](const CameraPathOptions& options) {
+        SequenceRenderer frames(renderer, scene, upload,
+                                CameraSource::fromPath(pathAround(scene, options)), settings, 30.0);
+        return coveredPixels(frames.renderAt(0.5).display);
+    };
+    return {coverage({}), coverage(oldDefaults)};
+}
+
 } // namespace
 
 TEST_SUITE("gl") {
+
+    TEST_CASE("a camera path over a 7 mm model draws it: its planes follow the scene's bounds") {
+        requireContext();
+        LoadReport report;
+        std::optional<Scene> box = loadGltf(PENUMBRA_TEST_DATA "/small_scale/box_7mm.gltf", report);
+        REQUIRE_MESSAGE(box, report.error);
+        const auto [following, fixed] = coverageAroundSmallScene(*box);
+        MESSAGE("box_7mm: " << following << " of 3072 pixels covered, " << fixed
+                            << " with znear 0.1");
+        CHECK(following > 3072 / 10);
+        CHECK(fixed == 0); // the old default near plane lies beyond the whole model
+        // The committed path file (no planes either) renders it too, through the command's path.
+        std::string error;
+        std::optional<CameraPath> file =
+            loadCameraPath(PENUMBRA_TEST_DATA "/small_scale/orbit_7mm.json", error);
+        REQUIRE_MESSAGE(file, error);
+        Renderer renderer;
+        RenderSettings settings = tinySettings();
+        settings.width = 64;
+        settings.height = 48;
+        const RgbaImage8 frame =
+            SequenceRenderer(renderer, *box, CameraSource::fromPath(*file), settings, 30.0)
+                .renderAt(1.0)
+                .display;
+        MESSAGE("orbit_7mm.json at t = 1: " << coveredPixels(frame) << " of 3072 pixels covered");
+        CHECK(coveredPixels(frame) > 3072 / 10);
+    }
+
+#ifdef PENUMBRA_HAVE_SAMPLE_ASSETS
+    TEST_CASE("a camera path over MetalRoughSpheresNoTextures (7 mm) draws it") {
+        requireContext();
+        LoadReport report;
+        std::optional<Scene> spheres =
+            loadGltf(PENUMBRA_SAMPLE_ASSETS "/Models/MetalRoughSpheresNoTextures/glTF/"
+                                            "MetalRoughSpheresNoTextures.gltf",
+                     report);
+        REQUIRE_MESSAGE(spheres, report.error);
+        const auto [following, fixed] = coverageAroundSmallScene(*spheres);
+        MESSAGE("MetalRoughSpheresNoTextures: " << following << " of 3072 pixels covered, " << fixed
+                                                << " with znear 0.1");
+        CHECK(following > 3072 / 10);
+        CHECK(fixed == 0);
+    }
+#endif
 
     TEST_CASE("sequence frames A to B equal the same frames of a full run byte for byte") {
         requireContext();
