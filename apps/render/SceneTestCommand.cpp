@@ -7,6 +7,7 @@
 #include "render/image/ImageIo.h"
 #include "render/sequence/JUnitReport.h"
 #include "render/sequence/SceneTestSuite.h"
+#include "scenegraph/AnimationSelection.h"
 #include "scenegraph/GltfLoader.h"
 
 #include <algorithm>
@@ -233,6 +234,15 @@ void runCase(Renderer& renderer, SceneCache& scenes, const SceneTestCase& c,
         fail("settings: " + lightError);
         return;
     }
+    // Every case sets its clips, "all" by default: the cached scene may come from a case that
+    // chose others.
+    const std::optional<AnimationSelection> clips =
+        parseAnimationSelection(c.animation, scene->animations, error);
+    if (!clips) {
+        fail("animation: " + error);
+        return;
+    }
+    applyAnimationSelection(*scene, *clips);
     std::optional<CameraSource> camera = caseCamera(c, *scene, error);
     if (!camera) {
         fail(error);

@@ -52,14 +52,15 @@ std::optional<CameraSource> pathCameraSource(const std::string& path, NodeId cam
 
 namespace {
 
-// The end of the animations that move the camera node (or any of its ancestors' channels would
-// too, but glTF files animate the camera node itself almost always); 0 when none.
+// The end of the playing animations that move the camera node (or any of its ancestors'
+// channels would too, but glTF files animate the camera node itself almost always); 0 when none.
 double cameraAnimationEnd(const Scene& scene, NodeId cameraNode) {
     double end = 0.0;
-    for (const Animation& animation : scene.animations)
+    scene.forEachPlayingAnimation([&](const Animation& animation) {
         for (const AnimationChannel& channel : animation.channels)
             if (channel.node == cameraNode)
                 end = std::max(end, animation.endTime());
+    });
     return end;
 }
 

@@ -27,6 +27,7 @@
 #include "render/platform/GlLoader.h"
 #include "render/sequence/CameraSource.h"
 
+#include "scenegraph/AnimationSelection.h"
 #include "scenegraph/DataFolders.h"
 #include "scenegraph/GltfLoader.h"
 
@@ -71,6 +72,7 @@ struct RenderCommand {
     std::string output = "penumbra.png";
     int cameraIndex = 0;
     double time = 0.0, fps = 30.0;
+    std::string animation = "all"; // which clips play (scenegraph/AnimationSelection.h)
     bool stats = false, still = false, settingsMarkdown = false;
     int repeat = 1;
     int device = 0;
@@ -93,6 +95,11 @@ void addOptions(CLI::App& app, RenderCommand& c) {
                    "scene without cameras: frame the scene bounds")
         ->capture_default_str();
     app.add_option("--time", c.time, "scene time in seconds (animations)")->capture_default_str();
+    app.add_option("--animation", c.animation,
+                   "which animation clips play: all, none, or clip indices and names separated "
+                   "by commas (0,Walk), later ones winning a channel both animate; "
+                   "penumbra-info lists the clips")
+        ->capture_default_str();
     app.add_option("--fps", c.fps,
                    "frame rate: the previous frame for motion blur is at "
                    "time - 1/fps")
@@ -131,6 +138,9 @@ std::string usageError(const CLI::App& app, const RenderCommand& c) {
     if (std::string error = modeConflict(app, c.still, c.sequence, c.sceneTests, c.reference);
         !error.empty())
         return error;
+    if (!c.sceneTests.suite.empty() && app.count("--animation") > 0)
+        return "--animation is not used with --suite: each case names its clips in its "
+               "'animation' field (docs/scene-tests.md)";
     if (c.sequence.path.empty() && (!c.sequence.frames.empty() || !c.sequence.video.empty()))
         return "--frames and --video go with --path";
     if (c.sceneTests.update && c.sceneTests.compare.empty() && c.sceneTests.suite.empty())
@@ -320,6 +330,16 @@ int main(int argc, char** argv) {
     if (!scene)
         return 1;
     std::string error;
+    // The scene decides which clips exist; a suite's cases choose their own.
+    if (command.sceneTests.suite.empty()) {
+        const std::optional<AnimationSelection> clips =
+            parseAnimationSelection(command.animation, scene->animations, error);
+        if (!clips) {
+            std::cerr << "error: --animation " << command.animation << ": " << error << "\n";
+            return kUsageErrorExitCode;
+        }
+        applyAnimationSelection(*scene, *clips);
+    }
     auto context =
         EglContext::tryCreate({.deviceIndex = command.device, .debug = command.glDebug}, error);
     if (!context || !(error = loadGlFunctions()).empty()) {

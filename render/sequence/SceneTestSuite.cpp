@@ -169,6 +169,16 @@ void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem
             c.times.clear();
             for (const json& t : value)
                 c.times.push_back(asNumber(t, "times", where));
+        } else if (key == "animation") {
+            // The clips are checked against the case's scene when it runs (as lightShadowSize).
+            if (value.is_number_integer() && value.get<long long>() >= 0)
+                c.animation = std::to_string(value.get<long long>());
+            else if (value.is_string() && !value.get<std::string>().empty())
+                c.animation = value.get<std::string>();
+            else
+                fail(where, "field 'animation': expected \"all\", \"none\", a clip index or "
+                            "names and indices separated by commas (\"0,Walk\"), got " +
+                                shown(value));
         } else if (key == "fps") {
             c.fps = asNumber(value, key, where);
             if (!(c.fps > 0.0))

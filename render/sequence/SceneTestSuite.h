@@ -24,6 +24,7 @@ struct SceneTestCase {
     int camera = 0;                   // camera node index in scene order; -1: frame the bounds
     std::filesystem::path cameraPath; // a camera path file; empty: `camera`
     std::vector<double> times{0.0};   // seconds; each is one comparison
+    std::string animation = "all";    // which clips play (scenegraph/AnimationSelection.h)
     double fps = 30.0;                // the previous frame for motion blur is 1/fps earlier
     RenderSettings settings;
     std::filesystem::path reference; // one time: this file; several: name_<index>.ext

@@ -3,6 +3,7 @@
 // counts, triangles, bounds, animations, cameras and lights are compared with facts computed
 // here independently, straight from the file's JSON.
 
+#include "scenegraph/AnimationSelection.h"
 #include "scenegraph/GltfLoader.h"
 
 #include <doctest/doctest.h>
@@ -487,4 +488,49 @@ TEST_CASE("Box/glTF-Draco decodes to the triangles of Box/glTF, within its quant
         matched += found;
     }
     CHECK(matched == b.indices.size() / 3);
+}
+
+TEST_CASE("Fox: --animation's selection plays Survey, Walk or Run alone, later ones winning") {
+    auto scene = load(sampleRoot() / "Models/Fox/glTF/Fox.gltf");
+    REQUIRE(scene);
+    REQUIRE(scene->animations.size() == 3);
+    const double t = 0.3;
+    // How far the nodes' transforms are from what clip `winner`'s channels give at t.
+    auto distanceTo = [&](size_t winner) {
+        double worst = 0.0;
+        const Animation& a = scene->animations[winner];
+        for (const AnimationChannel& ch : a.channels) {
+            const Transform& trs = scene->node(ch.node).trs;
+            const AnimationSampler& s = a.samplers[ch.sampler];
+            if (ch.path == AnimationPath::Rotation)
+                worst =
+                    std::max(worst, 1.0 - std::abs(glm::dot(trs.rotation, s.sampleRotation(t))));
+            else if (ch.path == AnimationPath::Translation)
+                worst = std::max(worst, glm::length(trs.translation - s.sampleVec3(t)));
+        }
+        return worst;
+    };
+    auto pose = [&](const char* spec) {
+        std::string error;
+        const auto selection = parseAnimationSelection(spec, scene->animations, error);
+        INFO(spec, ": ", error);
+        REQUIRE(selection);
+        applyAnimationSelection(*scene, *selection);
+        scene->update(t);
+    };
+    const char* names[] = {"Survey", "Walk", "Run"};
+    for (size_t clip = 0; clip < 3; ++clip) {
+        CAPTURE(names[clip]);
+        CHECK(scene->animations[clip].name == names[clip]);
+        pose(names[clip]);
+        CHECK(distanceTo(clip) < 1e-12);
+        CHECK(distanceTo((clip + 1) % 3) >
+              1e-4); // the others' poses differ, so this means something
+    }
+    pose("Walk,Run");
+    CHECK(distanceTo(2) < 1e-12);
+    pose("Run,1");
+    CHECK(distanceTo(1) < 1e-12);
+    pose("all"); // file order: Run is last
+    CHECK(distanceTo(2) < 1e-12);
 }

@@ -53,6 +53,40 @@ add_test(NAME "penumbra-render path says clearly when ffmpeg is missing"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=ffmpeg is not on PATH, so no video was made"
             "-DEXPECT_FILES=${out}/video/f_00.png" -DCLEAN=${out}/video -P ${run_scene_test})
 
+# --animation (docs/animation.md): an unknown clip is a usage error listing the clips; the
+# suite's "animation" field renders what the command line renders (the references of
+# data/clips_suite.json are `penumbra-render --animation ... --compare REF --update` frames), and
+# a frame with other clips differs from the reference.
+set(clips_scene "${PROJECT_SOURCE_DIR}/tests/data/animation/clips.gltf")
+set(clips_frame --camera;-1;--time;1;--width;64;--height;48;--shadow-size;256)
+add_test(NAME "penumbra-render animation refuses an unknown clip and lists the clips"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;${clips_scene};--animation;Rise,Jump;-o;${out}/never.png"
+            -DEXPECT_EXIT=2
+            "-DEXPECT_OUTPUT=^error: --animation Rise,Jump: no animation named 'Jump' \\(the scene's animations: 0: Rise, 1 s; 1: Turn, 2 s; 2: Sink, 1 s; or all, none\\)\n$"
+            -P ${run_scene_test})
+add_test(NAME "penumbra-render animation is refused with a suite"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--suite;${scenetest_data}/clips_suite.json;--animation;0"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --animation is not used with --suite"
+            -P ${run_scene_test})
+add_test(NAME "penumbra-render animation Turn matches the suite's reference"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;${clips_scene};${clips_frame};--animation;1;--max-rmse;0;--compare;${scenetest_data}/clips_suite/turn.png;-o;${out}/clips-turn/render.png"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=PASS .*RMSE 0.00000" -DCLEAN=${out}/clips-turn
+            -P ${run_scene_test})
+add_test(NAME "penumbra-render all animations differ from the Turn reference"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;${clips_scene};${clips_frame};--compare;${scenetest_data}/clips_suite/turn.png;-o;${out}/clips-all/render.png"
+            -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=FAIL .*fail: RMSE" -DCLEAN=${out}/clips-all
+            -P ${run_scene_test})
+add_test(NAME "penumbra-render suite plays each case's clips"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--suite;${scenetest_data}/clips_suite.json;--output-dir;${out}/clips-suite"
+            -DEXPECT_EXIT=2
+            "-DEXPECT_OUTPUT=PASS  turn t=1: RMSE 0.00000.*PASS  sink-rise t=1: RMSE 0.00000.*PASS  all t=1: RMSE 0.00000.*ERROR unknown t=1: animation: no animation named 'Jump' \\(the scene's animations: 0: Rise, 1 s; 1: Turn, 2 s; 2: Sink, 1 s; or all, none\\).*suite clips: 3 passed, 0 failed, 1 errors"
+            -DCLEAN=${out}/clips-suite -P ${run_scene_test})
+
 # --compare: a passing frame, a failing one (heat map written, exit 1), a corrupt reference.
 set(reference0 "${PENUMBRA_ASSET_DIR}/suites/demo_suite/file-camera_0.png")
 add_test(NAME "penumbra-render compare passes against its own reference"

@@ -331,6 +331,32 @@ TEST_CASE("shutter motion: the path's and the nodes' matrices at the centred shu
     CHECK(nodeMotion.openWorld.size() == 1);
 }
 
+TEST_CASE("a suite case's animation field: clip names and indices as --animation") {
+    std::string error;
+    const auto suite = parseSceneTestSuite(
+        R"({"defaults": {"scene": "a.gltf", "animation": "Walk"},
+            "cases": [{"name": "walk", "reference": "w.png"},
+                      {"name": "second", "animation": 1, "reference": "s.png"},
+                      {"name": "two", "animation": "0,Run", "reference": "t.png"},
+                      {"name": "plain", "animation": "all", "reference": "p.png"}]})",
+        "/suites/s.json", error);
+    REQUIRE_MESSAGE(suite, error);
+    CHECK(suite->cases[0].animation == "Walk"); // from the defaults
+    CHECK(suite->cases[1].animation == "1");
+    CHECK(suite->cases[2].animation == "0,Run");
+    CHECK(suite->cases[3].animation == "all");
+    const std::string scene = R"("scene": "a.gltf", "reference": "r.png")";
+    const std::string expected = "/suites/s.json: case 0 (x): field 'animation': expected \"all\", "
+                                 "\"none\", a clip index or names and indices separated by commas "
+                                 "(\"0,Walk\"), got ";
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene + R"(, "animation": -1}]})") ==
+          expected + "-1");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene + R"(, "animation": ["Walk"]}]})") ==
+          expected + "[\"Walk\"]");
+    CHECK(suiteError(R"({"cases": [{"name": "x", )" + scene + R"(, "animation": ""}]})") ==
+          expected + "\"\"");
+}
+
 namespace {
 
 Scene loadSmallBox() {
