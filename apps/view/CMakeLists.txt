@@ -41,6 +41,7 @@ add_executable(penumbra-view
     main.cpp
     AnimationClock.cpp
     CameraController.cpp
+    ClipMenu.cpp
     ControlPanel.cpp
     FramePresenter.cpp
     ImGuiLayer.cpp

@@ -134,6 +134,16 @@ void animationSection(ViewerState& state, PanelActions& actions) {
     if (!ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen))
         return;
     AnimationClock& clock = state.clock;
+    const std::string preview = clipMenuPreview(state.animation, state.clips);
+    if (ImGui::BeginCombo("clips", preview.c_str())) {
+        for (const ClipMenuEntry& entry : state.clips)
+            if (ImGui::Selectable(entry.label.c_str(), entry.selection == state.animation) &&
+                entry.selection != state.animation) {
+                state.animation = entry.selection;
+                actions.animationChanged = true;
+            }
+        ImGui::EndCombo();
+    }
     if (ImGui::Button(clock.playing() ? "Pause (Space)" : "Play (Space)"))
         clock.setPlaying(!clock.playing());
     ImGui::SameLine();

@@ -11,10 +11,11 @@
 namespace penumbra {
 
 struct PanelActions {
-    bool frame = false;      // frame the scene bounds with the viewer camera
-    bool reset = false;      // back to the start-up camera and time
-    bool cut = false;        // camera or time jumped: start a new motion history
-    bool screenshot = false; // write one of state.screenshotKind
+    bool frame = false;            // frame the scene bounds with the viewer camera
+    bool reset = false;            // back to the start-up camera and time
+    bool cut = false;              // camera or time jumped: start a new motion history
+    bool animationChanged = false; // state.animation is another set of clips
+    bool screenshot = false;       // write one of state.screenshotKind
     bool vsyncChanged = false;
     bool reloadShaders = false; // rebuild the renderer (re-reads every shader file)
     bool addKeyframe = false;   // record the current view

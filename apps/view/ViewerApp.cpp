@@ -133,6 +133,9 @@ bool ViewerApp::adoptScene(Scene scene, const std::string& path) {
         mState.cameraNames.push_back(std::to_string(i) + ": " +
                                      (name.empty() ? std::string("camera") : name));
     }
+    // A new file plays all its clips; --animation chose the start-up scene's (startUp()).
+    mState.animation = AnimationSelection{};
+    mState.clips = clipMenuEntries(mScene->animations);
     mScene->update(mState.clock.time());
     mState.summary = summarize(*mScene);
     updateDuration();
@@ -179,8 +182,8 @@ void ViewerApp::loadDropped(const std::string& file) {
 }
 
 void ViewerApp::updateDuration() {
-    // One clock for the file's animations and the camera path: both loop together.
-    double duration = mState.summary.animationDuration;
+    // One clock for the playing clips and the camera path: both loop together.
+    double duration = mScene ? playingAnimationsEnd(*mScene) : 0.0;
     if (mCameraPath)
         duration = std::max(duration, mCameraPath->endTime());
     mState.clock.setDuration(duration);
@@ -223,6 +226,8 @@ void ViewerApp::applyLightSwitches() {
 void ViewerApp::handleActions(const PanelActions& actions) {
     if (actions.cut)
         mCut = true;
+    if (actions.animationChanged)
+        playClips(mState.animation);
     if (actions.frame)
         frameScene();
     if (actions.reset) {
@@ -479,7 +484,31 @@ std::string ViewerApp::saveScreenshot(ScreenshotKind kind, const std::string& pa
     return writeImage(path, mRenderer->readDisplay(), exr ? mRenderer->readHdr() : RgbaImageF{});
 }
 
+void ViewerApp::playClips(const AnimationSelection& clips) {
+    mState.animation = clips;
+    applyAnimationSelection(*mScene, clips);
+    updateDuration();
+    mCut = true; // the pose jumps
+}
+
 int ViewerApp::applyStartupOptions(bool batch) {
+    if (mOptions.animation != "all") {
+        std::string error;
+        if (const std::optional<AnimationSelection> clips =
+                parseAnimationSelection(mOptions.animation, mScene->animations, error)) {
+            playClips(*clips);
+            // adoptScene() framed the pose of all clips: frame the chosen clips' pose instead,
+            // as penumbra-render --camera -1 does.
+            mScene->update(mState.clock.time());
+            mState.summary = summarize(*mScene);
+            resetView();
+        } else {
+            std::cerr << "error: --animation " << mOptions.animation << ": " << error << "\n";
+            if (batch)
+                return kUsageErrorExitCode;
+            mState.report(true, "--animation " + mOptions.animation + ": " + error);
+        }
+    }
     if (!mStartupLightSizes.empty()) {
         RenderSettings requested = mState.settings;
         requested.shadows.mapSizePerLight = mStartupLightSizes;

@@ -61,7 +61,8 @@ private:
     bool adoptScene(Scene scene, const std::string& path);
     // Loads `path` and waits for it (start-up in batch mode); pollLoad()'s result.
     bool loadSceneNow(const std::string& path);
-    // The command line's per-light shadow sizes and --camera, checked on the start-up scene:
+    // The command line's --animation, per-light shadow sizes and --camera, checked on the
+    // start-up scene:
     // returns the exit code for batch mode (0: fine).
     int applyStartupOptions(bool batch);
     // Loads a JSON camera path and switches to it; on failure reports why and keeps the old.
@@ -69,7 +70,9 @@ private:
     void useCameraPath(CameraPath path, std::string name);
     void addKeyframe();
     void loadDropped(const std::string& file); // .json: camera path, else a scene
-    void updateDuration();
+    void updateDuration(); // the clock loops over the playing clips and the camera path
+    // Plays these clips from now on: the clock's loop follows them, and the pose jump is a cut.
+    void playClips(const AnimationSelection& clips);
     void resetView();  // the start-up camera choice and framing, the start-up time
     void frameScene(); // the viewer camera, framed on the bounds
     void applyLightSwitches();

@@ -17,6 +17,7 @@ struct ViewerOptions {
     bool showPanel = true;
     int camera = 0;    // file camera node index; -1 (or no cameras): the orbit camera
     double time = 0.0; // scene time of the first frame (interactive) or the last (--frames)
+    std::string animation = "all"; // the start-up scene's clips (scenegraph/AnimationSelection.h)
     bool paused = false;
 
     // Batch mode (the test's): render `frames` frames at a fixed step of 1/fps ending at `time`,

@@ -4,6 +4,7 @@
 
 #include "AnimationClock.h"
 #include "CameraController.h"
+#include "ClipMenu.h"
 
 #include "render/Renderer.h"
 #include "render/core/RenderSettings.h"
@@ -38,6 +39,8 @@ struct ViewerState {
     AnimationClock clock;
     CameraController camera;
     int cameraChoice = kViewerCamera; // or kPathCamera, or an index into the file's cameras
+    AnimationSelection animation;     // which clips play
+    std::vector<ClipMenuEntry> clips; // the Animation section's menu for the scene's clips
     std::vector<LightSwitch> lights;
     bool vsync = true;
     bool showPanel = true;

@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
     app.add_option("--time", options.time,
                    "scene time in seconds at start (with --frames: of the last frame)")
         ->capture_default_str();
+    app.add_option("--animation", options.animation,
+                   "which animation clips of the start-up scene play: all, none, or clip "
+                   "indices and names separated by commas (0,Walk); the panel changes it")
+        ->capture_default_str();
     app.add_flag("--paused", options.paused, "start with the animation paused");
     app.add_flag("--no-vsync", noVsync, "swap without waiting for the display");
     app.add_flag("--no-panel", noPanel, "start with the control panel hidden (H toggles it)");

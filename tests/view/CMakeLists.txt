@@ -12,6 +12,7 @@ add_executable(penumbra-view-parts-tests
     SceneLoadJobTest.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/AnimationClock.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/CameraController.cpp
+    ${PROJECT_SOURCE_DIR}/apps/view/ClipMenu.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/PathRecorder.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/SceneLoadJob.cpp
     ${PROJECT_SOURCE_DIR}/apps/view/SettingsPanelModel.cpp
@@ -25,6 +26,7 @@ target_link_libraries(penumbra-view-parts-tests PRIVATE render_core scenegraph d
     "${PENUMBRA_IMGUI_LIBRARY}" "${PENUMBRA_STB_LIBRARY}")
 target_compile_definitions(penumbra-view-parts-tests PRIVATE
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}"
+    PENUMBRA_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}")
 if(PENUMBRA_SAMPLE_ASSETS)
     target_compile_definitions(penumbra-view-parts-tests PRIVATE PENUMBRA_HAVE_SAMPLE_ASSETS)
@@ -78,8 +80,21 @@ add_test(NAME view_refuses_light_shadow_size_for_missing_light
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${PENUMBRA_XVFB_RUN};-a;-f;${CMAKE_CURRENT_BINARY_DIR}/light9-Xauthority;-s;-screen 0 640x480x24;$<TARGET_FILE:penumbra-view>;--width;64;--height;64;--light-shadow-size;9=512;--frames;1;--screenshot;${CMAKE_CURRENT_BINARY_DIR}/light9.png"
             -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --light-shadow-size: shadows.mapSizePerLight: light 9 but the scene has 2 lights \\(0..1\\)"
             -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
+# --animation: the viewer plays the chosen clip as penumbra-render does (with all clips the
+# frame differs: the node Left has sunk, so the framing differs too); an unknown clip is refused
+# once the scene is loaded, listing the clips (exit 2).
+add_test(NAME view_plays_chosen_clip
+    COMMAND ${CMAKE_COMMAND} ${view_test_common} -DMODE=png -DCAMERA=-1 -DTIME=1
+            -DSCENE=${PROJECT_SOURCE_DIR}/tests/data/animation/clips.gltf
+            "-DEXTRA_ARGS=--animation;Turn" -DWINDOW=OFF
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/clip -P ${view_test_script})
+add_test(NAME view_refuses_unknown_clip
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${PENUMBRA_XVFB_RUN};-a;-f;${CMAKE_CURRENT_BINARY_DIR}/clip-Xauthority;-s;-screen 0 640x480x24;$<TARGET_FILE:penumbra-view>;${PROJECT_SOURCE_DIR}/tests/data/animation/clips.gltf;--width;64;--height;64;--animation;Walk;--frames;1;--screenshot;${CMAKE_CURRENT_BINARY_DIR}/clip-never.png"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --animation Walk: no animation named 'Walk' \\(the scene's animations: 0: Rise, 1 s; 1: Turn, 2 s; 2: Sink, 1 s; or all, none\\)"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
 # One Xvfb at a time: two `xvfb-run -a` starting together can pick the same display number.
-set_tests_properties(view_matches_headless_file_camera view_matches_headless_framing
+set_tests_properties(view_plays_chosen_clip view_refuses_unknown_clip
+    view_matches_headless_file_camera view_matches_headless_framing
     view_refuses_light_shadow_size_for_missing_light
     view_exr_screenshot_matches_headless view_reports_bad_file view_reports_shader_error
     view_keys_mouse_resize PROPERTIES TIMEOUT 300 RESOURCE_LOCK penumbra_xvfb)

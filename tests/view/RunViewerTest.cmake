@@ -6,6 +6,9 @@
 # MODE exr:      the EXR screenshot (linear HDR) equals the headless EXR.
 # MODE bad-file: a missing scene gives exit code 1 and a message naming the file.
 # MODE shader-error: a broken shader is reported (stderr, window), no crash, exit code 1.
+# EXTRA_ARGS (optional, a ;-list) go to both programs (e.g. --animation;Turn); WINDOW=OFF skips
+# the window screenshot and its checks (for scenes whose background the panel does not change
+# enough).
 #
 # Tolerance (8-bit levels per channel). Xvfb's GLX is always Mesa's software rasteriser; when
 # penumbra-render's EGL context is llvmpipe too, both run the same driver code on the same
@@ -84,14 +87,17 @@ endif()
 
 set(extension ${MODE})
 set(viewer_args "${SCENE}" --width ${WIDTH} --height ${HEIGHT} --camera ${CAMERA}
-    --time ${TIME} --frames ${frames} --screenshot "${WORK}/view.${extension}")
-if(MODE STREQUAL "png")
+    --time ${TIME} --frames ${frames} --screenshot "${WORK}/view.${extension}" ${EXTRA_ARGS})
+if(NOT DEFINED WINDOW)
+    set(WINDOW ON)
+endif()
+if(MODE STREQUAL "png" AND WINDOW)
     list(APPEND viewer_args --window-screenshot "${WORK}/window.png")
 endif()
 run_checked("penumbra-view under Xvfb" ${xvfb} "${VIEWER}" ${viewer_args})
 # penumbra-render's default --fps 30 is the viewer's: its previous frame is 1/30 s earlier.
 execute_process(COMMAND "${RENDER}" "${SCENE}" --width ${WIDTH} --height ${HEIGHT}
-    --camera ${CAMERA} --time ${TIME} --stats -o "${WORK}/headless.${extension}"
+    --camera ${CAMERA} --time ${TIME} --stats -o "${WORK}/headless.${extension}" ${EXTRA_ARGS}
     RESULT_VARIABLE result OUTPUT_VARIABLE render_out ERROR_VARIABLE render_err TIMEOUT 240)
 message(STATUS "penumbra-render: exit ${result}\n${render_out}${render_err}")
 if(NOT result EQUAL 0)
@@ -115,6 +121,9 @@ endif()
 
 run_checked("screenshot vs headless" "${COMPARE}" "${WORK}/view.png" "${WORK}/headless.png"
     --max ${max_levels} --mean ${mean_levels})
+if(NOT WINDOW)
+    return()
+endif()
 math(EXPR right_of_panel "${PANEL_WIDTH} + 6")
 run_checked("window right of the panel vs headless" "${COMPARE}" "${WORK}/window.png"
     "${WORK}/headless.png" --max ${max_levels} --mean ${mean_levels}

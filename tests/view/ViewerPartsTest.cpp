@@ -3,11 +3,13 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "AnimationClock.h"
 #include "CameraController.h"
+#include "ClipMenu.h"
 #include "PathRecorder.h"
 #include "SettingsPanelModel.h"
 
 #include "render/core/CameraView.h"
 #include "scenegraph/CameraPathJson.h"
+#include "scenegraph/GltfLoader.h"
 #include "scenegraph/VertexBounds.h"
 
 #include <doctest/doctest.h>
@@ -208,4 +210,29 @@ TEST_CASE("panel edits write the settings, inside the schema's range") {
     setPanelNumber(*control("shadows.poissonRadius"), s, 0.1);
     CHECK(s.shadows.poissonRadius == 0.5f);
     CHECK(s.validate() == "");
+}
+
+TEST_CASE("the clip menu: all, none and each clip, with the selection each stands for") {
+    LoadReport report;
+    const std::optional<Scene> scene = loadGltf(PENUMBRA_TEST_DATA "/animation/clips.gltf", report);
+    REQUIRE_MESSAGE(scene, report.error);
+    const std::vector<ClipMenuEntry> entries = clipMenuEntries(scene->animations);
+    REQUIRE(entries.size() == 5);
+    const char* labels[] = {"all clips", "none (rest pose)", "0: Rise, 1 s", "1: Turn, 2 s",
+                            "2: Sink, 1 s"};
+    for (size_t i = 0; i < entries.size(); ++i)
+        CHECK(entries[i].label == labels[i]);
+    CHECK(entries[0].selection == AnimationSelection{});
+    CHECK(entries[1].selection == AnimationSelection{false, {}});
+    CHECK(entries[3].selection == AnimationSelection{false, {AnimationId{1u}}});
+    // Each entry is what --animation says for the same choice.
+    std::string error;
+    CHECK(entries[3].selection == *parseAnimationSelection("Turn", scene->animations, error));
+    CHECK(entries[1].selection == *parseAnimationSelection("none", scene->animations, error));
+    CHECK(clipMenuPreview(AnimationSelection{}, entries) == "all clips");
+    CHECK(clipMenuPreview(entries[4].selection, entries) == "2: Sink, 1 s");
+    // Several clips from the command line have no entry of their own.
+    CHECK(clipMenuPreview(*parseAnimationSelection("Sink,0", scene->animations, error), entries) ==
+          "clips 2, 0");
+    CHECK(clipMenuEntries({}).size() == 2);
 }
