@@ -62,8 +62,7 @@ private:
     // Loads `path` and waits for it (start-up in batch mode); pollLoad()'s result.
     bool loadSceneNow(const std::string& path);
     // The command line's --animation, per-light shadow sizes and --camera, checked on the
-    // start-up scene:
-    // returns the exit code for batch mode (0: fine).
+    // start-up scene: returns the exit code for batch mode (0: fine).
     int applyStartupOptions(bool batch);
     // Loads a JSON camera path and switches to it; on failure reports why and keeps the old.
     bool loadCameraPath(const std::string& file);

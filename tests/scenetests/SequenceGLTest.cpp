@@ -101,7 +101,7 @@ CameraPath pathAround(const Scene& scene, CameraPathOptions options) {
 std::pair<size_t, size_t> coverageAroundSmallScene(Scene& scene) {
     scene.update(0.0);
     Renderer renderer;
-    const GpuSceneHandle upload = renderer.upload(scene);
+    GpuSceneHandle upload = renderer.upload(scene);
     RenderSettings settings = tinySettings();
     settings.width = 64;
     settings.height = 48;
