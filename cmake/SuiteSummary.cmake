@@ -41,7 +41,8 @@ else()
                 "sample references (ReferenceImagesGLTest), the steady-state and "
                 "resource-accounting sample models, the viewer's DamagedHelmet load; the animation "
                 "scene-test suite; the publishing suite; the benchmark's lamp and stress scenes and "
-                "the motion scene's Fox")
+                "the motion scene's Fox; penumbra-info's Fox clips and the camera path over "
+                "MetalRoughSpheresNoTextures (the committed clips.gltf and 7 mm box still run)")
         endif()
         _suite("Sample-asset suites" OFF "PENUMBRA_SAMPLE_ASSETS not set. Not built or not run: ${_left}. Clone KhronosGroup/glTF-Sample-Assets and pass its folder, see README")
     endif()
