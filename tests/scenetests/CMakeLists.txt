@@ -13,6 +13,7 @@ target_link_libraries(penumbra-scenetest-tests PRIVATE render_sequence scenegrap
     doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(penumbra-scenetest-tests PRIVATE
     PENUMBRA_ASSET_DIR="${PENUMBRA_ASSET_DIR}"
+    PENUMBRA_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
     PENUMBRA_SCENETEST_DATA="${scenetest_data}"
     PENUMBRA_RENDERING_DOC="${PROJECT_SOURCE_DIR}/docs/rendering.md")
 doctest_discover_tests(penumbra-scenetest-tests TEST_PREFIX "scenetest: ")
@@ -25,7 +26,12 @@ target_link_libraries(penumbra-sequence-gl-tests PRIVATE render render_platform 
     scenegraph doctest::doctest)
 target_compile_definitions(penumbra-sequence-gl-tests PRIVATE
     PENUMBRA_ASSET_DIR="${PENUMBRA_ASSET_DIR}"
+    PENUMBRA_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+    PENUMBRA_SAMPLE_ASSETS="${PENUMBRA_SAMPLE_ASSETS}"
     PENUMBRA_DEFAULT_SCENE="${PENUMBRA_DEFAULT_SCENE}")
+if(PENUMBRA_SAMPLE_ASSETS)
+    target_compile_definitions(penumbra-sequence-gl-tests PRIVATE PENUMBRA_HAVE_SAMPLE_ASSETS)
+endif()
 doctest_discover_tests(penumbra-sequence-gl-tests TEST_PREFIX "sequence: ")
 
 # --frames A:B through the CLI: the same names and bytes as the full run, for a JSON path and
@@ -49,6 +55,39 @@ add_test(NAME "penumbra-render path says clearly when ffmpeg is missing"
             -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=ffmpeg is not on PATH, so no video was made"
             "-DEXPECT_FILES=${out}/video/f_00.png" -DCLEAN=${out}/video -P ${run_scene_test})
 
+# --animation (docs/animation.md): an unknown clip is a usage error listing the clips; the
+# suite's "animation" field renders what the command line renders (the references of
+# data/clips_suite.json are `penumbra-render --animation ... --compare REF --update` frames), and
+# a frame with other clips differs from the reference.
+set(clips_scene "${PROJECT_SOURCE_DIR}/tests/data/animation/clips.gltf")
+set(clips_frame --camera;-1;--time;1;--width;64;--height;48;--shadow-size;256)
+add_test(NAME "penumbra-render animation refuses an unknown clip and lists the clips"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;${clips_scene};--animation;Rise,Jump;-o;${out}/never.png"
+            -DEXPECT_EXIT=2
+            "-DEXPECT_OUTPUT=^error: --animation Rise,Jump: no animation named 'Jump' \\(the scene's animations: 0: Rise, 1 s; 1: Turn, 2 s; 2: Sink, 1 s; or all, none\\)\n$"
+            -P ${run_scene_test})
+add_test(NAME "penumbra-render animation is refused with a suite"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--suite;${scenetest_data}/clips_suite.json;--animation;0"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --animation is not used with --suite"
+            -P ${run_scene_test})
+add_test(NAME "penumbra-render animation Turn matches the suite's reference"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;${clips_scene};${clips_frame};--animation;1;--max-rmse;0;--compare;${scenetest_data}/clips_suite/turn.png;-o;${out}/clips-turn/render.png"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=PASS .*RMSE 0.00000" -DCLEAN=${out}/clips-turn
+            -P ${run_scene_test})
+add_test(NAME "penumbra-render all animations differ from the Turn reference"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;${clips_scene};${clips_frame};--compare;${scenetest_data}/clips_suite/turn.png;-o;${out}/clips-all/render.png"
+            -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=FAIL .*fail: RMSE" -DCLEAN=${out}/clips-all
+            -P ${run_scene_test})
+add_test(NAME "penumbra-render suite plays each case's clips"
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:penumbra-render>;--suite;${scenetest_data}/clips_suite.json;--output-dir;${out}/clips-suite"
+            -DEXPECT_EXIT=2
+            "-DEXPECT_OUTPUT=PASS  turn t=1: RMSE 0.00000.*PASS  sink-rise t=1: RMSE 0.00000.*PASS  all t=1: RMSE 0.00000.*ERROR unknown t=1: animation: no animation named 'Jump' \\(the scene's animations: 0: Rise, 1 s; 1: Turn, 2 s; 2: Sink, 1 s; or all, none\\).*suite clips: 3 passed, 0 failed, 1 errors"
+            -DCLEAN=${out}/clips-suite -P ${run_scene_test})
 # The job-script helpers penumbra-slurm uses (docs/farms.md): the range, the check that names
 # missing frames, the merge that turns a missing task report into an error. No GL needed.
 add_test(NAME "penumbra-render print-frames gives the range of the sequence"
