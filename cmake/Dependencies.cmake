@@ -17,6 +17,8 @@ endif()
 # from named files, so the loader calls them itself.
 pkg_check_modules(PENUMBRA_WEBP REQUIRED IMPORTED_TARGET libwebp)  # libwebp-dev
 pkg_check_modules(PENUMBRA_HEIF REQUIRED IMPORTED_TARGET libheif)  # libheif-dev
+# KHR_texture_basisu: KTX2 levels supercompressed with Zstandard (scenegraph/Ktx2Container.cpp).
+pkg_check_modules(PENUMBRA_ZSTD REQUIRED IMPORTED_TARGET libzstd)  # libzstd-dev
 find_package(CLI11 REQUIRED)          # libcli11-dev
 find_package(nlohmann_json REQUIRED)  # nlohmann-json3-dev
 # Compressed meshes (scenegraph/MeshDecompression.cpp): KHR_draco_mesh_compression and

@@ -14,6 +14,7 @@ add_library(scenegraph
     AssetPath.cpp
     AvifImageCodec.cpp
     DataUri.cpp
+    Etc1sDecoder.cpp
     DracoBoundedDecode.cpp
     GlbContainer.cpp
     GltfLoader.cpp
@@ -21,6 +22,9 @@ add_library(scenegraph
     ImageDecoder.cpp
     ImageFormat.cpp
     IntegralNumbers.cpp
+    Ktx2Container.cpp
+    Ktx2Decoder.cpp
+    Ktx2ImageCodec.cpp
     InstancingImport.cpp
     LightImport.cpp
     LoadProgress.cpp
@@ -45,6 +49,7 @@ add_library(scenegraph
     TinygltfInput.cpp
     TinygltfParse.cpp
     Transform.cpp
+    UastcBlock.cpp
     WebpImageCodec.cpp
 )
 target_include_directories(scenegraph PUBLIC
@@ -52,6 +57,7 @@ target_include_directories(scenegraph PUBLIC
 target_link_libraries(scenegraph
     PUBLIC glm::glm
     PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
-        draco::draco meshoptimizer::meshoptimizer PkgConfig::PENUMBRA_WEBP PkgConfig::PENUMBRA_HEIF)
+        draco::draco meshoptimizer::meshoptimizer PkgConfig::PENUMBRA_WEBP PkgConfig::PENUMBRA_HEIF
+        PkgConfig::PENUMBRA_ZSTD)
 # GLM_FORCE_CTOR_INIT would zero-initialise silently; we initialise explicitly instead.
 target_compile_definitions(scenegraph PUBLIC GLM_ENABLE_EXPERIMENTAL)

@@ -39,6 +39,7 @@ const std::vector<std::string>& supportedExtensions() {
         "KHR_materials_unlit",
         "KHR_mesh_quantization",
         "KHR_meshopt_compression",
+        "KHR_texture_basisu",
         "KHR_texture_transform",
     };
     return list;

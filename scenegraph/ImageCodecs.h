@@ -21,6 +21,11 @@ namespace penumbra {
 [[nodiscard]] DecodedImage decodeAvif(const uint8_t* bytes, size_t size, size_t maxPixels,
                                       bool headerOnly);
 
+// KTX 2.0 with a Basis Universal payload (KHR_texture_basisu) through our own transcoder
+// (Ktx2ImageCodec.cpp): level 0 of the first layer and face; the renderer makes the mip chain.
+[[nodiscard]] DecodedImage decodeKtx2(const uint8_t* bytes, size_t size, size_t maxPixels,
+                                      bool headerOnly);
+
 // The refusal of a width x height image over maxPixels, or "" when it fits.
 [[nodiscard]] std::string pixelLimitProblem(int width, int height, size_t maxPixels);
 

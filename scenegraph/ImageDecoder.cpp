@@ -22,12 +22,14 @@ DecodedImage decodeImage(const uint8_t* bytes, size_t size, size_t maxPixels, bo
         return decodeWebp(bytes, size, maxPixels, headerOnly);
     case ImageFormat::Avif:
         return decodeAvif(bytes, size, maxPixels, headerOnly);
+    case ImageFormat::Ktx2:
+        return decodeKtx2(bytes, size, maxPixels, headerOnly);
     case ImageFormat::Unknown:
         break;
     }
     DecodedImage out;
-    out.error = "not a PNG, JPEG, WebP or AVIF image (glTF 2.0 allows PNG and JPEG, "
-                "EXT_texture_webp and EXT_texture_avif add the others)";
+    out.error = "not a PNG, JPEG, WebP, AVIF or KTX2 image (glTF 2.0 allows PNG and JPEG, "
+                "EXT_texture_webp, EXT_texture_avif and KHR_texture_basisu add the others)";
     return out;
 }
 

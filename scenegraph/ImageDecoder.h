@@ -1,7 +1,8 @@
 #pragma once
 // Decodes image bytes (files, GLB buffer views, data URIs) into RGBA8: PNG and JPEG with
-// OpenImageIO, WebP (EXT_texture_webp) with libwebp, AVIF (EXT_texture_avif) with libheif;
-// the bytes' signature picks the decoder (ImageFormat.h), never a name or mimeType.
+// OpenImageIO, WebP (EXT_texture_webp) with libwebp, AVIF (EXT_texture_avif) with libheif,
+// KTX2 (KHR_texture_basisu) with our own Basis Universal transcoder; the bytes' signature picks the
+// decoder (ImageFormat.h), never a name or mimeType.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,7 @@
 #include "ImageFormat.h"
 
+#include "Ktx2Container.h"
+
 #include <cstddef>
 #include <cstring>
 #include <optional>
@@ -128,6 +130,8 @@ ImageFormat detectImageFormat(const uint8_t* bytes, size_t size) {
         return ImageFormat::WebP;
     if (isAvif(bytes, size))
         return ImageFormat::Avif;
+    if (hasKtx2Identifier(bytes, size))
+        return ImageFormat::Ktx2;
     return ImageFormat::Unknown;
 }
 

@@ -12,7 +12,8 @@ namespace {
 
 // The extensions that give a texture another image than its `source`, in the order they are
 // tried.
-constexpr const char* kImageExtensions[] = {"EXT_texture_avif", "EXT_texture_webp"};
+constexpr const char* kImageExtensions[] = {"EXT_texture_avif", "EXT_texture_webp",
+                                            "KHR_texture_basisu"};
 
 bool isRequired(const tinygltf::Model& model, const std::string& extension) {
     return std::find(model.extensionsRequired.begin(), model.extensionsRequired.end(), extension) !=
@@ -38,7 +39,7 @@ int extensionSource(const tinygltf::Texture& texture, const char* extension) {
     return value ? int(numberOr(*value, "source", -1.0)) : -1;
 }
 
-// Whether image `index` is named only by textures' EXT_texture_avif/webp (whose import
+// Whether image `index` is named only by textures' kImageExtensions (whose import
 // reports it with what the texture falls back on) and by no texture's own source.
 bool onlyAnExtensionSource(const tinygltf::Model& model, int index) {
     bool named = false;

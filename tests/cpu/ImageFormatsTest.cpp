@@ -123,8 +123,9 @@ TEST_CASE("the image format is told by the bytes") {
         CHECK(detectImageFormat(avif.data(), size) == ImageFormat::Unknown);
 
     const DecodedImage unknown = decodeImage(riff.data(), riff.size(), kNoLimit, false);
-    CHECK(unknown.error == "not a PNG, JPEG, WebP or AVIF image (glTF 2.0 allows PNG and JPEG, "
-                           "EXT_texture_webp and EXT_texture_avif add the others)");
+    CHECK(unknown.error == "not a PNG, JPEG, WebP, AVIF or KTX2 image (glTF 2.0 allows PNG and "
+                           "JPEG, EXT_texture_webp, EXT_texture_avif and KHR_texture_basisu add "
+                           "the others)");
 }
 
 TEST_CASE("WebP and AVIF sizes are checked against the pixel limit before decoding") {
