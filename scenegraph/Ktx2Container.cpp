@@ -211,8 +211,8 @@ Ktx2ReadResult readKtx2(const uint8_t* bytes, size_t size, size_t maxPixels, boo
     texture.faces = faceCount;
     texture.layers = std::max(1u, layerCount);
     const uint32_t longest = std::max(texture.width, texture.height);
-    uint32_t fullChain = 1;
-    while ((longest >> fullChain) != 0)
+    uint32_t fullChain = 1; // floor(log2(longest)) + 1 (a shift by 32 would be undefined)
+    while (fullChain < 32 && (longest >> fullChain) != 0)
         ++fullChain;
     const uint32_t levels = std::max(1u, levelCount);
     if (levels > fullChain) {

@@ -3,7 +3,7 @@
 # libFuzzer (clang, ASan + UBSan; the `fuzz` preset, needs Debian's clang), one run of SECONDS
 # (default 120) per payload kind, one process each; inputs up to 4 KiB (the seeds are ~350 bytes).
 #
-#   bash scripts/fuzz-payloads.sh [SECONDS] [KIND...]     # KIND: draco meshopt webp avif
+#   bash scripts/fuzz-payloads.sh [SECONDS] [KIND...]     # KIND: draco meshopt webp avif ktx2
 #
 # Each kind starts from its containers' own payloads and the saved corpus
 # tests/fuzz/payload-corpus; new coverage is merged back there, crashes land in
@@ -17,7 +17,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-120}"
 shift || true
 kinds=("$@")
-((${#kinds[@]})) || kinds=(draco meshopt webp avif)
+((${#kinds[@]})) || kinds=(draco meshopt webp avif ktx2)
 
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz --target penumbra-fuzz-payload -j "$(nproc)"

@@ -9,6 +9,7 @@ add_executable(penumbra-cpu-tests
     GltfConstantsTest.cpp
     GltfTransformOutputsTest.cpp
     ImageFormatsTest.cpp
+    Ktx2Test.cpp
     LoaderAgreementTest.cpp
     LoaderErrorsTest.cpp
     LoadProgressTest.cpp
@@ -87,7 +88,7 @@ add_test(NAME "penumbra-info goes on past a bad file and exits 1"
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
 foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp GltfConstantsTest.cpp GltfTransformOutputsTest.cpp ImageFormatsTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
                         CameraPathTest.cpp PhongMappingTest.cpp PrimitiveTopologyTest.cpp MaterialExtensionsTest.cpp QuantizedBoundsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
-                        TextureCoordinateSetsTest.cpp TransformTest.cpp Ktx2ConformanceTest.cpp)
+                        TextureCoordinateSetsTest.cpp TransformTest.cpp Ktx2ConformanceTest.cpp Ktx2Test.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
     if(bad)
         message(FATAL_ERROR "${source}: a test name contains ';': ${bad}")

@@ -357,13 +357,13 @@ TEST_CASE("UASTC: a normal map decodes as basisu's ASTC") {
                      Ktx2Payload::Uastc);
 }
 TEST_CASE("UASTC: every face of a cube map decodes as basisu's ASTC") {
-    checkConformance(
-        {"uastc-cube", cubeFaces(), "-uastc -tex_type cubemap -mipmap -ktx2_no_zstandard"},
-        Ktx2Payload::Uastc);
-}
-TEST_CASE("UASTC: every layer of a 2D array decodes as basisu's ASTC") {
-    checkConformance({"uastc-array", arrayLayers(), "-uastc -tex_type 2darray -mipmap"},
+    checkConformance({"uastc-cube", cubeFaces(), "-uastc -tex_type cubemap -mipmap"},
                      Ktx2Payload::Uastc);
+}
+TEST_CASE("UASTC: every layer of a 2D array, not supercompressed, decodes as basisu's ASTC") {
+    checkConformance(
+        {"uastc-array-raw", arrayLayers(), "-uastc -tex_type 2darray -mipmap -ktx2_no_zstandard"},
+        Ktx2Payload::Uastc);
 }
 TEST_CASE("UASTC: blocks of colours on a line decode as basisu's ASTC") {
     checkConformance({"uastc-two-bit-lines", {blockLines(2, true)}, "-uastc -uastc_level 3"},

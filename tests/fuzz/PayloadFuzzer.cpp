@@ -1,7 +1,7 @@
 // libFuzzer entry point that mutates compressed payloads inside valid files. The container
 // files (the .gltf files of tests/data/compressed and tests/fuzz/payload-containers) are read
 // once; each holds "slots": a Draco primitive's bufferView, a
-// meshopt bufferView's compressed range, a WebP or AVIF image's bufferView. An input is one
+// meshopt bufferView's compressed range, a WebP, AVIF or KTX2 image's bufferView. An input is one
 // byte that picks the slot and the payload bytes, spliced into that slot as a new data-URI
 // buffer; the JSON around it stays valid, so every mutation reaches the decoder instead of
 // dying in the JSON or container checks. LoaderFuzzer.cpp fuzzes whole files.
@@ -9,7 +9,7 @@
 // The first byte is the slot's number among all slots (sorted by file), so a saved input means
 // the same in the libFuzzer binary and in the CTest replay. The fuzzer's custom mutator
 // mutates the payload bytes only and keeps the slot, one of the kind chosen by
-// PENUMBRA_PAYLOAD_KIND=draco|meshopt|webp|avif (all when unset). PENUMBRA_PAYLOAD_SEEDS=DIR
+// PENUMBRA_PAYLOAD_KIND=draco|meshopt|webp|avif|ktx2 (all when unset). PENUMBRA_PAYLOAD_SEEDS=DIR
 // writes one seed input per chosen slot (the container's own payload) into DIR at start-up
 // (scripts/fuzz-payloads.sh uses both).
 
@@ -36,7 +36,7 @@ namespace fs = std::filesystem;
 
 struct Slot {
     const json* container = nullptr;
-    std::string kind;          // draco, meshopt, webp, avif, image
+    std::string kind;          // draco, meshopt, webp, avif, ktx2, image
     json::json_pointer target; // the object whose buffer/byteOffset/byteLength is the payload
     std::vector<uint8_t> seed; // the container's own payload
 };
@@ -63,7 +63,10 @@ std::vector<uint8_t> rangeBytes(const json& doc, const json& range) {
 
 std::string imageKind(const json& image) {
     const std::string type = image.value("mimeType", "");
-    return type == "image/webp" ? "webp" : type == "image/avif" ? "avif" : "image";
+    return type == "image/webp"   ? "webp"
+           : type == "image/avif" ? "avif"
+           : type == "image/ktx2" ? "ktx2"
+                                  : "image";
 }
 
 void addSlots(const json& doc, std::vector<Slot>& slots) {

@@ -1,9 +1,13 @@
 #!/usr/bin/env python3
-"""Writes image-webp.gltf and image-avif.gltf here: one textured triangle whose base colour
-texture (EXT_texture_webp / EXT_texture_avif, optional, PNG-less) is a 4x4 image stored in a
-bufferView with its mimeType, so the payload fuzzer finds it as a webp or avif slot. The images
-in images/ were made from a 4x4 RGB PNG with `cwebp -lossless`, `cwebp -q 80` (Debian's webp)
-and `heif-enc -A` (libheif-examples). Deterministic; run from anywhere:
+"""Writes image-webp.gltf, image-avif.gltf and ktx2-basisu.gltf here: one textured triangle
+whose base colour texture (EXT_texture_webp / EXT_texture_avif / KHR_texture_basisu, optional,
+PNG-less) is a small image stored in a bufferView with its mimeType, so the payload fuzzer finds
+it as a webp, avif or ktx2 slot. The images in images/ were made from a 4x4 RGB PNG with
+`cwebp -lossless`, `cwebp -q 80` (Debian's webp) and `heif-enc -A` (libheif-examples), and the
+KTX2 ones from an 8x8 RGBA PNG with basisu 1.16.3 (tools/publishing): `-ktx2 -mipmap` (ETC1S),
+`-ktx2 -uastc -mipmap` (UASTC, Zstandard) and `-ktx2 -uastc -ktx2_no_zstandard` (UASTC, one
+level). The KTX2 container is named so that it sorts after the others: adding it kept the
+slot numbers the saved corpus already used. Deterministic; run from anywhere:
 
     python3 tests/fuzz/payload-containers/make_image_containers.py
 """
@@ -59,3 +63,6 @@ def read(name):
     "EXT_texture_webp", "image/webp", [read("tiny-lossless.webp"), read("tiny-lossy.webp")]))
 (HERE / "image-avif.gltf").write_text(container(
     "EXT_texture_avif", "image/avif", [read("tiny.avif")]))
+(HERE / "ktx2-basisu.gltf").write_text(container(
+    "KHR_texture_basisu", "image/ktx2",
+    [read("tiny-etc1s.ktx2"), read("tiny-uastc-zstd.ktx2"), read("tiny-uastc.ktx2")]))
