@@ -53,11 +53,15 @@ namespace fs = std::filesystem;
 // refers to (a material's textures, a node's mesh); the order also decides which of several
 // errors a file reports.
 Scene importModel(const tinygltf::Model& model, const AccessorNotes& notes,
-                  const std::vector<std::string>& imageProblems, const LoadOptions& options,
-                  std::vector<std::string>& warnings) {
+                  const std::vector<std::string>& imageProblems,
+                  std::vector<std::vector<std::vector<uint8_t>>>& imageMipLevels,
+                  const LoadOptions& options, std::vector<std::string>& warnings) {
     const AccessorReader accessors(model, options.limits, notes);
     Scene scene;
     scene.images = importImages(model, imageProblems, warnings);
+    for (size_t i = 0; i < imageMipLevels.size() && i < scene.images.size(); ++i)
+        if (scene.images[i].decoded())
+            scene.images[i].mipLevels = std::move(imageMipLevels[i]);
     scene.textures = importTextures(model, imageProblems, warnings);
     scene.materials = importMaterials(model, scene.textures, scene.images, warnings);
     if (options.progress)
@@ -125,7 +129,7 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
     AccessorNotes notes;
     notes.unknownTypes = std::move(input.unknownAccessorTypes);
     decompressMeshes(model, options.limits, notes);
-    return importModel(model, notes, input.imageProblem, options, warnings);
+    return importModel(model, notes, input.imageProblem, input.imageMipLevels, options, warnings);
 }
 
 // Runs `load`, turning every failure into report.error (prefixed with `name`) and prefixing

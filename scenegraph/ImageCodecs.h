@@ -22,7 +22,8 @@ namespace penumbra {
                                       bool headerOnly);
 
 // KTX 2.0 with a Basis Universal payload (KHR_texture_basisu) through our own transcoder
-// (Ktx2ImageCodec.cpp): level 0 of the first layer and face; the renderer makes the mip chain.
+// (Ktx2ImageCodec.cpp): the first layer and face, level 0 and, when the file holds the whole
+// mip chain, the other levels in mipLevels.
 [[nodiscard]] DecodedImage decodeKtx2(const uint8_t* bytes, size_t size, size_t maxPixels,
                                       bool headerOnly);
 

@@ -15,7 +15,10 @@ struct DecodedImage {
     int width = 0;
     int height = 0;
     std::vector<uint8_t> rgba; // empty when only the header was read
-    std::string error;         // empty on success
+    // Levels 1.. of a full mip chain the file carries (KTX2), each RGBA8 like `rgba`; empty
+    // for the other formats, whose chain the renderer makes.
+    std::vector<std::vector<uint8_t>> mipLevels;
+    std::string error; // empty on success
 };
 
 // Reads the header, refuses images of more than maxPixels before allocating, then decodes

@@ -37,6 +37,9 @@ struct Image {
     int width = 0;
     int height = 0;
     std::vector<uint8_t> pixels; // RGBA8, rows top to bottom, as decoded by OpenImageIO
+    // Levels 1.. (each half the last, at least 1x1, down to 1x1) when the file carries its own
+    // full mip chain (a KTX2 image); empty: the renderer makes the chain from `pixels`.
+    std::vector<std::vector<uint8_t>> mipLevels;
     ColorSpace colorSpace = ColorSpace::Linear;
     bool decoded() const { return !pixels.empty(); }
 };

@@ -36,6 +36,8 @@ struct TinygltfInput {
     // Filled while parsing, by image: why it has no pixels ("image 2 (a.webp): cannot decode:
     // ..."), or "" (it decoded, or only its header was read). May be shorter than the images.
     std::vector<std::string> imageProblem;
+    // By image index: the mip levels 1.. an image file carried (DecodedImage::mipLevels).
+    std::vector<std::vector<std::vector<uint8_t>>> imageMipLevels;
     struct PrimitiveIndices {
         size_t mesh, primitive;
         int accessor;

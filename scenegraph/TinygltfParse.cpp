@@ -96,7 +96,7 @@ bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::s
                            where + ": " + ctx->input->imageError[size_t(index)]);
         return true;
     }
-    const DecodedImage decoded =
+    DecodedImage decoded =
         decodeImage(bytes, size_t(std::max(size, 0)), ctx->options->limits.maxImagePixels,
                     !ctx->options->decodeImages);
     if (!decoded.error.empty()) {
@@ -112,7 +112,13 @@ bool loadImageData(tinygltf::Image* image, const int index, std::string*, std::s
     image->component = 4;
     image->bits = 8;
     image->pixel_type = int(gltf::ComponentType::UnsignedByte);
-    image->image = decoded.rgba;
+    image->image = std::move(decoded.rgba);
+    if (!decoded.mipLevels.empty() && index >= 0) {
+        auto& levels = ctx->input->imageMipLevels;
+        if (levels.size() <= size_t(index))
+            levels.resize(size_t(index) + 1);
+        levels[size_t(index)] = std::move(decoded.mipLevels);
+    }
     return true;
 }
 

@@ -134,6 +134,8 @@ TEST_CASE("a KTX2 image decodes through decodeImage: the first layer's level 0")
     CHECK(image.width == 20);
     CHECK(image.height == 12);
     CHECK(image.rgba == readPng(kFolder / "uastc-rgba-array-20x12.layer0.png").rgba);
+    CHECK(image.mipLevels.size() == 4); // 10x6, 5x3, 2x1, 1x1 of layer 0
+    CHECK(image.mipLevels[0].size() == 10 * 6 * 4);
 
     const DecodedImage header = decodeImage(bytes.data(), bytes.size(), kNoLimit, true);
     CHECK(header.error.empty());
@@ -161,6 +163,15 @@ TEST_CASE("KHR_texture_basisu is supported and its image is used, with the sourc
         CHECK(scene->textures[0].image == ImageId{0u});
         CHECK(scene->images[0].width == 64);
         CHECK(scene->images[0].pixels == readPng(kFolder / "etc1s-rgba-64x64.level0.png").rgba);
+        // The file's whole chain comes along for the renderer to upload: levels 1-6, 32x32
+        // down to 1x1.
+        REQUIRE(scene->images[0].mipLevels.size() == 6);
+        for (size_t level = 1; level <= 6; ++level) {
+            CAPTURE(level);
+            CHECK(scene->images[0].mipLevels[level - 1] ==
+                  readPng(kFolder / ("etc1s-rgba-64x64.level" + std::to_string(level) + ".png"))
+                      .rgba);
+        }
     }
     {
         LoadReport report;
@@ -169,6 +180,10 @@ TEST_CASE("KHR_texture_basisu is supported and its image is used, with the sourc
         CHECK(report.warnings.empty());
         CHECK(scene->textures[0].image == ImageId{1u});
         CHECK(scene->images[1].pixels == readPng(kFolder / "uastc-rgb-37x21-zstd.level0.png").rgba);
+        CHECK(scene->images[1].mipLevels.size() == 5); // 18x10 down to 1x1
+        CHECK(scene->images[1].mipLevels.back() ==
+              readPng(kFolder / "uastc-rgb-37x21-zstd.level5.png").rgba);
+        CHECK(scene->images[0].mipLevels.empty()); // a PNG: the renderer makes its chain
     }
     {
         LoadReport report;
