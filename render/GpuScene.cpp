@@ -229,7 +229,17 @@ GLuint GpuScene::texture(TextureId id, bool srgb) {
     // Rows top to bottom land at t = 0 first, which is where glTF puts uv (0, 0).
     glTextureSubImage2D(texture.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
                         image.pixels.data());
-    glGenerateTextureMipmap(texture.id());
+    // The file's own chain (a KTX2 image's levels, filtered by its encoder) when it has one.
+    if (image.mipLevels.size() == size_t(levels - 1)) {
+        for (int level = 1; level < levels; ++level) {
+            const int w = std::max(1, image.width >> level);
+            const int h = std::max(1, image.height >> level);
+            glTextureSubImage2D(texture.id(), level, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE,
+                                image.mipLevels[size_t(level - 1)].data());
+        }
+    } else {
+        glGenerateTextureMipmap(texture.id());
+    }
     return mTextures.emplace(key, std::move(texture)).first->second.id();
 }
 
