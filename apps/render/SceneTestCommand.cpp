@@ -5,6 +5,7 @@
 #include "SequenceCommand.h"
 
 #include "render/image/ImageIo.h"
+#include "render/platform/GlLoader.h"
 #include "render/sequence/JUnitReport.h"
 #include "render/sequence/SceneTestSuite.h"
 #include "scenegraph/GltfLoader.h"
@@ -30,6 +31,13 @@ void addSceneTestOptions(CLI::App& app, SceneTestOptions& options) {
     app.add_option("--junit", options.junit, "write a JUnit XML report of the suite");
     app.add_option("--output-dir", options.outputDir, "folder for a suite's renders and heat maps")
         ->capture_default_str();
+    app.add_flag("--list-cases", options.listCases,
+                 "with --suite: print the case names (after --case), one a line, and exit");
+    app.add_option("--merge-junit", options.mergeJUnit,
+                   "render nothing: merge these JUnit reports of suite runs (e.g. a farm's "
+                   "tasks) into --junit, print the summary, exit as the whole suite would; a "
+                   "missing report counts as an error")
+        ->expected(1, -1);
     app.add_flag("--update", options.update,
                  "rewrite the references with the new renders (after reviewing them)");
     ComparisonTolerances& t = options.tolerances;
@@ -188,7 +196,8 @@ std::optional<CameraSource> caseCamera(const SceneTestCase& c, const Scene& scen
 // One frame of a case: rendered, written to `outDir`, judged against its reference (or made
 // the reference); a render or write failure is the frame's error, not the suite's end.
 SceneTestResult runFrame(SequenceRenderer& frames, const SceneTestCase& c, size_t index,
-                         const std::filesystem::path& outDir, bool update) {
+                         const std::filesystem::path& outDir, bool update,
+                         const std::string& glRenderer) {
     const auto start = std::chrono::steady_clock::now();
     SceneTestResult result{c.name, c.frameName(index), SceneTestResult::Outcome::Passed, "", "",
                            0.0};
@@ -197,12 +206,15 @@ SceneTestResult runFrame(SequenceRenderer& frames, const SceneTestCase& c, size_
         const std::filesystem::path render = outDir / (c.fileStem(index) + ".png");
         if (std::string writeError = writeImage8(render, frame.display); !writeError.empty())
             throw std::runtime_error(writeError);
+        const RendererTolerances* forDriver = c.tolerancesFor(glRenderer);
         const Verdict verdict =
             judge(frame.display, c.referenceFor(index), outDir / (c.fileStem(index) + ".diff.png"),
-                  c.tolerances, update);
+                  forDriver ? forDriver->tolerances : c.tolerances, update);
         result.outcome = verdict.outcome;
         result.message = verdict.message;
         result.details = verdict.details;
+        if (forDriver && !update)
+            result.details += "; tolerances for renderer '" + forDriver->renderer + "'";
     } catch (const std::exception& e) {
         result.outcome = SceneTestResult::Outcome::Error;
         result.message = e.what();
@@ -215,7 +227,8 @@ SceneTestResult runFrame(SequenceRenderer& frames, const SceneTestCase& c, size_
 // Every frame of one case into `results`; a case that cannot run (its scene, settings or
 // camera) gives each of its frames that error.
 void runCase(Renderer& renderer, SceneCache& scenes, const SceneTestCase& c,
-             const SceneTestOptions& options, std::vector<SceneTestResult>& results) {
+             const SceneTestOptions& options, const std::string& glRenderer,
+             std::vector<SceneTestResult>& results) {
     auto fail = [&](const std::string& message) {
         for (size_t i = 0; i < c.times.size(); ++i)
             results.push_back(
@@ -241,12 +254,12 @@ void runCase(Renderer& renderer, SceneCache& scenes, const SceneTestCase& c,
     SequenceRenderer frames(renderer, *scene, cached->gpuScene, std::move(*camera), c.settings,
                             c.fps);
     for (size_t i = 0; i < c.times.size(); ++i)
-        results.push_back(runFrame(frames, c, i, options.outputDir, options.update));
+        results.push_back(runFrame(frames, c, i, options.outputDir, options.update, glRenderer));
 }
 
 // One line per frame and the totals on stdout, the JUnit report if asked for. Returns the exit
 // code: 2 for any error (the report not written included), else 1 for any failure, else 0.
-int reportSuite(const SceneTestSuite& suite, const std::vector<SceneTestResult>& results,
+int reportSuite(const std::string& suiteName, const std::vector<SceneTestResult>& results,
                 const SceneTestOptions& options) {
     int passed = 0, failed = 0, errors = 0;
     for (const SceneTestResult& r : results) {
@@ -259,10 +272,10 @@ int reportSuite(const SceneTestSuite& suite, const std::vector<SceneTestResult>&
         std::cout << label << " " << r.caseName << " " << r.frameName << ": "
                   << (r.message.empty() ? "" : r.message + " | ") << r.details << "\n";
     }
-    std::cout << "suite " << suite.name << ": " << passed << " passed, " << failed << " failed, "
+    std::cout << "suite " << suiteName << ": " << passed << " passed, " << failed << " failed, "
               << errors << " errors" << (options.update ? " (references updated)" : "") << "\n";
     if (!options.junit.empty())
-        if (std::string writeError = writeJUnitReport(options.junit, suite.name, results);
+        if (std::string writeError = writeJUnitReport(options.junit, suiteName, results);
             !writeError.empty()) {
             std::cerr << "error: " << writeError << "\n";
             return 2;
@@ -286,11 +299,38 @@ int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
             return 2;
         }
     Renderer renderer(shaderDir);
+    const std::string glRenderer = glRendererName(); // picks a case's rendererTolerances
     SceneCache scenes;
     std::vector<SceneTestResult> results;
     for (const SceneTestCase& c : suite->cases)
-        runCase(renderer, scenes, c, options, results);
-    return reportSuite(*suite, results, options);
+        runCase(renderer, scenes, c, options, glRenderer, results);
+    return reportSuite(suite->name, results, options);
+}
+
+std::optional<int> runSuiteQuery(const SceneTestOptions& options) {
+    if (!options.mergeJUnit.empty()) {
+        std::vector<std::filesystem::path> files(options.mergeJUnit.begin(),
+                                                 options.mergeJUnit.end());
+        const JUnitReport merged = mergeJUnitReports(files, "merged");
+        return reportSuite(merged.suiteName, merged.results, options);
+    }
+    if (!options.listCases)
+        return std::nullopt;
+    std::string error;
+    std::optional<SceneTestSuite> suite = loadSceneTestSuite(options.suite, error);
+    if (!suite) {
+        std::cerr << "error: " << error << "\n";
+        return 2;
+    }
+    if (!options.cases.empty())
+        if (std::string problem = keepOnlyCases(*suite, options.cases, options.suite);
+            !problem.empty()) {
+            std::cerr << "error: " << problem << "\n";
+            return 2;
+        }
+    for (const SceneTestCase& c : suite->cases)
+        std::cout << c.name << "\n";
+    return 0;
 }
 
 } // namespace penumbra
