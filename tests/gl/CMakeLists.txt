@@ -22,6 +22,7 @@ add_executable(penumbra-gl-tests
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp
     MaterialTexturesGLTest.cpp
+    TextureMipLevelsGLTest.cpp
     PeerScene.cpp
     PeerTargets.cpp
     ThreeJsComparison.cpp
