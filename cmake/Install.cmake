@@ -106,7 +106,7 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl-mesa0, libgl1-mesa-dri")
 # Building against the libraries (find_package or pkg-config) needs their dependencies' headers.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "pkgconf, libglm-dev, libtinygltf-dev, nlohmann-json3-dev, \
-libdraco-dev, libmeshoptimizer-dev, libopenimageio-dev, libwebp-dev, libheif-dev, libglew-dev, \
-libglfw3-dev, libegl-dev, libgl-dev")
+libdraco-dev, libmeshoptimizer-dev, libopenimageio-dev, libwebp-dev, libheif-dev, libzstd-dev, \
+libglew-dev, libglfw3-dev, libegl-dev, libgl-dev")
 set(CPACK_GENERATOR DEB)
 include(CPack)
