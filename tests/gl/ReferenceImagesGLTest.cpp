@@ -18,6 +18,7 @@
 #include "render/sequence/ImageComparison.h"
 #include "render/sequence/SceneTestSuite.h"
 
+#include "scenegraph/AnimationSelection.h"
 #include "scenegraph/CameraPathJson.h"
 #include "scenegraph/GltfLoader.h"
 
@@ -102,6 +103,12 @@ void checkFrame(const SceneTestCase& c, size_t index, const std::vector<std::str
     std::optional<Scene> scene = loadGltf(c.scene, report);
     INFO(report.error);
     REQUIRE(scene);
+    // The case's clips, as penumbra-render --suite plays them ("all" by default).
+    const std::optional<AnimationSelection> clips =
+        parseAnimationSelection(c.animation, scene->animations, error);
+    INFO(error);
+    REQUIRE(clips);
+    applyAnimationSelection(*scene, *clips);
     const CameraSource camera = caseCamera(c, *scene);
     const double time = c.times[index], dt = 1.0 / c.fps;
     const double aspect = double(c.settings.width) / c.settings.height;
