@@ -41,6 +41,7 @@ add_library(render
     gl/ShaderLibrary.cpp
     passes/DisplayPass.cpp
     passes/ForwardPhongPass.cpp
+    passes/MaterialLayerUniforms.cpp
     passes/PhongVariant.cpp
     passes/MotionBlurPass.cpp
     passes/ShadowPass.cpp

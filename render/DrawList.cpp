@@ -52,7 +52,7 @@ void DrawList::rebuild(GpuScene& gpuScene, const FrameContext& frame, bool cullT
             item.previousWorld = previousWorld;
             item.localBounds = primitive.bounds;
             anyNodeMoved = anyNodeMoved || world != previousWorld;
-            item.blended = gpuScene.material(primitive.material).alphaMode == AlphaMode::Blend;
+            item.blended = gpuScene.material(primitive.material).drawnBlended();
             add(item, primitive.bounds.transformed(world), frame, cull);
         }
     }
@@ -113,7 +113,7 @@ void DrawList::addDeformed(GpuScene& gpuScene, const FrameContext& frame,
             anyNodeMoved = anyNodeMoved || item.world != item.previousWorld;
         }
         anyNodeMoved = anyNodeMoved || (item.morphed && weightsMoved);
-        item.blended = gpuScene.material(primitive.material).alphaMode == AlphaMode::Blend;
+        item.blended = gpuScene.material(primitive.material).drawnBlended();
         add(item, item.localBounds.transformed(item.world), frame, frustum);
     }
 }

@@ -199,6 +199,12 @@ void GpuScene::setMaxAnisotropy(int samples) {
     }
 }
 
+void GpuScene::syncMaterials() {
+    for (GpuMesh& mesh : mMeshes)
+        for (GpuPrimitive& primitive : mesh.primitives)
+            primitive.material = primitive.source->material;
+}
+
 const Material& GpuScene::material(MaterialId id) const {
     return id.valid() && id.index() < mScene->materials.size() ? mScene->materials[id.index()]
                                                                : mDefaultMaterial;

@@ -60,6 +60,9 @@ public:
     // (RenderSettings::textureAnisotropy; 1: plain trilinear). Sets the samplers only when
     // it changes.
     void setMaxAnisotropy(int samples);
+    // Each primitive's material again from its Scene primitive: a KHR_materials_variants switch
+    // (scenegraph/MaterialVariants.h) is scene state, read as the frame starts.
+    void syncMaterials();
     // The instance matrices of an EXT_mesh_gpu_instancing node (0 when it has none): those that
     // keep the winding first, then those that mirror it (negative determinant), each in the
     // node's order.

@@ -150,6 +150,7 @@ FrameStats Renderer::render(const GpuSceneHandle& gpuScene, const CameraView& ca
     }
     GpuScene& gpu = gpuScene.gpuScene();
     gpu.setMaxAnisotropy(settings.textureAnisotropy);
+    gpu.syncMaterials();
     mTimer.setEnabled(settings.gpuTimers);
     const bool skip = settings.skipUnneededWork;
 

@@ -26,6 +26,7 @@ add_library(scenegraph
     LoadProgress.cpp
     Material.cpp
     MaterialImport.cpp
+    MaterialVariants.cpp
     MeshDecompression.cpp
     MeshImport.cpp
     PrimitiveTopology.cpp

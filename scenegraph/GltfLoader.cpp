@@ -32,11 +32,19 @@ const std::vector<std::string>& supportedExtensions() {
         "EXT_texture_webp",
         "KHR_draco_mesh_compression",
         "KHR_lights_punctual",
+        "KHR_materials_anisotropy",
+        "KHR_materials_clearcoat",
+        "KHR_materials_diffuse_transmission",
+        "KHR_materials_dispersion",
         "KHR_materials_emissive_strength",
         "KHR_materials_ior",
+        "KHR_materials_iridescence",
+        "KHR_materials_sheen",
         "KHR_materials_specular",
         "KHR_materials_transmission",
         "KHR_materials_unlit",
+        "KHR_materials_variants",
+        "KHR_materials_volume",
         "KHR_mesh_quantization",
         "KHR_meshopt_compression",
         "KHR_texture_transform",
@@ -59,6 +67,7 @@ Scene importModel(const tinygltf::Model& model, const AccessorNotes& notes,
     scene.images = importImages(model, imageProblems, warnings);
     scene.textures = importTextures(model, imageProblems, warnings);
     scene.materials = importMaterials(model, scene.textures, scene.images, warnings);
+    scene.materialVariants = importMaterialVariantNames(model, warnings);
     if (options.progress)
         options.progress->begin(LoadStage::BuildingMeshes, model.meshes.size());
     scene.meshes = importMeshes(model, accessors, scene.materials, warnings, options.progress);

@@ -38,6 +38,64 @@ struct TextureRef {
     bool valid() const { return texture.valid(); }
 };
 
+// KHR_materials_clearcoat: a clear dielectric coat (ior 1.5) over the base, with its own
+// roughness and normal. docs/materials.md, "Clearcoat", says what the renderer draws.
+struct Clearcoat {
+    float factor = 0.0f;         // clearcoatFactor, times clearcoatTexture's R
+    TextureRef texture;          // R
+    float roughness = 0.0f;      // clearcoatRoughnessFactor, times clearcoatRoughnessTexture's G
+    TextureRef roughnessTexture; // G
+    TextureRef normalTexture;    // scale in TextureRef::scale
+
+    bool present() const { return factor > 0.0f; }
+};
+
+// KHR_materials_sheen: back-scattering fibres (velvet, cloth), drawn as a rim term.
+struct Sheen {
+    glm::vec3 color{0.0f}; // sheenColorFactor, times sheenColorTexture's RGB (sRGB)
+    TextureRef colorTexture;
+    float roughness = 0.0f; // sheenRoughnessFactor, times sheenRoughnessTexture's A
+    TextureRef roughnessTexture;
+
+    bool present() const { return color != glm::vec3(0.0f); }
+};
+
+// KHR_materials_volume: the medium inside a transmissive surface; Beer-Lambert attenuation over
+// the thickness (model units).
+struct Volume {
+    float thicknessFactor = 0.0f; // times thicknessTexture's G
+    TextureRef thicknessTexture;
+    float attenuationDistance = 0.0f; // 0: infinite (no attenuation); the file's is > 0
+    glm::vec3 attenuationColor{1.0f};
+
+    bool attenuates() const { return attenuationDistance > 0.0f && thicknessFactor > 0.0f; }
+};
+
+// KHR_materials_iridescence: a thin film's interference colours. Read, not drawn (warning).
+struct Iridescence {
+    float factor = 0.0f;
+    TextureRef texture; // R
+    float ior = 1.3f;
+    float thicknessMinimum = 100.0f; // nanometres
+    float thicknessMaximum = 400.0f;
+    TextureRef thicknessTexture; // G, between minimum and maximum
+};
+
+// KHR_materials_anisotropy: GGX's roughness stretched along a direction in the tangent plane.
+struct Anisotropy {
+    float strength = 0.0f;
+    float rotation = 0.0f; // radians, from the tangent towards the bitangent
+    TextureRef texture;    // RG direction, B strength
+};
+
+// KHR_materials_diffuse_transmission: diffuse light through thin surfaces (leaves, paper).
+struct DiffuseTransmission {
+    float factor = 0.0f; // times diffuseTransmissionTexture's A
+    TextureRef texture;
+    glm::vec3 color{1.0f}; // times diffuseTransmissionColorTexture's RGB (sRGB)
+    TextureRef colorTexture;
+};
+
 struct Material {
     std::string name;
     glm::vec4 baseColorFactor{1.0f};
@@ -56,6 +114,14 @@ struct Material {
     TextureRef specularTexture;          // KHR_materials_specular: A times specularFactor
     TextureRef specularColorTexture;     // KHR_materials_specular: RGB (sRGB) times the colour
     float transmission = 0.0f;           // KHR_materials_transmission's factor
+    TextureRef transmissionTexture;      // KHR_materials_transmission: R times the factor
+    Clearcoat clearcoat;
+    Sheen sheen;
+    Volume volume;
+    Iridescence iridescence;
+    Anisotropy anisotropy;
+    float dispersion = 0.0f; // KHR_materials_dispersion (read; no refraction to disperse)
+    DiffuseTransmission diffuseTransmission;
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
@@ -64,6 +130,12 @@ struct Material {
     // and 1 keep their own slot, a higher set (glTF Transform's palette adds TEXCOORD_2 to a
     // mesh that has two) takes the slot no texture of the material uses.
     std::array<uint32_t, 2> texcoordSets{0, 1};
+
+    // Whether the renderer draws it with the blended surfaces, after the opaque ones: BLEND
+    // alpha, or see-through (KHR_materials_transmission, docs/materials.md).
+    bool drawnBlended() const {
+        return alphaMode == AlphaMode::Blend || (transmission > 0.0f && !unlit);
+    }
 };
 
 } // namespace penumbra

@@ -21,4 +21,9 @@ namespace penumbra {
                                                     std::vector<Image>& images,
                                                     std::vector<std::string>& warnings);
 
+// KHR_materials_variants' names (the root extension's `variants`), in order; a variant without
+// a string name is named by its index, with a warning.
+[[nodiscard]] std::vector<std::string>
+importMaterialVariantNames(const tinygltf::Model& model, std::vector<std::string>& warnings);
+
 } // namespace penumbra

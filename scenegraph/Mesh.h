@@ -28,6 +28,13 @@ struct MorphTarget {
     std::vector<glm::vec3> tangents;
 };
 
+// KHR_materials_variants: the material a primitive takes in one of the file's variants
+// (Scene::materialVariants).
+struct VariantMaterial {
+    uint32_t variant = 0;
+    MaterialId material;
+};
+
 struct Primitive {
     PrimitiveMode mode = PrimitiveMode::Triangles;
     std::vector<glm::vec3> positions;
@@ -46,7 +53,11 @@ struct Primitive {
     // (PosedBounds.h) fills both.
     std::vector<Aabb> jointBounds;
     std::vector<Aabb> targetBounds;
-    MaterialId material;            // invalid: the glTF default material
+    MaterialId material; // invalid: the glTF default material
+    // KHR_materials_variants: the file's own `material` (what selecting no variant restores) and
+    // the materials its mappings name; selectMaterialVariant() (MaterialVariants.h) switches.
+    MaterialId fileMaterial;
+    std::vector<VariantMaterial> variantMaterials;
     Aabb bounds;                    // from the POSITION accessor
     bool normalsGenerated = false;  // flat normals made on load because the file had none
     bool tangentsGenerated = false; // MikkTSpace tangents made on load (normal map, no TANGENT)

@@ -1,7 +1,9 @@
 #include "MeshImport.h"
 
+#include "ExtensionValues.h"
 #include "GltfConstants.h"
 #include "LoadError.h"
+#include "MaterialImport.h"
 #include "PosedBounds.h"
 #include "PrimitiveTopology.h"
 #include "ProgressStep.h"
@@ -156,6 +158,8 @@ private:
                                 " materials)");
             p.material = MaterialId{uint32_t(src.material)};
         }
+        p.fileMaterial = p.material;
+        importVariantMappings(src, p, where);
         if (!listElements(p, gltf::Mode(src.mode), where))
             return std::nullopt;
 
@@ -182,7 +186,11 @@ private:
         if (p.normals.empty() && p.mode == PrimitiveMode::Triangles)
             generateFlatNormals(p);
         if (p.tangents.empty() && p.material.valid()) {
-            const TextureRef& normalMap = mMaterials[p.material.index()].normalTexture;
+            // The base's normal map, else the clearcoat's: either needs tangents.
+            const Material& material = mMaterials[p.material.index()];
+            const TextureRef& normalMap = material.normalTexture.valid()
+                                              ? material.normalTexture
+                                              : material.clearcoat.normalTexture;
             if (normalMap.valid()) {
                 generateTangents(p, normalMap.texCoord);
                 p.tangentsGenerated = !p.tangents.empty();
@@ -190,6 +198,48 @@ private:
         }
         computeDeformationBounds(p);
         return p;
+    }
+
+    // KHR_materials_variants' mappings of a primitive: which material each variant gives it.
+    void importVariantMappings(const tinygltf::Primitive& src, Primitive& p,
+                               const std::string& where) {
+        const auto* e = extensionValue(src.extensions, "KHR_materials_variants");
+        if (!e || !e->Has("mappings") || !e->Get("mappings").IsArray())
+            return;
+        const size_t variantCount = variantNames().size();
+        const tinygltf::Value& mappings = e->Get("mappings");
+        for (size_t m = 0; m < mappings.ArrayLen(); ++m) {
+            const std::string at = where + " KHR_materials_variants mapping " + std::to_string(m);
+            const tinygltf::Value& mapping = mappings.Get(int(m));
+            const double material = numberOr(mapping, "material", -1.0);
+            if (!(material >= 0.0 && material == std::floor(material) &&
+                  material < double(mMaterials.size())))
+                throw LoadError(at + ": material " + std::to_string(material) +
+                                " does not exist (" + std::to_string(mMaterials.size()) +
+                                " materials)");
+            if (!mapping.Has("variants") || !mapping.Get("variants").IsArray())
+                throw LoadError(at + ": has no variants array");
+            const tinygltf::Value& variants = mapping.Get("variants");
+            for (size_t v = 0; v < variants.ArrayLen(); ++v) {
+                const tinygltf::Value& index = variants.Get(int(v));
+                const double variant =
+                    index.IsNumber() || index.IsInt() ? index.GetNumberAsDouble() : -1.0;
+                if (!(variant >= 0.0 && variant == std::floor(variant) &&
+                      variant < double(variantCount)))
+                    throw LoadError(at + ": variant " + std::to_string(variant) +
+                                    " does not exist (" + std::to_string(variantCount) +
+                                    " variants)");
+                p.variantMaterials.push_back({uint32_t(variant), MaterialId{uint32_t(material)}});
+            }
+        }
+    }
+
+    const std::vector<std::string>& variantNames() {
+        if (!mVariantNames) {
+            std::vector<std::string> ignored; // importModel() reports the names' warnings
+            mVariantNames = importMaterialVariantNames(mModel, ignored);
+        }
+        return *mVariantNames;
     }
 
     // Strips, fans and loops become lists (PrimitiveTopology.h) so the renderer and the counts
@@ -298,6 +348,7 @@ private:
     const AccessorReader& mAccessors;
     const std::vector<Material>& mMaterials;
     std::vector<std::string>& mWarnings;
+    std::optional<std::vector<std::string>> mVariantNames; // read on first use
     LoadProgress* mProgress;
 };
 

@@ -52,6 +52,10 @@ public:
     std::vector<Animation> animations;
     std::vector<Skin> skins;
     std::vector<SceneRoots> sceneRoots;
+    // KHR_materials_variants' names, in the file's order; the selected one (-1: none, the
+    // file's default materials). MaterialVariants.h selects.
+    std::vector<std::string> materialVariants;
+    int selectedMaterialVariant = -1;
 
     // --- Node hierarchy -------------------------------------------------------------------
     NodeId addNode(Node node); // parent/children are linked with setParent()

@@ -14,7 +14,8 @@
 // NORMAL_MAP (texture and tangents), METALLIC_ROUGHNESS_TEXTURE (per-texel m_d, m_s and s, as
 // common/material_mapping.glsl), OCCLUSION_TEXTURE (the ambient term), SPECULAR_TEXTURE and
 // SPECULAR_COLOR_TEXTURE (KHR_materials_specular: the dielectric F0), VERTEX_COLORS, ALPHA_MASK,
-// ALPHA_BLEND, UNLIT, DOUBLE_SIDED per material; POINTS_AND_LINES per primitive (unlit base
+// ALPHA_BLEND, UNLIT, DOUBLE_SIDED, and the layered extensions CLEARCOAT (CLEARCOAT_NORMAL_MAP),
+// SHEEN, TRANSMISSION and DIFFUSE_TRANSMISSION (common/material_layers.glsl) per material; POINTS_AND_LINES per primitive (unlit base
 // colour, no surface features); DIRECTIONAL_LIGHTS, POINT_LIGHTS, SPOT_LIGHTS, SHADOW_MAPS_2D and
 // SHADOW_CUBES, SHADOW_CASCADES (light 0's map is an atlas of cascades,
 // common/shadow_cascades.glsl), SHUTTER_VELOCITY (velocities between the shutter's open and close matrices),
@@ -39,6 +40,11 @@
 #include "common/material_mapping.glsl"
 #endif
 
+#if defined(CLEARCOAT) || defined(SHEEN) || defined(TRANSMISSION) ||                        \
+    defined(DIFFUSE_TRANSMISSION)
+#define MATERIAL_LAYERS
+#endif
+
 in vec3 vPosition;
 in vec3 vNormal;
 in vec2 vTexcoord0;
@@ -51,7 +57,7 @@ in vec4 vShadowClip[SHADOW_MAPS_2D]; // phong.vert: light i's map lookup positio
 in vec4 vShadowOffset[SHADOW_MAPS_2D];
 #endif
 #endif
-#ifdef NORMAL_MAP
+#if defined(NORMAL_MAP) || defined(CLEARCOAT_NORMAL_MAP)
 in vec4 vTangent;
 #endif
 #ifdef VERTEX_COLORS
@@ -152,6 +158,9 @@ vec2 slotTexcoord(TextureSlot slot) {
     vec2 uv = slot.texcoord == 1 ? vTexcoord1 : vTexcoord0;
     return (slot.transform * vec3(uv, 1.0)).xy;
 }
+#ifdef MATERIAL_LAYERS
+#include "common/material_layers.glsl"
+#endif
 
 // What the colour output gets: the HDR colour, or its display value. RGBA16F holds at most
 // 65504: clamp instead of overflowing to infinity (which motion blur and tone mapping would
@@ -354,6 +363,21 @@ void main() {
                                  uRoughnessFactor) *
              specularLobeScale(shininess);
 #endif
+#ifdef MATERIAL_LAYERS
+    // The coat's normal map has its own tangent frame, from the interpolated tangent.
+    mat3 tangentFrame = mat3(vec3(0.0), vec3(0.0), geometricNormal);
+    bool hasFrame = false;
+#ifdef CLEARCOAT_NORMAL_MAP
+    vec3 coatTangent = vTangent.xyz - geometricNormal * dot(geometricNormal, vTangent.xyz);
+    if (vTangent.w != 0.0 && dot(coatTangent, coatTangent) > 1e-20) {
+        vec3 T = normalize(coatTangent);
+        tangentFrame = mat3(T, cross(geometricNormal, T) * sign(vTangent.w), geometricNormal);
+        hasFrame = true;
+    }
+#endif
+    Layers layers = prepareLayers(N, V, tangentFrame, hasFrame, ma, md);
+    vec3 layered = vec3(0.0);
+#endif
 #ifdef OCCLUSION_TEXTURE
     // glTF: occlusion (R) darkens indirect light only, blended in by its strength.
     float occlusion = texture(uOcclusionTexture, slotTexcoord(uOcclusionSlot)).r;
@@ -377,7 +401,25 @@ void main() {
             continue;
         float shadow = shadowOf(i, geometricNormal, mapShadow);
         color += lightTerm(light, L, attenuation, shadow, N, V, ma, md, ms, shininess);
+#ifdef MATERIAL_LAYERS
+        layered += layerLightTerm(layers, light, L, attenuation * shadow, N, V);
+#endif
     }
+#ifdef MATERIAL_LAYERS
+    color = layeredColor(layers, color, layered, uSceneAmbient);
+#endif
+#ifdef TRANSMISSION
+    // Premultiplied (ForwardPhongPass blends these with ONE, ONE_MINUS_SRC_ALPHA): the
+    // reflected light over the share of the background that comes through.
+#ifdef METALLIC_ROUGHNESS_TEXTURE
+    float share = transmittedShare(metallic, uLayerBaseColor * base.rgb);
+#else
+    float share = transmittedShare(uLayerMetallic, uLayerBaseColor * base.rgb);
+#endif
+    vec4 reflected = finalColor(color, alpha);
+    outColor = vec4(reflected.rgb * alpha, alpha * (1.0 - share));
+#else
     outColor = finalColor(color, alpha);
+#endif
 #endif
 }

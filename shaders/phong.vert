@@ -1,9 +1,13 @@
 // Main pass vertex stage: camera-relative world position and normal for per-fragment Phong,
 // and this frame's and last frame's clip positions for the velocity target. Variant defines
-// (render/passes/PhongVariant.h): NORMAL_MAP passes the tangent, VERTEX_COLORS the colour,
+// (render/passes/PhongVariant.h): NORMAL_MAP and CLEARCOAT_NORMAL_MAP pass the tangent, VERTEX_COLORS the colour,
 // SHUTTER_VELOCITY the shutter's close-time clip position; MORPH_TARGETS, SKINNING and
 // INSTANCING deform the vertex (morph, then skin, then the instance matrix) at every time the
 // velocity needs.
+// The tangent goes to the fragment shader for the base's or the clearcoat's normal map.
+#if defined(NORMAL_MAP) || defined(CLEARCOAT_NORMAL_MAP)
+#define TANGENT_FRAME
+#endif
 #include "common/bindings.glsl"
 #include "common/lights.glsl"
 #include "common/shadow_coords.glsl"
@@ -24,7 +28,7 @@ layout(location = ATTRIBUTE_POSITION) in vec3 aPosition;
 layout(location = ATTRIBUTE_NORMAL) in vec3 aNormal;
 layout(location = ATTRIBUTE_TEXCOORD0) in vec2 aTexcoord0;
 layout(location = ATTRIBUTE_TEXCOORD1) in vec2 aTexcoord1;
-#ifdef NORMAL_MAP
+#ifdef TANGENT_FRAME
 layout(location = ATTRIBUTE_TANGENT) in vec4 aTangent;
 out vec4 vTangent;
 #endif
@@ -67,13 +71,13 @@ void main() {
     vec4 closePosition = position;
     vec3 modelNormal = aNormal;
     mat3 normalMatrix = uNormalMatrix;
-#ifdef NORMAL_MAP
+#ifdef TANGENT_FRAME
     vec3 tangent = aTangent.xyz;
 #endif
 #ifdef MORPH_TARGETS
     morphPositions(position.xyz, previousPosition.xyz, closePosition.xyz);
     modelNormal = morphAttribute(modelNormal, uMorphSlots.y);
-#ifdef NORMAL_MAP
+#ifdef TANGENT_FRAME
     tangent = morphAttribute(tangent, uMorphSlots.z);
 #endif
 #endif
@@ -85,7 +89,7 @@ void main() {
     closePosition = skinMatrix(2) * closePosition;
 #endif
     modelNormal = cofactorNormalMatrix(mat3(skin)) * modelNormal;
-#ifdef NORMAL_MAP
+#ifdef TANGENT_FRAME
     tangent = mat3(skin) * tangent;
 #endif
 #endif
@@ -95,14 +99,14 @@ void main() {
     previousPosition = instance * previousPosition;
     closePosition = instance * closePosition;
     normalMatrix = normalMatrix * cofactorNormalMatrix(mat3(instance));
-#ifdef NORMAL_MAP
+#ifdef TANGENT_FRAME
     tangent = mat3(instance) * tangent;
 #endif
 #endif
     vec4 world = uModel * position;
     vPosition = world.xyz;
     vNormal = normalMatrix * modelNormal;
-#ifdef NORMAL_MAP
+#ifdef TANGENT_FRAME
     vTangent = vec4(mat3(uModel) * tangent, aTangent.w);
 #endif
 #ifdef VERTEX_COLORS

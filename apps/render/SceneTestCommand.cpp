@@ -8,6 +8,7 @@
 #include "render/sequence/JUnitReport.h"
 #include "render/sequence/SceneTestSuite.h"
 #include "scenegraph/GltfLoader.h"
+#include "scenegraph/MaterialVariants.h"
 
 #include <algorithm>
 #include <chrono>
@@ -228,6 +229,13 @@ void runCase(Renderer& renderer, SceneCache& scenes, const SceneTestCase& c,
         return;
     }
     Scene* scene = cached->scene.get();
+    // The case's material variant (or the file's materials): scene state, so cases that share
+    // the cached scene each set theirs.
+    if (std::string variantError = selectMaterialVariant(*scene, c.variant);
+        !variantError.empty()) {
+        fail(variantError);
+        return;
+    }
     if (std::string lightError = checkLightIndices(c.settings, scene->lights.size());
         !lightError.empty()) {
         fail("settings: " + lightError);

@@ -29,6 +29,7 @@
 
 #include "scenegraph/DataFolders.h"
 #include "scenegraph/GltfLoader.h"
+#include "scenegraph/MaterialVariants.h"
 
 #include "common/CommandLine.h"
 #include "common/SettingsOptions.h"
@@ -58,6 +59,9 @@ std::string modeConflict(const CLI::App& app, bool still, const SequenceOptions&
         return std::string("--still renders a single frame without motion; ") + otherMode +
                " renders each frame's motion from 1/fps earlier (use --no-blur for frames "
                "without blur)";
+    if (!sceneTests.suite.empty() && app.count("--variant") > 0)
+        return "--variant is not used with --suite: each case takes its own 'variant' "
+               "(docs/scene-tests.md)";
     if (!sceneTests.suite.empty())
         if (const std::vector<std::string> given = givenSettingFlags(app); !given.empty())
             return given.front() + " is not used with --suite: each case takes its settings "
@@ -70,6 +74,7 @@ struct RenderCommand {
     std::string scenePath = bundledScene(PENUMBRA_DEFAULT_SCENE).string();
     std::string output = "penumbra.png";
     int cameraIndex = 0;
+    std::string variant; // KHR_materials_variants name; empty: the file's materials
     double time = 0.0, fps = 30.0;
     bool stats = false, still = false, settingsMarkdown = false;
     int repeat = 1;
@@ -92,6 +97,9 @@ void addOptions(CLI::App& app, RenderCommand& c) {
                    "index of the glTF camera node (in scene order; default the first); -1 or a "
                    "scene without cameras: frame the scene bounds")
         ->capture_default_str();
+    app.add_option("--variant", c.variant,
+                   "KHR_materials_variants: the material variant to draw, by name (default: the "
+                   "file's own materials)");
     app.add_option("--time", c.time, "scene time in seconds (animations)")->capture_default_str();
     app.add_option("--fps", c.fps,
                    "frame rate: the previous frame for motion blur is at "
@@ -319,6 +327,10 @@ int main(int argc, char** argv) {
     std::optional<Scene> scene = loadScene(command.scenePath);
     if (!scene)
         return 1;
+    if (std::string error = selectMaterialVariant(*scene, command.variant); !error.empty()) {
+        std::cerr << "error: --variant: " << command.scenePath << ": " << error << "\n";
+        return kUsageErrorExitCode;
+    }
     std::string error;
     auto context =
         EglContext::tryCreate({.deviceIndex = command.device, .debug = command.glDebug}, error);

@@ -82,6 +82,24 @@ void sceneSection(ViewerState& state, PanelActions& actions) {
     ImGui::PopStyleColor();
 }
 
+// KHR_materials_variants: the file's material variants, shown only for a file that has them.
+void variantSection(ViewerState& state, PanelActions& actions) {
+    if (state.variantNames.empty() ||
+        !ImGui::CollapsingHeader("Material variant", ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    const char* preview = state.variantChoice < 0
+                              ? "file materials"
+                              : state.variantNames[size_t(state.variantChoice)].c_str();
+    if (ImGui::BeginCombo("variant", preview)) {
+        if (ImGui::Selectable("file materials", state.variantChoice < 0))
+            state.variantChoice = -1, actions.variantChanged = true;
+        for (int i = 0; i < int(state.variantNames.size()); ++i)
+            if (ImGui::Selectable(state.variantNames[size_t(i)].c_str(), state.variantChoice == i))
+                state.variantChoice = i, actions.variantChanged = true;
+        ImGui::EndCombo();
+    }
+}
+
 void cameraSection(ViewerState& state, PanelActions& actions) {
     if (!ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen))
         return;
@@ -243,6 +261,7 @@ PanelActions ControlPanel::draw(ViewerState& state, const TimingHistory& timings
         messageSection(state);
         sceneSection(state, actions);
         timingSection(state, timings);
+        variantSection(state, actions);
         cameraSection(state, actions);
         animationSection(state, actions);
         recordSection(state, actions);

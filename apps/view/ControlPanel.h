@@ -19,9 +19,10 @@ struct PanelActions {
     bool reloadShaders = false; // rebuild the renderer (re-reads every shader file)
     bool addKeyframe = false;   // record the current view
     bool clearRecording = false;
-    bool playRecording = false; // switch to the recorded path
-    bool saveRecording = false; // to state.recordPath
-    std::string open;           // a file to load, empty: none
+    bool playRecording = false;  // switch to the recorded path
+    bool saveRecording = false;  // to state.recordPath
+    std::string open;            // a file to load, empty: none
+    bool variantChanged = false; // state.variantChoice is a new material variant
 };
 
 class ControlPanel {

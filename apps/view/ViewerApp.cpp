@@ -11,6 +11,7 @@
 #include "render/platform/GlfwContext.h"
 #include "scenegraph/CameraPathJson.h"
 #include "scenegraph/GltfLoader.h"
+#include "scenegraph/MaterialVariants.h"
 #include "scenegraph/VertexBounds.h"
 
 #include "common/CommandLine.h"
@@ -133,6 +134,8 @@ bool ViewerApp::adoptScene(Scene scene, const std::string& path) {
         mState.cameraNames.push_back(std::to_string(i) + ": " +
                                      (name.empty() ? std::string("camera") : name));
     }
+    mState.variantNames = mScene->materialVariants;
+    mState.variantChoice = mScene->selectedMaterialVariant;
     mScene->update(mState.clock.time());
     mState.summary = summarize(*mScene);
     updateDuration();
@@ -267,6 +270,8 @@ void ViewerApp::handleActions(const PanelActions& actions) {
     }
     if (!actions.open.empty())
         startLoad(actions.open);
+    if (actions.variantChanged && mScene) // scene state: the next frame draws it
+        selectMaterialVariant(*mScene, mState.variantChoice);
 }
 
 void ViewerApp::handleMouse(double seconds) {

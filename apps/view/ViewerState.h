@@ -44,10 +44,12 @@ struct ViewerState {
 
     std::string scenePath;
     SceneSummary summary;
-    std::vector<std::string> cameraNames; // of the active scene's camera nodes
-    std::vector<std::string> lightNames;  // indexed like Scene::lights
-    FrameStats stats;                     // the last frame's
-    float frameMilliseconds = 0.0f;       // wall time between the last two frames
+    std::vector<std::string> cameraNames;  // of the active scene's camera nodes
+    std::vector<std::string> lightNames;   // indexed like Scene::lights
+    std::vector<std::string> variantNames; // KHR_materials_variants of the active scene
+    int variantChoice = -1;                // -1: the file's materials
+    FrameStats stats;                      // the last frame's
+    float frameMilliseconds = 0.0f;        // wall time between the last two frames
 
     ScreenshotKind screenshotKind = ScreenshotKind::Display;
     std::string screenshotFolder = ".";

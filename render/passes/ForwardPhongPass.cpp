@@ -2,6 +2,7 @@
 
 #include "render/gl/DebugGroup.h"
 #include "render/passes/DisplayPass.h"
+#include "render/passes/MaterialLayerUniforms.h"
 
 #include "render/ShaderConstants.h"
 #include "shaders/common/bindings.glsl"
@@ -109,6 +110,7 @@ PhongVariant ForwardPhongPass::variantFor(GpuScene& gpuScene, const GpuPrimitive
         variant.flags |= PhongVariant::DoubleSided;
     if (primitive.mode != PrimitiveMode::Triangles)
         variant.flags |= PhongVariant::PointsAndLines;
+    variant.flags |= materialLayerFlags(gpuScene, material, primitive.hasTangents);
     return variant.normalized();
 }
 
@@ -191,6 +193,7 @@ ForwardPhongPass::variantProgram(const PhongVariant& variant) {
     entry.viewForward = p.location("uViewForward");
     entry.globalLightCount = p.location("uGlobalLightCount");
     entry.deformation.locate(p.id());
+    entry.layers.locate(p.id());
     return mPrograms.emplace(key, entry).first->second;
 }
 
@@ -217,10 +220,12 @@ ForwardPhongPass::Outputs ForwardPhongPass::execute(const Inputs& in) {
         glEnablei(GL_BLEND, 0);
         glBlendFuncSeparatei(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
                              GL_ONE_MINUS_SRC_ALPHA);
+        mBlendedRange = true;
         glDepthMask(GL_FALSE);
         glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); // factors of the opaque
         drawRange(in, frame, firstBlended, mPrepared.size(), bound, out);
+        mBlendedRange = false;
     }
     // The state later passes expect.
     glDisablei(GL_BLEND, 0);
@@ -385,6 +390,11 @@ void ForwardPhongPass::drawRange(const Inputs& in, const FrameState& frame, size
             ++out.programSwitches;
             setFrameUniforms(vp, in, frame);
             bound.program = &vp;
+            // See-through (transmission) variants write premultiplied colour.
+            if (mBlendedRange)
+                glBlendFuncSeparatei(
+                    0, draw.variantKey & PhongVariant::Transmission ? GL_ONE : GL_SRC_ALPHA,
+                    GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         }
         if (switched || draw.material != bound.material) {
             bound.material = draw.material;
@@ -466,6 +476,7 @@ void ForwardPhongPass::setMaterialUniforms(const VariantProgram& vp, GpuScene& g
                             glm::value_ptr(material.specularColorFactor));
     }
     bindMaterialTextures(vp, gpuScene, material, phong, variant);
+    vp.layers.set(id, gpuScene, material, variant, vp.ambient, vp.diffuse, vp.diffuseWeight);
     if (material.doubleSided) {
         glDisable(GL_CULL_FACE);
     } else {

@@ -22,6 +22,7 @@
 #include "render/gl/GlHandle.h"
 #include "render/gl/ShaderLibrary.h"
 
+#include "render/passes/MaterialLayerUniforms.h"
 #include "render/passes/PhongVariant.h"
 #include "render/passes/ShadowPass.h"
 #include "shaders/common/bindings.glsl"
@@ -103,6 +104,7 @@ private:
         GLint cascadeLightRotation;
         GLint clusterGrid, clusterTile, clusterDepth, viewForward, globalLightCount;
         DeformationBuffers::Uniforms deformation;
+        MaterialLayerUniforms layers;
     };
     struct PreparedDraw {
         const DrawItem* item;
@@ -154,6 +156,7 @@ private:
 
     ShaderLibrary& mShaders;
     std::map<uint64_t, VariantProgram> mPrograms;
+    bool mBlendedRange = false;          // drawRange() is drawing the blended surfaces
     std::vector<PreparedDraw> mPrepared; // reused every frame
     GlBuffer mLightBuffer;
     size_t mLightCapacity = 0;

@@ -40,6 +40,11 @@ constexpr FlagDefine kFlagDefines[] = {
     {PhongVariant::SpecularTexture, "SPECULAR_TEXTURE"},
     {PhongVariant::SpecularColorTexture, "SPECULAR_COLOR_TEXTURE"},
     {PhongVariant::DisplayOutput, "DISPLAY_OUTPUT"},
+    {PhongVariant::Clearcoat, "CLEARCOAT"},
+    {PhongVariant::ClearcoatNormalMap, "CLEARCOAT_NORMAL_MAP"},
+    {PhongVariant::Sheen, "SHEEN"},
+    {PhongVariant::Transmission, "TRANSMISSION"},
+    {PhongVariant::DiffuseTransmission, "DIFFUSE_TRANSMISSION"},
 };
 
 } // namespace
@@ -48,7 +53,7 @@ PhongVariant PhongVariant::normalized() const {
     if (readsLight())
         return *this;
     PhongVariant unlit = *this;
-    unlit.flags &= ~(kLightFlags | ShadowCubeArray);
+    unlit.flags &= ~(kLightFlags | ShadowCubeArray | kLayerFlags);
     if (has(PointsAndLines))
         unlit.flags &= ~(kSurfaceFlags | AdaptivePcf);
     unlit.shadowMaps2D = 0;

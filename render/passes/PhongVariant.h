@@ -44,6 +44,11 @@ struct PhongVariant {
         // per primitive: points or lines, drawn unlit in the base colour (docs/rendering.md,
         // "Points and lines")
         PointsAndLines = 1u << 19,
+        // per material: the layered extensions (common/material_layers.glsl, docs/materials.md)
+        Clearcoat = 1u << 20,          // KHR_materials_clearcoat
+        ClearcoatNormalMap = 1u << 21, // its clearcoatNormalTexture, with tangents
+        Sheen = 1u << 22,              // KHR_materials_sheen
+        Transmission = 1u << 23,       // KHR_materials_transmission (+ _volume): see-through
         // per material (high bits, so the blocks above can grow)
         MetallicRoughnessTexture = 1u << 24,
         OcclusionTexture = 1u << 25,
@@ -52,7 +57,12 @@ struct PhongVariant {
         // per frame: the display value straight into the 8-bit target, tone mapped with
         // `toneMapping`; no velocity output (a frame that neither blurs nor keeps its HDR image)
         DisplayOutput = 1u << 28,
+        // per material: KHR_materials_diffuse_transmission (bits 30 and 31 are still free)
+        DiffuseTransmission = 1u << 29,
     };
+    // The layered extensions' flags: an unlit material draws none of them.
+    static constexpr uint32_t kLayerFlags =
+        Clearcoat | ClearcoatNormalMap | Sheen | Transmission | DiffuseTransmission;
     // What an unlit variant drops: it reads no light.
     static constexpr uint32_t kLightFlags =
         DirectionalLights | PointLights | SpotLights | ClusteredLights;
@@ -60,7 +70,7 @@ struct PhongVariant {
     // or to face the camera with.
     static constexpr uint32_t kSurfaceFlags = EmissiveTexture | NormalMap | Unlit | DoubleSided |
                                               MetallicRoughnessTexture | OcclusionTexture |
-                                              SpecularTexture | SpecularColorTexture;
+                                              SpecularTexture | SpecularColorTexture | kLayerFlags;
 
     uint32_t flags = 0;
     int shadowMaps2D = 0; // 0..MAX_SHADOW_MAPS_2D

@@ -162,6 +162,8 @@ void applyCaseFields(const json& object, SceneTestCase& c, const std::filesystem
             c.cameraPath.clear(); // a case's camera overrides a path from the defaults
         } else if (key == "path") {
             c.cameraPath = folder / asText(value, key, where);
+        } else if (key == "variant") {
+            c.variant = asText(value, key, where); // checked against the scene as it runs
         } else if (key == "times") {
             if (!value.is_array() || value.empty())
                 fail(where,

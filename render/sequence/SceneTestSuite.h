@@ -23,6 +23,7 @@ struct SceneTestCase {
     std::filesystem::path scene;      // resolved against the suite file's folder
     int camera = 0;                   // camera node index in scene order; -1: frame the bounds
     std::filesystem::path cameraPath; // a camera path file; empty: `camera`
+    std::string variant;              // KHR_materials_variants name; empty: the file's materials
     std::vector<double> times{0.0};   // seconds; each is one comparison
     double fps = 30.0;                // the previous frame for motion blur is 1/fps earlier
     RenderSettings settings;

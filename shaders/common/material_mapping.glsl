@@ -2,6 +2,8 @@
 // a metallicRoughness texture: the same constants and formulas, so a texture of one value gives
 // the pixels of the same value as factors (tests/gl/MaterialGLTest.cpp checks it).
 
+#ifndef MATERIAL_MAPPING_GLSL // phong.frag and common/material_layers.glsl both include it
+#define MATERIAL_MAPPING_GLSL
 const float kMinShininess = 0.0;
 const float kMaxShininess = 8192.0;
 
@@ -33,3 +35,4 @@ vec3 specularReflectance(vec3 f0, float roughness) {
 float specularLobeScale(float shininess) {
     return shininess < 1.0 ? shininess + 0.5 : (shininess + 2.0) / 2.0;
 }
+#endif

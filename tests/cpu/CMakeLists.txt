@@ -15,6 +15,9 @@ add_executable(penumbra-cpu-tests
     PhongMappingTest.cpp
     PrimitiveTopologyTest.cpp
     MaterialExtensionsTest.cpp
+    MaterialLayersTest.cpp
+    MaterialVariantsTest.cpp
+    MaterialTestFilesTest.cpp
     QuantizedBoundsTest.cpp
     SceneAssemblyTest.cpp
     SceneTest.cpp
@@ -63,7 +66,7 @@ add_test(NAME "penumbra-info goes on past a bad file and exits 1"
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
 foreach(source IN ITEMS AnimationTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp GltfConstantsTest.cpp GltfTransformOutputsTest.cpp ImageFormatsTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
-                        CameraPathTest.cpp PhongMappingTest.cpp PrimitiveTopologyTest.cpp MaterialExtensionsTest.cpp QuantizedBoundsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
+                        CameraPathTest.cpp PhongMappingTest.cpp PrimitiveTopologyTest.cpp MaterialExtensionsTest.cpp MaterialLayersTest.cpp MaterialVariantsTest.cpp MaterialTestFilesTest.cpp QuantizedBoundsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
                         TextureCoordinateSetsTest.cpp TransformTest.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
     if(bad)

@@ -42,11 +42,7 @@ TEST_CASE("material extensions: ior, specular and transmission factors") {
     CHECK(m.specularFactor == doctest::Approx(0.5));
     CHECK(m.specularColorFactor == glm::vec3(1.0f, 0.5f, 0.0f)); // negative clamps to 0
     CHECK(m.transmission == doctest::Approx(0.25));
-    REQUIRE(report.warnings.size() == 1);
-    CHECK(report.warnings[0] ==
-          "material.gltf: material 0: KHR_materials_transmission only removes the diffuse term "
-          "(transmitted light is not reflected diffusely); what lies behind is not seen through "
-          "it");
+    CHECK(report.warnings.empty()); // transmission is drawn see-through (docs/materials.md)
 }
 
 TEST_CASE("material extensions: an ior below 1 is a warning") {

@@ -271,7 +271,34 @@ TEST_CASE("every sample model loads, or is refused for the extension it requires
         }
     }
     MESSAGE(loaded << " files loaded, " << refused << " refused");
-    CHECK(refused == 1); // IridescenceSuzanne
+    CHECK(refused == 0); // IridescenceSuzanne loads since KHR_materials_iridescence is read
+}
+
+TEST_CASE("IridescenceSuzanne loads: its iridescence, volume and ior read, a warning each") {
+    const fs::path file =
+        sampleRoot() / "Models/IridescenceSuzanne/glTF-Binary/IridescenceSuzanne.glb";
+    LoadReport report;
+    LoadOptions options;
+    options.decodeImages = false;
+    auto scene = loadGltf(file, report, options);
+    INFO(report.error);
+    REQUIRE(scene);
+    REQUIRE(scene->materials.size() == 3);
+    const Material& glass = scene->materials[2];
+    CHECK(glass.iridescence.factor == 1.0f);
+    CHECK(glass.iridescence.ior == doctest::Approx(1.8));
+    CHECK(glass.iridescence.thicknessMinimum == 200.0f);
+    CHECK(glass.iridescence.thicknessMaximum == 600.0f);
+    CHECK(glass.iridescence.thicknessTexture.valid());
+    CHECK(glass.transmission == 1.0f);
+    CHECK(glass.volume.thicknessFactor == 2.0f);
+    CHECK(scene->materials[0].ior == 2.0f);
+    CHECK(scene->materials[0].iridescence.thicknessMinimum == 100.0f); // the default
+    size_t iridescenceWarnings = 0;
+    for (const std::string& w : report.warnings)
+        iridescenceWarnings +=
+            w.find("KHR_materials_iridescence is not drawn") != std::string::npos;
+    CHECK(iridescenceWarnings == 3);
 }
 
 TEST_CASE("InterpolationTest: STEP, LINEAR and CUBICSPLINE through Scene::update") {

@@ -20,6 +20,7 @@ add_executable(penumbra-gl-tests
     GoldenGLTest.cpp
     ImageOutputGLTest.cpp
     MaterialGLTest.cpp
+    MaterialLayersGLTest.cpp
     MaterialTexturesGLTest.cpp
     PeerScene.cpp
     PeerFiguresTest.cpp

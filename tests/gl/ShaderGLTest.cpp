@@ -165,7 +165,12 @@ TEST_SUITE("gl") {
                                           F::MetallicRoughnessTexture,
                                           F::OcclusionTexture,
                                           F::SpecularTexture,
-                                          F::SpecularColorTexture};
+                                          F::SpecularColorTexture,
+                                          F::Clearcoat,
+                                          F::Clearcoat | F::ClearcoatNormalMap,
+                                          F::Sheen,
+                                          F::Transmission,
+                                          F::DiffuseTransmission};
         const uint32_t frameFlags[] = {F::DirectionalLights, F::PointLights,        F::SpotLights,
                                        F::ShutterVelocity,   F::ShadowFactorOutput, F::AdaptivePcf,
                                        F::Skinning,          F::MorphTargets,       F::Instancing,
