@@ -121,13 +121,30 @@ SceneAsset appendScene(Scene& target, const Scene& source, const glm::dmat4& pla
     for (Material material : source.materials) {
         for (TextureRef* ref :
              {&material.baseColorTexture, &material.metallicRoughnessTexture,
-              &material.normalTexture, &material.occlusionTexture, &material.emissiveTexture})
+              &material.normalTexture, &material.occlusionTexture, &material.emissiveTexture,
+              &material.specularTexture, &material.specularColorTexture,
+              &material.transmissionTexture, &material.clearcoat.texture,
+              &material.clearcoat.roughnessTexture, &material.clearcoat.normalTexture,
+              &material.sheen.colorTexture, &material.sheen.roughnessTexture,
+              &material.volume.thicknessTexture, &material.iridescence.texture,
+              &material.iridescence.thicknessTexture, &material.anisotropy.texture,
+              &material.diffuseTransmission.texture, &material.diffuseTransmission.colorTexture})
             shiftTexture(*ref, textureOffset);
         target.materials.push_back(std::move(material));
     }
+    // KHR_materials_variants: the source's variants are appended after the target's.
+    const uint32_t variantOffset = uint32_t(target.materialVariants.size());
+    target.materialVariants.insert(target.materialVariants.end(), source.materialVariants.begin(),
+                                   source.materialVariants.end());
     for (Mesh mesh : source.meshes) {
-        for (Primitive& primitive : mesh.primitives)
+        for (Primitive& primitive : mesh.primitives) {
             primitive.material = shifted(primitive.material, materialOffset);
+            primitive.fileMaterial = shifted(primitive.fileMaterial, materialOffset);
+            for (VariantMaterial& mapping : primitive.variantMaterials) {
+                mapping.variant += variantOffset;
+                mapping.material = shifted(mapping.material, materialOffset);
+            }
+        }
         target.meshes.push_back(std::move(mesh));
     }
     if (withCamerasAndLights) {

@@ -227,7 +227,8 @@ ForwardPhongPass::Outputs ForwardPhongPass::execute(const Inputs& in) {
         drawRange(in, frame, firstBlended, mPrepared.size(), bound, out);
         mBlendedRange = false;
     }
-    // The state later passes expect.
+    // The state later passes expect (a see-through draw left the premultiplied blend).
+    glBlendFuncSeparatei(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisablei(GL_BLEND, 0);
     glDepthMask(GL_TRUE);
     glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <string>
 
 using namespace penumbra;
@@ -26,7 +27,18 @@ std::optional<Scene> loadMaterial(const std::string& extensions, LoadReport& rep
                              extensions + R"(}}]})";
     const std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(json.data()),
                                          json.size());
-    return loadGltfFromMemory(bytes, ".", "layers.gltf", report);
+    auto scene = loadGltfFromMemory(bytes, ".", "layers.gltf", report);
+    // The three textures have no image (a valid file needs none): a warning each, which these
+    // tests are not about.
+    if (scene) {
+        const auto texture = [](const std::string& w) {
+            return w.starts_with("layers.gltf: texture ") &&
+                   w.ends_with(" has no image it can use; drawn without it");
+        };
+        CHECK(std::count_if(report.warnings.begin(), report.warnings.end(), texture) == 3);
+        std::erase_if(report.warnings, texture);
+    }
+    return scene;
 }
 
 } // namespace

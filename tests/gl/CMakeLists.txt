@@ -118,3 +118,10 @@ add_test(NAME penumbra_render_reference_report
             -o "${CMAKE_CURRENT_BINARY_DIR}/render-reference.png")
 set_tests_properties(penumbra_render_reference_report PROPERTIES
     PASS_REGULAR_EXPRESSION "shadow all lights: [0-9]+ px compared, misclassified [0-9.]+ %.*PSNR final \\(blurred\\): display [0-9.]+ dB")
+
+# KHR_materials_variants on the command line: an unknown name lists the file's variants (before
+# any GL context is made).
+add_test(NAME "penumbra-render --variant: an unknown name lists the file's variants"
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:penumbra-render>;${PROJECT_SOURCE_DIR}/tests/data/materials/VariantsSphere.gltf;--variant;purple;-o;${CMAKE_CURRENT_BINARY_DIR}/variant.png"
+            -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=error: --variant: .*VariantsSphere.gltf: material variant 'purple' is not in the file \\(its variants: 'red', 'green', 'blue'\\)"
+            -P ${PROJECT_SOURCE_DIR}/tests/RunAndExpect.cmake)
