@@ -178,9 +178,13 @@ TEST_SUITE("gl") {
         const double offset = (0.5 + kSize / 2) / kSize * 2.0 - 1.0;
         const glm::dvec3 v = glm::normalize(glm::dvec3(-offset, -offset, 5.0));
         const double rim = 1.0 - glm::dot(normal, v);
-        CHECK(std::abs(centre(frame, 0) - encodeSrgb8(1.0 * rim)) <= 2);
-        CHECK(std::abs(centre(frame, 1) - encodeSrgb8(0.5 * rim)) <= 2);
-        CHECK(centre(frame, 2) == 0);
+        // The base's own faint highlight (F0 0.04 at roughness 1: s = 0, lobe 1), scaled by
+        // what the sheen leaves it: 1 - max(sheen colour) rim.
+        double shininess = 0.0;
+        const double base = lobeSpecular(0.04, 1.0, shininess) * (1.0 - 1.0 * rim);
+        CHECK(std::abs(centre(frame, 0) - encodeSrgb8(1.0 * rim + base)) <= 2);
+        CHECK(std::abs(centre(frame, 1) - encodeSrgb8(0.5 * rim + base)) <= 2);
+        CHECK(std::abs(centre(frame, 2) - encodeSrgb8(base)) <= 2);
     }
 
     TEST_CASE("material layers: diffuse transmission lights the surface from behind") {
