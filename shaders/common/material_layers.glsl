@@ -3,7 +3,8 @@
 //   CLEARCOAT             KHR_materials_clearcoat: a second Phong lobe (its own exponent, from
 //                         its roughness as PhongMapping maps the base's) on top, the base under
 //                         it dimmed by 1 - c F_cc(N_cc.V); CLEARCOAT_NORMAL_MAP: its own normal.
-//   SHEEN                 KHR_materials_sheen: a rim (1 - N.V)^k lit by N.L, k = 1 / alpha.
+//   SHEEN                 KHR_materials_sheen: Charlie's lobe per light, a rim (1 - N.V)^k,
+//                         k = 1 / alpha, for its ambient and the base's albedo scaling.
 //   TRANSMISSION          KHR_materials_transmission (+ _volume): the dielectric part lets
 //                         t (1 - metallic) of what lies behind through (premultiplied blending),
 //                         tinted by the base colour and Beer-Lambert over the thickness.
@@ -71,7 +72,9 @@ struct Layers {
     float coatSpecular; // m_s of the coat's lobe
 #endif
 #ifdef SHEEN
-    vec3 sheen; // sheen colour times the rim at this view
+    vec3 sheen;       // sheen colour times the rim at this view (the ambient's share)
+    vec3 sheenColor;  // colour times texture
+    float sheenAlpha; // roughness^2, at least 1 / 64
 #endif
 #ifdef DIFFUSE_TRANSMISSION
     vec3 backDiffuse; // m_d of light from behind
@@ -116,10 +119,13 @@ Layers prepareLayers(vec3 N, vec3 V, mat3 tangentFrame, bool hasFrame, inout vec
     vec3 sheenColor = uSheenColor * layerSampleRgb(uSheenColorSlot, uSheenColorTexture);
     float sheenRoughness = clamp(
         uSheenRoughness * layerSample(uSheenRoughnessSlot, uSheenRoughnessTexture, 3), 0.0, 1.0);
-    // Charlie's D grows as sin(theta)^(1 / alpha) towards grazing: the rim (1 - N.V)^k with
-    // k = 1 / alpha (alpha = r^2, at least 1 / 64 so a smooth sheen stays a thin rim).
+    // Each light gets Charlie's lobe itself (layerLightTerm). The ambient and the albedo
+    // scaling take a rim (1 - N.V)^k, k = 1 / alpha, for the lobe's directional albedo: Charlie's
+    // D grows as sin(theta)^(1 / alpha) towards grazing (alpha = r^2, at least 1 / 64).
     float alpha = max(sheenRoughness * sheenRoughness, 1.0 / 64.0);
     float rim = pow(1.0 - clamp(dot(N, V), 0.0, 1.0), 1.0 / alpha);
+    layers.sheenColor = sheenColor;
+    layers.sheenAlpha = alpha;
     layers.sheen = sheenColor * rim;
     // The sheen's albedo scaling: the base gets what the fibres do not reflect.
     layers.baseWeight *= 1.0 - max(max(sheenColor.r, sheenColor.g), sheenColor.b) * rim;
@@ -157,7 +163,17 @@ vec3 layerLightTerm(Layers layers, Light light, vec3 L, float lit, vec3 N, vec3 
     }
 #endif
 #ifdef SHEEN
-    term += layers.sheen * light.diffuse.rgb * max(dot(N, L), 0.0);
+    // glTF's own lobe: Charlie's D with Neubelt's visibility, times pi (l_d is radiance / pi).
+    float NdotL = dot(N, L);
+    float NdotV = clamp(dot(N, V), 1e-4, 1.0);
+    if (NdotL > 0.0) {
+        vec3 H = normalize(L + V);
+        float NdotH = clamp(dot(N, H), 0.0, 1.0);
+        float sinH = sqrt(max(1.0 - NdotH * NdotH, 0.0));
+        float charlie = (2.0 + 1.0 / layers.sheenAlpha) * pow(sinH, 1.0 / layers.sheenAlpha) * 0.5;
+        float visibility = 1.0 / (4.0 * (NdotL + NdotV - NdotL * NdotV));
+        term += layers.sheenColor * charlie * visibility * NdotL * light.diffuse.rgb;
+    }
 #endif
 #ifdef DIFFUSE_TRANSMISSION
     term += layers.backDiffuse * light.diffuse.rgb * max(-dot(N, L), 0.0);

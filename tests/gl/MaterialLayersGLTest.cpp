@@ -161,13 +161,13 @@ TEST_SUITE("gl") {
         CHECK(centre(frame, 1) == 0);
     }
 
-    TEST_CASE("material layers: sheen is a rim (1 - N.V)^(1 / alpha) lit by N.L") {
+    TEST_CASE("material layers: sheen is Charlie's lobe per light, the base scaled by a rim") {
         requireGlContext();
         SceneBuilder builder;
         // Black matte base turned 60 degrees: N.V = 0.5; lit along its normal: N.L = 1.
         Material m = matteMaterial({0.0f, 0.0f, 0.0f});
         m.sheen.color = glm::vec3(1.0f, 0.5f, 0.0f);
-        m.sheen.roughness = 1.0f; // alpha 1: k = 1
+        m.sheen.roughness = 0.5f; // alpha 0.25: D ~ sin^4
         builder.addMesh(turnedQuad(60.0), builder.addMaterial(m), glm::dvec3(0.0));
         const glm::dvec3 normal(std::sin(glm::radians(60.0)), 0.0, std::cos(glm::radians(60.0)));
         addUnitLight(builder, -normal);
@@ -177,13 +177,22 @@ TEST_SUITE("gl") {
         // The centre pixel's V, as in the clearcoat case (the hit is at about the origin).
         const double offset = (0.5 + kSize / 2) / kSize * 2.0 - 1.0;
         const glm::dvec3 v = glm::normalize(glm::dvec3(-offset, -offset, 5.0));
-        const double rim = 1.0 - glm::dot(normal, v);
+        const double alpha = 0.25, nv = glm::dot(normal, v), nl = 1.0;
+        const glm::dvec3 h = glm::normalize(normal + v);
+        const double nh = glm::dot(normal, h);
+        // glTF's sheen BRDF D V times pi (the light's l_d is its radiance over pi), times N.L.
+        const double d = (2.0 + 1.0 / alpha) * std::pow(std::sqrt(1.0 - nh * nh), 1.0 / alpha) /
+                         (2.0 * std::numbers::pi);
+        const double visibility = 1.0 / (4.0 * (nl + nv - nl * nv));
+        const double sheen = d * visibility * std::numbers::pi * nl;
+        const double rim = std::pow(1.0 - nv, 1.0 / alpha);
         // The base's own faint highlight (F0 0.04 at roughness 1: s = 0, lobe 1), scaled by
         // what the sheen leaves it: 1 - max(sheen colour) rim.
         double shininess = 0.0;
         const double base = lobeSpecular(0.04, 1.0, shininess) * (1.0 - 1.0 * rim);
-        CHECK(std::abs(centre(frame, 0) - encodeSrgb8(1.0 * rim + base)) <= 2);
-        CHECK(std::abs(centre(frame, 1) - encodeSrgb8(0.5 * rim + base)) <= 2);
+        CHECK(sheen > 0.04); // a visible sheen, so the check below measures it
+        CHECK(std::abs(centre(frame, 0) - encodeSrgb8(1.0 * sheen + base)) <= 2);
+        CHECK(std::abs(centre(frame, 1) - encodeSrgb8(0.5 * sheen + base)) <= 2);
         CHECK(std::abs(centre(frame, 2) - encodeSrgb8(base)) <= 2);
     }
 
