@@ -37,10 +37,12 @@ else()
         if(_gl)
             string(APPEND _left "; GL: DeformationGLTest's 13 cases (the Khronos layer of skinning, "
                 "morphing and instancing; DeformationModelsGLTest still runs), PeerComparisonGLTest, "
-                "TextureTransformGLTest, the golden test's sample cases, the steady-state and "
+                "TextureTransformGLTest, the golden test's sample cases, the independent checks of the "
+                "sample references (ReferenceImagesGLTest), the steady-state and "
                 "resource-accounting sample models, the viewer's DamagedHelmet load; the animation "
                 "scene-test suite; the publishing suite; the benchmark's lamp and stress scenes and "
-                "the motion scene's Fox")
+                "the motion scene's Fox; penumbra-info's Fox clips and the camera path over "
+                "MetalRoughSpheresNoTextures (the committed clips.gltf and 7 mm box still run)")
         endif()
         _suite("Sample-asset suites" OFF "PENUMBRA_SAMPLE_ASSETS not set. Not built or not run: ${_left}. Clone KhronosGroup/glTF-Sample-Assets and pass its folder, see README")
     endif()

@@ -27,6 +27,7 @@
 #include "render/platform/GlLoader.h"
 #include "render/sequence/CameraSource.h"
 
+#include "scenegraph/AnimationSelection.h"
 #include "scenegraph/DataFolders.h"
 #include "scenegraph/GltfLoader.h"
 #include "scenegraph/MaterialVariants.h"
@@ -76,6 +77,7 @@ struct RenderCommand {
     int cameraIndex = 0;
     std::string variant; // KHR_materials_variants name; empty: the file's materials
     double time = 0.0, fps = 30.0;
+    std::string animation = "all"; // which clips play (scenegraph/AnimationSelection.h)
     bool stats = false, still = false, settingsMarkdown = false;
     int repeat = 1;
     int device = 0;
@@ -101,6 +103,11 @@ void addOptions(CLI::App& app, RenderCommand& c) {
                    "KHR_materials_variants: the material variant to draw, by name (default: the "
                    "file's own materials)");
     app.add_option("--time", c.time, "scene time in seconds (animations)")->capture_default_str();
+    app.add_option("--animation", c.animation,
+                   "which animation clips play: all, none, or clip indices and names separated "
+                   "by commas (0,Walk), later ones winning a channel both animate; "
+                   "penumbra-info lists the clips")
+        ->capture_default_str();
     app.add_option("--fps", c.fps,
                    "frame rate: the previous frame for motion blur is at "
                    "time - 1/fps")
@@ -139,8 +146,18 @@ std::string usageError(const CLI::App& app, const RenderCommand& c) {
     if (std::string error = modeConflict(app, c.still, c.sequence, c.sceneTests, c.reference);
         !error.empty())
         return error;
-    if (c.sequence.path.empty() && (!c.sequence.frames.empty() || !c.sequence.video.empty()))
-        return "--frames and --video go with --path";
+    if (!c.sceneTests.suite.empty() && app.count("--animation") > 0)
+        return "--animation is not used with --suite: each case names its clips in its "
+               "'animation' field (docs/scene-tests.md)";
+    if (c.sequence.path.empty() &&
+        (!c.sequence.frames.empty() || !c.sequence.video.empty() || c.sequence.skipExisting ||
+         c.sequence.printFrames || c.sequence.checkFrames))
+        return "--frames, --video, --skip-existing, --print-frames and --check-frames go with "
+               "--path";
+    if (c.sceneTests.listCases && c.sceneTests.suite.empty())
+        return "--list-cases goes with --suite";
+    if (!c.sceneTests.mergeJUnit.empty() && c.sceneTests.junit.empty())
+        return "--merge-junit needs --junit, the merged report to write";
     if (c.sceneTests.update && c.sceneTests.compare.empty() && c.sceneTests.suite.empty())
         return "--update goes with --compare or --suite";
     // Refuse an unknown image format before spending time on loading and rendering.
@@ -280,7 +297,7 @@ int renderFrame(RenderCommand& c, Scene& scene, NodeId cameraNode, const GlConte
     settings.keepHdr = settings.keepHdr || exrOutput;
     try {
         Renderer renderer(c.shaderDir);
-        const GpuSceneHandle gpuScene = renderer.upload(scene);
+        GpuSceneHandle gpuScene = renderer.upload(scene);
         // The first frame compiles the shaders; --stats times a second, identical frame so the
         // numbers show the passes alone.
         FrameStats frame = renderer.render(gpuScene, camera, settings, shutterMotion);
@@ -324,6 +341,8 @@ int main(int argc, char** argv) {
         return kUsageErrorExitCode;
     }
 
+    if (std::optional<int> exitCode = runSuiteQuery(command.sceneTests))
+        return *exitCode;
     std::optional<Scene> scene = loadScene(command.scenePath);
     if (!scene)
         return 1;
@@ -331,16 +350,18 @@ int main(int argc, char** argv) {
         std::cerr << "error: --variant: " << command.scenePath << ": " << error << "\n";
         return kUsageErrorExitCode;
     }
-    std::string error;
-    auto context =
-        EglContext::tryCreate({.deviceIndex = command.device, .debug = command.glDebug}, error);
-    if (!context || !(error = loadGlFunctions()).empty()) {
-        std::cerr << "error: " << error << "\n";
-        return 1;
+    // The scene decides which clips exist; a suite's cases choose their own.
+    if (command.sceneTests.suite.empty()) {
+        std::string animationError;
+        const std::optional<AnimationSelection> clips =
+            parseAnimationSelection(command.animation, scene->animations, animationError);
+        if (!clips) {
+            std::cerr << "error: --animation " << command.animation << ": " << animationError
+                      << "\n";
+            return kUsageErrorExitCode;
+        }
+        applyAnimationSelection(*scene, *clips);
     }
-    if (command.glDebug)
-        enableGlDebugLog();
-
     // The scene decides which light indices exist (a suite checks each case's own scene).
     if (std::string error = checkLightIndices(command.settings, scene->lights.size());
         command.sceneTests.suite.empty() && !error.empty()) {
@@ -357,6 +378,23 @@ int main(int argc, char** argv) {
     }
     const NodeId cameraNode =
         command.cameraIndex >= 0 ? cameras[size_t(command.cameraIndex)] : NodeId{};
+
+    // --path --print-frames / --check-frames answer from the scene alone, on machines (a
+    // scheduler's login node) that may have no GPU.
+    if (!command.sequence.path.empty())
+        if (std::optional<int> exitCode =
+                runSequenceQuery(*scene, cameraNode, command.sequence, command.output, command.fps))
+            return *exitCode;
+
+    std::string error;
+    auto context =
+        EglContext::tryCreate({.deviceIndex = command.device, .debug = command.glDebug}, error);
+    if (!context || !(error = loadGlFunctions()).empty()) {
+        std::cerr << "error: " << error << "\n";
+        return 1;
+    }
+    if (command.glDebug)
+        enableGlDebugLog();
 
     if (std::optional<int> exitCode = runOtherMode(command, *scene, cameraNode))
         return *exitCode;

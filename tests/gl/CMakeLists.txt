@@ -11,6 +11,7 @@ add_executable(penumbra-gl-tests
     DeformationModelsGLTest.cpp
     AdaptivePcfGLTest.cpp
     ReferenceGLTest.cpp
+    ReferenceImagesGLTest.cpp
     ClusteredLightsGLTest.cpp
     ContextGLTest.cpp
     CullingGLTest.cpp
@@ -23,7 +24,10 @@ add_executable(penumbra-gl-tests
     MaterialLayersGLTest.cpp
     MaterialTexturesGLTest.cpp
     PeerScene.cpp
+    PeerTargets.cpp
+    ThreeJsComparison.cpp
     PeerFiguresTest.cpp
+    PeerTargetsTest.cpp
     BlurTestScene.cpp
     MotionBlurGLTest.cpp
     MotionBlurTilesGLTest.cpp
@@ -47,7 +51,7 @@ add_executable(penumbra-gl-tests
     AnisotropyGLTest.cpp
     QuantizedGLTest.cpp
 )
-target_link_libraries(penumbra-gl-tests PRIVATE render render_benchmark render_reference render_platform scenegraph
+target_link_libraries(penumbra-gl-tests PRIVATE render render_benchmark render_reference render_platform render_sequence scenegraph
     nlohmann_json::nlohmann_json
     doctest::doctest)
 target_compile_definitions(penumbra-gl-tests PRIVATE
