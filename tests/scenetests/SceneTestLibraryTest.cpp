@@ -615,4 +615,19 @@ TEST_CASE("a camera path's own znear and zfar are kept exactly") {
     auto reloaded = loadCameraPath(file, error);
     REQUIRE_MESSAGE(reloaded, error);
     CHECK_FALSE(reloaded->options().znear);
+
+TEST_CASE("a suite case's variant names a KHR_materials_variants material set") {
+    const std::string text = R"({"defaults": {"scene": "a.gltf"}, "cases": [
+        {"name": "blue", "variant": "blue", "reference": "b.png"},
+        {"name": "file", "reference": "f.png"}]})";
+    std::string error;
+    const auto suite = parseSceneTestSuite(text, "/suites/s.json", error);
+    INFO(error);
+    REQUIRE(suite);
+    REQUIRE(suite->cases.size() == 2);
+    CHECK(suite->cases[0].variant == "blue");
+    CHECK(suite->cases[1].variant.empty()); // the file's materials
+    CHECK(suiteError(R"({"cases": [{"name": "x", "scene": "a.gltf", "reference": "r.png",
+        "variant": 3}]})") ==
+          "/suites/s.json: case 0 (x): field 'variant': expected a non-empty string, got 3");
 }
