@@ -17,6 +17,9 @@ add_executable(penumbra-cpu-tests
     PhongMappingTest.cpp
     PrimitiveTopologyTest.cpp
     MaterialExtensionsTest.cpp
+    MaterialLayersTest.cpp
+    MaterialVariantsTest.cpp
+    MaterialTestFilesTest.cpp
     QuantizedBoundsTest.cpp
     SceneAssemblyTest.cpp
     SceneTest.cpp
@@ -97,7 +100,7 @@ endif()
 # CTest splits names at ';' and a filter that matches nothing passes silently in doctest, so
 # a test name with a semicolon would turn into tests that run nothing: refuse them.
 foreach(source IN ITEMS AnimationTest.cpp AnimationSelectionTest.cpp AssetPathTest.cpp CompressedMeshTest.cpp GltfConstantsTest.cpp GltfTransformOutputsTest.cpp ImageFormatsTest.cpp LoaderAgreementTest.cpp LoaderErrorsTest.cpp TangentGeneratorTest.cpp TangentMeasurementTest.cpp
-                        CameraPathTest.cpp PhongMappingTest.cpp PrimitiveTopologyTest.cpp MaterialExtensionsTest.cpp QuantizedBoundsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
+                        CameraPathTest.cpp PhongMappingTest.cpp PrimitiveTopologyTest.cpp MaterialExtensionsTest.cpp MaterialLayersTest.cpp MaterialVariantsTest.cpp MaterialTestFilesTest.cpp QuantizedBoundsTest.cpp SampleAssetsTest.cpp SceneAssemblyTest.cpp SceneTest.cpp
                         TextureCoordinateSetsTest.cpp TransformTest.cpp Ktx2ConformanceTest.cpp Ktx2Test.cpp)
     file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" bad REGEX "TEST_CASE\\(\"[^\"]*\\;")
     if(bad)
