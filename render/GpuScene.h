@@ -65,6 +65,9 @@ public:
     // it changes, from the filters they were made with: it reads nothing of the Scene, whose
     // texture list may have changed since the upload.
     void setMaxAnisotropy(int samples);
+    // Each primitive's material again from its Scene primitive: a KHR_materials_variants switch
+    // (scenegraph/MaterialVariants.h) is scene state, read as the frame starts.
+    void syncMaterials();
     // The instance matrices of an EXT_mesh_gpu_instancing node (0 when it has none): those that
     // keep the winding first, then those that mirror it (negative determinant), each in the
     // node's order.

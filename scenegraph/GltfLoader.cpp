@@ -32,13 +32,22 @@ const std::vector<std::string>& supportedExtensions() {
         "EXT_texture_webp",
         "KHR_draco_mesh_compression",
         "KHR_lights_punctual",
+        "KHR_materials_anisotropy",
+        "KHR_materials_clearcoat",
+        "KHR_materials_diffuse_transmission",
+        "KHR_materials_dispersion",
         "KHR_materials_emissive_strength",
         "KHR_materials_ior",
+        "KHR_materials_iridescence",
+        "KHR_materials_sheen",
         "KHR_materials_specular",
         "KHR_materials_transmission",
         "KHR_materials_unlit",
+        "KHR_materials_variants",
+        "KHR_materials_volume",
         "KHR_mesh_quantization",
         "KHR_meshopt_compression",
+        "KHR_texture_basisu",
         "KHR_texture_transform",
     };
     return list;
@@ -52,13 +61,18 @@ namespace fs = std::filesystem;
 // refers to (a material's textures, a node's mesh); the order also decides which of several
 // errors a file reports.
 Scene importModel(const tinygltf::Model& model, const AccessorNotes& notes,
-                  const std::vector<std::string>& imageProblems, const LoadOptions& options,
-                  std::vector<std::string>& warnings) {
+                  const std::vector<std::string>& imageProblems,
+                  std::vector<std::vector<std::vector<uint8_t>>>& imageMipLevels,
+                  const LoadOptions& options, std::vector<std::string>& warnings) {
     const AccessorReader accessors(model, options.limits, notes);
     Scene scene;
     scene.images = importImages(model, imageProblems, warnings);
+    for (size_t i = 0; i < imageMipLevels.size() && i < scene.images.size(); ++i)
+        if (scene.images[i].decoded())
+            scene.images[i].mipLevels = std::move(imageMipLevels[i]);
     scene.textures = importTextures(model, imageProblems, warnings);
     scene.materials = importMaterials(model, scene.textures, scene.images, warnings);
+    scene.materialVariants = importMaterialVariantNames(model, warnings);
     if (options.progress)
         options.progress->begin(LoadStage::BuildingMeshes, model.meshes.size());
     scene.meshes = importMeshes(model, accessors, scene.materials, warnings, options.progress);
@@ -124,7 +138,7 @@ Scene loadFromBytes(const std::vector<uint8_t>& bytes, bool glbName, const fs::p
     AccessorNotes notes;
     notes.unknownTypes = std::move(input.unknownAccessorTypes);
     decompressMeshes(model, options.limits, notes);
-    return importModel(model, notes, input.imageProblem, options, warnings);
+    return importModel(model, notes, input.imageProblem, input.imageMipLevels, options, warnings);
 }
 
 // Runs `load`, turning every failure into report.error (prefixed with `name`) and prefixing

@@ -12,6 +12,7 @@
 #include "render/platform/GlfwContext.h"
 #include "scenegraph/CameraPathJson.h"
 #include "scenegraph/GltfLoader.h"
+#include "scenegraph/MaterialVariants.h"
 #include "scenegraph/VertexBounds.h"
 
 #include "common/CommandLine.h"
@@ -128,6 +129,8 @@ bool ViewerApp::adoptScene(Scene scene, const std::string& path) {
         mState.cameraNames.push_back(std::to_string(i) + ": " +
                                      (name.empty() ? std::string("camera") : name));
     }
+    mState.variantNames = mScene->materialVariants;
+    mState.variantChoice = mScene->selectedMaterialVariant;
     // A new file plays all its clips; --animation chose the start-up scene's (startUp()).
     mState.animation = AnimationSelection{};
     mState.clips = clipMenuEntries(mScene->animations);
@@ -267,6 +270,8 @@ void ViewerApp::handleActions(const PanelActions& actions) {
     }
     if (!actions.open.empty())
         startLoad(actions.open);
+    if (actions.variantChanged && mScene) // scene state: the next frame draws it
+        selectMaterialVariant(*mScene, mState.variantChoice);
 }
 
 void ViewerApp::handleMouse(double seconds) {

@@ -3,6 +3,8 @@
 // the pixels of the same value as factors (tests/gl/MaterialTexturesGLTest.cpp checks it: "a
 // uniform metallicRoughness texture gives the factors' pixels").
 
+#ifndef MATERIAL_MAPPING_GLSL // phong.frag and common/material_layers.glsl both include it
+#define MATERIAL_MAPPING_GLSL
 const float kMinShininess = 0.0;
 const float kMaxShininess = 8192.0;
 
@@ -34,3 +36,4 @@ vec3 specularReflectance(vec3 f0, float roughness) {
 float specularLobeScale(float shininess) {
     return shininess < 1.0 ? shininess + 0.5 : (shininess + 2.0) / 2.0;
 }
+#endif
