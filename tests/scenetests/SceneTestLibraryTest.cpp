@@ -615,6 +615,8 @@ TEST_CASE("a camera path's own znear and zfar are kept exactly") {
     auto reloaded = loadCameraPath(file, error);
     REQUIRE_MESSAGE(reloaded, error);
     CHECK_FALSE(reloaded->options().znear);
+    CHECK_FALSE(reloaded->options().zfar);
+}
 
 TEST_CASE("a suite case's variant names a KHR_materials_variants material set") {
     const std::string text = R"({"defaults": {"scene": "a.gltf"}, "cases": [
