@@ -63,14 +63,18 @@ GAP_SLACK_DB = 0.1
 KNOWN_GAPS = {
     # Specular glints on the thin metal stem, moved by the quantized normals and UVs (and WebP):
     # the sharp classic lobe sparkles more than GGX; the second, GGX-fitted lobe is issue 22's.
-    ("LightsPunctualLamp", "meshopt-webp"): (34.83, "issue 22 (smooth metals)"),
-    ("LightsPunctualLamp", "draco-webp"): (36.12, "issue 22 (smooth metals)"),
-    ("LightsPunctualLamp", "gltfpack-cc-mi-kn"): (36.34, "issue 22 (smooth metals)"),
-    ("LightsPunctualLamp", "gltfpack-cc-mi"): (36.34, "issue 22 (smooth metals)"),
+    # Re-measured once the shade's KHR_materials_transmission drew see-through (it was 36.12 dB
+    # for draco-webp, 36.34 for gltfpack): the blended shade follows its triangles' order, which
+    # Draco and gltfpack rewrite (the likely cause, not isolated; order-independent
+    # transmission is issue 22's too).
+    ("LightsPunctualLamp", "meshopt-webp"): (34.73, "issue 22 (smooth metals, transmission)"),
+    ("LightsPunctualLamp", "draco-webp"): (32.23, "issue 22 (smooth metals, transmission)"),
+    ("LightsPunctualLamp", "gltfpack-cc-mi-kn"): (36.03, "issue 22 (smooth metals, transmission)"),
+    ("LightsPunctualLamp", "gltfpack-cc-mi"): (36.03, "issue 22 (smooth metals, transmission)"),
 }
 # Required extensions Penumbra does not implement on purpose (docs/materials.md): a valid file
 # that requires one is refused, as the spec asks, and that counts as right.
-UNSUPPORTED_REQUIRED = ["KHR_materials_iridescence"]
+UNSUPPORTED_REQUIRED: list[str] = []  # none since KHR_materials_iridescence loads (issue 22)
 # three.js figures that say nothing about the file because three.js itself draws the output
 # wrong; those pairs are held to the cap alone.
 THREEJS_UNUSABLE = {

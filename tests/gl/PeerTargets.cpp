@@ -33,11 +33,14 @@ const std::vector<PeerKnownGap>& peerKnownGaps() {
     static const std::vector<PeerKnownGap> gaps = {
         // Smooth bronze a few centimetres from 15-180 cd lights: GGX's power-law tail makes
         // three.js's arm glow where the classic lobe has fallen off (docs/threejs-comparison.md).
-        {"LightsPunctualLamp", PeerFigure::Luminance, 0.292, smoothMetals},
-        {"LightsPunctualLamp", PeerFigure::Red, 0.255, smoothMetals},
-        {"LightsPunctualLamp", PeerFigure::Green, 0.302, smoothMetals},
-        {"LightsPunctualLamp", PeerFigure::Blue, 0.361, smoothMetals},
-        {"LightsPunctualLamp", PeerFigure::Ssim, 0.302, smoothMetals},
+        // Re-measured after the shade's KHR_materials_transmission became see-through (0.292,
+        // R 0.255, G 0.302, B 0.361, SSIM 0.302 before); still the default single lobe: the
+        // second, --specular-lobes 2, brings it to 0.503 only (docs/materials.md).
+        {"LightsPunctualLamp", PeerFigure::Luminance, 0.441, smoothMetals},
+        {"LightsPunctualLamp", PeerFigure::Red, 0.382, smoothMetals},
+        {"LightsPunctualLamp", PeerFigure::Green, 0.456, smoothMetals},
+        {"LightsPunctualLamp", PeerFigure::Blue, 0.542, smoothMetals},
+        {"LightsPunctualLamp", PeerFigure::Ssim, 0.319, smoothMetals},
         // Metal lit only by the sun: the missing tail light is mostly red (its F0 is highest in
         // R); luminance 0.809, G 0.817 and B 0.831 are inside the target.
         {"DamagedHelmet", PeerFigure::Red, 0.768, smoothMetals},
