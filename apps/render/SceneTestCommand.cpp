@@ -301,21 +301,30 @@ int reportSuite(const std::string& suiteName, const std::vector<SceneTestResult>
     return errors ? 2 : failed ? 1 : 0;
 }
 
-} // namespace
-
-int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
+// The suite file with only the --case names kept; nullopt (the error on stderr) when it does not
+// load or a name is not in it.
+std::optional<SceneTestSuite> loadChosenCases(const SceneTestOptions& options) {
     std::string error;
     std::optional<SceneTestSuite> suite = loadSceneTestSuite(options.suite, error);
     if (!suite) {
         std::cerr << "error: " << error << "\n";
-        return 2;
+        return std::nullopt;
     }
     if (!options.cases.empty())
         if (std::string problem = keepOnlyCases(*suite, options.cases, options.suite);
             !problem.empty()) {
             std::cerr << "error: " << problem << "\n";
-            return 2;
+            return std::nullopt;
         }
+    return suite;
+}
+
+} // namespace
+
+int runSuite(const SceneTestOptions& options, const std::string& shaderDir) {
+    std::optional<SceneTestSuite> suite = loadChosenCases(options);
+    if (!suite)
+        return 2;
     Renderer renderer(shaderDir);
     const std::string glRenderer = glRendererName(); // picks a case's rendererTolerances
     SceneCache scenes;
@@ -334,18 +343,9 @@ std::optional<int> runSuiteQuery(const SceneTestOptions& options) {
     }
     if (!options.listCases)
         return std::nullopt;
-    std::string error;
-    std::optional<SceneTestSuite> suite = loadSceneTestSuite(options.suite, error);
-    if (!suite) {
-        std::cerr << "error: " << error << "\n";
+    std::optional<SceneTestSuite> suite = loadChosenCases(options);
+    if (!suite)
         return 2;
-    }
-    if (!options.cases.empty())
-        if (std::string problem = keepOnlyCases(*suite, options.cases, options.suite);
-            !problem.empty()) {
-            std::cerr << "error: " << problem << "\n";
-            return 2;
-        }
     for (const SceneTestCase& c : suite->cases)
         std::cout << c.name << "\n";
     return 0;

@@ -1,17 +1,6 @@
 # cmake -DBUILD_DIR=... -DWORK=... -DCONSUMER_SOURCE=... -DLIBDIR=lib [-DCXX_FLAGS=...]
 #   [-DCXX="ccache c++"] -P CheckInstall.cmake
-function(run)
-    cmake_parse_arguments(PARSE_ARGV 0 arg "" "EXPECT" "COMMAND")
-    execute_process(COMMAND ${arg_COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out
-        ERROR_VARIABLE err)
-    if(NOT code EQUAL 0)
-        message(FATAL_ERROR "failed (${code}): ${arg_COMMAND}\n${out}\n${err}")
-    endif()
-    if(arg_EXPECT AND NOT out MATCHES "${arg_EXPECT}")
-        message(FATAL_ERROR "${arg_COMMAND}: output does not match '${arg_EXPECT}':\n${out}")
-    endif()
-    set(output "${out}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/RunChecked.cmake") # run(COMMAND ... [EXPECT regex])
 
 file(REMOVE_RECURSE "${WORK}")
 set(staged "${WORK}/staged")
