@@ -96,17 +96,7 @@ int runReferenceReport(Scene& scene, const CameraSource& camera, bool stillCamer
                 displayPsnr(unblurred, truth, settings.exposure, settings.toneMapping),
                 linearPsnr(unblurred, truth, settings.exposure));
     if (!options.accumulated.empty()) {
-        RgbaImage8 display;
-        display.width = truth.width;
-        display.height = truth.height;
-        for (size_t i = 0; i < truth.pixels.size(); i += 4) {
-            const glm::vec3 c =
-                displayEncode({truth.pixels[i], truth.pixels[i + 1], truth.pixels[i + 2]},
-                              settings.exposure, settings.toneMapping);
-            for (int k = 0; k < 3; ++k)
-                display.pixels.push_back(uint8_t(std::lround(c[k] * 255.0f)));
-            display.pixels.push_back(255);
-        }
+        const RgbaImage8 display = displayImage(truth, settings.exposure, settings.toneMapping);
         if (std::string error = writeImage(options.accumulated, display, truth); !error.empty()) {
             std::fprintf(stderr, "error: %s\n", error.c_str());
             return 1;

@@ -62,6 +62,21 @@ glm::vec3 displayEncode(glm::vec3 c, float exposure, ToneMapping toneMapping) {
     return glm::clamp(out, 0.0f, 1.0f);
 }
 
+RgbaImage8 displayImage(const RgbaImageF& linear, float exposure, ToneMapping toneMapping) {
+    RgbaImage8 display;
+    display.width = linear.width;
+    display.height = linear.height;
+    display.pixels.reserve(linear.pixels.size());
+    for (size_t i = 0; i + 3 < linear.pixels.size(); i += 4) {
+        const glm::vec3 c = displayEncode(
+            {linear.pixels[i], linear.pixels[i + 1], linear.pixels[i + 2]}, exposure, toneMapping);
+        for (int k = 0; k < 3; ++k)
+            display.pixels.push_back(uint8_t(std::lround(c[k] * 255.0f)));
+        display.pixels.push_back(255);
+    }
+    return display;
+}
+
 namespace {
 
 void requireSameSize(const RgbaImageF& a, const RgbaImageF& b, const char* where) {

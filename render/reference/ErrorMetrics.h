@@ -31,6 +31,9 @@ ShadowAgreement compareShadows(const RgbaImageF& factors, const ShadowReference&
 // The display transform of shaders/display.frag on the CPU: exposure, tone mapping, sRGB
 // encoding, clamped to [0, 1].
 glm::vec3 displayEncode(glm::vec3 linear, float exposure, ToneMapping toneMapping);
+// displayEncode() over a whole linear image, rounded to 8 bits, alpha 255: what the display pass
+// would write for it (an accumulated reference as a PNG, or to compare with one).
+RgbaImage8 displayImage(const RgbaImageF& linear, float exposure, ToneMapping toneMapping);
 
 // PSNR in dB over RGB: 10 log10(1 / MSE), MSE the mean over pixels and the three channels of
 // the squared difference of the display-referred values (displayEncode). Identical images give

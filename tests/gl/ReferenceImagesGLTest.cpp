@@ -67,21 +67,6 @@ CameraSource caseCamera(const SceneTestCase& c, const Scene& scene) {
     return CameraSource::fromNode(cameras[size_t(c.camera)]);
 }
 
-RgbaImage8 toDisplay(const RgbaImageF& linear, const RenderSettings& settings) {
-    RgbaImage8 display;
-    display.width = linear.width;
-    display.height = linear.height;
-    for (size_t i = 0; i < linear.pixels.size(); i += 4) {
-        const glm::vec3 c =
-            displayEncode({linear.pixels[i], linear.pixels[i + 1], linear.pixels[i + 2]},
-                          settings.exposure, settings.toneMapping);
-        for (int k = 0; k < 3; ++k)
-            display.pixels.push_back(uint8_t(std::lround(c[k] * 255.0f)));
-        display.pixels.push_back(255);
-    }
-    return display;
-}
-
 struct Bounds {
     int subFrames;
     double minPsnr;
@@ -138,8 +123,9 @@ void checkFrame(const SceneTestCase& c, size_t index, const std::vector<std::str
             };
             const RgbaImageF truth = renderAccumulationReference(
                 renderer, *scene, cameraAt, c.settings, time, dt, bounds.subFrames);
-            const std::optional<ImageComparison> against =
-                compareImages(*committed, toDisplay(truth, c.settings), 0.1, error);
+            const std::optional<ImageComparison> against = compareImages(
+                *committed, displayImage(truth, c.settings.exposure, c.settings.toneMapping), 0.1,
+                error);
             REQUIRE(against);
             MESSAGE(image.filename().string()
                     << " " << c.frameName(index) << ": accumulation reference (" << bounds.subFrames

@@ -115,3 +115,15 @@ TEST_CASE("displayErrorImage shows each pixel's RMS display error times the gain
         displayErrorImage(a, uniformImage(1, 1, glm::vec4(0.0f)), 1.0f, ToneMapping::Clamp, 4.0f),
         std::invalid_argument);
 }
+
+TEST_CASE("displayImage rounds each pixel's display value to 8 bits, alpha 255") {
+    RgbaImageF linear;
+    linear.width = 2;
+    linear.height = 1;
+    // 0.5 linear is 0.73535 in sRGB: 187.5 of 255, rounded up; 0.002 is 0.02584: 6.6 -> 7.
+    linear.pixels = {5.0f, 0.0f, 0.5f, 0.25f, 0.002f, 1.0f, -1.0f, 1.0f};
+    const RgbaImage8 display = displayImage(linear, 1.0f, ToneMapping::Clamp);
+    CHECK(display.width == 2);
+    CHECK(display.height == 1);
+    CHECK(display.pixels == std::vector<uint8_t>{255, 0, 188, 255, 7, 255, 0, 255});
+}
